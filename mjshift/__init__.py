@@ -1,0 +1,1 @@
+"""mjshift: automated shapeshifting for function recovery in damaged soft robots, on MuJoCo."""

@@ -1,0 +1,124 @@
+"""Typed, frozen physics configuration in SI units, with the paper's values as named presets.
+
+Every number of the original experiment (reference-spec sections 0, 3 and 4) lives here and only here.
+Variants are one line: ``dataclasses.replace(PRETRAIN, mujoco=replace(PRETRAIN.mujoco, timestep=2e-4))``.
+
+Engine-specific mappings (how a Voxelyze beam becomes MuJoCo tendons and contacts) are in
+:class:`MujocoLattice` and :class:`BeamSolver`, each field documented with how its value was found.
+"""
+
+from dataclasses import dataclass, field
+import math
+
+
+@dataclass(frozen=True)
+class Material:
+    """The voxel material ("Base", material 9 of the original palette)."""
+
+    youngs_modulus: float = 1e7  # E, Pa
+    density: float = 1e6  # kg/m^3: a 1 cm voxel weighs 1 kg (nominal, independent of its size)
+    poisson_ratio: float = 0.35  # nu, dimensionless
+    friction_static: float = 1.0  # mu_s, floor static friction coefficient
+    friction_dynamic: float = 0.5  # mu_d, floor dynamic friction coefficient
+
+
+@dataclass(frozen=True)
+class Damping:
+    """Damping ratios of the original simulator (dimensionless; reference-spec section 3)."""
+
+    bond: float = 1.0  # BondDampingZ: bonds use zeta = 0.5 * bond on 2 sqrt(k m)
+    collision: float = 0.8  # ColDampingZ: floor contact damping ratio on 2 sqrt(k m)
+    global_: float = 0.01  # SlowDampingZ: drag on every voxel, 0.01 * 2 sqrt(m E L) = 6.32 N s/m
+
+
+@dataclass(frozen=True)
+class Actuation:
+    """Shape growth and sinusoidal drive of every voxel (reference-spec section 4)."""
+
+    frequency: float = 5.0  # drive frequency f, Hz (period 0.2 s)
+    amplitude: float = 1.44714e-3  # A: peak change of a voxel's edge length, m (CTE 0.01 * 14.4714 C * L)
+    growth_time: float = 0.2  # rest sizes ramp linearly from L to b over [0, growth_time], s
+    start_time: float = 0.4  # drive switches on and displacement is measured from here, s
+    min_scale: float = 0.1  # MinTempFact: a shrinking voxel never goes below min_scale * L
+    max_scale: float = 3.0  # a growing voxel never goes above max_scale * L
+
+
+@dataclass(frozen=True)
+class MujocoLattice:
+    """How the voxel lattice maps onto MuJoCo (one slide-jointed particle per voxel, tendon springs).
+
+    The spring stiffness is the Voxelyze axial bond stiffness k = E L (1e5 N/m for 1 cm voxels);
+    diagonal springs give the lattice the shear and bending stiffness that beams have in Voxelyze.
+    """
+
+    timestep: float = 4e-4  # s; Euler. Stable for 1 kg voxels, k = 1e5 N/m, zeta 0.5 (benchmarked)
+    spring_damping_ratio: float = 0.5  # zeta of each spring on 2 sqrt(k m / 2) (two 1 kg ends)
+    diagonal_stiffness: float = 1.0  # face-diagonal spring stiffness as a multiple of E L
+    body_diagonals: bool = False  # add springs along cube body diagonals (stiffer, 30 % more springs)
+    contact_stiffness: float = 2e5  # floor normal stiffness per voxel, N/m (Voxelyze: 2 E L)
+    contact_damping_ratio: float = 0.8  # floor damping c = ratio * 2 sqrt(m E L) = 506 N s/m (ColDampingZ)
+    friction: float = 1.0  # MuJoCo's single Coulomb coefficient (Voxelyze: mu_s 1.0, mu_d 0.5)
+    solver_iterations: int = 4  # Newton iterations of the contact solve
+    divergence_strain: float = 5.0  # a spring stretched beyond this engineering strain means divergence
+
+
+@dataclass(frozen=True)
+class BeamSolver:
+    """Settings of the reference numpy beam model (the Voxelyze algorithm, reference-spec section 3a)."""
+
+    dt_frac: float = 0.9  # DtFrac: the timestep as a fraction of the stable 1/(2 pi sqrt(k/m))
+    divergence_strain: float = 100.0  # Voxelyze stops when a bond's strain exceeds this
+
+
+@dataclass(frozen=True)
+class Physics:
+    """Everything that decides a simulated robot's displacement, besides the robot itself."""
+
+    voxel_size: float = 0.01  # L: nominal voxel edge (lattice dimension), m
+    gravity: float = 9.81  # m/s^2, along -z
+    duration: float = 4.4  # simulated time, s (the last 4.0 s = 20 drive cycles are measured)
+    material: Material = field(default_factory=Material)
+    damping: Damping = field(default_factory=Damping)
+    actuation: Actuation = field(default_factory=Actuation)
+    mujoco: MujocoLattice = field(default_factory=MujocoLattice)
+    beam: BeamSolver = field(default_factory=BeamSolver)
+
+    @property
+    def voxel_mass(self) -> float:
+        """Mass of one voxel, kg (nominal: it does not change with the voxel's size)."""
+        return self.material.density * self.voxel_size**3
+
+    @property
+    def spring_stiffness(self) -> float:
+        """Axial bond stiffness k = E L, N/m."""
+        return self.material.youngs_modulus * self.voxel_size
+
+    @property
+    def global_damping(self) -> float:
+        """Drag coefficient on every voxel, 2 zeta sqrt(m E L), N s/m (6.32 for the paper)."""
+        return 2.0 * self.damping.global_ * math.sqrt(self.voxel_mass * self.spring_stiffness)
+
+    @property
+    def beam_timestep(self) -> float:
+        """The original simulator's timestep DtFrac / (2 pi sqrt(k/m)), s."""
+        return self.beam.dt_frac / (2.0 * 3.1415926 * math.sqrt(self.spring_stiffness / self.voxel_mass))
+
+
+PRETRAIN = Physics()
+"""Predamage training (quadrupeds.py): DtFrac 0.9, MinTempFact 0.1."""
+
+CONTROL_RECOVERY = Physics(actuation=Actuation(min_scale=0.25))
+"""Controller re-adaptation after damage (RSS_*D scripts): DtFrac 0.9, MinTempFact 0.25."""
+
+SHAPE_RECOVERY = Physics(actuation=Actuation(min_scale=0.25), beam=BeamSolver(dt_frac=0.3))
+"""Shapeshifting after damage (RSS_*B scripts): DtFrac 0.3 (the paper's 0.000151 s), MinTempFact 0.25."""
+
+BIG = PRETRAIN
+"""Size-effect control (quadrupeds_BIG.py): the pretraining physics; the robot's rest sizes are 2 cm."""
+
+PRESETS = {
+    "pretrain": PRETRAIN,
+    "control": CONTROL_RECOVERY,
+    "shape": SHAPE_RECOVERY,
+    "big": BIG,
+}
