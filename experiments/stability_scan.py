@@ -1,0 +1,54 @@
+"""Largest stable MuJoCo timestep for the voxel lattice, by spring damping ratio.
+
+For each (damping ratio, timestep) it simulates the quadruped with random rest sizes (i.i.d. uniform in
+[0.25, 2] cm, the hardest case: neighbouring voxels of very different sizes) and random phases, and with
+uniform 1 cm voxels and random phases, and prints how many diverged and the median displacement.
+
+  python experiments/stability_scan.py --robots 8 --ratios 0.5 0.3 --timesteps 4e-4 4.53e-4 5e-4 6e-4
+"""
+
+import argparse
+from dataclasses import replace
+import time
+
+import numpy as np
+
+from mjshift.physics import PRETRAIN
+from mjshift.robot import MAX_REST_SIZE, MIN_REST_SIZE, Robot
+from mjshift.simulate.mujoco import evaluate
+from mjshift.structure import QUADRUPED
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--robots", type=int, default=8)
+    parser.add_argument("--ratios", type=float, nargs="+", default=[0.5, 0.3])
+    parser.add_argument("--timesteps", type=float, nargs="+", default=[4e-4, 4.53e-4, 5e-4, 6e-4])
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--nthread", type=int, default=0)
+    args = parser.parse_args()
+
+    rng = np.random.default_rng(args.seed)
+    n = QUADRUPED.n_voxels
+    bodies = {
+        "random b": [Robot(QUADRUPED, rng.uniform(MIN_REST_SIZE, MAX_REST_SIZE, n), rng.uniform(-1, 1, n))
+                     for _ in range(args.robots)],
+        "b = 1 cm": [Robot(QUADRUPED, phase=rng.uniform(-1, 1, n)) for _ in range(args.robots)],
+    }
+    print(f"{'zeta':>5} {'dt (s)':>9} {'body':>9} {'diverged':>9} {'median disp (cm)':>17} {'wall (s)':>9}")
+    for ratio in args.ratios:
+        for dt in args.timesteps:
+            physics = replace(PRETRAIN, mujoco=replace(PRETRAIN.mujoco, timestep=dt, spring_damping_ratio=ratio))
+            for label, robots in bodies.items():
+                start = time.perf_counter()
+                outcomes = evaluate(robots, physics, nthread=args.nthread)
+                wall = time.perf_counter() - start
+                diverged = sum(o.diverged for o in outcomes)
+                ok = [o.displacement for o in outcomes if not o.diverged]
+                median = np.median(ok) if ok else float("nan")
+                print(f"{ratio:5.2f} {dt:9.2e} {label:>9} {diverged:5d}/{len(robots):<3d} {median:17.3f} {wall:9.1f}",
+                      flush=True)
+
+
+if __name__ == "__main__":
+    main()

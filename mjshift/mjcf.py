@@ -1,0 +1,137 @@
+"""Voxel robot -> MJCF, as an ``MjSpec`` built in one place and compiled once (dm_control's habit).
+
+Mapping from the original simulator (Voxelyze, reference-spec section 3) to MuJoCo, SI units:
+
+| Voxelyze                               | MuJoCo                                                   |
+|----------------------------------------|----------------------------------------------------------|
+| voxel: particle, mass rho L^3 = 1 kg   | body with 3 slide joints (no rotation), mass 1 kg         |
+| beam between face neighbours, E L      | spatial tendon spring, stiffness k = E L = 1e5 N/m        |
+| beam shear/bending stiffness           | face-diagonal tendon springs, stiffness diagonal_stiffness x E L |
+| bond damping (zeta_b = 0.5)            | tendon damping 2 zeta sqrt(k m/2), zeta = spring_damping_ratio |
+| rest length (s_i + s_j)/2              | tendon springlength g (s_i + s_j)/2, rewritten every step |
+| global damping 0.01 x 2 sqrt(m E L)    | slide-joint damping 6.32 N s/m                            |
+| floor: N = 2 E L p, c = 0.8 x 2 sqrt(m E L) | explicit floor-sphere contact pair, solref = (-k/m, -c/m) |
+| floor radius 0.5 x scale               | sphere geom radius 0.5 x scale, rewritten every step      |
+| mu_s 1.0 / mu_d 0.5                    | one Coulomb coefficient ``friction``                      |
+| voxel-voxel contact                    | none (not modelled)                                       |
+| symplectic Euler, dt = DtFrac dt_max   | Euler (semi-implicit), ``timestep``                       |
+
+Voxels do not rotate here (slide joints): a voxel's orientation only matters in Voxelyze through its beams'
+bending, which the diagonal springs stand in for. Spheres that could roll on the floor would splay the feet.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import mujoco
+import numpy as np
+
+from mjshift.lattice import Springs, springs
+from mjshift.physics import Physics
+from mjshift.robot import Robot
+from mjshift.structure import Structure
+
+FLOOR = "floor"
+
+
+def voxel_body_name(i: int) -> str:
+    return f"v{i}"
+
+
+def spring_stiffness(lattice: Springs, physics: Physics) -> np.ndarray:
+    """(n_springs,) stiffness of each tendon, N/m."""
+    k = physics.spring_stiffness
+    return np.where(lattice.kind == 0, k, k * physics.mujoco.diagonal_stiffness)
+
+
+def spring_damping(lattice: Springs, physics: Physics) -> np.ndarray:
+    """(n_springs,) damping of each tendon, N s/m: 2 zeta sqrt(k m / 2) for two masses m."""
+    zeta = physics.mujoco.spring_damping_ratio
+    return 2.0 * zeta * np.sqrt(spring_stiffness(lattice, physics) * physics.voxel_mass / 2.0)
+
+
+def contact_solref(physics: Physics) -> tuple[float, float]:
+    """Floor contact (stiffness, damping) per unit voxel mass, as MuJoCo's direct solref (negative values)."""
+    m = physics.voxel_mass
+    damping = physics.mujoco.contact_damping_ratio * 2.0 * math.sqrt(m * physics.spring_stiffness)
+    return (-physics.mujoco.contact_stiffness / m, -damping / m)
+
+
+def build_spec(structure: Structure, physics: Physics, robot: Robot | None = None) -> mujoco.MjSpec:
+    """Builds the MJCF of a structure: one particle body per voxel, tendon springs, a floor.
+
+    Args:
+      structure: the voxels.
+      physics: material, damping and the MuJoCo mapping.
+      robot: if given (of this structure), the tendon rest lengths and sphere radii are its fully grown rest
+        shape; otherwise every voxel is at the nominal size L. Simulation rewrites both every step.
+
+    Returns:
+      An uncompiled MjSpec; ``spec.compile()`` gives the MjModel.
+    """
+    if robot is not None and robot.structure != structure:
+        raise ValueError("robot has a different structure from the one being built")
+    L = physics.voxel_size
+    settings = physics.mujoco
+    rest_size = np.full(structure.n_voxels, L) if robot is None else robot.rest_size
+    lattice = springs(structure, settings.body_diagonals)
+
+    spec = mujoco.MjSpec()
+    spec.modelname = structure.name
+    spec.memory = 4 * 1024 * 1024  # bytes of arena; the default reserves ~40 MB per MjData
+    opt = spec.option
+    opt.timestep = settings.timestep
+    opt.integrator = mujoco.mjtIntegrator.mjINT_EULER
+    opt.gravity = [0.0, 0.0, -physics.gravity]
+    opt.solver = mujoco.mjtSolver.mjSOL_NEWTON
+    opt.cone = mujoco.mjtCone.mjCONE_PYRAMIDAL
+    opt.iterations = settings.solver_iterations
+    spec.stat.extent = 0.1
+    spec.stat.center = [0.03, 0.03, 0.03]
+
+    floor = spec.worldbody.add_geom(name=FLOOR, type=mujoco.mjtGeom.mjGEOM_PLANE, size=[0.5, 0.5, 0.01])
+    floor.contype = floor.conaffinity = 0
+    floor.rgba = [0.85, 0.85, 0.85, 1.0]
+
+    mass = physics.voxel_mass
+    inertia = mass * L**2 / 6.0
+    for i, (cell, size) in enumerate(zip(structure.coords, rest_size)):
+        body = spec.worldbody.add_body(name=voxel_body_name(i), pos=(cell + 0.5) * L)
+        body.mass = mass
+        body.inertia = [inertia] * 3
+        body.explicitinertial = True
+        for axis, name in zip(np.eye(3), "xyz"):
+            body.add_joint(name=f"{voxel_body_name(i)}_{name}", type=mujoco.mjtJoint.mjJNT_SLIDE,
+                           axis=axis, damping=physics.global_damping)
+        geom = body.add_geom(name=f"{voxel_body_name(i)}_sphere", type=mujoco.mjtGeom.mjGEOM_SPHERE,
+                             size=[0.5 * size, 0, 0])
+        geom.contype = geom.conaffinity = 0
+        geom.mass = 0.0
+        geom.rgba = [0.2, 0.45, 0.85, 1.0]
+        body.add_site(name=f"{voxel_body_name(i)}_centre")
+
+    rest = lattice.rest_lengths(rest_size)
+    for n, ((i, j), k, c, length) in enumerate(zip(
+            lattice.pairs, spring_stiffness(lattice, physics), spring_damping(lattice, physics), rest)):
+        tendon = spec.add_tendon(name=f"s{n}", stiffness=k, damping=c, springlength=[length, length])
+        tendon.wrap_site(f"{voxel_body_name(i)}_centre")
+        tendon.wrap_site(f"{voxel_body_name(j)}_centre")
+
+    solref = contact_solref(physics)
+    mu = settings.friction
+    for i in range(structure.n_voxels):
+        spec.add_pair(geomname1=FLOOR, geomname2=f"{voxel_body_name(i)}_sphere", condim=3,
+                      friction=[mu, mu, 0.005, 0.0001, 0.0001], solref=list(solref))
+    return spec
+
+
+def write_model(structure: Structure, physics: Physics, path: str | Path, robot: Robot | None = None) -> Path:
+    """Writes a standalone MJCF file that plain ``mujoco.MjModel.from_xml_path`` loads."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    spec = build_spec(structure, physics, robot)
+    spec.compile()
+    path.write_text(spec.to_xml())
+    return path

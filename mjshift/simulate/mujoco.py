@@ -1,0 +1,187 @@
+"""The main engine: many robots stepped together by MuJoCo's multithreaded batch (``mujoco.batch.Batch``).
+
+Robots are grouped by structure; each group shares one compiled model, and its robots differ only in the
+per-simulation tendon rest lengths and sphere radii that the actuation schedule writes before every step.
+The step order follows the original simulator: the forces of step k use the voxel scales computed at the end of
+step k - 1 from that step's (pre-increment) time; the scales start at L.
+
+A robot whose simulation diverges (MuJoCo error or warning, non-finite state, a spring stretched past
+``MujocoLattice.divergence_strain``) stops there and gets a failed Outcome; the rest of its batch runs on
+unaffected. Results are bit-identical for the same input at any thread count.
+"""
+
+from __future__ import annotations
+
+from collections import defaultdict
+from dataclasses import dataclass
+import functools
+from typing import Sequence
+
+import mujoco
+from mujoco import batch as mj_batch
+import numpy as np
+
+from mjshift.actuation import ScaleSchedule
+from mjshift.fitness import displacement, measurement_window
+from mjshift.lattice import Springs, springs
+from mjshift.mjcf import build_spec
+from mjshift.physics import Physics
+from mjshift.robot import Robot
+from mjshift.simulate.outcome import Outcome
+from mjshift.structure import Structure
+
+CHECK_EVERY = 50
+"""Steps between divergence checks."""
+
+
+@dataclass(frozen=True)
+class Trajectory:
+    """Recorded states of a batch of robots of one structure.
+
+    Attributes:
+      time: (nframe,) times of the frames, s.
+      positions: (nsim, nframe, n_voxels, 3) voxel centres, m.
+      scales: (nsim, nframe, n_voxels) voxel edge lengths in force at each frame, m.
+    """
+
+    time: np.ndarray
+    positions: np.ndarray
+    scales: np.ndarray
+
+
+@functools.lru_cache(maxsize=64)
+def compiled(structure: Structure, physics: Physics) -> tuple[mujoco.MjModel, Springs]:
+    """The compiled model of a structure at nominal sizes, and its spring lattice (cached)."""
+    model = build_spec(structure, physics).compile()
+    return model, springs(structure, physics.mujoco.body_diagonals)
+
+
+def evaluate(robots: Sequence[Robot], physics: Physics, nthread: int = 0) -> list[Outcome]:
+    """Simulates robots and returns one Outcome each, in input order.
+
+    Args:
+      robots: any mix of structures; each structure's robots are simulated as one batch.
+      physics: the physics configuration (e.g. mjshift.physics.PRETRAIN).
+      nthread: worker threads for the batch; 0 uses every CPU.
+    """
+    groups: dict[Structure, list[int]] = defaultdict(list)
+    for index, robot in enumerate(robots):
+        if not isinstance(robot, Robot):
+            raise TypeError(f"robots[{index}] must be a Robot, got {type(robot).__name__}")
+        groups[robot.structure].append(index)
+    outcomes: list[Outcome | None] = [None] * len(robots)
+    for indices in groups.values():
+        group_outcomes, _ = simulate([robots[i] for i in indices], physics, nthread)
+        for i, outcome in zip(indices, group_outcomes):
+            outcomes[i] = outcome
+    return outcomes
+
+
+def simulate(
+    robots: Sequence[Robot], physics: Physics, nthread: int = 0, record_every: int | None = None,
+    duration: float | None = None,
+) -> tuple[list[Outcome], Trajectory | None]:
+    """Simulates robots that share one structure.
+
+    Args:
+      robots: (nsim,) robots, all of the same structure.
+      physics: the physics configuration.
+      nthread: batch threads; 0 uses every CPU.
+      record_every: if given, also record every record_every-th state (the initial state first).
+      duration: simulated time, s; defaults to physics.duration.
+
+    Returns:
+      (outcomes, trajectory): one Outcome per robot; the Trajectory if record_every was given, else None.
+    """
+    if not robots:
+        return [], None
+    structure = robots[0].structure
+    if any(r.structure != structure for r in robots):
+        raise ValueError("simulate() needs robots of one structure; use evaluate() for a mix")
+    duration = physics.duration if duration is None else duration
+    model, lattice = compiled(structure, physics)
+    dt = model.opt.timestep
+    start_step, end_step = measurement_window(physics.actuation.start_time, duration, dt)
+
+    nsim = len(robots)
+    batch = mj_batch.Batch(model, nsim, nthread)
+    rest_lengths = batch.expand("tendon_lengthspring")  # (nsim, n_springs, 2), m
+    radii = batch.expand("geom_size")[:, 1:, 0]  # (nsim, n_voxels) sphere radii, m (geom 0 is the floor)
+    qpos = batch.bind("qpos")  # (nsim, 3 n_voxels) slide displacements from the nominal centres, m
+    origin = model.body_pos[1:]  # (n_voxels, 3) nominal voxel centres, m
+    first, second = lattice.pairs.T
+    half_factor = 0.5 * lattice.length_factor
+    strain_limit = physics.mujoco.divergence_strain
+
+    schedule = ScaleSchedule(np.stack([r.rest_size for r in robots]), np.stack([r.phase for r in robots]), physics)
+    scale = schedule.last
+    alive = np.ones(nsim, dtype=bool)
+    reasons = [""] * nsim
+    com_start = np.full((nsim, 3), np.nan)
+    frames_t, frames_pos, frames_scale = [], [], []
+
+    def positions() -> np.ndarray:
+        return origin + qpos.reshape(nsim, -1, 3)
+
+    def record(t: float) -> None:
+        frames_t.append(t)
+        frames_pos.append(positions().copy())
+        frames_scale.append(np.array(scale))
+
+    def kill(sims, reason: str) -> None:
+        for sim in np.atleast_1d(sims):
+            if alive[sim]:
+                alive[sim] = False
+                reasons[sim] = reason
+
+    def check(rest: np.ndarray) -> None:
+        pos = positions()
+        finite = np.isfinite(pos).all(axis=(1, 2))
+        kill(np.flatnonzero(alive & ~finite), "non-finite state")
+        warned = batch.warning[:, :, 0].sum(axis=1) > 0
+        for sim in np.flatnonzero(alive & warned):
+            kinds = [mujoco.mjtWarning(w).name for w in np.flatnonzero(batch.warning[sim, :, 0])]
+            kill(sim, f"MuJoCo warning {', '.join(kinds)}")
+        with np.errstate(invalid="ignore"):
+            length = np.linalg.norm(pos[:, second] - pos[:, first], axis=-1)
+            strain = np.abs(length / rest - 1.0).max(axis=1)
+        kill(np.flatnonzero(alive & (strain > strain_limit)), f"spring strain above {strain_limit}")
+
+    if record_every:
+        record(0.0)
+    for k in range(end_step):
+        rest = (np.take(scale, first, axis=1) + np.take(scale, second, axis=1)) * half_factor
+        rest_lengths[:, :, 0] = rest
+        rest_lengths[:, :, 1] = rest
+        radii[:] = 0.5 * scale
+        ids = None if alive.all() else np.flatnonzero(alive)
+        if ids is not None and len(ids) == 0:
+            break
+        try:
+            batch.step(ids=ids)
+        except mj_batch.SimulationError as error:
+            for sim in error.ids:
+                kill(int(sim), f"MuJoCo error: {batch.error(int(sim))}")
+        scale = schedule(k * dt)
+        if (k + 1) % CHECK_EVERY == 0 or k + 1 in (start_step, end_step):
+            check(rest)
+        if k + 1 == start_step:
+            com_start = positions().mean(axis=1)
+        if record_every and (k + 1) % record_every == 0:
+            record((k + 1) * dt)
+
+    com_end = positions().mean(axis=1)
+    outcomes = []
+    for sim in range(nsim):
+        if not alive[sim]:
+            outcomes.append(Outcome.failed(reasons[sim]))
+            continue
+        outcomes.append(Outcome(
+            displacement=displacement(com_start[sim], com_end[sim], physics.voxel_size),
+            com_start=tuple(float(v) for v in com_start[sim]),
+            com_end=tuple(float(v) for v in com_end[sim]),
+        ))
+    trajectory = None
+    if record_every:
+        trajectory = Trajectory(np.array(frames_t), np.stack(frames_pos, axis=1), np.stack(frames_scale, axis=1))
+    return outcomes, trajectory
