@@ -1,0 +1,79 @@
+"""Observers of a run: callables ``hook(status: GenerationStatus) -> None`` called after every generation.
+
+Hooks only watch; the log and the checkpoint are written by the loop itself, in a crash-safe order, before any
+hook runs.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from tqdm import tqdm
+
+from mjshift.evolve.afpo import AfpoState, Individual
+
+
+@dataclass(frozen=True)
+class GenerationStatus:
+    """What a hook sees after a generation.
+
+    Attributes:
+      generation: the generation just finished (0 = the random start).
+      generations: the run's last generation.
+      state: the AFPO state after this generation.
+      evaluations: fitness evaluations run this generation (cache hits excluded).
+      total_evaluations: fitness evaluations run so far in the whole run, resumed parts included.
+      seconds: wall time of this generation (variation, evaluation and selection), s.
+    """
+
+    generation: int
+    generations: int
+    state: AfpoState
+    evaluations: int
+    total_evaluations: int
+    seconds: float
+
+    @property
+    def champion(self) -> Individual:
+        return self.state.champion
+
+
+class ProgressBar:
+    """A tqdm bar over generations showing the best fitness and evaluations per second, and a one-line summary
+    when the last generation is done.
+
+    Args:
+      file: where the bar and the summary go (tqdm's default, stderr, when None).
+      disable: turn the bar off but keep the summary.
+    """
+
+    def __init__(self, file=None, disable: bool = False):
+        self.file = file
+        self.disable = disable
+        self._bar = None
+        self._seconds = 0.0
+        self._evaluations = 0
+
+    def __call__(self, status: GenerationStatus) -> None:
+        if self._bar is None:
+            self._bar = tqdm(
+                total=status.generations + 1, initial=status.generation, unit="gen", file=self.file, disable=self.disable
+            )
+        self._seconds += status.seconds
+        self._evaluations += status.evaluations
+        rate = status.evaluations / status.seconds if status.seconds > 0 else float("inf")
+        self._bar.set_postfix(best=f"{status.champion.fitness:.4g}", evals_per_s=f"{rate:.3g}", refresh=False)
+        self._bar.update(1)
+        if status.generation >= status.generations:
+            self._bar.close()
+            self._bar = None
+            tqdm.write(self.summary(status), file=self.file)
+
+    def summary(self, status: GenerationStatus) -> str:
+        """One line: the champion and the evaluation throughput over the generations this bar saw."""
+        champion = status.champion
+        rate = self._evaluations / self._seconds if self._seconds > 0 else float("inf")
+        return (
+            f"generation {status.generation}: best fitness {champion.fitness:.6g} (id {champion.id}, age {champion.age}); "
+            f"{status.total_evaluations} evaluations in the run, {rate:.3g}/s here"
+        )

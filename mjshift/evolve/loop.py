@@ -1,0 +1,177 @@
+"""A seeded evolution run: ask, evaluate (through a fitness cache and a backend), tell; log; checkpoint; resume.
+
+With a run directory, every generation first appends its rows to ``log.csv`` (fsync), then atomically replaces
+``checkpoint.pkl``, which records the log's length at that moment. On resume the log is cut back to that length,
+so rows of a generation that was logged but not checkpointed (or half written) are dropped and that generation is
+run again from the checkpointed RNG state: the resumed run writes the same bytes an uninterrupted one would. A
+checkpoint of generation -1 (before the random start) is written first, so a log never exists without one.
+"""
+
+from __future__ import annotations
+
+import functools
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Callable, Sequence
+
+import numpy as np
+
+from mjshift.evolve.afpo import Afpo, AfpoState, Individual
+from mjshift.evolve.backends import Backend, LocalBackend
+from mjshift.evolve.checkpoint import Checkpoint, CheckpointError, fingerprint, load_checkpoint, save_checkpoint
+from mjshift.evolve.hooks import GenerationStatus
+from mjshift.evolve.runlog import append_rows, generation_rows, truncate_log
+
+CHECKPOINT_NAME = "checkpoint.pkl"
+LOG_NAME = "log.csv"
+
+
+@dataclass(frozen=True)
+class RunResult:
+    """The end of a run.
+
+    Attributes:
+      state: the final AFPO state.
+      evaluations: fitness evaluations run over the whole run (cache hits excluded), resumed parts included.
+    """
+
+    state: AfpoState
+    evaluations: int
+
+    @property
+    def champion(self) -> Individual:
+        return self.state.champion
+
+
+def describe_callable(function: Callable) -> str:
+    """A stable text naming an evaluation function: module.qualname, partials with their arguments, else repr."""
+    if isinstance(function, functools.partial):
+        return f"partial({describe_callable(function.func)}, *{function.args!r}, **{function.keywords!r})"
+    name = getattr(function, "__qualname__", None)
+    if name is not None:
+        return f"{function.__module__}.{name}"
+    return repr(function)
+
+
+def describe_run(afpo: Afpo, evaluate: Callable, seed: int) -> str:
+    """The configuration text a checkpoint's fingerprint is taken of: what determines the run's results.
+
+    The number of generations and the backend are not part of it: a finished run may be extended, and any backend
+    gives the same results.
+    """
+    return f"afpo={afpo!r}\nevaluate={describe_callable(evaluate)}\nseed={seed!r}"
+
+
+def evaluate_cached(phenotypes: Sequence, evaluate: Callable, backend: Backend, cache: dict) -> tuple[np.ndarray, int]:
+    """Fitnesses of phenotypes, evaluating only those whose key is not in ``cache`` (each once), then adding them.
+
+    Returns:
+      ((n,) fitnesses in phenotype order, number of phenotypes actually evaluated).
+    """
+    missing = {}
+    for phenotype in phenotypes:
+        if phenotype.key not in cache:
+            missing.setdefault(phenotype.key, phenotype)
+    if missing:
+        values = backend.evaluate(evaluate, list(missing.values()))
+        cache.update(zip(missing, (float(v) for v in values)))
+    return np.array([cache[p.key] for p in phenotypes]), len(missing)
+
+
+class _RunFiles:
+    """The checkpoint and log of one run directory, and the rules for starting or resuming from them."""
+
+    def __init__(self, run_dir: Path, configuration: str):
+        self.dir = Path(run_dir)
+        self.checkpoint_path = self.dir / CHECKPOINT_NAME
+        self.log_path = self.dir / LOG_NAME
+        self.configuration = configuration
+        self.fingerprint = fingerprint(configuration)
+
+    def resume(self) -> Checkpoint | None:
+        """The checkpoint to continue from (with the log repaired to match it), or None for a fresh run.
+
+        Raises:
+          CheckpointError: for a corrupt checkpoint, one from another configuration, or a log without one.
+        """
+        if not self.checkpoint_path.exists():
+            if self.log_path.exists():
+                raise CheckpointError(
+                    f"{self.log_path} exists but {self.checkpoint_path} does not; refusing to overwrite the log. "
+                    "Use a new run directory or remove the old files."
+                )
+            return None
+        checkpoint = load_checkpoint(self.checkpoint_path)
+        if checkpoint.fingerprint != self.fingerprint:
+            raise CheckpointError(
+                f"{self.checkpoint_path} belongs to a run with another configuration; refusing to resume or "
+                f"overwrite it. Use a new run directory.\n"
+                f"checkpoint:\n{checkpoint.configuration}\nthis run:\n{self.configuration}"
+            )
+        try:
+            truncate_log(self.log_path, checkpoint.log_bytes)
+        except (OSError, ValueError) as error:
+            raise CheckpointError(f"cannot resume from {self.checkpoint_path}: {error}") from None
+        return checkpoint
+
+    def save(self, state: AfpoState, rng: np.random.Generator, cache: dict, log_bytes: int, evaluations: int):
+        checkpoint = Checkpoint(
+            self.fingerprint, self.configuration, state, rng.bit_generator.state, dict(cache), log_bytes, evaluations
+        )
+        save_checkpoint(self.checkpoint_path, checkpoint)
+
+
+def run(
+    afpo: Afpo,
+    evaluate: Callable,
+    generations: int,
+    *,
+    seed: int,
+    backend: Backend | None = None,
+    run_dir: Path | None = None,
+    hooks: Sequence[Callable[[GenerationStatus], None]] = (),
+) -> RunResult:
+    """Evolves from the random start (generation 0) through generation ``generations``.
+
+    Args:
+      afpo: the algorithm's static settings.
+      evaluate: picklable module-level ``evaluate(list of Phenotype) -> fitnesses``.
+      generations: the last generation to run; 0 runs only the random start.
+      seed: seeds the run's single ``numpy.random.Generator`` (PCG64).
+      backend: where evaluations run; LocalBackend() when None.
+      run_dir: where log.csv and checkpoint.pkl live; an existing run there is resumed. None keeps nothing.
+      hooks: called with a GenerationStatus after each generation, once it is logged and checkpointed.
+
+    Raises:
+      CheckpointError: if run_dir holds a corrupt checkpoint, another configuration's, or a log without one.
+    """
+    if generations < 0:
+        raise ValueError(f"generations must be >= 0, got {generations}")
+    backend = LocalBackend() if backend is None else backend
+    rng = np.random.default_rng(seed)
+    state, cache, evaluations = afpo.init(), {}, 0
+    files = None
+    if run_dir is not None:
+        Path(run_dir).mkdir(parents=True, exist_ok=True)
+        files = _RunFiles(run_dir, describe_run(afpo, evaluate, seed))
+        checkpoint = files.resume()
+        if checkpoint is None:
+            files.save(state, rng, cache, 0, evaluations)
+        else:
+            state, cache, evaluations = checkpoint.state, dict(checkpoint.cache), checkpoint.evaluations
+            rng.bit_generator.state = checkpoint.rng_state
+    while state.generation < generations:
+        start = time.perf_counter()
+        candidates = afpo.ask(state, rng)
+        fitness, evaluated = evaluate_cached([c.phenotype for c in candidates], evaluate, backend, cache)
+        state = afpo.tell(state, candidates, fitness, rng)
+        evaluations += evaluated
+        seconds = time.perf_counter() - start
+        if files is not None:
+            log_bytes = append_rows(files.log_path, generation_rows(state))
+            files.save(state, rng, cache, log_bytes, evaluations)
+        status = GenerationStatus(state.generation, generations, state, evaluated, evaluations, seconds)
+        for hook in hooks:
+            hook(status)
+    return RunResult(state, evaluations)

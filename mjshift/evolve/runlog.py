@@ -1,0 +1,69 @@
+"""The run's CSV log: one row per individual of every generation's selection pool, readable with pandas.
+
+Columns:
+  gen        generation (0 = the random start)
+  id         individual id, unique in the run
+  parent_id  the parent's id, -1 for a random individual
+  variation  "random", "immigrant", "<field>.<operator>" or "clone"
+  age        age in generations, after this generation's aging
+  fitness    fitness (WORST_FITNESS for a failed evaluation), written exactly (shortest round-trip repr)
+  level      number of dominators (+100 for the worst fitness)
+  survived   1 if kept in the population, else 0
+  phenotype  first 16 hex digits of the phenotype key; equal values mean equal phenotypes
+
+Rows are written in rank order, so the first row of a generation is the best of its front. Nothing in the log
+depends on wall time, so a resumed run writes exactly the bytes an uninterrupted one does.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import os
+from pathlib import Path
+
+from mjshift.evolve.afpo import AfpoState
+
+LOG_COLUMNS = ("gen", "id", "parent_id", "variation", "age", "fitness", "level", "survived", "phenotype")
+
+
+def generation_rows(state: AfpoState) -> str:
+    """The CSV text (no header) of the generation just told: one line per individual of ``state.ranked``."""
+    survivors = {individual.id for individual in state.population}
+    text = io.StringIO()
+    writer = csv.writer(text, lineterminator="\n")
+    for i in state.ranked:
+        writer.writerow(
+            (state.generation, i.id, i.parent_id, i.variation, i.age, repr(i.fitness), i.level,
+             int(i.id in survivors), i.phenotype.key[:16])
+        )
+    return text.getvalue()
+
+
+def append_rows(path: Path, text: str) -> int:
+    """Appends rows to the log (writing the header first if the file is empty), fsyncs it, returns its size, bytes."""
+    with open(path, "a", encoding="utf-8", newline="") as file:
+        if file.tell() == 0:
+            file.write(",".join(LOG_COLUMNS) + "\n")
+        file.write(text)
+        file.flush()
+        os.fsync(file.fileno())
+        return file.tell()
+
+
+def truncate_log(path: Path, size: int) -> None:
+    """Cuts the log back to ``size`` bytes, dropping rows written after the matching checkpoint.
+
+    Raises:
+      FileNotFoundError, ValueError: if the log is missing or shorter than ``size`` (rows were lost).
+    """
+    path = Path(path)
+    if size == 0 and not path.exists():
+        return
+    actual = path.stat().st_size
+    if actual < size:
+        raise ValueError(f"log {path} has {actual} bytes but its checkpoint expects at least {size}: rows were lost")
+    with open(path, "r+b") as file:
+        file.truncate(size)
+        file.flush()
+        os.fsync(file.fileno())
