@@ -95,20 +95,15 @@ def build_spec(structure: Structure, physics: Physics, robot: Robot | None = Non
     floor.contype = floor.conaffinity = 0
     floor.rgba = [0.85, 0.85, 0.85, 1.0]
 
-    mass = physics.voxel_mass
-    inertia = mass * L**2 / 6.0
     for i, (cell, size) in enumerate(zip(structure.coords, rest_size)):
         body = spec.worldbody.add_body(name=voxel_body_name(i), pos=(cell + 0.5) * L)
-        body.mass = mass
-        body.inertia = [inertia] * 3
-        body.explicitinertial = True
         for axis, name in zip(np.eye(3), "xyz"):
             body.add_joint(name=f"{voxel_body_name(i)}_{name}", type=mujoco.mjtJoint.mjJNT_SLIDE,
                            axis=axis, damping=physics.global_damping)
         geom = body.add_geom(name=f"{voxel_body_name(i)}_sphere", type=mujoco.mjtGeom.mjGEOM_SPHERE,
                              size=[0.5 * size, 0, 0])
         geom.contype = geom.conaffinity = 0
-        geom.mass = 0.0
+        geom.mass = physics.voxel_mass  # the body's only mass; its inertia is unused (no rotation)
         geom.rgba = [0.2, 0.45, 0.85, 1.0]
         body.add_site(name=f"{voxel_body_name(i)}_centre")
 

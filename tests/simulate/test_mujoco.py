@@ -1,0 +1,114 @@
+"""The MuJoCo engine: standing, growing, walking, determinism and failure handling."""
+
+from dataclasses import replace
+
+import mujoco
+import numpy as np
+import pytest
+
+from mjshift.fitness import WORST_FITNESS
+from mjshift.mjcf import write_model
+from mjshift.physics import PRETRAIN
+from mjshift.robot import Robot
+from mjshift.simulate.mujoco import evaluate, simulate
+from mjshift.structure import QUADRUPED, damage
+from mjshift.units import CM
+
+STILL = replace(PRETRAIN, actuation=replace(PRETRAIN.actuation, amplitude=0.0))
+SHORT = replace(PRETRAIN, duration=1.0)
+X_WAVE = QUADRUPED.coords[:, 0] / 6.0
+
+
+@pytest.fixture(scope="module")
+def paper_runs():
+    """Full 4.4 s runs of the quadruped: synchronous (all-zero phases) and the travelling wave phi = x/6."""
+    zero, wave = evaluate([Robot(QUADRUPED), Robot(QUADRUPED, phase=X_WAVE)], PRETRAIN)
+    return {"zero": zero, "wave": wave}
+
+
+def com_trajectory(robot, physics, duration, every=25):
+    _, traj = simulate([robot], physics, nthread=1, record_every=every, duration=duration)
+    return traj.time, traj.positions[0].mean(axis=1)
+
+
+def test_quadruped_stands_without_drive_and_does_not_drift():
+    time, com = com_trajectory(Robot(QUADRUPED), STILL, duration=2.0)
+    nominal = (QUADRUPED.coords[:, 2].mean() + 0.5) * CM
+    settled = com[time >= 1.0]
+    assert abs(settled[-1, 2] - nominal) < 0.1 * nominal
+    assert np.ptp(settled, axis=0).max() < 0.001 * CM  # no drift over the last second
+    assert np.abs(settled[-1, :2] - com[0, :2]).max() < 0.01 * CM
+
+
+def test_uniform_rest_size_grows_the_body_1_5_times():
+    robot = Robot(QUADRUPED, rest_size=np.full(140, 1.5 * CM))
+    _, traj = simulate([robot], STILL, nthread=1, record_every=250, duration=1.0)
+    start, end = traj.positions[0, 0], traj.positions[0, -1]
+    ratio = np.ptp(end[:, :2], axis=0) / np.ptp(start[:, :2], axis=0)
+    np.testing.assert_allclose(ratio, 1.5, rtol=0.05)
+    assert np.ptp(end[:, 2]) / np.ptp(start[:, 2]) == pytest.approx(1.5, rel=0.1)
+
+
+def test_synchronous_pulsing_goes_nowhere(paper_runs):
+    assert not paper_runs["zero"].diverged
+    assert paper_runs["zero"].displacement < 0.5
+
+
+def test_travelling_wave_walks_along_x(paper_runs):
+    wave = paper_runs["wave"]
+    dx, dy, dz = np.subtract(wave.com_end, wave.com_start) / CM
+    assert wave.displacement > 1.0
+    assert abs(dx) > 0.9 * wave.displacement
+    assert abs(dy) < 0.1 * abs(dx)
+
+
+def test_batching_and_threads_change_speed_not_results():
+    rng = np.random.default_rng(3)
+    robots = [Robot(QUADRUPED, phase=rng.uniform(-1, 1, 140)) for _ in range(3)]
+    robots.append(Robot(damage("all_legs"), phase=rng.uniform(-1, 1, 108)))
+    together = evaluate(robots, SHORT, nthread=2)
+    alone = [evaluate([r], SHORT, nthread=1)[0] for r in robots]
+    assert together == alone
+    assert evaluate(robots, SHORT, nthread=2) == together
+
+
+def test_evaluate_keeps_input_order_across_structures():
+    legless = Robot(damage("all_legs"), phase=damage("all_legs").coords[:, 0] / 6)
+    quad = Robot(QUADRUPED, phase=X_WAVE)
+    a = evaluate([legless, quad], SHORT)
+    b = evaluate([quad, legless], SHORT)
+    assert a == b[::-1]
+
+
+def test_a_diverging_robot_fails_alone_in_its_batch():
+    """Too large a timestep blows up a body of mixed voxel sizes before it blows up a uniform one."""
+    rough = replace(SHORT, mujoco=replace(SHORT.mujoco, timestep=7e-4))
+    rng = np.random.default_rng(0)
+    uniform = Robot(QUADRUPED, phase=np.zeros(140))
+    mixed = Robot(QUADRUPED, rest_size=rng.choice([0.25 * CM, 2 * CM], 140), phase=rng.uniform(-1, 1, 140))
+    together = evaluate([uniform, mixed], rough)
+    assert together[1].diverged and together[1].fitness == WORST_FITNESS
+    assert together[1].reason
+    assert not together[0].diverged
+    assert together[0] == evaluate([uniform], rough)[0]
+
+
+def test_exported_model_loads_and_runs_in_plain_mujoco(tmp_path):
+    robot = Robot(damage("half_body"), rest_size=np.full(70, 1.2 * CM))
+    path = write_model(robot.structure, PRETRAIN, tmp_path / "half_body.xml", robot)
+    model = mujoco.MjModel.from_xml_path(str(path))
+    data = mujoco.MjData(model)
+    assert model.nbody == 71 and model.ntendon > 0
+    np.testing.assert_allclose(model.geom_size[1:, 0], 0.6 * CM)
+    for _ in range(500):
+        mujoco.mj_step(model, data)
+    assert np.isfinite(data.qpos).all()
+    assert data.ncon > 0  # standing on the floor
+
+
+def test_bad_inputs_raise_clear_errors():
+    with pytest.raises(TypeError, match=r"robots\[1\] must be a Robot"):
+        evaluate([Robot(QUADRUPED), "robot"], SHORT)
+    with pytest.raises(ValueError, match="one structure"):
+        simulate([Robot(QUADRUPED), Robot(damage("all_legs"))], SHORT)
+    assert evaluate([], SHORT) == []
