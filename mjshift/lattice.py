@@ -22,6 +22,8 @@ from mjshift.structure import Structure
 AXIAL, FACE_DIAGONAL, BODY_DIAGONAL = 0, 1, 2
 """Spring kinds."""
 
+BRACINGS = ("both", "alternate")
+
 
 @dataclass(frozen=True, eq=False)
 class Springs:
@@ -54,42 +56,57 @@ def _index_grid(structure: Structure) -> np.ndarray:
     return index
 
 
-def springs(structure: Structure, body_diagonals: bool = False) -> Springs:
-    """The axial and diagonal springs of a structure (see the module docstring)."""
+def springs(structure: Structure, bracing: str = "both", body_diagonals: bool = False) -> Springs:
+    """The axial and diagonal springs of a structure (see the module docstring).
+
+    Args:
+      structure: the voxels.
+      bracing: "both" puts both diagonals in every complete 2 x 2 square of voxels; "alternate" puts one, its
+        direction alternating like a checkerboard (a cube with one diagonal per face is already rigid, and
+        this has 30 % fewer springs). A square with three voxels gets its one possible diagonal either way.
+      body_diagonals: also add the four body diagonals of every complete 2 x 2 x 2 cube.
+    """
+    if bracing not in BRACINGS:
+        raise ValueError(f"bracing must be one of {BRACINGS}, got {bracing!r}")
     index = _index_grid(structure)
-    coords = structure.coords + 1
-    pairs, kinds, factors = [], [], []
+    pairs: list[tuple[int, int]] = []
+    kinds: list[int] = []
+    factors: list[float] = []
 
-    def at(cells):
-        return index[cells[:, 0], cells[:, 1], cells[:, 2]]
+    def add(first: np.ndarray, second: np.ndarray, kind: int, factor: float) -> None:
+        keep = (first >= 0) & (second >= 0)
+        pairs.extend(zip(first[keep], second[keep]))
+        kinds.extend([kind] * int(keep.sum()))
+        factors.extend([factor] * int(keep.sum()))
 
-    def add(kind, factor, offsets, braced):
-        for offset in offsets:
-            offset = np.asarray(offset)
-            other = at(coords + offset)
-            keep = (other >= 0) & braced(offset)
-            first = np.flatnonzero(keep)
-            pairs.extend(zip(first, other[keep]))
-            kinds.extend([kind] * len(first))
-            factors.extend([factor] * len(first))
+    def shifted(offset) -> np.ndarray:
+        """Voxel index at cell + offset for every cell of the padded grid (-1 outside)."""
+        return np.roll(index, shift=[-o for o in offset], axis=(0, 1, 2))
 
-    everywhere = lambda offset: np.ones(len(coords), dtype=bool)  # noqa: E731
+    here = index.ravel()
+    for axis in np.eye(3, dtype=int):
+        add(here, shifted(axis).ravel(), AXIAL, 1.0)
 
-    def shares_face_neighbour(offset):
-        a, b = np.zeros(3, int), np.zeros(3, int)
-        axes = np.flatnonzero(offset)
-        a[axes[0]], b[axes[1]] = offset[axes[0]], offset[axes[1]]
-        return (at(coords + a) >= 0) | (at(coords + b) >= 0)
+    parity = np.indices(index.shape).sum(axis=0).ravel() % 2
+    for a, b in ((0, 1), (0, 2), (1, 2)):
+        ea, eb = np.eye(3, dtype=int)[a], np.eye(3, dtype=int)[b]
+        corner_a, corner_b, far = shifted(ea).ravel(), shifted(eb).ravel(), shifted(ea + eb).ravel()
+        full = (here >= 0) & (corner_a >= 0) & (corner_b >= 0) & (far >= 0)
+        if bracing == "both":
+            main, anti = np.ones_like(full), np.ones_like(full)
+        else:
+            main, anti = ~full | (parity == 0), ~full | (parity == 1)
+        # a diagonal is only a brace if a third voxel of its square holds it: sharing a face neighbour
+        main = main & ((corner_a >= 0) | (corner_b >= 0))
+        anti = anti & ((here >= 0) | (far >= 0))
+        add(np.where(main, here, -1), far, FACE_DIAGONAL, np.sqrt(2.0))
+        add(np.where(anti, corner_a, -1), corner_b, FACE_DIAGONAL, np.sqrt(2.0))
 
-    def completes_cube(offset):
-        corners = [np.array(c) * offset for c in itertools.product((0, 1), repeat=3)]
-        return np.all([at(coords + c) >= 0 for c in corners], axis=0)
-
-    add(AXIAL, 1.0, [(1, 0, 0), (0, 1, 0), (0, 0, 1)], everywhere)
-    add(FACE_DIAGONAL, np.sqrt(2.0),
-        [(1, 1, 0), (1, -1, 0), (1, 0, 1), (1, 0, -1), (0, 1, 1), (0, 1, -1)], shares_face_neighbour)
     if body_diagonals:
-        add(BODY_DIAGONAL, np.sqrt(3.0), [(1, 1, 1), (1, 1, -1), (1, -1, 1), (1, -1, -1)], completes_cube)
+        cube = [shifted(np.array(c)).ravel() for c in itertools.product((0, 1), repeat=3)]
+        complete = np.all([c >= 0 for c in cube], axis=0)
+        for c in range(4):  # corner c and its opposite 7 - c
+            add(np.where(complete, cube[c], -1), cube[7 - c], BODY_DIAGONAL, np.sqrt(3.0))
     return Springs(
         pairs=np.array(pairs, dtype=int).reshape(-1, 2),
         kind=np.array(kinds, dtype=int),

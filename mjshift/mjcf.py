@@ -76,7 +76,7 @@ def build_spec(structure: Structure, physics: Physics, robot: Robot | None = Non
     L = physics.voxel_size
     settings = physics.mujoco
     rest_size = np.full(structure.n_voxels, L) if robot is None else robot.rest_size
-    lattice = springs(structure, settings.body_diagonals)
+    lattice = springs(structure, settings.bracing, settings.body_diagonals)
 
     spec = mujoco.MjSpec()
     spec.modelname = structure.name

@@ -54,6 +54,7 @@ class MujocoLattice:
     timestep: float = 4e-4  # s; Euler. Stable for 1 kg voxels, k = 1e5 N/m, zeta 0.5 (benchmarked)
     spring_damping_ratio: float = 0.5  # zeta of each spring on 2 sqrt(k m / 2) (two 1 kg ends)
     diagonal_stiffness: float = 1.0  # face-diagonal spring stiffness as a multiple of E L
+    bracing: str = "both"  # face diagonals: "both" per complete square, or "alternate" (one, checkerboard)
     body_diagonals: bool = False  # add springs along cube body diagonals (stiffer, 30 % more springs)
     contact_stiffness: float = 2e5  # floor normal stiffness per voxel, N/m (Voxelyze: 2 E L)
     contact_damping_ratio: float = 0.8  # floor damping c = ratio * 2 sqrt(m E L) = 506 N s/m (ColDampingZ)

@@ -53,7 +53,7 @@ class Trajectory:
 def compiled(structure: Structure, physics: Physics) -> tuple[mujoco.MjModel, Springs]:
     """The compiled model of a structure at nominal sizes, and its spring lattice (cached)."""
     model = build_spec(structure, physics).compile()
-    return model, springs(structure, physics.mujoco.body_diagonals)
+    return model, springs(structure, physics.mujoco.bracing, physics.mujoco.body_diagonals)
 
 
 def evaluate(robots: Sequence[Robot], physics: Physics, nthread: int = 0) -> list[Outcome]:
