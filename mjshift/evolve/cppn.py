@@ -180,8 +180,10 @@ def _validated_order(hidden, edges) -> tuple[int, ...]:
 
 
 def _rescale(values: np.ndarray) -> np.ndarray:
-    """Maps values linearly so that their minimum goes to -1 and their maximum to 1."""
+    """Maps values linearly so that their minimum goes to -1 and their maximum to 1 (constant values to 0)."""
     low, high = values.min(), values.max()
+    if low == high:
+        return np.zeros_like(values)
     return (values - low) / (high - low) * 2.0 - 1.0
 
 
@@ -190,7 +192,7 @@ def cppn_inputs(grid_shape: tuple[int, int, int]) -> np.ndarray:
     """The CPPN inputs at every cell of a grid (reference-spec section 6); read-only.
 
     x, y, z are the cell indices rescaled to [-1, 1] along each axis; d is sqrt(x^2 + y^2 + z^2) of those rescaled
-    coordinates, itself rescaled to [-1, 1] over the grid; bias is 1.
+    coordinates, itself rescaled to [-1, 1] over the grid (0 on a 2 x 2 x 2 grid, where it is constant); bias is 1.
 
     Returns:
       (5, nx, ny, nz) float array, rows in INPUTS order.
