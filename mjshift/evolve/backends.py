@@ -51,7 +51,8 @@ class DaskBackend:
     Args:
       scheduler: a ``distributed.Client``, a cluster object (``LocalCluster``, a dask-jobqueue cluster, ...), or a
         scheduler address string such as "tcp://127.0.0.1:8786". A client made here is closed by ``close()``.
-      chunk_size: phenotypes per task; None spreads each batch evenly over the worker threads present.
+      chunk_size: phenotypes per task; None spreads each batch evenly over the worker threads present (one
+        phenotype per task while there are none).
       retries: extra attempts for a chunk whose evaluation raised.
     """
 
@@ -71,7 +72,9 @@ class DaskBackend:
         if self.chunk_size is not None:
             return self.chunk_size
         threads = sum(self.client.nthreads().values())
-        return max(1, math.ceil(n / max(threads, 1)))
+        if threads == 0:  # no worker yet (an adaptive or queued cluster): one task per phenotype
+            return 1
+        return math.ceil(n / threads)
 
     def evaluate(self, evaluate: Callable, phenotypes: Sequence) -> np.ndarray:
         try:

@@ -96,7 +96,10 @@ def load_checkpoint(path: Path) -> Checkpoint:
         raise CheckpointError(f"{path} is corrupt: truncated or padded, payload is {len(payload)} bytes, expected {length}")
     if hashlib.sha256(payload).hexdigest() != digest:
         raise CheckpointError(f"{path} is corrupt: checksum mismatch")
-    checkpoint = pickle.loads(payload)
+    try:
+        checkpoint = pickle.loads(payload)
+    except Exception as error:  # a checkpoint of an incompatible mjshift version
+        raise CheckpointError(f"{path} cannot be read by this version of mjshift: {error!r}") from None
     if not isinstance(checkpoint, Checkpoint):
         raise CheckpointError(f"{path} holds a {type(checkpoint).__name__}, not a Checkpoint")
     return checkpoint

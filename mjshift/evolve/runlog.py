@@ -42,10 +42,10 @@ def generation_rows(state: AfpoState) -> str:
 
 def append_rows(path: Path, text: str) -> int:
     """Appends rows to the log (writing the header first if the file is empty), fsyncs it, returns its size, bytes."""
-    with open(path, "a", encoding="utf-8", newline="") as file:
+    with open(path, "ab") as file:
         if file.tell() == 0:
-            file.write(",".join(LOG_COLUMNS) + "\n")
-        file.write(text)
+            file.write((",".join(LOG_COLUMNS) + "\n").encode())
+        file.write(text.encode())
         file.flush()
         os.fsync(file.fileno())
         return file.tell()
