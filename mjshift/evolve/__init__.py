@@ -71,6 +71,7 @@ __all__ = [
     "make_backend",
     "mutate",
     "mutate_genome",
+    "prune",
     "random_genome",
     "random_network",
     "rank",

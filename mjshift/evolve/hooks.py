@@ -6,6 +6,7 @@ hook runs.
 
 from __future__ import annotations
 
+import sys
 from dataclasses import dataclass
 
 from tqdm import tqdm
@@ -43,19 +44,20 @@ class ProgressBar:
     when the last generation is done.
 
     Args:
-      file: where the bar and the summary go (tqdm's default, stderr, when None).
+      file: where the bar and the summary go; stderr when None.
       disable: turn the bar off but keep the summary.
     """
 
     def __init__(self, file=None, disable: bool = False):
-        self.file = file
+        self.file = sys.stderr if file is None else file
         self.disable = disable
         self._bar = None
-        self._seconds = 0.0
+        self._seconds = 0.0  # over the generations of the current bar
         self._evaluations = 0
 
     def __call__(self, status: GenerationStatus) -> None:
         if self._bar is None:
+            self._seconds, self._evaluations = 0.0, 0
             self._bar = tqdm(
                 total=status.generations + 1, initial=status.generation, unit="gen", file=self.file, disable=self.disable
             )

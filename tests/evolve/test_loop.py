@@ -83,7 +83,7 @@ def test_log_reads_with_pandas(reference):
 def test_same_seed_same_run_other_seed_other_run(reference, tmp_path):
     afpo = Afpo(AfpoConfig(population=8), Encoding("phase"))
     again = run(afpo, travelling_wave, GENERATIONS, seed=7, run_dir=tmp_path / "a")
-    other = run(afpo, travelling_wave, GENERATIONS, seed=8, run_dir=tmp_path / "b")
+    run(afpo, travelling_wave, GENERATIONS, seed=8, run_dir=tmp_path / "b")
     assert log_bytes(tmp_path / "a") == log_bytes(reference[0]) and again.champion == reference[1].champion
     assert log_bytes(tmp_path / "b") != log_bytes(reference[0])
 
