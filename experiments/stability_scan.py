@@ -26,6 +26,8 @@ def main():
     parser.add_argument("--timesteps", type=float, nargs="+", default=[4e-4, 4.53e-4, 5e-4, 6e-4])
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--nthread", type=int, default=0)
+    parser.add_argument("--bracing", default=PRETRAIN.mujoco.bracing, choices=["both", "alternate"])
+    parser.add_argument("--diagonal-stiffness", type=float, default=PRETRAIN.mujoco.diagonal_stiffness)
     args = parser.parse_args()
 
     rng = np.random.default_rng(args.seed)
@@ -35,19 +37,23 @@ def main():
                      for _ in range(args.robots)],
         "b = 1 cm": [Robot(QUADRUPED, phase=rng.uniform(-1, 1, n)) for _ in range(args.robots)],
     }
-    print(f"{'zeta':>5} {'dt (s)':>9} {'body':>9} {'diverged':>9} {'median disp (cm)':>17} {'wall (s)':>9}")
+    print(f"bracing {args.bracing}, diagonal stiffness {args.diagonal_stiffness} x E L")
+    print(f"{'zeta':>5} {'dt (s)':>9} {'body':>9} {'diverged':>9} {'median disp (cm)':>17} {'max (cm)':>9} "
+          f"{'wall (s)':>9}")
     for ratio in args.ratios:
         for dt in args.timesteps:
-            physics = replace(PRETRAIN, mujoco=replace(PRETRAIN.mujoco, timestep=dt, spring_damping_ratio=ratio))
+            physics = replace(PRETRAIN, mujoco=replace(
+                PRETRAIN.mujoco, timestep=dt, spring_damping_ratio=ratio, bracing=args.bracing,
+                diagonal_stiffness=args.diagonal_stiffness))
             for label, robots in bodies.items():
                 start = time.perf_counter()
                 outcomes = evaluate(robots, physics, nthread=args.nthread)
                 wall = time.perf_counter() - start
                 diverged = sum(o.diverged for o in outcomes)
                 ok = [o.displacement for o in outcomes if not o.diverged]
-                median = np.median(ok) if ok else float("nan")
-                print(f"{ratio:5.2f} {dt:9.2e} {label:>9} {diverged:5d}/{len(robots):<3d} {median:17.3f} {wall:9.1f}",
-                      flush=True)
+                median, largest = (np.median(ok), np.max(ok)) if ok else (float("nan"), float("nan"))
+                print(f"{ratio:5.2f} {dt:9.2e} {label:>9} {diverged:5d}/{len(robots):<3d} {median:17.3f} "
+                      f"{largest:9.2f} {wall:9.1f}", flush=True)
 
 
 if __name__ == "__main__":

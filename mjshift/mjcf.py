@@ -31,7 +31,7 @@ import numpy as np
 from mjshift.lattice import Springs, springs
 from mjshift.physics import Physics
 from mjshift.robot import Robot
-from mjshift.structure import Structure
+from mjshift.structure import DAMAGES, QUADRUPED, Structure
 
 FLOOR = "floor"
 
@@ -91,6 +91,8 @@ def build_spec(structure: Structure, physics: Physics, robot: Robot | None = Non
     spec.stat.extent = 0.1
     spec.stat.center = [0.03, 0.03, 0.03]
 
+    spec.worldbody.add_light(name="sun", pos=[0.03, 0.03, 0.6], dir=[0, 0, -1],
+                             type=mujoco.mjtLightType.mjLIGHT_DIRECTIONAL)
     floor = spec.worldbody.add_geom(name=FLOOR, type=mujoco.mjtGeom.mjGEOM_PLANE, size=[0.5, 0.5, 0.01])
     floor.contype = floor.conaffinity = 0
     floor.rgba = [0.85, 0.85, 0.85, 1.0]
@@ -130,3 +132,15 @@ def write_model(structure: Structure, physics: Physics, path: str | Path, robot:
     spec.compile()
     path.write_text(spec.to_xml())
     return path
+
+
+def write_paper_models(out_dir: str | Path, physics: Physics) -> list[Path]:
+    """Writes the intact quadruped and the nine damaged bodies, at nominal sizes, under out_dir.
+
+    Layout: ``out_dir/quadruped.xml`` and ``out_dir/damaged/<scenario>.xml``.
+    """
+    out_dir = Path(out_dir)
+    paths = [write_model(QUADRUPED, physics, out_dir / "quadruped.xml")]
+    for name, structure in DAMAGES.items():
+        paths.append(write_model(structure, physics, out_dir / "damaged" / f"{name}.xml"))
+    return paths

@@ -1,0 +1,118 @@
+"""Command line: ``mjshift <command>``. Parses arguments, calls the library, prints; no logic of its own."""
+
+from __future__ import annotations
+
+import argparse
+from dataclasses import replace
+import sys
+import time
+
+import numpy as np
+
+from mjshift.physics import PRESETS
+from mjshift.robot import Robot
+from mjshift.structure import DAMAGES, QUADRUPED, Structure, damage
+from mjshift.units import CM
+
+PHASE_PATTERNS = {
+    "zeros": lambda coords, rng: np.zeros(len(coords)),
+    "x-wave": lambda coords, rng: coords[:, 0] / 6.0,
+    "y-wave": lambda coords, rng: coords[:, 1] / 6.0,
+    "random": lambda coords, rng: rng.uniform(-1, 1, len(coords)),
+}
+"""Named controllers: phase offsets (cycles) from cell coordinates; x-wave is the paper's phi = x / 6."""
+
+
+def _structure(name: str) -> Structure:
+    return QUADRUPED if name == "quadruped" else damage(name)
+
+
+def _engine(name: str):
+    if name == "mujoco":
+        from mjshift.simulate import mujoco as engine
+    else:
+        raise SystemExit(f"unknown engine {name!r}")
+    return engine
+
+
+def cmd_simulate(args) -> int:
+    structure = _structure(args.structure)
+    rng = np.random.default_rng(args.seed)
+    robot = Robot(structure, rest_size=np.full(structure.n_voxels, args.rest_size * CM),
+                  phase=PHASE_PATTERNS[args.phase](structure.coords, rng))
+    physics = PRESETS[args.physics]
+    start = time.perf_counter()
+    (outcome,) = _engine(args.engine).evaluate([robot], physics, nthread=args.nthread)
+    wall = time.perf_counter() - start
+    if outcome.diverged:
+        print(f"{structure.name}, phases {args.phase}: diverged ({outcome.reason})")
+        return 1
+    dx, dy, dz = np.subtract(outcome.com_end, outcome.com_start) / CM
+    print(f"{structure.name} ({structure.n_voxels} voxels), phases {args.phase}, rest size {args.rest_size} cm, "
+          f"physics {args.physics}: displacement {outcome.displacement:.3f} cm "
+          f"(dx {dx:+.3f}, dy {dy:+.3f}, dz {dz:+.3f}) in {wall:.1f} s")
+    return 0
+
+
+def cmd_demo(args) -> int:
+    """The small default job: the quadruped and the legless body, synchronous pulsing and the travelling wave."""
+    from mjshift.simulate.mujoco import evaluate
+
+    physics = PRESETS["pretrain"]
+    cases = [(QUADRUPED, "zeros"), (QUADRUPED, "x-wave"), (damage("all_legs"), "x-wave")]
+    robots = [Robot(s, phase=PHASE_PATTERNS[p](s.coords, None)) for s, p in cases]
+    start = time.perf_counter()
+    outcomes = evaluate(robots, physics, nthread=args.nthread)
+    wall = time.perf_counter() - start
+    print(f"{'body':>10} {'phases':>7} {'displacement (cm)':>18}")
+    for (structure, pattern), outcome in zip(cases, outcomes):
+        value = "diverged" if outcome.diverged else f"{outcome.displacement:.3f}"
+        print(f"{structure.name:>10} {pattern:>7} {value:>18}")
+    print(f"{len(robots)} robots x {physics.duration} s simulated in {wall:.1f} s")
+    return 0
+
+
+def cmd_export_mjcf(args) -> int:
+    from mjshift.mjcf import write_paper_models
+
+    for path in write_paper_models(args.out, PRESETS[args.physics]):
+        print(path)
+    return 0
+
+
+def parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="mjshift", description=__doc__)
+    sub = p.add_subparsers(dest="command", required=True)
+
+    demo = sub.add_parser("demo", help="simulate the quadruped and the legless body and print displacements")
+    demo.add_argument("--nthread", type=int, default=0, help="threads (0: all CPUs)")
+    demo.set_defaults(func=cmd_demo)
+
+    sim = sub.add_parser("simulate", help="simulate one robot with a named controller")
+    sim.add_argument("--structure", default="quadruped", choices=["quadruped", *DAMAGES])
+    sim.add_argument("--phase", default="x-wave", choices=list(PHASE_PATTERNS))
+    sim.add_argument("--rest-size", type=float, default=1.0, help="every voxel's rest size, cm")
+    sim.add_argument("--physics", default="pretrain", choices=list(PRESETS))
+    sim.add_argument("--engine", default="mujoco", choices=["mujoco"])
+    sim.add_argument("--seed", type=int, default=0, help="for --phase random")
+    sim.add_argument("--nthread", type=int, default=0)
+    sim.set_defaults(func=cmd_simulate)
+
+    export = sub.add_parser("export-mjcf", help="write the quadruped and the nine damaged bodies as MJCF")
+    export.add_argument("--out", default="models", help="output folder")
+    export.add_argument("--physics", default="pretrain", choices=list(PRESETS))
+    export.set_defaults(func=cmd_export_mjcf)
+    return p
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = parser().parse_args(argv)
+    try:
+        return args.func(args)
+    except (ValueError, KeyError) as error:
+        print(f"mjshift {args.command}: {error}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())
