@@ -1,0 +1,964 @@
+<mujoco model="three_quarter_body">
+  <compiler angle="radian"/>
+
+  <option timestep="0.0004" iterations="4"/>
+
+  <size memory="4M"/>
+
+  <statistic extent="0.1" center="0.03 0.03 0.03"/>
+
+  <worldbody>
+    <geom name="floor" size="0.5 0.5 0.01" type="plane" contype="0" conaffinity="0" rgba="0.85 0.85 0.85 1"/>
+    <light name="sun" pos="0.03 0.03 0.6" type="directional"/>
+    <body name="v0" pos="0.045 0.045 0.005">
+      <joint name="v0_x" type="slide" damping="6.32456" axis="1 0 0"/>
+      <joint name="v0_y" type="slide" damping="6.32456" axis="0 1 0"/>
+      <joint name="v0_z" type="slide" damping="6.32456"/>
+      <geom name="v0_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1"/>
+      <site name="v0_centre"/>
+    </body>
+    <body name="v1" pos="0.055 0.045 0.005">
+      <joint name="v1_x" type="slide" damping="6.32456" axis="1 0 0"/>
+      <joint name="v1_y" type="slide" damping="6.32456" axis="0 1 0"/>
+      <joint name="v1_z" type="slide" damping="6.32456"/>
+      <geom name="v1_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1"/>
+      <site name="v1_centre"/>
+    </body>
+    <body name="v2" pos="0.045 0.055 0.005">
+      <joint name="v2_x" type="slide" damping="6.32456" axis="1 0 0"/>
+      <joint name="v2_y" type="slide" damping="6.32456" axis="0 1 0"/>
+      <joint name="v2_z" type="slide" damping="6.32456"/>
+      <geom name="v2_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1"/>
+      <site name="v2_centre"/>
+    </body>
+    <body name="v3" pos="0.055 0.055 0.005">
+      <joint name="v3_x" type="slide" damping="6.32456" axis="1 0 0"/>
+      <joint name="v3_y" type="slide" damping="6.32456" axis="0 1 0"/>
+      <joint name="v3_z" type="slide" damping="6.32456"/>
+      <geom name="v3_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1"/>
+      <site name="v3_centre"/>
+    </body>
+    <body name="v4" pos="0.045 0.045 0.015">
+      <joint name="v4_x" type="slide" damping="6.32456" axis="1 0 0"/>
+      <joint name="v4_y" type="slide" damping="6.32456" axis="0 1 0"/>
+      <joint name="v4_z" type="slide" damping="6.32456"/>
+      <geom name="v4_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1"/>
+      <site name="v4_centre"/>
+    </body>
+    <body name="v5" pos="0.055 0.045 0.015">
+      <joint name="v5_x" type="slide" damping="6.32456" axis="1 0 0"/>
+      <joint name="v5_y" type="slide" damping="6.32456" axis="0 1 0"/>
+      <joint name="v5_z" type="slide" damping="6.32456"/>
+      <geom name="v5_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1"/>
+      <site name="v5_centre"/>
+    </body>
+    <body name="v6" pos="0.045 0.055 0.015">
+      <joint name="v6_x" type="slide" damping="6.32456" axis="1 0 0"/>
+      <joint name="v6_y" type="slide" damping="6.32456" axis="0 1 0"/>
+      <joint name="v6_z" type="slide" damping="6.32456"/>
+      <geom name="v6_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1"/>
+      <site name="v6_centre"/>
+    </body>
+    <body name="v7" pos="0.055 0.055 0.015">
+      <joint name="v7_x" type="slide" damping="6.32456" axis="1 0 0"/>
+      <joint name="v7_y" type="slide" damping="6.32456" axis="0 1 0"/>
+      <joint name="v7_z" type="slide" damping="6.32456"/>
+      <geom name="v7_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1"/>
+      <site name="v7_centre"/>
+    </body>
+    <body name="v8" pos="0.035 0.035 0.025">
+      <joint name="v8_x" type="slide" damping="6.32456" axis="1 0 0"/>
+      <joint name="v8_y" type="slide" damping="6.32456" axis="0 1 0"/>
+      <joint name="v8_z" type="slide" damping="6.32456"/>
+      <geom name="v8_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1"/>
+      <site name="v8_centre"/>
+    </body>
+    <body name="v9" pos="0.045 0.035 0.025">
+      <joint name="v9_x" type="slide" damping="6.32456" axis="1 0 0"/>
+      <joint name="v9_y" type="slide" damping="6.32456" axis="0 1 0"/>
+      <joint name="v9_z" type="slide" damping="6.32456"/>
+      <geom name="v9_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1"/>
+      <site name="v9_centre"/>
+    </body>
+    <body name="v10" pos="0.055 0.035 0.025">
+      <joint name="v10_x" type="slide" damping="6.32456" axis="1 0 0"/>
+      <joint name="v10_y" type="slide" damping="6.32456" axis="0 1 0"/>
+      <joint name="v10_z" type="slide" damping="6.32456"/>
+      <geom name="v10_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1"/>
+      <site name="v10_centre"/>
+    </body>
+    <body name="v11" pos="0.035 0.045 0.025">
+      <joint name="v11_x" type="slide" damping="6.32456" axis="1 0 0"/>
+      <joint name="v11_y" type="slide" damping="6.32456" axis="0 1 0"/>
+      <joint name="v11_z" type="slide" damping="6.32456"/>
+      <geom name="v11_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1"/>
+      <site name="v11_centre"/>
+    </body>
+    <body name="v12" pos="0.045 0.045 0.025">
+      <joint name="v12_x" type="slide" damping="6.32456" axis="1 0 0"/>
+      <joint name="v12_y" type="slide" damping="6.32456" axis="0 1 0"/>
+      <joint name="v12_z" type="slide" damping="6.32456"/>
+      <geom name="v12_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1"/>
+      <site name="v12_centre"/>
+    </body>
+    <body name="v13" pos="0.055 0.045 0.025">
+      <joint name="v13_x" type="slide" damping="6.32456" axis="1 0 0"/>
+      <joint name="v13_y" type="slide" damping="6.32456" axis="0 1 0"/>
+      <joint name="v13_z" type="slide" damping="6.32456"/>
+      <geom name="v13_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1"/>
+      <site name="v13_centre"/>
+    </body>
+    <body name="v14" pos="0.035 0.055 0.025">
+      <joint name="v14_x" type="slide" damping="6.32456" axis="1 0 0"/>
+      <joint name="v14_y" type="slide" damping="6.32456" axis="0 1 0"/>
+      <joint name="v14_z" type="slide" damping="6.32456"/>
+      <geom name="v14_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1"/>
+      <site name="v14_centre"/>
+    </body>
+    <body name="v15" pos="0.045 0.055 0.025">
+      <joint name="v15_x" type="slide" damping="6.32456" axis="1 0 0"/>
+      <joint name="v15_y" type="slide" damping="6.32456" axis="0 1 0"/>
+      <joint name="v15_z" type="slide" damping="6.32456"/>
+      <geom name="v15_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1"/>
+      <site name="v15_centre"/>
+    </body>
+    <body name="v16" pos="0.055 0.055 0.025">
+      <joint name="v16_x" type="slide" damping="6.32456" axis="1 0 0"/>
+      <joint name="v16_y" type="slide" damping="6.32456" axis="0 1 0"/>
+      <joint name="v16_z" type="slide" damping="6.32456"/>
+      <geom name="v16_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1"/>
+      <site name="v16_centre"/>
+    </body>
+    <body name="v17" pos="0.035 0.035 0.035">
+      <joint name="v17_x" type="slide" damping="6.32456" axis="1 0 0"/>
+      <joint name="v17_y" type="slide" damping="6.32456" axis="0 1 0"/>
+      <joint name="v17_z" type="slide" damping="6.32456"/>
+      <geom name="v17_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1"/>
+      <site name="v17_centre"/>
+    </body>
+    <body name="v18" pos="0.045 0.035 0.035">
+      <joint name="v18_x" type="slide" damping="6.32456" axis="1 0 0"/>
+      <joint name="v18_y" type="slide" damping="6.32456" axis="0 1 0"/>
+      <joint name="v18_z" type="slide" damping="6.32456"/>
+      <geom name="v18_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1"/>
+      <site name="v18_centre"/>
+    </body>
+    <body name="v19" pos="0.055 0.035 0.035">
+      <joint name="v19_x" type="slide" damping="6.32456" axis="1 0 0"/>
+      <joint name="v19_y" type="slide" damping="6.32456" axis="0 1 0"/>
+      <joint name="v19_z" type="slide" damping="6.32456"/>
+      <geom name="v19_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1"/>
+      <site name="v19_centre"/>
+    </body>
+    <body name="v20" pos="0.035 0.045 0.035">
+      <joint name="v20_x" type="slide" damping="6.32456" axis="1 0 0"/>
+      <joint name="v20_y" type="slide" damping="6.32456" axis="0 1 0"/>
+      <joint name="v20_z" type="slide" damping="6.32456"/>
+      <geom name="v20_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1"/>
+      <site name="v20_centre"/>
+    </body>
+    <body name="v21" pos="0.045 0.045 0.035">
+      <joint name="v21_x" type="slide" damping="6.32456" axis="1 0 0"/>
+      <joint name="v21_y" type="slide" damping="6.32456" axis="0 1 0"/>
+      <joint name="v21_z" type="slide" damping="6.32456"/>
+      <geom name="v21_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1"/>
+      <site name="v21_centre"/>
+    </body>
+    <body name="v22" pos="0.055 0.045 0.035">
+      <joint name="v22_x" type="slide" damping="6.32456" axis="1 0 0"/>
+      <joint name="v22_y" type="slide" damping="6.32456" axis="0 1 0"/>
+      <joint name="v22_z" type="slide" damping="6.32456"/>
+      <geom name="v22_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1"/>
+      <site name="v22_centre"/>
+    </body>
+    <body name="v23" pos="0.035 0.055 0.035">
+      <joint name="v23_x" type="slide" damping="6.32456" axis="1 0 0"/>
+      <joint name="v23_y" type="slide" damping="6.32456" axis="0 1 0"/>
+      <joint name="v23_z" type="slide" damping="6.32456"/>
+      <geom name="v23_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1"/>
+      <site name="v23_centre"/>
+    </body>
+    <body name="v24" pos="0.045 0.055 0.035">
+      <joint name="v24_x" type="slide" damping="6.32456" axis="1 0 0"/>
+      <joint name="v24_y" type="slide" damping="6.32456" axis="0 1 0"/>
+      <joint name="v24_z" type="slide" damping="6.32456"/>
+      <geom name="v24_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1"/>
+      <site name="v24_centre"/>
+    </body>
+    <body name="v25" pos="0.055 0.055 0.035">
+      <joint name="v25_x" type="slide" damping="6.32456" axis="1 0 0"/>
+      <joint name="v25_y" type="slide" damping="6.32456" axis="0 1 0"/>
+      <joint name="v25_z" type="slide" damping="6.32456"/>
+      <geom name="v25_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1"/>
+      <site name="v25_centre"/>
+    </body>
+    <body name="v26" pos="0.035 0.035 0.045">
+      <joint name="v26_x" type="slide" damping="6.32456" axis="1 0 0"/>
+      <joint name="v26_y" type="slide" damping="6.32456" axis="0 1 0"/>
+      <joint name="v26_z" type="slide" damping="6.32456"/>
+      <geom name="v26_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1"/>
+      <site name="v26_centre"/>
+    </body>
+    <body name="v27" pos="0.045 0.035 0.045">
+      <joint name="v27_x" type="slide" damping="6.32456" axis="1 0 0"/>
+      <joint name="v27_y" type="slide" damping="6.32456" axis="0 1 0"/>
+      <joint name="v27_z" type="slide" damping="6.32456"/>
+      <geom name="v27_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1"/>
+      <site name="v27_centre"/>
+    </body>
+    <body name="v28" pos="0.055 0.035 0.045">
+      <joint name="v28_x" type="slide" damping="6.32456" axis="1 0 0"/>
+      <joint name="v28_y" type="slide" damping="6.32456" axis="0 1 0"/>
+      <joint name="v28_z" type="slide" damping="6.32456"/>
+      <geom name="v28_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1"/>
+      <site name="v28_centre"/>
+    </body>
+    <body name="v29" pos="0.035 0.045 0.045">
+      <joint name="v29_x" type="slide" damping="6.32456" axis="1 0 0"/>
+      <joint name="v29_y" type="slide" damping="6.32456" axis="0 1 0"/>
+      <joint name="v29_z" type="slide" damping="6.32456"/>
+      <geom name="v29_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1"/>
+      <site name="v29_centre"/>
+    </body>
+    <body name="v30" pos="0.045 0.045 0.045">
+      <joint name="v30_x" type="slide" damping="6.32456" axis="1 0 0"/>
+      <joint name="v30_y" type="slide" damping="6.32456" axis="0 1 0"/>
+      <joint name="v30_z" type="slide" damping="6.32456"/>
+      <geom name="v30_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1"/>
+      <site name="v30_centre"/>
+    </body>
+    <body name="v31" pos="0.055 0.045 0.045">
+      <joint name="v31_x" type="slide" damping="6.32456" axis="1 0 0"/>
+      <joint name="v31_y" type="slide" damping="6.32456" axis="0 1 0"/>
+      <joint name="v31_z" type="slide" damping="6.32456"/>
+      <geom name="v31_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1"/>
+      <site name="v31_centre"/>
+    </body>
+    <body name="v32" pos="0.035 0.055 0.045">
+      <joint name="v32_x" type="slide" damping="6.32456" axis="1 0 0"/>
+      <joint name="v32_y" type="slide" damping="6.32456" axis="0 1 0"/>
+      <joint name="v32_z" type="slide" damping="6.32456"/>
+      <geom name="v32_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1"/>
+      <site name="v32_centre"/>
+    </body>
+    <body name="v33" pos="0.045 0.055 0.045">
+      <joint name="v33_x" type="slide" damping="6.32456" axis="1 0 0"/>
+      <joint name="v33_y" type="slide" damping="6.32456" axis="0 1 0"/>
+      <joint name="v33_z" type="slide" damping="6.32456"/>
+      <geom name="v33_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1"/>
+      <site name="v33_centre"/>
+    </body>
+    <body name="v34" pos="0.055 0.055 0.045">
+      <joint name="v34_x" type="slide" damping="6.32456" axis="1 0 0"/>
+      <joint name="v34_y" type="slide" damping="6.32456" axis="0 1 0"/>
+      <joint name="v34_z" type="slide" damping="6.32456"/>
+      <geom name="v34_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1"/>
+      <site name="v34_centre"/>
+    </body>
+  </worldbody>
+
+  <contact>
+    <pair geom1="floor" geom2="v0_sphere" solref="-200000 -505.964"/>
+    <pair geom1="floor" geom2="v1_sphere" solref="-200000 -505.964"/>
+    <pair geom1="floor" geom2="v2_sphere" solref="-200000 -505.964"/>
+    <pair geom1="floor" geom2="v3_sphere" solref="-200000 -505.964"/>
+    <pair geom1="floor" geom2="v4_sphere" solref="-200000 -505.964"/>
+    <pair geom1="floor" geom2="v5_sphere" solref="-200000 -505.964"/>
+    <pair geom1="floor" geom2="v6_sphere" solref="-200000 -505.964"/>
+    <pair geom1="floor" geom2="v7_sphere" solref="-200000 -505.964"/>
+    <pair geom1="floor" geom2="v8_sphere" solref="-200000 -505.964"/>
+    <pair geom1="floor" geom2="v9_sphere" solref="-200000 -505.964"/>
+    <pair geom1="floor" geom2="v10_sphere" solref="-200000 -505.964"/>
+    <pair geom1="floor" geom2="v11_sphere" solref="-200000 -505.964"/>
+    <pair geom1="floor" geom2="v12_sphere" solref="-200000 -505.964"/>
+    <pair geom1="floor" geom2="v13_sphere" solref="-200000 -505.964"/>
+    <pair geom1="floor" geom2="v14_sphere" solref="-200000 -505.964"/>
+    <pair geom1="floor" geom2="v15_sphere" solref="-200000 -505.964"/>
+    <pair geom1="floor" geom2="v16_sphere" solref="-200000 -505.964"/>
+    <pair geom1="floor" geom2="v17_sphere" solref="-200000 -505.964"/>
+    <pair geom1="floor" geom2="v18_sphere" solref="-200000 -505.964"/>
+    <pair geom1="floor" geom2="v19_sphere" solref="-200000 -505.964"/>
+    <pair geom1="floor" geom2="v20_sphere" solref="-200000 -505.964"/>
+    <pair geom1="floor" geom2="v21_sphere" solref="-200000 -505.964"/>
+    <pair geom1="floor" geom2="v22_sphere" solref="-200000 -505.964"/>
+    <pair geom1="floor" geom2="v23_sphere" solref="-200000 -505.964"/>
+    <pair geom1="floor" geom2="v24_sphere" solref="-200000 -505.964"/>
+    <pair geom1="floor" geom2="v25_sphere" solref="-200000 -505.964"/>
+    <pair geom1="floor" geom2="v26_sphere" solref="-200000 -505.964"/>
+    <pair geom1="floor" geom2="v27_sphere" solref="-200000 -505.964"/>
+    <pair geom1="floor" geom2="v28_sphere" solref="-200000 -505.964"/>
+    <pair geom1="floor" geom2="v29_sphere" solref="-200000 -505.964"/>
+    <pair geom1="floor" geom2="v30_sphere" solref="-200000 -505.964"/>
+    <pair geom1="floor" geom2="v31_sphere" solref="-200000 -505.964"/>
+    <pair geom1="floor" geom2="v32_sphere" solref="-200000 -505.964"/>
+    <pair geom1="floor" geom2="v33_sphere" solref="-200000 -505.964"/>
+    <pair geom1="floor" geom2="v34_sphere" solref="-200000 -505.964"/>
+  </contact>
+
+  <tendon>
+    <spatial name="s0" stiffness="100000" damping="223.607" springlength="0.01">
+      <site site="v8_centre"/>
+      <site site="v9_centre"/>
+    </spatial>
+    <spatial name="s1" stiffness="100000" damping="223.607" springlength="0.01">
+      <site site="v17_centre"/>
+      <site site="v18_centre"/>
+    </spatial>
+    <spatial name="s2" stiffness="100000" damping="223.607" springlength="0.01">
+      <site site="v26_centre"/>
+      <site site="v27_centre"/>
+    </spatial>
+    <spatial name="s3" stiffness="100000" damping="223.607" springlength="0.01">
+      <site site="v11_centre"/>
+      <site site="v12_centre"/>
+    </spatial>
+    <spatial name="s4" stiffness="100000" damping="223.607" springlength="0.01">
+      <site site="v20_centre"/>
+      <site site="v21_centre"/>
+    </spatial>
+    <spatial name="s5" stiffness="100000" damping="223.607" springlength="0.01">
+      <site site="v29_centre"/>
+      <site site="v30_centre"/>
+    </spatial>
+    <spatial name="s6" stiffness="100000" damping="223.607" springlength="0.01">
+      <site site="v14_centre"/>
+      <site site="v15_centre"/>
+    </spatial>
+    <spatial name="s7" stiffness="100000" damping="223.607" springlength="0.01">
+      <site site="v23_centre"/>
+      <site site="v24_centre"/>
+    </spatial>
+    <spatial name="s8" stiffness="100000" damping="223.607" springlength="0.01">
+      <site site="v32_centre"/>
+      <site site="v33_centre"/>
+    </spatial>
+    <spatial name="s9" stiffness="100000" damping="223.607" springlength="0.01">
+      <site site="v9_centre"/>
+      <site site="v10_centre"/>
+    </spatial>
+    <spatial name="s10" stiffness="100000" damping="223.607" springlength="0.01">
+      <site site="v18_centre"/>
+      <site site="v19_centre"/>
+    </spatial>
+    <spatial name="s11" stiffness="100000" damping="223.607" springlength="0.01">
+      <site site="v27_centre"/>
+      <site site="v28_centre"/>
+    </spatial>
+    <spatial name="s12" stiffness="100000" damping="223.607" springlength="0.01">
+      <site site="v0_centre"/>
+      <site site="v1_centre"/>
+    </spatial>
+    <spatial name="s13" stiffness="100000" damping="223.607" springlength="0.01">
+      <site site="v4_centre"/>
+      <site site="v5_centre"/>
+    </spatial>
+    <spatial name="s14" stiffness="100000" damping="223.607" springlength="0.01">
+      <site site="v12_centre"/>
+      <site site="v13_centre"/>
+    </spatial>
+    <spatial name="s15" stiffness="100000" damping="223.607" springlength="0.01">
+      <site site="v21_centre"/>
+      <site site="v22_centre"/>
+    </spatial>
+    <spatial name="s16" stiffness="100000" damping="223.607" springlength="0.01">
+      <site site="v30_centre"/>
+      <site site="v31_centre"/>
+    </spatial>
+    <spatial name="s17" stiffness="100000" damping="223.607" springlength="0.01">
+      <site site="v2_centre"/>
+      <site site="v3_centre"/>
+    </spatial>
+    <spatial name="s18" stiffness="100000" damping="223.607" springlength="0.01">
+      <site site="v6_centre"/>
+      <site site="v7_centre"/>
+    </spatial>
+    <spatial name="s19" stiffness="100000" damping="223.607" springlength="0.01">
+      <site site="v15_centre"/>
+      <site site="v16_centre"/>
+    </spatial>
+    <spatial name="s20" stiffness="100000" damping="223.607" springlength="0.01">
+      <site site="v24_centre"/>
+      <site site="v25_centre"/>
+    </spatial>
+    <spatial name="s21" stiffness="100000" damping="223.607" springlength="0.01">
+      <site site="v33_centre"/>
+      <site site="v34_centre"/>
+    </spatial>
+    <spatial name="s22" stiffness="100000" damping="223.607" springlength="0.01">
+      <site site="v8_centre"/>
+      <site site="v11_centre"/>
+    </spatial>
+    <spatial name="s23" stiffness="100000" damping="223.607" springlength="0.01">
+      <site site="v17_centre"/>
+      <site site="v20_centre"/>
+    </spatial>
+    <spatial name="s24" stiffness="100000" damping="223.607" springlength="0.01">
+      <site site="v26_centre"/>
+      <site site="v29_centre"/>
+    </spatial>
+    <spatial name="s25" stiffness="100000" damping="223.607" springlength="0.01">
+      <site site="v11_centre"/>
+      <site site="v14_centre"/>
+    </spatial>
+    <spatial name="s26" stiffness="100000" damping="223.607" springlength="0.01">
+      <site site="v20_centre"/>
+      <site site="v23_centre"/>
+    </spatial>
+    <spatial name="s27" stiffness="100000" damping="223.607" springlength="0.01">
+      <site site="v29_centre"/>
+      <site site="v32_centre"/>
+    </spatial>
+    <spatial name="s28" stiffness="100000" damping="223.607" springlength="0.01">
+      <site site="v9_centre"/>
+      <site site="v12_centre"/>
+    </spatial>
+    <spatial name="s29" stiffness="100000" damping="223.607" springlength="0.01">
+      <site site="v18_centre"/>
+      <site site="v21_centre"/>
+    </spatial>
+    <spatial name="s30" stiffness="100000" damping="223.607" springlength="0.01">
+      <site site="v27_centre"/>
+      <site site="v30_centre"/>
+    </spatial>
+    <spatial name="s31" stiffness="100000" damping="223.607" springlength="0.01">
+      <site site="v0_centre"/>
+      <site site="v2_centre"/>
+    </spatial>
+    <spatial name="s32" stiffness="100000" damping="223.607" springlength="0.01">
+      <site site="v4_centre"/>
+      <site site="v6_centre"/>
+    </spatial>
+    <spatial name="s33" stiffness="100000" damping="223.607" springlength="0.01">
+      <site site="v12_centre"/>
+      <site site="v15_centre"/>
+    </spatial>
+    <spatial name="s34" stiffness="100000" damping="223.607" springlength="0.01">
+      <site site="v21_centre"/>
+      <site site="v24_centre"/>
+    </spatial>
+    <spatial name="s35" stiffness="100000" damping="223.607" springlength="0.01">
+      <site site="v30_centre"/>
+      <site site="v33_centre"/>
+    </spatial>
+    <spatial name="s36" stiffness="100000" damping="223.607" springlength="0.01">
+      <site site="v10_centre"/>
+      <site site="v13_centre"/>
+    </spatial>
+    <spatial name="s37" stiffness="100000" damping="223.607" springlength="0.01">
+      <site site="v19_centre"/>
+      <site site="v22_centre"/>
+    </spatial>
+    <spatial name="s38" stiffness="100000" damping="223.607" springlength="0.01">
+      <site site="v28_centre"/>
+      <site site="v31_centre"/>
+    </spatial>
+    <spatial name="s39" stiffness="100000" damping="223.607" springlength="0.01">
+      <site site="v1_centre"/>
+      <site site="v3_centre"/>
+    </spatial>
+    <spatial name="s40" stiffness="100000" damping="223.607" springlength="0.01">
+      <site site="v5_centre"/>
+      <site site="v7_centre"/>
+    </spatial>
+    <spatial name="s41" stiffness="100000" damping="223.607" springlength="0.01">
+      <site site="v13_centre"/>
+      <site site="v16_centre"/>
+    </spatial>
+    <spatial name="s42" stiffness="100000" damping="223.607" springlength="0.01">
+      <site site="v22_centre"/>
+      <site site="v25_centre"/>
+    </spatial>
+    <spatial name="s43" stiffness="100000" damping="223.607" springlength="0.01">
+      <site site="v31_centre"/>
+      <site site="v34_centre"/>
+    </spatial>
+    <spatial name="s44" stiffness="100000" damping="223.607" springlength="0.01">
+      <site site="v8_centre"/>
+      <site site="v17_centre"/>
+    </spatial>
+    <spatial name="s45" stiffness="100000" damping="223.607" springlength="0.01">
+      <site site="v17_centre"/>
+      <site site="v26_centre"/>
+    </spatial>
+    <spatial name="s46" stiffness="100000" damping="223.607" springlength="0.01">
+      <site site="v11_centre"/>
+      <site site="v20_centre"/>
+    </spatial>
+    <spatial name="s47" stiffness="100000" damping="223.607" springlength="0.01">
+      <site site="v20_centre"/>
+      <site site="v29_centre"/>
+    </spatial>
+    <spatial name="s48" stiffness="100000" damping="223.607" springlength="0.01">
+      <site site="v14_centre"/>
+      <site site="v23_centre"/>
+    </spatial>
+    <spatial name="s49" stiffness="100000" damping="223.607" springlength="0.01">
+      <site site="v23_centre"/>
+      <site site="v32_centre"/>
+    </spatial>
+    <spatial name="s50" stiffness="100000" damping="223.607" springlength="0.01">
+      <site site="v9_centre"/>
+      <site site="v18_centre"/>
+    </spatial>
+    <spatial name="s51" stiffness="100000" damping="223.607" springlength="0.01">
+      <site site="v18_centre"/>
+      <site site="v27_centre"/>
+    </spatial>
+    <spatial name="s52" stiffness="100000" damping="223.607" springlength="0.01">
+      <site site="v0_centre"/>
+      <site site="v4_centre"/>
+    </spatial>
+    <spatial name="s53" stiffness="100000" damping="223.607" springlength="0.01">
+      <site site="v4_centre"/>
+      <site site="v12_centre"/>
+    </spatial>
+    <spatial name="s54" stiffness="100000" damping="223.607" springlength="0.01">
+      <site site="v12_centre"/>
+      <site site="v21_centre"/>
+    </spatial>
+    <spatial name="s55" stiffness="100000" damping="223.607" springlength="0.01">
+      <site site="v21_centre"/>
+      <site site="v30_centre"/>
+    </spatial>
+    <spatial name="s56" stiffness="100000" damping="223.607" springlength="0.01">
+      <site site="v2_centre"/>
+      <site site="v6_centre"/>
+    </spatial>
+    <spatial name="s57" stiffness="100000" damping="223.607" springlength="0.01">
+      <site site="v6_centre"/>
+      <site site="v15_centre"/>
+    </spatial>
+    <spatial name="s58" stiffness="100000" damping="223.607" springlength="0.01">
+      <site site="v15_centre"/>
+      <site site="v24_centre"/>
+    </spatial>
+    <spatial name="s59" stiffness="100000" damping="223.607" springlength="0.01">
+      <site site="v24_centre"/>
+      <site site="v33_centre"/>
+    </spatial>
+    <spatial name="s60" stiffness="100000" damping="223.607" springlength="0.01">
+      <site site="v10_centre"/>
+      <site site="v19_centre"/>
+    </spatial>
+    <spatial name="s61" stiffness="100000" damping="223.607" springlength="0.01">
+      <site site="v19_centre"/>
+      <site site="v28_centre"/>
+    </spatial>
+    <spatial name="s62" stiffness="100000" damping="223.607" springlength="0.01">
+      <site site="v1_centre"/>
+      <site site="v5_centre"/>
+    </spatial>
+    <spatial name="s63" stiffness="100000" damping="223.607" springlength="0.01">
+      <site site="v5_centre"/>
+      <site site="v13_centre"/>
+    </spatial>
+    <spatial name="s64" stiffness="100000" damping="223.607" springlength="0.01">
+      <site site="v13_centre"/>
+      <site site="v22_centre"/>
+    </spatial>
+    <spatial name="s65" stiffness="100000" damping="223.607" springlength="0.01">
+      <site site="v22_centre"/>
+      <site site="v31_centre"/>
+    </spatial>
+    <spatial name="s66" stiffness="100000" damping="223.607" springlength="0.01">
+      <site site="v3_centre"/>
+      <site site="v7_centre"/>
+    </spatial>
+    <spatial name="s67" stiffness="100000" damping="223.607" springlength="0.01">
+      <site site="v7_centre"/>
+      <site site="v16_centre"/>
+    </spatial>
+    <spatial name="s68" stiffness="100000" damping="223.607" springlength="0.01">
+      <site site="v16_centre"/>
+      <site site="v25_centre"/>
+    </spatial>
+    <spatial name="s69" stiffness="100000" damping="223.607" springlength="0.01">
+      <site site="v25_centre"/>
+      <site site="v34_centre"/>
+    </spatial>
+    <spatial name="s70" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v8_centre"/>
+      <site site="v12_centre"/>
+    </spatial>
+    <spatial name="s71" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v17_centre"/>
+      <site site="v21_centre"/>
+    </spatial>
+    <spatial name="s72" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v26_centre"/>
+      <site site="v30_centre"/>
+    </spatial>
+    <spatial name="s73" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v11_centre"/>
+      <site site="v15_centre"/>
+    </spatial>
+    <spatial name="s74" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v20_centre"/>
+      <site site="v24_centre"/>
+    </spatial>
+    <spatial name="s75" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v29_centre"/>
+      <site site="v33_centre"/>
+    </spatial>
+    <spatial name="s76" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v9_centre"/>
+      <site site="v13_centre"/>
+    </spatial>
+    <spatial name="s77" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v18_centre"/>
+      <site site="v22_centre"/>
+    </spatial>
+    <spatial name="s78" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v27_centre"/>
+      <site site="v31_centre"/>
+    </spatial>
+    <spatial name="s79" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v0_centre"/>
+      <site site="v3_centre"/>
+    </spatial>
+    <spatial name="s80" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v4_centre"/>
+      <site site="v7_centre"/>
+    </spatial>
+    <spatial name="s81" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v12_centre"/>
+      <site site="v16_centre"/>
+    </spatial>
+    <spatial name="s82" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v21_centre"/>
+      <site site="v25_centre"/>
+    </spatial>
+    <spatial name="s83" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v30_centre"/>
+      <site site="v34_centre"/>
+    </spatial>
+    <spatial name="s84" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v9_centre"/>
+      <site site="v11_centre"/>
+    </spatial>
+    <spatial name="s85" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v18_centre"/>
+      <site site="v20_centre"/>
+    </spatial>
+    <spatial name="s86" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v27_centre"/>
+      <site site="v29_centre"/>
+    </spatial>
+    <spatial name="s87" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v12_centre"/>
+      <site site="v14_centre"/>
+    </spatial>
+    <spatial name="s88" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v21_centre"/>
+      <site site="v23_centre"/>
+    </spatial>
+    <spatial name="s89" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v30_centre"/>
+      <site site="v32_centre"/>
+    </spatial>
+    <spatial name="s90" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v10_centre"/>
+      <site site="v12_centre"/>
+    </spatial>
+    <spatial name="s91" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v19_centre"/>
+      <site site="v21_centre"/>
+    </spatial>
+    <spatial name="s92" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v28_centre"/>
+      <site site="v30_centre"/>
+    </spatial>
+    <spatial name="s93" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v1_centre"/>
+      <site site="v2_centre"/>
+    </spatial>
+    <spatial name="s94" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v5_centre"/>
+      <site site="v6_centre"/>
+    </spatial>
+    <spatial name="s95" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v13_centre"/>
+      <site site="v15_centre"/>
+    </spatial>
+    <spatial name="s96" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v22_centre"/>
+      <site site="v24_centre"/>
+    </spatial>
+    <spatial name="s97" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v31_centre"/>
+      <site site="v33_centre"/>
+    </spatial>
+    <spatial name="s98" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v8_centre"/>
+      <site site="v18_centre"/>
+    </spatial>
+    <spatial name="s99" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v17_centre"/>
+      <site site="v27_centre"/>
+    </spatial>
+    <spatial name="s100" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v11_centre"/>
+      <site site="v21_centre"/>
+    </spatial>
+    <spatial name="s101" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v20_centre"/>
+      <site site="v30_centre"/>
+    </spatial>
+    <spatial name="s102" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v14_centre"/>
+      <site site="v24_centre"/>
+    </spatial>
+    <spatial name="s103" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v23_centre"/>
+      <site site="v33_centre"/>
+    </spatial>
+    <spatial name="s104" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v9_centre"/>
+      <site site="v19_centre"/>
+    </spatial>
+    <spatial name="s105" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v18_centre"/>
+      <site site="v28_centre"/>
+    </spatial>
+    <spatial name="s106" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v0_centre"/>
+      <site site="v5_centre"/>
+    </spatial>
+    <spatial name="s107" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v4_centre"/>
+      <site site="v13_centre"/>
+    </spatial>
+    <spatial name="s108" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v12_centre"/>
+      <site site="v22_centre"/>
+    </spatial>
+    <spatial name="s109" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v21_centre"/>
+      <site site="v31_centre"/>
+    </spatial>
+    <spatial name="s110" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v2_centre"/>
+      <site site="v7_centre"/>
+    </spatial>
+    <spatial name="s111" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v6_centre"/>
+      <site site="v16_centre"/>
+    </spatial>
+    <spatial name="s112" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v15_centre"/>
+      <site site="v25_centre"/>
+    </spatial>
+    <spatial name="s113" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v24_centre"/>
+      <site site="v34_centre"/>
+    </spatial>
+    <spatial name="s114" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v9_centre"/>
+      <site site="v17_centre"/>
+    </spatial>
+    <spatial name="s115" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v18_centre"/>
+      <site site="v26_centre"/>
+    </spatial>
+    <spatial name="s116" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v4_centre"/>
+      <site site="v11_centre"/>
+    </spatial>
+    <spatial name="s117" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v12_centre"/>
+      <site site="v20_centre"/>
+    </spatial>
+    <spatial name="s118" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v21_centre"/>
+      <site site="v29_centre"/>
+    </spatial>
+    <spatial name="s119" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v6_centre"/>
+      <site site="v14_centre"/>
+    </spatial>
+    <spatial name="s120" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v15_centre"/>
+      <site site="v23_centre"/>
+    </spatial>
+    <spatial name="s121" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v24_centre"/>
+      <site site="v32_centre"/>
+    </spatial>
+    <spatial name="s122" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v10_centre"/>
+      <site site="v18_centre"/>
+    </spatial>
+    <spatial name="s123" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v19_centre"/>
+      <site site="v27_centre"/>
+    </spatial>
+    <spatial name="s124" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v1_centre"/>
+      <site site="v4_centre"/>
+    </spatial>
+    <spatial name="s125" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v5_centre"/>
+      <site site="v12_centre"/>
+    </spatial>
+    <spatial name="s126" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v13_centre"/>
+      <site site="v21_centre"/>
+    </spatial>
+    <spatial name="s127" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v22_centre"/>
+      <site site="v30_centre"/>
+    </spatial>
+    <spatial name="s128" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v3_centre"/>
+      <site site="v6_centre"/>
+    </spatial>
+    <spatial name="s129" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v7_centre"/>
+      <site site="v15_centre"/>
+    </spatial>
+    <spatial name="s130" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v16_centre"/>
+      <site site="v24_centre"/>
+    </spatial>
+    <spatial name="s131" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v25_centre"/>
+      <site site="v33_centre"/>
+    </spatial>
+    <spatial name="s132" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v8_centre"/>
+      <site site="v20_centre"/>
+    </spatial>
+    <spatial name="s133" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v17_centre"/>
+      <site site="v29_centre"/>
+    </spatial>
+    <spatial name="s134" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v11_centre"/>
+      <site site="v23_centre"/>
+    </spatial>
+    <spatial name="s135" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v20_centre"/>
+      <site site="v32_centre"/>
+    </spatial>
+    <spatial name="s136" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v9_centre"/>
+      <site site="v21_centre"/>
+    </spatial>
+    <spatial name="s137" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v18_centre"/>
+      <site site="v30_centre"/>
+    </spatial>
+    <spatial name="s138" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v0_centre"/>
+      <site site="v6_centre"/>
+    </spatial>
+    <spatial name="s139" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v4_centre"/>
+      <site site="v15_centre"/>
+    </spatial>
+    <spatial name="s140" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v12_centre"/>
+      <site site="v24_centre"/>
+    </spatial>
+    <spatial name="s141" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v21_centre"/>
+      <site site="v33_centre"/>
+    </spatial>
+    <spatial name="s142" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v10_centre"/>
+      <site site="v22_centre"/>
+    </spatial>
+    <spatial name="s143" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v19_centre"/>
+      <site site="v31_centre"/>
+    </spatial>
+    <spatial name="s144" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v1_centre"/>
+      <site site="v7_centre"/>
+    </spatial>
+    <spatial name="s145" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v5_centre"/>
+      <site site="v16_centre"/>
+    </spatial>
+    <spatial name="s146" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v13_centre"/>
+      <site site="v25_centre"/>
+    </spatial>
+    <spatial name="s147" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v22_centre"/>
+      <site site="v34_centre"/>
+    </spatial>
+    <spatial name="s148" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v11_centre"/>
+      <site site="v17_centre"/>
+    </spatial>
+    <spatial name="s149" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v20_centre"/>
+      <site site="v26_centre"/>
+    </spatial>
+    <spatial name="s150" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v14_centre"/>
+      <site site="v20_centre"/>
+    </spatial>
+    <spatial name="s151" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v23_centre"/>
+      <site site="v29_centre"/>
+    </spatial>
+    <spatial name="s152" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v4_centre"/>
+      <site site="v9_centre"/>
+    </spatial>
+    <spatial name="s153" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v12_centre"/>
+      <site site="v18_centre"/>
+    </spatial>
+    <spatial name="s154" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v21_centre"/>
+      <site site="v27_centre"/>
+    </spatial>
+    <spatial name="s155" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v2_centre"/>
+      <site site="v4_centre"/>
+    </spatial>
+    <spatial name="s156" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v6_centre"/>
+      <site site="v12_centre"/>
+    </spatial>
+    <spatial name="s157" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v15_centre"/>
+      <site site="v21_centre"/>
+    </spatial>
+    <spatial name="s158" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v24_centre"/>
+      <site site="v30_centre"/>
+    </spatial>
+    <spatial name="s159" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v5_centre"/>
+      <site site="v10_centre"/>
+    </spatial>
+    <spatial name="s160" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v13_centre"/>
+      <site site="v19_centre"/>
+    </spatial>
+    <spatial name="s161" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v22_centre"/>
+      <site site="v28_centre"/>
+    </spatial>
+    <spatial name="s162" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v3_centre"/>
+      <site site="v5_centre"/>
+    </spatial>
+    <spatial name="s163" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v7_centre"/>
+      <site site="v13_centre"/>
+    </spatial>
+    <spatial name="s164" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v16_centre"/>
+      <site site="v22_centre"/>
+    </spatial>
+    <spatial name="s165" stiffness="100000" damping="223.607" springlength="0.0141421">
+      <site site="v25_centre"/>
+      <site site="v31_centre"/>
+    </spatial>
+  </tendon>
+</mujoco>
