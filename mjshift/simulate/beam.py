@@ -260,9 +260,19 @@ def _relative_pose(state: BeamState, batch: _Batch) -> tuple[np.ndarray, np.ndar
     return quat.rotate(q1_inv, d), q1_inv, quat.mul(q1_inv, q2)
 
 
+def _turn(p: np.ndarray) -> np.ndarray:
+    """(M,) the original binary's bond "turn" (|dy| + |dz|) / dx, with its integer absolute value.
+
+    The original source calls C's ``int abs(int)`` on these doubles, which truncates offsets in metres to 0, so
+    the turn is 0 (or nan for dx = 0) and never takes a bond out of small-angle mode. Measured: with the true
+    turn the travelling-wave quadruped at DtFrac 0.3 walks 0.6 cm instead of Voxelyze's 3.39 cm; with this 3.36 cm.
+    """
+    return (np.abs(np.trunc(p[1])) + np.abs(np.trunc(p[2]))) / p[0]
+
+
 def _update_mode(small: np.ndarray, p: np.ndarray, relative: np.ndarray, rest: np.ndarray):
     """(small, flipped): the new (M,) small-angle modes with the original's hysteresis, and which changed."""
-    turn = (np.abs(p[1]) + np.abs(p[2])) / p[0]
+    turn = _turn(p)
     extension = p[0] / rest
     w = relative[0]
     enter = ~small & (w > _SMALL_W) & (turn < SMALL_TURN) & (extension < SMALL_EXTENSION)
@@ -477,18 +487,20 @@ class BeamTrajectory:
 
     Attributes:
       steps: (T,) int indices k of the recorded states; state k is at time k * dt.
-      times: (T,) s.
+      time: (T,) s.
       com: (B, T, 3) centres of mass (mean voxel positions; voxels have equal masses), m.
       positions: (B, T, n_voxels, 3) voxel centres, m; None unless asked for.
+      scales: (B, T, n_voxels) voxel edge lengths in force at each recorded state, m; None with positions.
       energy: (B, T) total mechanical energy, J; None unless asked for.
       diverged: (B,) bool, robots whose simulation blew up (their later states are meaningless).
       reasons: (B,) why each diverged robot diverged ("" otherwise).
     """
 
     steps: np.ndarray
-    times: np.ndarray
+    time: np.ndarray
     com: np.ndarray
     positions: np.ndarray | None
+    scales: np.ndarray | None
     energy: np.ndarray | None
     diverged: np.ndarray
     reasons: tuple[str, ...]
@@ -511,7 +523,7 @@ def _run(
       rest_size, phase: (B, n_voxels) resting sizes (m) and phase offsets (cycles).
       record_steps: (T,) increasing state indices to record.
       fixed: (n_voxels,) bool, voxels held at their nominal pose (all six degrees of freedom), or None.
-      positions, energy: also record voxel positions / total energy.
+      positions, energy: also record voxel positions and scales / total energy.
     """
     c = BeamConstants.from_physics(physics)
     n_robots, n_voxels = rest_size.shape
@@ -522,7 +534,7 @@ def _run(
     held = None if fixed is None else np.tile(np.asarray(fixed, dtype=bool), n_robots)
     max_speed = np.zeros(n_robots)
     reasons = [""] * n_robots
-    com, voxels, energies = [], [], []
+    com, voxels, scales, energies = [], [], [], []
     gravity = np.array([0.0, 0.0, -c.mass * c.gravity])[:, None]
     recorded, last = set(record_steps.tolist()), int(record_steps[-1])
     for k in range(last + 1):
@@ -530,6 +542,7 @@ def _run(
             com.append(batch.per_robot(state.position.T).mean(axis=1))
             if positions:
                 voxels.append(batch.per_robot(state.position.T).copy())
+                scales.append(batch.per_robot(state.scale).copy())
             if energy:
                 energies.append(_energy(state, batch, contacts, c))
         if k == last:
@@ -550,9 +563,10 @@ def _run(
         reasons[robot] = reasons[robot] or "non-finite state"
     return BeamTrajectory(
         steps=np.asarray(record_steps),
-        times=np.asarray(record_steps) * c.dt,
+        time=np.asarray(record_steps) * c.dt,
         com=com,
         positions=np.stack(voxels, axis=1) if positions else None,
+        scales=np.stack(scales, axis=1) if positions else None,
         energy=np.stack(energies, axis=1) if energy else None,
         diverged=np.array([bool(r) for r in reasons]),
         reasons=tuple(reasons),
@@ -599,7 +613,7 @@ def simulate(
       physics: the configuration; its beam.dt_frac sets the timestep.
       record_every: steps between recorded states (>= 1).
       fixed: (n_voxels,) bool, voxels clamped at their initial pose (e.g. a cantilever's root), or None.
-      positions: record the voxel positions (B, T, n_voxels, 3).
+      positions: record the voxel positions (B, T, n_voxels, 3) and scales (B, T, n_voxels).
       energy: record the total mechanical energy (B, T).
 
     Raises:
