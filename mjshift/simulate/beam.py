@@ -46,9 +46,8 @@ CONTACT_HORIZON = 2.0
 """CollisionHorizon: contact lists are rebuilt after voxels moved (horizon - 1) / 2 lattice units."""
 CONTACT_DIAMETER = 1.5
 """A voxel collides as a sphere of this diameter, in units of its current scale."""
-_TO_BOND = ((0, 1, 2), (1, 0, 2), (2, 1, 0))  # bond-local +x from world: x (x,y,z); y (y,-x,z); z (z,y,-x)
-_TO_BOND_SIGN = ((1, 1, 1), (1, -1, 1), (1, 1, -1))
-_FROM_BOND_SIGN = ((1, 1, 1), (-1, 1, 1), (-1, 1, 1))  # and back: y (-y,x,z); z (-z,y,x)
+_TO_BOND = ((0, 1, 2), (1, 0, 2), (2, 1, 0))  # world rows of bond-local (x, y, z): x (x,y,z); y (y,-x,z); z (z,y,-x)
+_TO_BOND_SIGN = ((1, 1, 1), (1, -1, 1), (1, 1, -1))  # (orthogonal: the same rows and signs take loads back)
 
 
 @dataclass(frozen=True)
@@ -122,15 +121,20 @@ class BeamConstants:
 
 @dataclass(frozen=True, eq=False)
 class _Batch:
-    """The flat index arrays of n_robots copies of one lattice.
+    """The flat index arrays of n_robots copies of one lattice (N voxels, M bonds, robot-major).
+
+    Each bond works in its own frame, with the bond along +x: a y bond sees world (x, y, z) as (y, -x, z), a z bond
+    as (z, y, -x). These permutations are folded into the gather and scatter indices below, so a gather returns
+    bond-local components directly and a scatter takes them back to world components.
 
     Attributes:
       lattice: the shared structure's lattice.
       n_robots: B.
-      v1, v2: (B * n_bonds,) global voxel indices of each bond's ends, robot-major.
-      to_bond, to_bond_sign: (3, B * n_bonds) row permutation and signs taking world vectors to bond-local ones.
-      from_bond_sign: (3, B * n_bonds) signs taking bond-local vectors back (the permutations are their own inverses).
-      load_index: (3, 2 * B * n_bonds) index of (component, voxel) in a raveled (3, N) array, for voxel 1 then 2.
+      v1, v2: (M,) global voxel indices of each bond's ends.
+      gather1, gather2: (3, M) flat indices into a raveled (3, N) array: bond-local component k of voxel 1 / 2.
+      gather_q1, gather_q2: (4, M) the same for a raveled (4, N) quaternion array (w first, unpermuted).
+      sign: (3, M) sign of each bond-local component relative to the gathered world one; sign_q: (4, M).
+      scatter: (3, 2 M) flat indices into a raveled (3, N) array where bond-local loads on voxel 1, then 2, land.
       nominal: (3, N) voxel centres at t = 0, m.
     """
 
@@ -138,50 +142,64 @@ class _Batch:
     n_robots: int
     v1: np.ndarray
     v2: np.ndarray
-    to_bond: np.ndarray
-    to_bond_sign: np.ndarray
-    from_bond_sign: np.ndarray
-    load_index: np.ndarray
+    gather1: np.ndarray
+    gather2: np.ndarray
+    gather_q1: np.ndarray
+    gather_q2: np.ndarray
+    sign: np.ndarray
+    sign_q: np.ndarray
+    scatter: np.ndarray
     nominal: np.ndarray
 
     @classmethod
     def build(cls, structure: Structure, n_robots: int, voxel_size: float) -> _Batch:
         lat = lattice(structure)
-        n = lat.n_voxels
-        offset = (np.arange(n_robots) * n)[:, None]
+        n = n_robots * lat.n_voxels
+        offset = (np.arange(n_robots) * lat.n_voxels)[:, None]
         v1 = (offset + lat.bond_v1[None, :]).ravel()
         v2 = (offset + lat.bond_v2[None, :]).ravel()
         axis = np.tile(lat.bond_axis, n_robots)
-        to_bond = np.array(_TO_BOND)[axis].T.copy()
-        to_sign = np.array(_TO_BOND_SIGN, dtype=float)[axis].T.copy()
-        from_sign = np.array(_FROM_BOND_SIGN, dtype=float)[axis].T.copy()
-        ends = np.concatenate((v1, v2))
-        load_index = ends[None, :] + (np.arange(3) * n * n_robots)[:, None]
+        row = np.array(_TO_BOND)[axis].T  # (3, M) world row of each bond-local component
+        sign = np.array(_TO_BOND_SIGN, dtype=float)[axis].T.copy()
+        row_q = np.concatenate((np.zeros((1, len(axis)), dtype=np.int64), row + 1))
+        sign_q = np.concatenate((np.ones((1, len(axis))), sign))
+        scatter = np.concatenate((row * n + v1, row * n + v2), axis=1)
         centre = (lat.cells + 0.5) * voxel_size
         nominal = np.tile(centre.T, (1, n_robots))
-        return cls(lat, n_robots, v1, v2, to_bond, to_sign, from_sign, load_index, nominal)
+        return cls(
+            lat,
+            n_robots,
+            v1,
+            v2,
+            row * n + v1,
+            row * n + v2,
+            row_q * n + v1,
+            row_q * n + v2,
+            sign,
+            sign_q,
+            scatter,
+            nominal,
+        )
 
     @property
     def n_voxels(self) -> int:
         """N, the voxels of all robots."""
         return self.n_robots * self.lattice.n_voxels
 
-    def to_bond_frame(self, v: np.ndarray) -> np.ndarray:
-        """World (3, ...) per-bond vectors in each bond's local frame (bond along +x); ... broadcasts per bond."""
-        index = self.to_bond.reshape((3,) + (1,) * (v.ndim - 2) + (-1,))
-        sign = self.to_bond_sign.reshape(index.shape)
-        return np.take_along_axis(v, index, axis=0) * sign
+    def offsets(self, position: np.ndarray) -> np.ndarray:
+        """(3, M) bond-local vectors from voxel 1 to voxel 2, given (3, N) world positions."""
+        flat = position.ravel()
+        return (flat[self.gather2] - flat[self.gather1]) * self.sign
 
-    def from_bond_frame(self, v: np.ndarray) -> np.ndarray:
-        """Bond-local (3, ...) per-bond vectors back in the world frame."""
-        index = self.to_bond.reshape((3,) + (1,) * (v.ndim - 2) + (-1,))
-        sign = self.from_bond_sign.reshape(index.shape)
-        return np.take_along_axis(v, index, axis=0) * sign
+    def orientations(self, orientation: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(q1, q2): the (4, M) orientations of each bond's voxels in bond-local coordinates, from (4, N) ones."""
+        flat = orientation.ravel()
+        return flat[self.gather_q1] * self.sign_q, flat[self.gather_q2] * self.sign_q
 
     def sum_at_voxels(self, at_v1: np.ndarray, at_v2: np.ndarray) -> np.ndarray:
-        """(3, N) per-voxel sums of per-bond (3, n_bonds_total) loads applied at voxel 1 and voxel 2."""
-        weights = np.concatenate((at_v1, at_v2), axis=1).ravel()
-        total = np.bincount(self.load_index.ravel(), weights, minlength=3 * self.n_voxels)
+        """(3, N) world per-voxel sums of bond-local (3, M) loads applied at voxel 1 and at voxel 2."""
+        weights = np.concatenate((at_v1 * self.sign, at_v2 * self.sign), axis=1).ravel()
+        total = np.bincount(self.scatter.ravel(), weights, minlength=3 * self.n_voxels)
         return total.reshape(3, self.n_voxels)
 
     def per_robot(self, values: np.ndarray) -> np.ndarray:
@@ -251,13 +269,9 @@ class _BondFrames:
 
 def _relative_pose(state: BeamState, batch: _Batch) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(p, q1*, q1* q2): voxel 2's offset (3, M) and orientation (4, M) in voxel 1's frame, and voxel 1's inverse."""
-    d = batch.to_bond_frame(state.position[:, batch.v2] - state.position[:, batch.v1])
-    q1 = state.orientation[:, batch.v1]
-    q2 = state.orientation[:, batch.v2]
-    q1 = np.concatenate((q1[:1], batch.to_bond_frame(q1[1:])))
-    q2 = np.concatenate((q2[:1], batch.to_bond_frame(q2[1:])))
+    q1, q2 = batch.orientations(state.orientation)
     q1_inv = quat.conj(q1)
-    return quat.rotate(q1_inv, d), q1_inv, quat.mul(q1_inv, q2)
+    return quat.rotate(q1_inv, batch.offsets(state.position)), q1_inv, quat.mul(q1_inv, q2)
 
 
 def _turn(p: np.ndarray) -> np.ndarray:
@@ -276,9 +290,7 @@ def _update_mode(small: np.ndarray, p: np.ndarray, relative: np.ndarray, rest: n
     extension = p[0] / rest
     w = relative[0]
     enter = ~small & (w > _SMALL_W) & (turn < SMALL_TURN) & (extension < SMALL_EXTENSION)
-    leave = small & (
-        ~(w > _SMALLISH_W) | (turn > HYSTERESIS * SMALL_TURN) | (extension > HYSTERESIS * SMALL_EXTENSION)
-    )
+    leave = small & (~(w > _SMALLISH_W) | (turn > HYSTERESIS * SMALL_TURN) | (extension > HYSTERESIS * SMALL_EXTENSION))
     return (small | enter) & ~leave, enter | leave
 
 
@@ -354,9 +366,9 @@ def _bond_loads(state: BeamState, batch: _Batch, c: BeamConstants) -> tuple[np.n
     state.last_pos2 = np.where(damped, bonds.pos2, state.last_pos2)
     state.last_angle1 = np.where(damped, bonds.angle1, state.last_angle1)
     state.last_angle2 = np.where(damped, bonds.angle2, state.last_angle2)
-    world = batch.from_bond_frame(quat.rotate(quat.conj(bonds.frame)[:, None, :], loads))
-    force = batch.sum_at_voxels(world[:, 0], -world[:, 0])
-    moment = -batch.sum_at_voxels(world[:, 1], world[:, 2])
+    local = quat.rotate(quat.conj(bonds.frame)[:, None, :], loads)  # bond-local axes, world-aligned
+    force = batch.sum_at_voxels(local[:, 0], -local[:, 0])
+    moment = -batch.sum_at_voxels(local[:, 1], local[:, 2])
     return force, moment, bonds.pos2[0] / c.voxel_size
 
 
@@ -526,7 +538,7 @@ def _run(
       positions, energy: also record voxel positions and scales / total energy.
     """
     c = BeamConstants.from_physics(physics)
-    n_robots, n_voxels = rest_size.shape
+    n_robots = len(rest_size)
     batch = _Batch.build(structure, n_robots, c.voxel_size)
     state = BeamState.at_rest(batch, c.voxel_size)
     schedule = ScaleSchedule(rest_size.ravel(), phase.ravel(), physics)
@@ -590,7 +602,9 @@ def _stack_robots(robots: Sequence[Robot]) -> tuple[Structure, np.ndarray, np.nd
     structure = robots[0].structure
     for robot in robots[1:]:
         if robot.structure != structure:
-            raise ValueError(f"all robots must share one structure, got {structure.name!r} and {robot.structure.name!r}")
+            raise ValueError(
+                f"all robots must share one structure, got {structure.name!r} and {robot.structure.name!r}"
+            )
     return structure, np.stack([r.rest_size for r in robots]), np.stack([r.phase for r in robots])
 
 
