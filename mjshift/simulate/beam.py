@@ -7,9 +7,14 @@ static and dynamic friction, and sphere contacts between surface voxels more tha
 are symplectic Euler at dt = DtFrac / (2 pi sqrt(k/m)), and the voxel scales follow
 :class:`mjshift.actuation.ScaleSchedule`.
 
+Two quirks of the original binary are reproduced because the measured displacements depend on them: a bond
+whose mode flips skips damping and keeps its damping memory (the next step's finite difference spans both
+modes), and the bond "turn" criterion is inert (:func:`_turn`). With both, the eleven reference cases of
+reference-spec section 11 agree with Voxelyze to within 1 % (experiments/beam_vs_voxelyze.py).
+
 Everything is vectorised over all voxels and bonds of a batch of robots with the same structure: the batch is
-one flat set of ``N = n_robots * n_voxels`` voxels and ``n_robots * n_bonds`` bonds, robot-major. Per-voxel
-state arrays are (3, N) or (4, N) (components first, see :mod:`beam_quat`); per-bond arrays are (3, n_bonds_total).
+one flat set of N = n_robots * n_voxels voxels and M = n_robots * n_bonds bonds, robot-major. Per-voxel
+state arrays are (3, N) or (4, N) (components first, see :mod:`beam_quat`); per-bond arrays are (3, M).
 Robots never interact, so a robot's result does not depend on the batch it was run in.
 
 Public API: :func:`evaluate` (fitness of many robots) and :func:`simulate` (a recorded trajectory).
@@ -35,7 +40,7 @@ from mjshift.structure import Structure
 SMALL_ANGLE = 1.732e-2
 """rad: a bond may enter small-angle mode only while its relative rotation is below this."""
 SMALL_TURN = 0.05
-"""(|dy| + |dz|) / dx below which a bond may enter small-angle mode."""
+"""(|dy| + |dz|) / dx below which a bond may enter small-angle mode (inert as in the original, see _turn)."""
 SMALL_EXTENSION = 1.30
 """dx / rest length below which a bond may enter small-angle mode."""
 HYSTERESIS = 1.1
@@ -257,14 +262,12 @@ class _BondFrames:
       pos2: (3, M) voxel 2's offset from its rest place, m (small mode: (dx - rest, dy, dz); large: (|d| - rest, 0, 0)).
       angle1, angle2: (3, M) rotation vectors of the voxels relative to the bond frame, rad.
       frame: (4, M) quaternion taking world-aligned bond-local vectors into the bond frame.
-      small: (M,) bool, the mode used.
     """
 
     pos2: np.ndarray
     angle1: np.ndarray
     angle2: np.ndarray
     frame: np.ndarray
-    small: np.ndarray
 
 
 def _relative_pose(state: BeamState, batch: _Batch) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -310,7 +313,6 @@ def _bond_frames(p: np.ndarray, q1_inv: np.ndarray, relative: np.ndarray, rest: 
         angle1=quat.rotation_vector(align),
         angle2=quat.rotation_vector(quat.mul(align, relative)),
         frame=frame,
-        small=small,
     )
 
 
@@ -385,6 +387,7 @@ class _Contacts:
         self._moved = np.full(batch.n_robots, np.inf)  # forces a build on the first step
         self._lists = [(np.zeros(0, dtype=np.int64),) * 2 for _ in range(batch.n_robots)]
         self.i = self.j = np.zeros(0, dtype=np.int64)
+        self._scatter = np.zeros((3, 0), dtype=np.int64)
 
     def update(self, state: BeamState, max_speed: np.ndarray) -> None:
         """Adds this step's travel (max_speed (B,) m/s times dt) and rebuilds the lists that are due."""
@@ -404,6 +407,7 @@ class _Contacts:
         self._moved[due] = 0.0
         self.i = np.concatenate([pair[0] for pair in self._lists])
         self.j = np.concatenate([pair[1] for pair in self._lists])
+        self._scatter = np.concatenate((self.i, self.j))[None, :] + (np.arange(3) * self._batch.n_voxels)[:, None]
 
     def overlap(self, state: BeamState) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """(gap (3, P) from voxel i to j, m; its length (P,), m; overlap (P,), m) of the listed pairs' spheres."""
@@ -420,9 +424,8 @@ class _Contacts:
         gap, distance, overlap = self.overlap(state)
         touching = overlap > 0.0
         on_j = gap * np.where(touching, self._c.contact_stiffness * overlap / np.where(touching, distance, 1.0), 0.0)
-        index = np.concatenate((self.i, self.j))[None, :] + (np.arange(3) * n)[:, None]
         weights = np.concatenate((-on_j, on_j), axis=1).ravel()
-        return np.bincount(index.ravel(), weights, minlength=3 * n).reshape(3, n)
+        return np.bincount(self._scatter.ravel(), weights, minlength=3 * n).reshape(3, n)
 
 
 def _add_floor(force: np.ndarray, state: BeamState, c: BeamConstants) -> None:
@@ -430,7 +433,7 @@ def _add_floor(force: np.ndarray, state: BeamState, c: BeamConstants) -> None:
 
     Friction looks at the lateral force before the floor term: a voxel at rest stays put (lateral force zeroed)
     unless that force exceeds mu_s N; a sliding voxel feels mu_d N against its motion, or stops dead (lateral
-    momentum and force zeroed) if that would reverse it within the step. Contact never pulls.
+    momentum and force zeroed) if that would reverse it within the step.
     """
     velocity = state.momentum / c.mass
     penetration = 0.5 * state.scale - state.position[2]

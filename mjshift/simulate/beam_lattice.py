@@ -46,10 +46,6 @@ class Lattice:
     def n_voxels(self) -> int:
         return len(self.cells)
 
-    @property
-    def n_bonds(self) -> int:
-        return len(self.bond_v1)
-
 
 def _bonds(structure: Structure) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(v1, v2, axis): one bond per pair of face neighbours, x bonds first, then y, then z."""
