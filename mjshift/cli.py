@@ -35,11 +35,16 @@ def _engine(name: str):
     return engine
 
 
-def cmd_simulate(args) -> int:
+def _robot(args) -> Robot:
     structure = _structure(args.structure)
     rng = np.random.default_rng(args.seed)
-    robot = Robot(structure, rest_size=np.full(structure.n_voxels, args.rest_size * CM),
-                  phase=PHASE_PATTERNS[args.phase](structure.coords, rng))
+    return Robot(structure, rest_size=np.full(structure.n_voxels, args.rest_size * CM),
+                 phase=PHASE_PATTERNS[args.phase](structure.coords, rng))
+
+
+def cmd_simulate(args) -> int:
+    robot = _robot(args)
+    structure = robot.structure
     physics = PRESETS[args.physics]
     start = time.perf_counter()
     (outcome,) = _engine(args.engine).evaluate([robot], physics, nthread=args.nthread)
@@ -72,6 +77,21 @@ def cmd_demo(args) -> int:
     return 0
 
 
+def cmd_render(args) -> int:
+    from mjshift.render import RenderSettings, render_robot
+
+    robot = _robot(args)
+    settings = RenderSettings(width=args.width, height=args.height, fps=args.fps, shape=args.shape,
+                              color_by=args.color_by)
+    caption = f"{robot.structure.name}, phases {args.phase}"
+    outcome, frames = render_robot(robot, PRESETS[args.physics], video=args.out, stills=args.stills,
+                                   settings=settings, caption=caption)
+    print(f"{caption}: {len(frames)} frames -> {args.out or '(no video)'}"
+          f"{', stills in ' + args.stills if args.stills else ''}; "
+          + ("diverged" if outcome.diverged else f"displacement {outcome.displacement:.3f} cm"))
+    return 0
+
+
 def cmd_export_mjcf(args) -> int:
     from mjshift.mjcf import write_paper_models
 
@@ -88,15 +108,29 @@ def parser() -> argparse.ArgumentParser:
     demo.add_argument("--nthread", type=int, default=0, help="threads (0: all CPUs)")
     demo.set_defaults(func=cmd_demo)
 
+    def add_robot_arguments(command):
+        command.add_argument("--structure", default="quadruped", choices=["quadruped", *DAMAGES])
+        command.add_argument("--phase", default="x-wave", choices=list(PHASE_PATTERNS))
+        command.add_argument("--rest-size", type=float, default=1.0, help="every voxel's rest size, cm")
+        command.add_argument("--physics", default="pretrain", choices=list(PRESETS))
+        command.add_argument("--seed", type=int, default=0, help="for --phase random")
+
     sim = sub.add_parser("simulate", help="simulate one robot with a named controller")
-    sim.add_argument("--structure", default="quadruped", choices=["quadruped", *DAMAGES])
-    sim.add_argument("--phase", default="x-wave", choices=list(PHASE_PATTERNS))
-    sim.add_argument("--rest-size", type=float, default=1.0, help="every voxel's rest size, cm")
-    sim.add_argument("--physics", default="pretrain", choices=list(PRESETS))
+    add_robot_arguments(sim)
     sim.add_argument("--engine", default="mujoco", choices=["mujoco"])
-    sim.add_argument("--seed", type=int, default=0, help="for --phase random")
     sim.add_argument("--nthread", type=int, default=0)
     sim.set_defaults(func=cmd_simulate)
+
+    render = sub.add_parser("render", help="simulate one robot and write a video (MP4 or GIF) and still images")
+    add_robot_arguments(render)
+    render.add_argument("--out", help="video file, .mp4 or .gif")
+    render.add_argument("--stills", help="folder for first/middle/last PNG frames")
+    render.add_argument("--width", type=int, default=480)
+    render.add_argument("--height", type=int, default=360)
+    render.add_argument("--fps", type=float, default=30.0)
+    render.add_argument("--shape", default="box", choices=["box", "sphere"])
+    render.add_argument("--color-by", default="phase", choices=["phase", "rest_size"])
+    render.set_defaults(func=cmd_render)
 
     export = sub.add_parser("export-mjcf", help="write the quadruped and the nine damaged bodies as MJCF")
     export.add_argument("--out", default="models", help="output folder")
@@ -109,7 +143,7 @@ def main(argv: list[str] | None = None) -> int:
     args = parser().parse_args(argv)
     try:
         return args.func(args)
-    except (ValueError, KeyError) as error:
+    except (ValueError, KeyError, RuntimeError) as error:
         print(f"mjshift {args.command}: {error}", file=sys.stderr)
         return 2
 

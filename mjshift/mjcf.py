@@ -34,6 +34,7 @@ from mjshift.robot import Robot
 from mjshift.structure import DAMAGES, QUADRUPED, Structure
 
 FLOOR = "floor"
+FLOOR_MATERIAL = "grid"
 
 
 def voxel_body_name(i: int) -> str:
@@ -57,6 +58,19 @@ def contact_solref(physics: Physics) -> tuple[float, float]:
     m = physics.voxel_mass
     damping = physics.mujoco.contact_damping_ratio * 2.0 * math.sqrt(m * physics.spring_stiffness)
     return (-physics.mujoco.contact_stiffness / m, -damping / m)
+
+
+def _add_grid_material(spec: mujoco.MjSpec) -> None:
+    """A floor of 1 cm checks with darker edges every 2 cm, so distances can be judged in renders."""
+    spec.add_texture(name=FLOOR_MATERIAL, type=mujoco.mjtTexture.mjTEXTURE_2D,
+                     builtin=mujoco.mjtBuiltin.mjBUILTIN_CHECKER, rgb1=[0.92, 0.92, 0.92], rgb2=[0.8, 0.8, 0.8],
+                     width=64, height=64, mark=mujoco.mjtMark.mjMARK_EDGE, markrgb=[0.55, 0.55, 0.55])
+    material = spec.add_material(name=FLOOR_MATERIAL)
+    textures = list(material.textures)
+    textures[mujoco.mjtTextureRole.mjTEXROLE_RGB.value] = FLOOR_MATERIAL
+    material.textures = textures
+    material.texrepeat = [50, 50]  # texuniform: 50 texture tiles (2 x 2 checks each) per metre
+    material.texuniform = True
 
 
 def build_spec(structure: Structure, physics: Physics, robot: Robot | None = None) -> mujoco.MjSpec:
@@ -93,9 +107,10 @@ def build_spec(structure: Structure, physics: Physics, robot: Robot | None = Non
 
     spec.worldbody.add_light(name="sun", pos=[0.03, 0.03, 0.6], dir=[0, 0, -1],
                              type=mujoco.mjtLightType.mjLIGHT_DIRECTIONAL)
-    floor = spec.worldbody.add_geom(name=FLOOR, type=mujoco.mjtGeom.mjGEOM_PLANE, size=[0.5, 0.5, 0.01])
+    _add_grid_material(spec)
+    floor = spec.worldbody.add_geom(name=FLOOR, type=mujoco.mjtGeom.mjGEOM_PLANE, size=[0.5, 0.5, 0.01],
+                                    material=FLOOR_MATERIAL)
     floor.contype = floor.conaffinity = 0
-    floor.rgba = [0.85, 0.85, 0.85, 1.0]
 
     for i, (cell, size) in enumerate(zip(structure.coords, rest_size)):
         body = spec.worldbody.add_body(name=voxel_body_name(i), pos=(cell + 0.5) * L)

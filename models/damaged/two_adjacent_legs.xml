@@ -7,8 +7,13 @@
 
   <statistic extent="0.1" center="0.03 0.03 0.03"/>
 
+  <asset>
+    <texture type="2d" colorspace="auto" name="grid" builtin="checker" mark="edge" rgb1="0.92 0.92 0.92" rgb2="0.8 0.8 0.8" markrgb="0.55 0.55 0.55" width="64" height="64"/>
+    <material name="grid" texture="grid" texrepeat="50 50" texuniform="true"/>
+  </asset>
+
   <worldbody>
-    <geom name="floor" size="0.5 0.5 0.01" type="plane" contype="0" conaffinity="0" rgba="0.85 0.85 0.85 1"/>
+    <geom name="floor" size="0.5 0.5 0.01" type="plane" contype="0" conaffinity="0" material="grid"/>
     <light name="sun" pos="0.03 0.03 0.6" type="directional"/>
     <body name="v0" pos="0.005 0.045 0.005">
       <joint name="v0_x" type="slide" damping="6.32456" axis="1 0 0"/>

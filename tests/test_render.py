@@ -1,0 +1,85 @@
+"""Offscreen rendering on the CPU (EGL through Mesa, or OSMesa): a few frames, a GIF, an MP4, stills."""
+
+from dataclasses import replace
+import os
+import shutil
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from mjshift.cli import main
+from mjshift.physics import PRETRAIN
+from mjshift.render import BACKENDS, RenderSettings, choose_backend, render_frames, voxel_colors, write_video
+from mjshift.robot import Robot
+from mjshift.simulate.mujoco import simulate
+from mjshift.structure import damage
+from mjshift.units import CM
+
+SHORT = replace(PRETRAIN, duration=0.5)
+SMALL = RenderSettings(width=96, height=72)
+
+
+@pytest.fixture(scope="module")
+def frames():
+    body = damage("three_quarter_body")
+    robot = Robot(body, rest_size=np.full(body.n_voxels, 1.2 * CM), phase=body.coords[:, 0] / 6)
+    (outcome,), trajectory = simulate([robot], SHORT, nthread=1, record_every=400)
+    return robot, trajectory, render_frames(robot, trajectory, SHORT, SMALL, caption="test")
+
+
+def test_a_backend_is_found():
+    assert choose_backend() in BACKENDS or os.environ.get("MUJOCO_GL")
+
+
+def test_frames_show_the_robot(frames):
+    robot, trajectory, images = frames
+    assert images.shape == (len(trajectory.time), 72, 96, 3) and images.dtype == np.uint8
+    body = images[:, 20:, :, :].astype(float)  # below the caption bar
+    assert body.std() > 10  # not a blank image
+    assert not np.array_equal(images[0], images[-1])  # the robot grows and moves
+
+
+def test_spheres_and_boxes_differ(frames):
+    robot, trajectory, boxes = frames
+    spheres = render_frames(robot, trajectory, SHORT, replace(SMALL, shape="sphere"))
+    assert not np.array_equal(boxes[-1], spheres[-1])
+    with pytest.raises(ValueError, match="shape"):
+        render_frames(robot, trajectory, SHORT, replace(SMALL, shape="cone"))
+
+
+def test_colors_by_phase_and_rest_size():
+    body = damage("half_body")
+    robot = Robot(body, rest_size=np.linspace(0.25, 2, body.n_voxels) * CM, phase=np.linspace(-1, 1, body.n_voxels))
+    by_size = voxel_colors(robot, "rest_size")
+    assert by_size[-1, 0] > by_size[0, 0] and by_size[-1, 2] < by_size[0, 2]  # red large, blue small
+    np.testing.assert_allclose(voxel_colors(robot, "phase")[0], voxel_colors(robot, "phase")[-1])  # cyclic
+    with pytest.raises(ValueError, match="color_by"):
+        voxel_colors(robot, "age")
+
+
+def test_gif_and_mp4(frames, tmp_path):
+    images = frames[2]
+    gif = write_video(images, tmp_path / "robot.gif", fps=10)
+    assert gif.stat().st_size > 1000
+    if shutil.which("ffmpeg"):
+        mp4 = write_video(images, tmp_path / "robot.mp4", fps=10)
+        assert mp4.stat().st_size > 1000
+
+
+def test_cli_render_writes_video_and_stills(tmp_path, capsys):
+    code = main(["render", "--structure", "three_quarter_body", "--out", str(tmp_path / "v.gif"),
+                 "--stills", str(tmp_path / "stills"), "--width", "64", "--height", "48", "--fps", "5"])
+    assert code == 0
+    assert (tmp_path / "v.gif").exists()
+    assert sorted(p.name for p in (tmp_path / "stills").iterdir()) == ["first.png", "last.png", "middle.png"]
+    assert "displacement" in capsys.readouterr().out
+
+
+def test_unknown_backend_gives_a_clear_error():
+    code = "from mjshift.render import choose_backend\ntry:\n    choose_backend()\nexcept Exception as e:\n    print(e)"
+    env = dict(os.environ, MUJOCO_GL="glx", DISPLAY="")  # a valid name that cannot work headless
+    out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, timeout=120)
+    assert "no offscreen OpenGL back-end works here" in out.stdout
+    assert "libosmesa6" in out.stdout
