@@ -62,11 +62,11 @@ def test_free_chain_with_rest_size_1_5_cm_grows_to_1_5_times_its_length():
 
 @pytest.fixture(scope="module")
 def dropped_block():
-    """A 3 x 3 x 2 block released 1 cm above the floor, drive off; energy recorded."""
+    """A 3 x 3 x 2 block released 1 cm above the floor, drive off."""
     grid = np.zeros((3, 3, 3), dtype=bool)
     grid[:, :, 1:] = True
     structure = Structure(grid, name="block")
-    return structure, simulate([Robot(structure)], replace(STILL, duration=0.8), record_every=20, energy=True)
+    return structure, simulate([Robot(structure)], replace(STILL, duration=0.8), record_every=20)
 
 
 def test_dropped_block_comes_to_rest_on_the_floor_at_the_right_height(dropped_block):
@@ -80,12 +80,19 @@ def test_dropped_block_comes_to_rest_on_the_floor_at_the_right_height(dropped_bl
     np.testing.assert_allclose(final[:, :2], run.positions[0, 0, :, :2], atol=1e-6)  # no lateral drift
 
 
-def test_energy_never_grows_without_drive(dropped_block):
-    """Kinetic + gravitational + elastic + floor energy falls while the block drops, bounces and settles."""
-    _, run = dropped_block
+def test_energy_never_grows_without_drive():
+    """Kinetic + gravitational + elastic + floor + contact energy only falls while a lopsided body topples.
+
+    The three-quarter body falls over during the init (reference-spec section 11): large rotations, large-angle
+    bonds, friction and floor impacts. Its energy may rise by at most 1e-5 of itself between records (the
+    symplectic integrator's energy error), and the fall is dissipated.
+    """
+    physics = replace(STILL, duration=1.0)
+    run = simulate([Robot(damage("three_quarter_body"))], physics, record_every=10, energy=True, positions=False)
     energy = run.energy[0]
-    assert np.all(np.diff(energy) <= 1e-6 * energy[0])
-    assert energy[-1] < energy[0] - 0.9 * PRETRAIN.voxel_mass * PRETRAIN.gravity * 18 * L  # the 1 cm drop is spent
+    assert run.com[0, -1, 2] < run.com[0, 0, 2] - 0.5 * CM  # it did fall over
+    assert np.diff(energy).max() <= 1e-5 * energy[0]
+    assert energy[-1] < energy[0] - PRETRAIN.voxel_mass * PRETRAIN.gravity * 35 * 0.5 * CM
 
 
 def _rotated(state: BeamState, rotation: np.ndarray) -> BeamState:
