@@ -54,11 +54,12 @@ class DaskBackend:
       chunk_size: phenotypes per task; None spreads each batch evenly over the worker threads present (one
         phenotype per task while there are none).
       retries: extra attempts for a chunk whose evaluation raised.
+      timeout: seconds to wait for a whole batch before raising TimeoutError; None waits as long as it takes.
     """
 
-    def __init__(self, scheduler, chunk_size: int | None = None, retries: int = 3):
+    def __init__(self, scheduler, chunk_size: int | None = None, retries: int = 3, timeout: float | None = None):
         try:
-            from distributed import Client
+            from distributed import Client, wait
         except ImportError:
             raise ImportError("the dask backend needs Dask distributed: pip install mjshift[dask]") from None
         if chunk_size is not None and chunk_size < 1:
@@ -67,6 +68,8 @@ class DaskBackend:
         self.client = Client(scheduler) if self._own_client else scheduler
         self.chunk_size = chunk_size
         self.retries = retries
+        self.timeout = timeout
+        self._wait = wait
 
     def _chunk_size(self, n: int) -> int:
         if self.chunk_size is not None:
@@ -89,6 +92,11 @@ class DaskBackend:
         size = self._chunk_size(len(phenotypes))
         chunks = [phenotypes[i : i + size] for i in range(0, len(phenotypes), size)]
         futures = [self.client.submit(evaluate, chunk, pure=False, retries=self.retries) for chunk in chunks]
+        try:
+            self._wait(futures, timeout=self.timeout)
+        except TimeoutError:
+            self.client.cancel(futures)
+            raise
         results = self.client.gather(futures)
         return _checked(np.concatenate([_checked(r, len(c)) for r, c in zip(results, chunks)]), len(phenotypes))
 

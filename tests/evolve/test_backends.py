@@ -1,9 +1,7 @@
 """Evaluation backends: local and Dask give the same numbers, and Dask survives a worker killed mid-batch."""
 
+import importlib
 import os
-import signal
-import sys
-from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -22,10 +20,6 @@ from mjshift.evolve import (
 )
 
 distributed = pytest.importorskip("distributed")
-cloudpickle = pytest.importorskip("cloudpickle")
-
-# Worker processes cannot import this test module; ship its helpers by value instead.
-cloudpickle.register_pickle_by_value(sys.modules[__name__])
 
 AFPO = Afpo(AfpoConfig(population=6), Encoding("phase", grid_shape=(4, 4, 3)))
 
@@ -42,31 +36,12 @@ def phenotypes():
     return [c.phenotype for c in AFPO.ask(AFPO.init(), rng)] * 2
 
 
-@dataclass(frozen=True)
-class KillWorkerOnce:
-    """Evaluates travelling_wave, except that the first call anywhere (marked by a file) kills its own worker."""
-
-    marker: str
-
-    def __call__(self, phenotypes):
-        try:
-            os.close(os.open(self.marker, os.O_CREAT | os.O_EXCL))
-        except FileExistsError:
-            return travelling_wave(phenotypes)
-        os.kill(os.getpid(), signal.SIGKILL)
-
-
-@dataclass(frozen=True)
-class FailOnce:
-    """Evaluates travelling_wave, except that the first call anywhere raises."""
-
-    marker: str
-
-    def __call__(self, phenotypes):
-        if not Path(self.marker).exists():
-            Path(self.marker).touch()
-            raise RuntimeError("transient failure")
-        return travelling_wave(phenotypes)
+@pytest.fixture
+def helpers(monkeypatch):
+    """The misbehaving evaluation functions, importable by name here and on worker processes started later
+    (they are spawned with this process's sys.path)."""
+    monkeypatch.syspath_prepend(str(Path(__file__).parent))
+    return importlib.import_module("evolve_worker_helpers")
 
 
 def test_same_seed_same_run_on_every_backend(tmp_path, thread_cluster):
@@ -85,19 +60,21 @@ def test_dask_by_scheduler_address_in_chunks_keeps_the_order(thread_cluster, phe
         backend.close()
 
 
-def test_dask_retries_a_chunk_that_raised(tmp_path, thread_cluster, phenotypes):
+def test_dask_retries_a_chunk_that_raised(tmp_path, thread_cluster, phenotypes, helpers):
     with distributed.Client(thread_cluster) as client:
-        fitness = DaskBackend(client, chunk_size=3).evaluate(FailOnce(str(tmp_path / "failed")), phenotypes)
+        backend = DaskBackend(client, chunk_size=3, timeout=60)
+        fitness = backend.evaluate(helpers.FailOnce(str(tmp_path / "failed")), phenotypes)
     np.testing.assert_array_equal(fitness, travelling_wave(phenotypes))
 
 
-def test_dask_reschedules_the_chunks_of_a_worker_killed_mid_batch(tmp_path, phenotypes):
+def test_dask_reschedules_the_chunks_of_a_worker_killed_mid_batch(tmp_path, phenotypes, helpers):
     marker = tmp_path / "killed"
     with distributed.LocalCluster(
         n_workers=2, threads_per_worker=1, processes=True, dashboard_address=":0", silence_logs=50
     ) as cluster, distributed.Client(cluster) as client:
         pids = set(client.run(os.getpid).values())
-        fitness = DaskBackend(client, chunk_size=2).evaluate(KillWorkerOnce(str(marker)), phenotypes)
+        backend = DaskBackend(client, chunk_size=2, timeout=60)
+        fitness = backend.evaluate(helpers.KillWorkerOnce(str(marker)), phenotypes)
         assert marker.exists()  # a worker did die
         assert set(client.run(os.getpid).values()) != pids
     np.testing.assert_array_equal(fitness, travelling_wave(phenotypes))
@@ -114,3 +91,9 @@ def test_backend_errors_are_clear(thread_cluster, phenotypes):
             DaskBackend(client).evaluate(lambda batch: [0.0] * len(batch), phenotypes)
         with pytest.raises(ValueError, match="chunk_size"):
             DaskBackend(client, chunk_size=0)
+
+
+def test_dask_gives_up_on_a_batch_after_its_timeout(thread_cluster, phenotypes, helpers):
+    with distributed.Client(thread_cluster) as client:
+        with pytest.raises(TimeoutError):
+            DaskBackend(client, timeout=0.2).evaluate(helpers.Sleep(1.0), phenotypes)
