@@ -7,11 +7,11 @@ import pytest
 
 from mjshift.fitness import WORST_FITNESS
 from mjshift.physics import PRETRAIN
+from mjshift.reference import DEFAULT_PATH, load_reference
 from mjshift.robot import Robot
 from mjshift.simulate import beam_quat as quat
 from mjshift.simulate.beam import BeamConstants, BeamState, _Batch, _bond_loads, evaluate, simulate
 from mjshift.simulate.beam_lattice import NEARBY_HOPS, _hops, lattice
-from mjshift.simulate.beam_reference import MOVING, VOXELYZE_REFERENCE
 from mjshift.structure import QUADRUPED, Structure, damage
 from mjshift.units import CM
 
@@ -155,8 +155,8 @@ def test_contact_pushes_apart_voxels_far_apart_in_the_lattice():
 
 def test_travelling_wave_moves_the_legless_slab_along_minus_x():
     """A short run of one reference gait: Voxelyze's slab covers 8 cm in 4 s, along -x."""
-    case = next(c for c in VOXELYZE_REFERENCE if c.body == "all_legs" and c.phase == "x/6" and c.dt_frac == 0.9)
-    (outcome,) = evaluate([case.robot()], replace(case.physics(), duration=1.4))
+    slab = damage("all_legs")
+    (outcome,) = evaluate([Robot(slab, phase=slab.coords[:, 0] / 6.0)], replace(PRETRAIN, duration=1.4))
     dx = (outcome.com_end[0] - outcome.com_start[0]) / CM
     assert not outcome.diverged
     assert -2.5 < dx < -1.5
@@ -186,24 +186,30 @@ def test_diverged_robot_gets_the_worst_fitness():
     assert "strain" in outcome.reason
 
 
+MOVING = 1.0
+"""cm: reference cases that move further than this are walking gaits; the others barely move."""
+REFERENCE = load_reference() if DEFAULT_PATH.exists() else []
+
+
 @pytest.fixture(scope="module")
 def voxelyze_runs():
     """Beam-model outcomes of every reference case (full 4.4 s runs, batched per physics)."""
     groups = {}
-    for index, case in enumerate(VOXELYZE_REFERENCE):
-        groups.setdefault(case.physics(), []).append(index)
+    for index, case in enumerate(REFERENCE):
+        groups.setdefault(case.physics, []).append(index)
     outcomes = {}
     for physics, indices in groups.items():
-        for index, outcome in zip(indices, evaluate([VOXELYZE_REFERENCE[i].robot() for i in indices], physics)):
+        for index, outcome in zip(indices, evaluate([REFERENCE[i].robot for i in indices], physics)):
             outcomes[index] = outcome
     return outcomes
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("index", range(len(VOXELYZE_REFERENCE)), ids=[c.label for c in VOXELYZE_REFERENCE])
+@pytest.mark.skipif(not REFERENCE, reason="shared/voxelyze-reference.json is not beside this checkout")
+@pytest.mark.parametrize("index", range(len(REFERENCE)), ids=[c.name for c in REFERENCE])
 def test_agrees_with_the_original_voxelyze(voxelyze_runs, index):
     """Within 15 % of the original binary for the walking gaits; within 0.02 cm for the ones that barely move."""
-    case, outcome = VOXELYZE_REFERENCE[index], voxelyze_runs[index]
+    case, outcome = REFERENCE[index], voxelyze_runs[index]
     assert not outcome.diverged
     if case.displacement > MOVING:
         assert outcome.displacement == pytest.approx(case.displacement, rel=0.15)
