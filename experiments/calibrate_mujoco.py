@@ -1,0 +1,100 @@
+"""Calibrates the MuJoCo lattice against the reference beam model (Voxelyze's algorithm).
+
+Two test sets, as in the tracker's calibration issue:
+  controllers: the quadruped driven by N random phase CPPNs, pretraining physics (DtFrac 0.9);
+  shapes:      the legless body (all_legs) with N random rest-size CPPNs and the travelling wave phi = x/6,
+               shape-recovery physics (DtFrac 0.3, MinTempFact 0.25).
+The beam model's displacements are computed once and cached (--cache); then every MuJoCo setting given on the
+command line is evaluated on both sets, and the Spearman rank correlation and median MuJoCo/beam ratio printed.
+Targets: Spearman >= 0.8 and median ratio in [0.8, 1.25] on both.
+
+  python experiments/calibrate_mujoco.py                                  # the current defaults
+  python experiments/calibrate_mujoco.py --grid diagonal_stiffness=0.5,1,2 friction=0.5,1
+"""
+
+import argparse
+from dataclasses import fields, replace
+import itertools
+import json
+from pathlib import Path
+import time
+
+import numpy as np
+
+from mjshift.crosscheck import crosscheck, random_controllers, random_shapes
+from mjshift.physics import PRETRAIN, SHAPE_RECOVERY, MujocoLattice, Physics
+from mjshift.simulate import beam
+from mjshift.simulate.outcome import Outcome
+from mjshift.structure import QUADRUPED, damage
+
+RESULTS = Path(__file__).resolve().parent / "results"
+
+
+def test_sets(n: int, seed: int) -> dict[str, tuple[list, Physics]]:
+    rng = np.random.default_rng(seed)
+    legless = damage("all_legs")
+    return {
+        "controllers": (random_controllers(QUADRUPED, n, rng), PRETRAIN),
+        "shapes": (random_shapes(legless, n, rng, phase=legless.coords[:, 0] / 6), SHAPE_RECOVERY),
+    }
+
+
+def beam_reference(sets, cache: Path) -> dict[str, list[Outcome]]:
+    """The beam model's outcomes per set, from the cache when its robots match, else simulated and cached."""
+    stored = json.loads(cache.read_text()) if cache.exists() else {}
+    result = {}
+    for name, (robots, physics) in sets.items():
+        keys = [r.key for r in robots]
+        entry = stored.get(name)
+        if entry is None or entry["keys"] != keys or entry["physics"] != repr(physics):
+            start = time.perf_counter()
+            outcomes = beam.evaluate(robots, physics)
+            print(f"beam model, {name}: {len(robots)} robots in {time.perf_counter() - start:.0f} s", flush=True)
+            entry = {"keys": keys, "physics": repr(physics),
+                     "outcomes": [[o.displacement, list(o.com_start), list(o.com_end), o.diverged, o.reason]
+                                  for o in outcomes]}
+            stored[name] = entry
+            cache.parent.mkdir(parents=True, exist_ok=True)
+            cache.write_text(json.dumps(stored))
+        result[name] = [Outcome(d, tuple(s), tuple(e), dv, why) for d, s, e, dv, why in entry["outcomes"]]
+    return result
+
+
+def parse_grid(items: list[str]) -> list[dict]:
+    """["a=1,2", "b=x"] -> [{a: 1, b: x}, {a: 2, b: x}], typed by MujocoLattice's fields."""
+    types = {f.name: type(getattr(MujocoLattice(), f.name)) for f in fields(MujocoLattice)}
+    axes = []
+    for item in items:
+        name, _, values = item.partition("=")
+        if name not in types:
+            raise SystemExit(f"unknown MujocoLattice field {name!r}; one of {', '.join(types)}")
+        cast = (lambda v: v.lower() in ("1", "true")) if types[name] is bool else types[name]
+        axes.append([(name, cast(v)) for v in values.split(",")])
+    return [dict(combo) for combo in itertools.product(*axes)] if axes else [{}]
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--robots", type=int, default=30)
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--grid", nargs="*", default=[], help="MujocoLattice field=value,value,... to try")
+    parser.add_argument("--cache", type=Path, default=RESULTS / "calibration_beam_reference.json")
+    parser.add_argument("--sets", nargs="+", default=["controllers", "shapes"])
+    args = parser.parse_args()
+
+    sets = {k: v for k, v in test_sets(args.robots, args.seed).items() if k in args.sets}
+    reference = beam_reference(sets, args.cache)
+    print(f"{'setting':50s} " + " ".join(f"{name + ' rho':>16} {'ratio':>6}" for name in sets) + f" {'wall':>5}")
+    for setting in parse_grid(args.grid):
+        start = time.perf_counter()
+        cells = []
+        for name, (robots, physics) in sets.items():
+            tuned = replace(physics, mujoco=replace(physics.mujoco, **setting))
+            check = crosscheck(robots, tuned, beam_outcomes=reference[name])
+            cells.append(f"{check.spearman:16.3f} {check.median_ratio:6.2f}")
+        label = ", ".join(f"{k}={v}" for k, v in setting.items()) or "defaults"
+        print(f"{label:50s} " + " ".join(cells) + f" {time.perf_counter() - start:5.0f}", flush=True)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,118 @@
+"""Cross-check: the same robots in the MuJoCo engine and in the reference beam model (Voxelyze's algorithm).
+
+Over a set of robots it reports each displacement in both engines, their ratio (MuJoCo / beam), the median
+ratio and the Spearman rank correlation: the question evolution cares about is whether MuJoCo ranks robots as
+the original simulator would.
+"""
+
+from __future__ import annotations
+
+import csv
+from dataclasses import dataclass
+import math
+from pathlib import Path
+from typing import Sequence
+
+import numpy as np
+from scipy import stats
+
+from mjshift.evolve.genome import Encoding, random_genome
+from mjshift.physics import Physics
+from mjshift.robot import Robot
+from mjshift.simulate import beam, mujoco
+from mjshift.simulate.outcome import Outcome
+from mjshift.structure import Structure
+
+
+@dataclass(frozen=True)
+class CrossCheckRow:
+    """One robot in both engines."""
+
+    label: str
+    mujoco: Outcome
+    beam: Outcome
+
+    @property
+    def ratio(self) -> float:
+        """MuJoCo / beam displacement; nan if either diverged or the beam displacement is 0."""
+        if self.mujoco.diverged or self.beam.diverged or self.beam.displacement == 0:
+            return math.nan
+        return self.mujoco.displacement / self.beam.displacement
+
+
+@dataclass(frozen=True)
+class CrossCheck:
+    """A set of robots in both engines, with the agreement statistics over those that diverged in neither."""
+
+    rows: tuple[CrossCheckRow, ...]
+
+    @property
+    def valid(self) -> list[CrossCheckRow]:
+        return [r for r in self.rows if not (r.mujoco.diverged or r.beam.diverged)]
+
+    @property
+    def spearman(self) -> float:
+        """Spearman rank correlation of the two engines' displacements (nan for fewer than 3 robots)."""
+        valid = self.valid
+        if len(valid) < 3:
+            return math.nan
+        return float(stats.spearmanr([r.mujoco.displacement for r in valid],
+                                     [r.beam.displacement for r in valid]).statistic)
+
+    @property
+    def median_ratio(self) -> float:
+        ratios = [r.ratio for r in self.valid if not math.isnan(r.ratio)]
+        return float(np.median(ratios)) if ratios else math.nan
+
+    def summary(self) -> str:
+        diverged = len(self.rows) - len(self.valid)
+        return (f"{len(self.rows)} robots ({diverged} diverged in either engine): Spearman {self.spearman:.3f}, "
+                f"median MuJoCo/beam ratio {self.median_ratio:.3f}")
+
+
+def crosscheck(robots: Sequence[Robot], physics: Physics, labels: Sequence[str] | None = None,
+               nthread: int = 0, beam_outcomes: Sequence[Outcome] | None = None) -> CrossCheck:
+    """Simulates robots in both engines with the same physics.
+
+    Args:
+      robots: the robots (any structures).
+      physics: one configuration for both (MuJoCo uses physics.mujoco, the beam model physics.beam).
+      labels: a name per robot (default: robot.label or its index).
+      nthread: MuJoCo threads (0: all CPUs).
+      beam_outcomes: the beam model's outcomes if already known (it is the slow engine), else simulated.
+    """
+    labels = list(labels) if labels is not None else [r.label or str(i) for i, r in enumerate(robots)]
+    if len(labels) != len(robots):
+        raise ValueError(f"got {len(labels)} labels for {len(robots)} robots")
+    reference = list(beam_outcomes) if beam_outcomes is not None else beam.evaluate(robots, physics)
+    if len(reference) != len(robots):
+        raise ValueError(f"got {len(reference)} beam outcomes for {len(robots)} robots")
+    ours = mujoco.evaluate(robots, physics, nthread=nthread)
+    return CrossCheck(tuple(CrossCheckRow(l, m, b) for l, m, b in zip(labels, ours, reference)))
+
+
+def random_controllers(structure: Structure, n: int, rng: np.random.Generator) -> list[Robot]:
+    """n robots of 1 cm voxels driven by fresh random phase CPPNs (as evolution's generation 0 draws them)."""
+    encoding = Encoding(evolve="phase", grid_shape=structure.shape)
+    return [Robot.from_grids(structure, phase_grid=random_genome(encoding, rng)[1].phase, label=f"controller {i}")
+            for i in range(n)]
+
+
+def random_shapes(structure: Structure, n: int, rng: np.random.Generator, phase: np.ndarray) -> list[Robot]:
+    """n robots with one controller, (n_voxels,) cycles, and fresh random rest-size CPPNs (0.25-2 cm)."""
+    encoding = Encoding(evolve="rest_size", grid_shape=structure.shape)
+    return [Robot(structure, structure.from_grid(random_genome(encoding, rng)[1].rest_size), phase,
+                  label=f"shape {i}") for i in range(n)]
+
+
+def write_csv(check: CrossCheck, path: str | Path) -> Path:
+    """One row per robot: label, both displacements (cm), ratio, divergence flags."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    with path.open("w", newline="") as f:
+        writer = csv.writer(f)
+        writer.writerow(["label", "mujoco_cm", "beam_cm", "ratio", "mujoco_diverged", "beam_diverged"])
+        for r in check.rows:
+            writer.writerow([r.label, f"{r.mujoco.displacement:.6g}", f"{r.beam.displacement:.6g}", f"{r.ratio:.6g}",
+                             int(r.mujoco.diverged), int(r.beam.diverged)])
+    return path
