@@ -92,6 +92,27 @@ def cmd_render(args) -> int:
     return 0
 
 
+def cmd_crosscheck(args) -> int:
+    from mjshift.crosscheck import crosscheck, random_controllers, random_shapes, write_csv
+
+    structure = _structure(args.structure)
+    rng = np.random.default_rng(args.seed)
+    if args.vary == "phase":
+        robots = random_controllers(structure, args.robots, rng)
+    else:
+        robots = random_shapes(structure, args.robots, rng, PHASE_PATTERNS[args.phase](structure.coords, rng))
+    start = time.perf_counter()
+    check = crosscheck(robots, PRESETS[args.physics], nthread=args.nthread)
+    print(f"{'robot':>14} {'MuJoCo (cm)':>12} {'beam (cm)':>10} {'ratio':>7}")
+    for row in check.rows:
+        print(f"{row.label:>14} {row.mujoco.fitness:12.4g} {row.beam.fitness:10.4g} {row.ratio:7.3f}")
+    print(f"{structure.name}, random {args.vary}, physics {args.physics}: {check.summary()} "
+          f"({time.perf_counter() - start:.0f} s)")
+    if args.csv:
+        print(f"written {write_csv(check, args.csv)}")
+    return 0
+
+
 def cmd_export_mjcf(args) -> int:
     from mjshift.mjcf import write_paper_models
 
@@ -131,6 +152,18 @@ def parser() -> argparse.ArgumentParser:
     render.add_argument("--shape", default="box", choices=["box", "sphere"])
     render.add_argument("--color-by", default="phase", choices=["phase", "rest_size"])
     render.set_defaults(func=cmd_render)
+
+    check = sub.add_parser("crosscheck", help="the same random robots in MuJoCo and the reference beam model")
+    check.add_argument("--structure", default="quadruped", choices=["quadruped", *DAMAGES])
+    check.add_argument("--vary", default="phase", choices=["phase", "shape"],
+                       help="random phase CPPNs, or random rest-size CPPNs with the --phase controller")
+    check.add_argument("--phase", default="x-wave", choices=list(PHASE_PATTERNS), help="controller for --vary shape")
+    check.add_argument("--robots", type=int, default=10)
+    check.add_argument("--physics", default="pretrain", choices=list(PRESETS))
+    check.add_argument("--seed", type=int, default=0)
+    check.add_argument("--nthread", type=int, default=0)
+    check.add_argument("--csv", help="also write the table to this CSV file")
+    check.set_defaults(func=cmd_crosscheck)
 
     export = sub.add_parser("export-mjcf", help="write the quadruped and the nine damaged bodies as MJCF")
     export.add_argument("--out", default="models", help="output folder")

@@ -1,3 +1,4 @@
+from dataclasses import replace
 import filecmp
 from pathlib import Path
 
@@ -27,3 +28,15 @@ def test_simulate_prints_the_displacement(capsys):
 def test_bad_arguments_are_refused_with_a_message(capsys):
     assert main(["simulate", "--rest-size", "5"]) == 2
     assert "rest_size must lie in" in capsys.readouterr().err
+
+
+def test_crosscheck_prints_a_table_and_writes_csv(tmp_path, capsys, monkeypatch):
+    import mjshift.cli as cli
+
+    monkeypatch.setitem(cli.PRESETS, "short", replace(PRETRAIN, duration=0.6))
+    code = main(["crosscheck", "--structure", "three_quarter_body", "--robots", "3", "--physics", "short",
+                 "--csv", str(tmp_path / "c.csv")])
+    assert code == 0
+    out = capsys.readouterr().out
+    assert "Spearman" in out and "controller 2" in out
+    assert (tmp_path / "c.csv").read_text().count("\n") == 4
