@@ -1,0 +1,81 @@
+"""Cross-check before export: does the design also move in the reference beam model (the Voxelyze algorithm)?
+
+A shape evolved in MuJoCo may exploit something the lattice gets wrong. Before a design is sent to hardware or to
+Voxelyze it is re-simulated in :mod:`mjshift.simulate.beam`, and the transfer ratio
+
+    beam displacement / MuJoCo displacement
+
+is compared with a threshold: below it (or if either engine diverged) export is refused unless forced.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+import math
+
+from mjshift.crosscheck import crosscheck
+from mjshift.physics import Physics
+from mjshift.robot import Robot
+from mjshift.simulate.outcome import Outcome
+
+DEFAULT_THRESHOLD = 0.5
+"""Refuse export when the beam model gives less than half the MuJoCo displacement."""
+
+
+class TransferRefused(RuntimeError):
+    """The design failed the pre-export cross-check and export was not forced."""
+
+
+@dataclass(frozen=True)
+class TransferCheck:
+    """One robot in both engines, and the verdict.
+
+    Attributes:
+      mujoco: the MuJoCo outcome (displacement in cm).
+      beam: the reference beam model's outcome.
+      threshold: the smallest acceptable beam / MuJoCo ratio.
+    """
+
+    mujoco: Outcome
+    beam: Outcome
+    threshold: float = DEFAULT_THRESHOLD
+
+    @property
+    def ratio(self) -> float:
+        """beam / MuJoCo displacement; nan if either diverged or neither moved, inf if only the beam model moved."""
+        if self.mujoco.diverged or self.beam.diverged:
+            return math.nan
+        if self.mujoco.displacement == 0:
+            return math.inf if self.beam.displacement > 0 else math.nan
+        return self.beam.displacement / self.mujoco.displacement
+
+    @property
+    def passed(self) -> bool:
+        return not math.isnan(self.ratio) and self.ratio >= self.threshold
+
+    def summary(self) -> str:
+        def shown(outcome: Outcome) -> str:
+            return f"diverged ({outcome.reason})" if outcome.diverged else f"{outcome.displacement:.3f} cm"
+        verdict = "passes" if self.passed else "FAILS"
+        return (f"transfer ratio beam/MuJoCo {self.ratio:.3f} (MuJoCo {shown(self.mujoco)}, beam {shown(self.beam)}): "
+                f"{verdict} the threshold {self.threshold:g}")
+
+
+def transfer_check(robot: Robot, physics: Physics, threshold: float = DEFAULT_THRESHOLD,
+                   nthread: int = 0) -> TransferCheck:
+    """Simulates the robot in both engines with the same physics (the beam model costs ~5 s per 4.4 s quadruped).
+
+    Raises:
+      ValueError: if threshold is negative or not finite.
+    """
+    if not (math.isfinite(threshold) and threshold >= 0):
+        raise ValueError(f"threshold must be a finite number >= 0, got {threshold}")
+    (row,) = crosscheck([robot], physics, nthread=nthread).rows
+    return TransferCheck(mujoco=row.mujoco, beam=row.beam, threshold=threshold)
+
+
+def require_transfer(check: TransferCheck, force: bool = False) -> None:
+    """Raises TransferRefused if the check failed, unless force is set."""
+    if not check.passed and not force:
+        raise TransferRefused(f"export refused: {check.summary()}; the design does not transfer to the reference "
+                              "beam model. Pass force to export it anyway.")
