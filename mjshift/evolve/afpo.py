@@ -18,7 +18,7 @@ from types import MappingProxyType
 
 import numpy as np
 
-from mjshift.evolve.genome import Encoding, Genome, Phenotype, mutate_genome, random_genome
+from mjshift.evolve.genome import Encoding, Genome, Phenotype, check_start, mutate_genome, random_genome
 from mjshift.fitness import WORST_FITNESS
 
 WORST_PENALTY = 100
@@ -198,17 +198,32 @@ def select(ranked: tuple[Individual, ...], size: int, fill: str, champion_id: in
 
 @dataclass(frozen=True)
 class Afpo:
-    """AFPO's static settings; the state goes in and out of ``ask``/``tell``, and randomness is an argument."""
+    """AFPO's static settings; the state goes in and out of ``ask``/``tell``, and randomness is an argument.
+
+    Attributes:
+      config: population, immigrants, fill rule, mutation attempts.
+      encoding: the genome -> phenotype map.
+      start: networks that every new random individual (generation 0 and each immigrant) starts from instead of
+        random ones, for the fields it has; e.g. a pretrained phase CPPN when shape and control evolve together.
+        None: every evolved field starts random.
+
+    Raises:
+      GenomeError: if ``start`` has a network for a field the encoding does not evolve, or one that gives nan.
+    """
 
     config: AfpoConfig = AfpoConfig()
     encoding: Encoding = Encoding()
+    start: Genome | None = None
+
+    def __post_init__(self):
+        check_start(self.start, self.encoding)
 
     def init(self) -> AfpoState:
         """The state before generation 0."""
         return AfpoState()
 
     def _random(self, id_: int, variation: str, rng) -> Individual:
-        genome, phenotype = random_genome(self.encoding, rng)
+        genome, phenotype = random_genome(self.encoding, rng, self.start)
         return Individual(id_, genome, phenotype, age=0, parent_id=-1, variation=variation)
 
     def ask(self, state: AfpoState, rng: np.random.Generator) -> tuple[Individual, ...]:

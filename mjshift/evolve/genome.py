@@ -4,7 +4,8 @@ A run evolves the controller ("phase"), the shape ("rest_size"), or both. Whatev
 and is not part of the genome: the campaign layer combines a phenotype with the frozen parts into a Robot.
 
 Maps (reference-spec sections 4 and 6), with s the CPPN output in (-1, 1) at a cell:
-  phase:      phi = s cycles;
+  phase:      phi = s cycles, the whole grid then turned by ``Encoding.phase_quarter_turns`` quarter-turns about z
+              (0 by default; a pretrained controller turned to face another way, reference-spec section 2);
   rest_size:  b = clip(max(min_rest_size, (1 + s) * 1 cm), max = MAX_REST_SIZE) m, i.e. 0.25 cm to 2 cm.
 """
 
@@ -19,7 +20,7 @@ import numpy as np
 from mjshift.evolve.cppn import Network
 from mjshift.evolve.mutation import OPERATORS, mutate, random_network
 from mjshift.robot import MAX_REST_SIZE, MIN_REST_SIZE
-from mjshift.structure import GRID_SHAPE
+from mjshift.structure import GRID_SHAPE, rotate_quarter_turns
 from mjshift.units import CM
 
 FIELDS = ("phase", "rest_size")
@@ -41,11 +42,14 @@ class Encoding:
       evolve: "phase", "rest_size" or "both" (see EVOLVE).
       grid_shape: (nx, ny, nz) cells the CPPNs are evaluated on.
       min_rest_size: lower clamp of the rest size, m (the original's MinTempFact * 1 cm = 0.25 cm).
+      phase_quarter_turns: the phase field is the phase CPPN's output turned by this many quarter-turns about z
+        (``rotate_quarter_turns``), stored modulo 4; a nonzero turn needs a square grid (nx == ny).
     """
 
     evolve: str = "phase"
     grid_shape: tuple[int, int, int] = GRID_SHAPE
     min_rest_size: float = MIN_REST_SIZE
+    phase_quarter_turns: int = 0
 
     def __post_init__(self):
         if self.evolve not in EVOLVE:
@@ -55,6 +59,9 @@ class Encoding:
         if not 0 < self.min_rest_size <= MAX_REST_SIZE:
             raise ValueError(f"min_rest_size must lie in (0, {MAX_REST_SIZE}] m, got {self.min_rest_size}")
         object.__setattr__(self, "grid_shape", tuple(int(n) for n in self.grid_shape))
+        object.__setattr__(self, "phase_quarter_turns", int(self.phase_quarter_turns) % 4)
+        if self.phase_quarter_turns and self.grid_shape[0] != self.grid_shape[1]:
+            raise ValueError(f"phase_quarter_turns needs a square grid (nx == ny), got grid_shape {self.grid_shape}")
 
     @property
     def fields(self) -> tuple[str, ...]:
@@ -137,6 +144,8 @@ def _outputs(genome: Genome, encoding: Encoding) -> dict[str, np.ndarray]:
 
 def _phenotype(outputs: dict[str, np.ndarray], encoding: Encoding) -> Phenotype:
     grids = dict(outputs)
+    if "phase" in grids and encoding.phase_quarter_turns:
+        grids["phase"] = rotate_quarter_turns(grids["phase"], encoding.phase_quarter_turns)
     if "rest_size" in grids:
         grids["rest_size"] = rest_size_from_output(grids["rest_size"], encoding.min_rest_size)
     return Phenotype(**grids)
@@ -155,10 +164,35 @@ def express(genome: Genome, encoding: Encoding) -> Phenotype:
     return _phenotype(outputs, encoding)
 
 
-def random_genome(encoding: Encoding, rng: np.random.Generator) -> tuple[Genome, Phenotype]:
-    """A genome with a fresh random CPPN per evolved field (redrawn while its output has a nan), and its phenotype."""
+def check_start(start: Genome | None, encoding: Encoding) -> None:
+    """Checks that start networks (see ``random_genome``) belong to evolved fields and give no nan.
+
+    Raises:
+      GenomeError: if ``start`` has a network for a field the encoding does not evolve, or one that gives nan.
+    """
+    if start is None:
+        return
+    for name in start.fields:
+        if name not in encoding.fields:
+            raise GenomeError(f"start has a {name} network, but the encoding evolves only {encoding.fields}")
+        if np.isnan(getattr(start, name).field(encoding.grid_shape)).any():
+            raise GenomeError(f"the start {name} network gives nan on the grid")
+
+
+def random_genome(
+    encoding: Encoding, rng: np.random.Generator, start: Genome | None = None
+) -> tuple[Genome, Phenotype]:
+    """A genome with a fresh random CPPN per evolved field (redrawn while its output has a nan), and its phenotype.
+
+    Args:
+      start: networks to use as they are instead of random ones, for the fields it has (see ``check_start``);
+        None draws every field at random. The random draws of the other fields do not depend on ``start``.
+    """
     networks = {}
     for name in encoding.fields:
+        if start is not None and getattr(start, name) is not None:
+            networks[name] = getattr(start, name)
+            continue
         network = random_network(rng)
         while np.isnan(network.field(encoding.grid_shape)).any():
             network = random_network(rng)

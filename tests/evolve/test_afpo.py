@@ -175,3 +175,26 @@ def test_over_a_run_the_champion_is_the_best_ever_and_always_survives(fill):
         state = afpo.tell(state, candidates, fitness, rng)
         assert state.champion.fitness == best
         assert state.champion in state.population and len(state.population) == 6
+
+
+def test_random_individuals_start_from_the_start_networks(rng):
+    from mjshift.evolve import Genome
+    from mjshift.evolve.mutation import random_network
+
+    start = Genome(phase=random_network(np.random.default_rng(8)))
+    afpo = Afpo(AfpoConfig(population=4), Encoding("both"), start=start)
+    state = afpo.init()
+    first = afpo.ask(state, rng)
+    assert all(c.genome.phase == start.phase for c in first)
+    assert len({c.genome.rest_size for c in first}) == 4
+    state = afpo.tell(state, first, np.arange(4.0), rng)
+    immigrant = afpo.ask(state, rng)[-1]
+    assert immigrant.variation == "immigrant" and immigrant.genome.phase == start.phase
+
+
+def test_a_start_network_for_a_field_that_is_not_evolved_is_refused():
+    from mjshift.evolve import Genome, GenomeError
+    from mjshift.evolve.mutation import minimal_network
+
+    with pytest.raises(GenomeError, match="start has a rest_size network, but the encoding evolves only"):
+        Afpo(AfpoConfig(), Encoding("phase"), start=Genome(rest_size=minimal_network()))

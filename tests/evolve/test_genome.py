@@ -150,3 +150,38 @@ def test_both_mutates_one_network_per_child_chosen_at_random(rng):
         assert np.array_equal(getattr(phenotype, other), getattr(parent_phenotype, other))
         fields.append(field)
     assert 10 < fields.count("phase") < 30
+
+
+@pytest.mark.parametrize("turns", [1, 2, 3, -1, 5])
+def test_a_quarter_turned_phase_is_the_output_rotated_about_z(turns):
+    grid = (6, 6, 5)
+    phenotype = express(Genome(phase=WAVE), Encoding("phase", phase_quarter_turns=turns))
+    expected = np.rot90(WAVE.field(grid), k=turns, axes=(0, 1))
+    np.testing.assert_array_equal(phenotype.phase, expected)
+    old = WAVE.field(grid)
+    if turns % 4 == 1:  # new[x, y, z] = old[y, 5 - x, z] (reference-spec section 2)
+        assert phenotype.phase[1, 4, 2] == old[4, 4, 2] and phenotype.phase[0, 2, 3] == old[2, 5, 3]
+    assert Encoding("phase", phase_quarter_turns=turns).phase_quarter_turns == turns % 4
+
+
+def test_quarter_turns_leave_the_rest_size_field_and_need_a_square_grid():
+    genome = Genome(phase=WAVE, rest_size=WAVE)
+    turned = express(genome, Encoding("both", phase_quarter_turns=1))
+    plain = express(genome, Encoding("both"))
+    np.testing.assert_array_equal(turned.rest_size, plain.rest_size)
+    assert turned != plain
+    assert Encoding("both", phase_quarter_turns=4) == Encoding("both")
+    with pytest.raises(ValueError, match="square grid"):
+        Encoding("phase", grid_shape=(4, 3, 2), phase_quarter_turns=1)
+
+
+def test_a_start_network_is_used_as_it_is_and_the_other_field_drawn_at_random():
+    encoding = Encoding("both", phase_quarter_turns=2)
+    start = Genome(phase=WAVE)
+    genome, phenotype = random_genome(encoding, np.random.default_rng(4), start)
+    assert genome.phase == WAVE
+    np.testing.assert_array_equal(phenotype.phase, np.rot90(WAVE.field((6, 6, 5)), 2, axes=(0, 1)))
+    other, _ = random_genome(encoding, np.random.default_rng(5), start)
+    assert other.phase == WAVE and other.rest_size != genome.rest_size
+    # the random draws of the free field do not depend on the start network
+    assert genome.rest_size == random_genome(Encoding("rest_size"), np.random.default_rng(4))[0].rest_size
