@@ -388,7 +388,7 @@ def parse_vxa(text: str, base: Physics = PRETRAIN, name: str = "vxa") -> VxaDesi
         raise VxaError(f'<Structure Compression="{compression}">: only ASCII_READABLE data can be read')
     shape = tuple(_count(structure_element, tag) for tag in ("X_Voxels", "Y_Voxels", "Z_Voxels"))
     materials = _read_materials(structure_element, shape)
-    used = sorted(set(np.unique(materials)) - {0})
+    used = sorted(int(m) for m in np.unique(materials) if m != 0)
     if len(used) > 1:
         raise VxaError(f"<Data> uses materials {used}; mjshift models robots of one material")
     palette = {m.get("ID"): m for m in _element(vxc, "Palette").findall("Material")}

@@ -1,0 +1,132 @@
+"""The export pipeline behind ``mjshift export``: cross-check, group onto air lines, compute pressures, write files.
+
+:func:`export_design` is the library call; :func:`add_export_arguments` and :func:`cli_export` are the command line
+(argparse arguments in, printed report out).
+"""
+
+from __future__ import annotations
+
+import argparse
+from dataclasses import dataclass, replace
+from pathlib import Path
+import sys
+
+from mjshift.export.inlets import GroupingCost, InletGrouping, PUNCTURED_SIZES, cluster_inlets, grouping_costs
+from mjshift.export.inlets import largest_on_one_inlet
+from mjshift.export.pressure import MEMBRANES, PURPLE, Membrane, PressurePlan, plan_pressures, write_csv, write_json
+from mjshift.export.transfer import DEFAULT_THRESHOLD, TransferCheck, TransferRefused, require_transfer
+from mjshift.export.transfer import transfer_check
+from mjshift.export.vxa import read_vxa, write_vxa
+from mjshift.physics import Physics
+from mjshift.robot import Robot
+
+
+@dataclass(frozen=True)
+class ExportReport:
+    """Everything export_design computed and wrote.
+
+    Attributes:
+      check: the pre-export cross-check (beam model vs MuJoCo).
+      plan: pressures of the design as simulated, one air line per inflated voxel.
+      grouping: the design simplified to few air lines (None when n_inlets is 0).
+      grouped_plan: pressures of the grouped design (None without grouping).
+      cost: MuJoCo displacement of the design and of the grouped design (None without grouping).
+      files: the files written, in order.
+    """
+
+    check: TransferCheck
+    plan: PressurePlan
+    grouping: InletGrouping | None
+    grouped_plan: PressurePlan | None
+    cost: GroupingCost | None
+    files: tuple[Path, ...]
+
+    def summary(self) -> str:
+        lines = [self.check.summary(), "design: " + self.plan.summary()]
+        if self.grouping is not None:
+            lines += ["grouped: " + self.grouping.summary(), "grouped: " + self.grouped_plan.summary(),
+                      "cost of grouping: " + self.cost.summary()]
+        return "\n".join(lines + [f"written {path}" for path in self.files])
+
+
+def export_design(robot: Robot, physics: Physics, out_dir: str | Path, membrane: Membrane = PURPLE,
+                  n_inlets: int = 1, inlet_count: int | None = None, punctured: str = "nominal",
+                  threshold: float = DEFAULT_THRESHOLD, force: bool = False, nthread: int = 0) -> ExportReport:
+    """Cross-checks a design, then writes its pressures and .vxa files, and those of its grouped version.
+
+    Files in out_dir: design.vxa, design_pressures.csv / .json and, with grouping, grouped.vxa,
+    grouped_pressures.csv / .json.
+
+    Args:
+      robot: the design.
+      physics: the physics it was evolved with (both engines and the .vxa files use it).
+      out_dir: folder for the files (created).
+      membrane: the physical voxel wall (pressure.MEMBRANES).
+      n_inlets: air lines for the grouped version by k-means of rest sizes (inlets.cluster_inlets); 0: no grouping.
+      inlet_count: if given, group instead by the paper's rule: this many largest voxels on one inlet.
+      punctured: rest size of punctured voxels in the grouped version, one of inlets.PUNCTURED_SIZES.
+      threshold: the smallest beam / MuJoCo displacement ratio that may be exported.
+      force: export even if the cross-check fails (the report still says it failed).
+      nthread: MuJoCo threads (0: all CPUs).
+
+    Raises:
+      TransferRefused: if the cross-check fails and force is not set; nothing is written then.
+      ValueError: for a bad grouping request (see inlets).
+    """
+    if n_inlets < 0:
+        raise ValueError(f"n_inlets must be >= 0 (0: no grouping), got {n_inlets}")
+    check = transfer_check(robot, physics, threshold=threshold, nthread=nthread)
+    require_transfer(check, force=force)
+    out = Path(out_dir)
+    plan = plan_pressures(robot, membrane, voxel_size=physics.voxel_size)
+    files = [write_vxa(robot, physics, out / "design.vxa"), write_csv(plan, out / "design_pressures.csv"),
+             write_json(plan, out / "design_pressures.json")]
+    grouping = grouped_plan = cost = None
+    if inlet_count is not None:
+        grouping = largest_on_one_inlet(robot, inlet_count, voxel_size=physics.voxel_size, punctured=punctured)
+    elif n_inlets > 0:
+        grouping = cluster_inlets(robot, n_inlets, voxel_size=physics.voxel_size, punctured=punctured)
+    if grouping is not None:
+        (cost,) = grouping_costs([grouping], physics, nthread=nthread)
+        grouped_plan = plan_pressures(grouping.robot, membrane, inlet=grouping.inlet, voxel_size=physics.voxel_size)
+        files += [write_vxa(grouping.robot, physics, out / "grouped.vxa"),
+                  write_csv(grouped_plan, out / "grouped_pressures.csv"),
+                  write_json(grouped_plan, out / "grouped_pressures.json")]
+    return ExportReport(check, plan, grouping, grouped_plan, cost, tuple(files))
+
+
+def add_export_arguments(parser: argparse.ArgumentParser) -> None:
+    """The arguments of ``mjshift export``."""
+    parser.add_argument("vxa", help="the design: a .vxa file (robot and physics), e.g. written by write_vxa")
+    parser.add_argument("--out", required=True, help="folder for the exported files")
+    parser.add_argument("--membrane", default="purple", choices=list(MEMBRANES),
+                        help="physical voxel wall: the paper's blue (one layer) or purple (two layers) robot")
+    parser.add_argument("--max-pressure", type=float, help="maximum operating pressure, kPa (default: 20)")
+    parser.add_argument("--inlets", type=int, default=1, help="air lines of the grouped version (0: no grouping)")
+    parser.add_argument("--inlet-count", type=int,
+                        help="instead: put this many largest voxels on one inlet (the paper used 44)")
+    parser.add_argument("--punctured", default="nominal", choices=list(PUNCTURED_SIZES),
+                        help="rest size of punctured voxels: nominal 1 cm, or keep sizes below 1 cm")
+    parser.add_argument("--threshold", type=float, default=DEFAULT_THRESHOLD,
+                        help="refuse export below this beam/MuJoCo displacement ratio")
+    parser.add_argument("--force", action="store_true", help="export even if the cross-check fails")
+    parser.add_argument("--duration", type=float, help="simulated time, s (default: the file's StopConditionValue)")
+    parser.add_argument("--nthread", type=int, default=0, help="MuJoCo threads (0: all CPUs)")
+
+
+def cli_export(args: argparse.Namespace) -> int:
+    """Runs export_design on the robot in args.vxa; prints the report. Returns 0, or 2 if export was refused."""
+    design = read_vxa(args.vxa)
+    physics = design.physics if args.duration is None else replace(design.physics, duration=args.duration)
+    membrane = MEMBRANES[args.membrane]
+    if args.max_pressure is not None:
+        membrane = replace(membrane, max_pressure=args.max_pressure * 1e3)
+    try:
+        report = export_design(design.robot, physics, args.out, membrane=membrane, n_inlets=args.inlets,
+                               inlet_count=args.inlet_count, punctured=args.punctured, threshold=args.threshold,
+                               force=args.force, nthread=args.nthread)
+    except TransferRefused as refusal:
+        print(refusal, file=sys.stderr)
+        return 2
+    print(report.summary())
+    return 0
