@@ -1,0 +1,144 @@
+"""The paper's plots: recovery curves per damage scenario and the size-effect control, as PNG and SVG.
+
+Curves are means over runs with a shaded 99 % bootstrap CI at every generation; at each generation only the runs
+that have logged it count (a partial campaign's curves thin out where runs stopped). Matplotlib runs headless
+(Agg backend).
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402  (after choosing the backend)
+
+from mjshift.report.load import Campaign, RunCurve, stack_runs  # noqa: E402
+from mjshift.report.stats import CONFIDENCE, N_RESAMPLES, mean_ci, mean_ci_columns  # noqa: E402
+from mjshift.report.tables import SIZE_GROUPS  # noqa: E402
+
+FORMATS = ("png", "svg")
+COLORS = {"shape": "tab:red", "control": "tab:blue", "both": "tab:purple", "big": "tab:green",
+          "pretrain": "tab:gray"}
+"""Line colour per option; the treatment is red, the paper's controls blue, gray and green."""
+DPI = 150
+
+
+def save_figure(figure, stem: Path) -> list[Path]:
+    """Writes a figure as stem.png and stem.svg and closes it.
+
+    Returns:
+      The written paths.
+    """
+    stem = Path(stem)
+    stem.parent.mkdir(parents=True, exist_ok=True)
+    paths = []
+    for extension in FORMATS:
+        path = stem.with_suffix(f".{extension}")
+        figure.savefig(path, dpi=DPI, bbox_inches="tight")
+        paths.append(path)
+    plt.close(figure)
+    return paths
+
+
+def plot_band(axes, runs: list[RunCurve], column: str, color: str, label: str, n_resamples: int,
+              seed: int) -> bool:
+    """Draws the runs' mean curve and its shaded CI on axes.
+
+    Args:
+      axes: matplotlib axes.
+      runs: the runs of one cell.
+      column: "relative" or "best_fitness" (cm).
+      color, label: line colour and legend label (the label gets the number of runs appended).
+      n_resamples, seed: bootstrap settings.
+
+    Returns:
+      False (and draws nothing) when there are no runs.
+    """
+    if not runs:
+        return False
+    generation, values = stack_runs(runs, column)
+    curve = mean_ci_columns(values, CONFIDENCE, n_resamples, seed)
+    axes.plot(generation, curve.mean, color=color, linewidth=1.5, label=f"{label} (n = {len(runs)})")
+    axes.fill_between(generation, curve.low, curve.high, color=color, alpha=0.25, linewidth=0)
+    return True
+
+
+def recovery_figure(campaign: Campaign, stem: Path, n_resamples: int = N_RESAMPLES, seed: int = 0) -> list[Path]:
+    """The paper's recovery figure: relative displacement over postdamage generations, one panel per scenario.
+
+    Args:
+      campaign: the campaign as read.
+      stem: output path without extension (written as .png and .svg).
+      n_resamples, seed: bootstrap settings.
+
+    Returns:
+      The written paths.
+    """
+    scenarios = campaign.design.scenarios or ("(no scenarios)",)
+    ncols = min(3, len(scenarios))
+    nrows = math.ceil(len(scenarios) / ncols)
+    figure, grid = plt.subplots(nrows, ncols, figsize=(3.6 * ncols, 2.8 * nrows), sharex=True, sharey=True,
+                                squeeze=False)
+    for axes in grid.ravel()[len(scenarios):]:
+        axes.set_visible(False)
+    for axes, scenario in zip(grid.ravel(), scenarios):
+        drawn = [plot_band(axes, campaign.cell("recovery", scenario, option), "relative",
+                           COLORS.get(option, "black"), option, n_resamples, seed)
+                 for option in campaign.design.options]
+        axes.axhline(1.0, color="black", linestyle=":", linewidth=0.8)
+        axes.set_title(scenario.replace("_", " "), fontsize=10)
+        if any(drawn):
+            axes.legend(fontsize=7, loc="lower right")
+        else:
+            axes.text(0.5, 0.5, "no runs yet", transform=axes.transAxes, ha="center", va="center", color="gray")
+    for axes in grid[-1]:
+        axes.set_xlabel("generation since damage")
+    for axes in grid[:, 0]:
+        axes.set_ylabel("relative displacement")
+    figure.suptitle(f"Mean relative displacement with {CONFIDENCE:.0%} CIs ({campaign.design.preset})")
+    figure.tight_layout()
+    return save_figure(figure, stem)
+
+
+def size_effect_figure(campaign: Campaign, stem: Path, n_resamples: int = N_RESAMPLES, seed: int = 0) -> list[Path]:
+    """The paper's size-effect figure: the enlarged quadruped's controller optimisation against shape optimisation
+    after the all-legs cut, over generations, in relative displacement (left) and in cm (right).
+
+    The original quadruped's final displacement (pretrain champions) is drawn as a horizontal mean line with its CI.
+
+    Args:
+      campaign: the campaign as read.
+      stem: output path without extension.
+      n_resamples, seed: bootstrap settings.
+
+    Returns:
+      The written paths.
+    """
+    figure, (relative_axes, cm_axes) = plt.subplots(1, 2, figsize=(9, 3.4))
+    original, big, shape = SIZE_GROUPS
+    drawn = False
+    for axes, column in ((relative_axes, "relative"), (cm_axes, "best_fitness")):
+        for label, experiment, scenario, option in (big, shape):
+            runs = campaign.cell(experiment, scenario, option)
+            drawn |= plot_band(axes, runs, column, COLORS[option], label, n_resamples, seed)
+        axes.set_xlabel("generation")
+    relative_axes.axhline(1.0, color=COLORS["pretrain"], linestyle=":", linewidth=1, label=original[0])
+    pretrain = campaign.cell(*original[1:])
+    if pretrain:
+        level = mean_ci([run.final_fitness for run in pretrain], CONFIDENCE, n_resamples, seed)
+        cm_axes.axhline(level.mean, color=COLORS["pretrain"], linestyle=":", linewidth=1,
+                        label=f"{original[0]}, final (n = {level.n})")
+        if not math.isnan(level.low):
+            cm_axes.axhspan(level.low, level.high, color=COLORS["pretrain"], alpha=0.15, linewidth=0)
+    relative_axes.set_ylabel("relative displacement")
+    cm_axes.set_ylabel("displacement (cm)")
+    for axes in (relative_axes, cm_axes):
+        axes.legend(fontsize=7, loc="lower right")
+    if not drawn:
+        relative_axes.text(0.5, 0.5, "no runs yet", transform=relative_axes.transAxes, ha="center", color="gray")
+    figure.suptitle(f"Size effect: mean with {CONFIDENCE:.0%} CIs ({campaign.design.preset})")
+    figure.tight_layout()
+    return save_figure(figure, stem)

@@ -1,0 +1,121 @@
+"""``mjshift report RUN_DIR``: every table and figure of a campaign, and a report.md that ties them together.
+
+Works on a finished, partial or smoke campaign: what is missing is listed first, everything else is computed from
+the runs present, and empty cells read "n/a".
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+from mjshift.report.completeness import missing_lines
+from mjshift.report.figures import recovery_figure, size_effect_figure
+from mjshift.report.load import load_campaign
+from mjshift.report.shapes import best_shapes_figures
+from mjshift.report.stats import ALPHA, CONFIDENCE, N_RESAMPLES
+from mjshift.report.tables import (recovery_markdown, recovery_records, recovery_rows, size_effect_markdown,
+                                   size_effect_records, size_effect_rows, write_csv)
+
+
+@dataclass(frozen=True)
+class Report:
+    """What report_main wrote.
+
+    Attributes:
+      out_dir: the report directory.
+      files: every file written, report.md first.
+      missing: one line per missing or unfinished part of the campaign (empty when it is complete).
+    """
+
+    out_dir: Path
+    files: tuple[Path, ...]
+    missing: tuple[str, ...]
+
+    def summary(self) -> str:
+        """A few lines for the terminal: where the report is and what is missing."""
+        lines = [f"wrote {len(self.files)} files to {self.out_dir} (start with {self.files[0].name})"]
+        if self.missing:
+            lines.append(f"campaign incomplete, {len(self.missing)} items missing (see report.md), e.g.:")
+            lines += [f"  {line}" for line in self.missing[:10]]
+        else:
+            lines.append("campaign complete")
+        return "\n".join(lines)
+
+
+def report_main(campaign_dir: Path, out_dir: Path | None = None, n_resamples: int = N_RESAMPLES, seed: int = 0,
+                alpha: float = ALPHA) -> Report:
+    """Writes the campaign's report.
+
+    Files in out_dir: report.md; results.csv and results.md (recovery per scenario: n per option, mean final
+    relative displacement with 99 % CI, U of shape vs control, Bonferroni-corrected p, effect sizes, winner at
+    alpha); size_effect.csv and size_effect.md; recovery.png/.svg; size_effect.png/.svg; best_shapes.png/.svg and
+    shapes/<scenario>.png/.svg.
+
+    Args:
+      campaign_dir: the campaign directory (campaign.json, curves.csv, champions).
+      out_dir: where to write; default campaign_dir / "report". Created if needed; files are overwritten.
+      n_resamples: bootstrap resamples per CI.
+      seed: bootstrap seed; the same campaign and seed give the same numbers.
+      alpha: significance level for the corrected p-values.
+
+    Returns:
+      Report (files written and what is missing).
+
+    Raises:
+      FileNotFoundError: if campaign_dir has no campaign.json.
+    """
+    campaign = load_campaign(campaign_dir)
+    out_dir = Path(out_dir) if out_dir is not None else Path(campaign_dir) / "report"
+    out_dir.mkdir(parents=True, exist_ok=True)
+    missing = missing_lines(campaign)
+    rows = recovery_rows(campaign, alpha, n_resamples, seed)
+    groups, comparisons = size_effect_rows(campaign, alpha, n_resamples, seed)
+    results_md, size_md = recovery_markdown(rows, alpha), size_effect_markdown(groups, comparisons, alpha)
+    files = [write_csv(recovery_records(rows), out_dir / "results.csv"),
+             _write(out_dir / "results.md", results_md),
+             write_csv(size_effect_records(groups, comparisons), out_dir / "size_effect.csv"),
+             _write(out_dir / "size_effect.md", size_md)]
+    files += recovery_figure(campaign, out_dir / "recovery", n_resamples, seed)
+    files += size_effect_figure(campaign, out_dir / "size_effect", n_resamples, seed)
+    shape_files, no_picture = best_shapes_figures(campaign, out_dir)
+    files += shape_files
+    missing += no_picture
+    design = campaign.design
+    text = "\n".join([
+        f"# Campaign report: {design.preset}",
+        "",
+        f"Campaign `{Path(campaign_dir)}`, code version {design.code_version}; {len(campaign.runs)} runs in "
+        f"curves.csv. Statistic per run: relative displacement (best displacement / the paired predamage "
+        f"champion's) at its last logged generation. CIs: {CONFIDENCE:.0%} percentile bootstrap of the mean "
+        f"({n_resamples} resamples, seed {seed}). Tests: two-sided Mann-Whitney U, Bonferroni-corrected, "
+        f"alpha = {alpha:g}.",
+        "",
+        "## What is missing",
+        "",
+        *([f"- {line}" for line in missing] or ["Nothing: every expected run reached its last generation."]),
+        "",
+        "## Recovery per damage scenario (shape vs control)",
+        "",
+        results_md,
+        "![recovery curves](recovery.png)",
+        "",
+        "## Size effect: enlarged quadruped vs shape recovery after the all-legs cut",
+        "",
+        size_md,
+        "![size effect](size_effect.png)",
+        "",
+        "## Best shape per scenario",
+        "",
+        "Cubes at their cells, edges at their resting sizes, coloured by resting size (a schematic, not a pose).",
+        "",
+        "![best shapes](best_shapes.png)" if shape_files else "No shape runs with champions yet.",
+        "",
+    ])
+    report_path = _write(out_dir / "report.md", text)
+    return Report(out_dir, (report_path, *files), tuple(missing))
+
+
+def _write(path: Path, text: str) -> Path:
+    path.write_text(text)
+    return path
