@@ -136,7 +136,8 @@ def size_effect_figure(campaign: Campaign, stem: Path, n_resamples: int = N_RESA
     relative_axes.set_ylabel("relative displacement")
     cm_axes.set_ylabel("displacement (cm)")
     for axes in (relative_axes, cm_axes):
-        axes.legend(fontsize=7, loc="lower right")
+        if axes.get_legend_handles_labels()[0]:
+            axes.legend(fontsize=7, loc="lower right")
     if not drawn:
         relative_axes.text(0.5, 0.5, "no runs yet", transform=relative_axes.transAxes, ha="center", color="gray")
     figure.suptitle(f"Size effect: mean with {CONFIDENCE:.0%} CIs ({campaign.design.preset})")

@@ -1,0 +1,142 @@
+"""The report on synthetic campaigns with a known answer: tables, figures, partial and smoke-sized campaigns."""
+
+import csv
+import json
+from math import comb
+
+import numpy as np
+import pytest
+
+from mjshift.report import example_finals, report_main, write_synthetic_campaign
+from mjshift.report.load import load_campaign
+from mjshift.report.tables import recovery_records, recovery_rows
+from mjshift.structure import DAMAGES
+
+GENERATIONS = {"pretrain": 6, "recovery": 5, "size_effect": 6}
+N = 8
+RESAMPLES = 200
+FIGURES = ["recovery", "size_effect", "best_shapes"] + [f"shapes/{scenario}" for scenario in DAMAGES]
+
+
+def _read_csv(path):
+    with open(path, newline="") as file:
+        return list(csv.DictReader(file))
+
+
+@pytest.fixture(scope="module")
+def full_report(tmp_path_factory):
+    """The paper's answer: shape beats control in every scenario but two_adjacent_legs (equal there); the enlarged
+    quadruped moves as far as the original (40-47 cm), and shape after the all-legs cut (1.5-1.57 of that, 60-74 cm)
+    beats both."""
+    finals = example_finals(N)
+    finals[("all_legs", "shape")] = list(1.5 + 0.01 * np.arange(N))
+    path = write_synthetic_campaign(tmp_path_factory.mktemp("full"), finals, n_controllers=N, n_pretrain=N,
+                                    generations=GENERATIONS, big_finals=[1.0] * N)
+    return report_main(path, n_resamples=RESAMPLES)
+
+
+def test_results_table_has_the_known_winners_u_and_corrected_p(full_report):
+    rows = {row["scenario"]: row for row in _read_csv(full_report.out_dir / "results.csv")}
+    assert list(rows) == list(DAMAGES)
+    for scenario, row in rows.items():
+        assert (row["n_shape"], row["n_control"]) == (str(N), str(N))
+        if scenario == "two_adjacent_legs":
+            assert float(row["u_shape"]) == N * N / 2
+            assert float(row["p_bonferroni"]) == 1.0
+            assert row["winner"] == "neither"
+        else:
+            assert float(row["u_shape"]) == N * N
+            assert float(row["p_bonferroni"]) == pytest.approx(9 * 2 / comb(2 * N, N), rel=1e-5)
+            assert float(row["rank_biserial"]) == 1.0
+            assert row["winner"] == "shape"
+        shape_low = {"two_adjacent_legs": 0.7, "all_legs": 1.5}.get(scenario, 0.9)
+        assert float(row["mean_shape"]) == pytest.approx(shape_low + 0.01 * (N - 1) / 2, abs=1e-6)
+        control_low = 0.7 if scenario == "two_adjacent_legs" else 0.5
+        assert float(row["hodges_lehmann_shift"]) == pytest.approx(shape_low - control_low, abs=1e-6)
+        assert float(row["ci_low_shape"]) <= float(row["mean_shape"]) <= float(row["ci_high_shape"])
+    markdown = (full_report.out_dir / "results.md").read_text()
+    assert markdown.count("| shape |") == 8 and markdown.count("| neither |") == 1
+    assert "Bonferroni x9" in markdown
+
+
+def test_size_effect_table(full_report):
+    rows = {row["label"]: row for row in _read_csv(full_report.out_dir / "size_effect.csv")}
+    original, big = rows["original quadruped (control)"], rows["enlarged quadruped (control)"]
+    assert float(original["mean_cm"]) == float(big["mean_cm"]) == pytest.approx(40 + (N - 1) / 2)
+    assert rows["enlarged quadruped (control) vs original quadruped (control)"]["winner"] == "neither"
+    for other in ("enlarged", "original"):
+        test = rows[f"all_legs cut (shape) vs {other} quadruped (control)"]
+        assert float(test["u"]) == N * N and test["winner"] == "all_legs cut (shape)"
+        assert float(test["p_bonferroni"]) == pytest.approx(3 * 2 / comb(2 * N, N), rel=1e-5)
+
+
+def test_every_figure_is_written_as_png_and_svg(full_report):
+    for stem in FIGURES:
+        png = full_report.out_dir / f"{stem}.png"
+        svg = full_report.out_dir / f"{stem}.svg"
+        assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and png.stat().st_size > 5000, stem
+        assert b"<svg" in svg.read_bytes()[:1000] and svg.stat().st_size > 5000, stem
+        assert png in full_report.files and svg in full_report.files
+    text = (full_report.out_dir / "report.md").read_text()
+    assert "Nothing: every expected run reached its last generation." in text
+    assert full_report.missing == () and "campaign complete" in full_report.summary()
+
+
+def test_same_seed_same_numbers(full_report):
+    campaign = load_campaign(full_report.out_dir.parent)
+    first = recovery_records(recovery_rows(campaign, n_resamples=RESAMPLES, seed=3))
+    assert first == recovery_records(recovery_rows(campaign, n_resamples=RESAMPLES, seed=3))
+
+
+def test_partial_campaign_reports_what_is_missing(tmp_path):
+    """Control runs of half_leg absent, one shape run of one_leg stopped early, no size-effect runs."""
+    finals = example_finals(4)
+    finals[("half_leg", "control")] = []
+    stop_at = {("recovery", "one_leg", "shape", 3): 1}
+    path = write_synthetic_campaign(tmp_path / "partial", finals, n_controllers=4, n_pretrain=4,
+                                    generations=GENERATIONS, big_finals=[], stop_at=stop_at)
+    report = report_main(path, tmp_path / "out", n_resamples=RESAMPLES)
+    assert "recovery/half_leg/control: 0 of 4 runs present (missing 0-3)" in report.missing
+    assert "recovery/one_leg/shape: run 3 at generation 1 of 5" in report.missing
+    assert "size_effect/intact/big: 0 of 4 runs present (missing 0-3)" in report.missing
+    rows = {row["scenario"]: row for row in _read_csv(tmp_path / "out" / "results.csv")}
+    half_leg = rows["half_leg"]
+    assert (half_leg["n_control"], half_leg["mean_control"], half_leg["u_shape"], half_leg["winner"]) == (
+        "0", "n/a", "n/a", "n/a")
+    assert rows["one_leg"]["n_shape"] == "4"
+    text = (tmp_path / "out" / "report.md").read_text()
+    assert "- recovery/half_leg/control: 0 of 4 runs present (missing 0-3)" in text
+    assert "| half_leg | 4 | 0 | " in text
+    for stem in ("recovery", "size_effect", "best_shapes"):
+        assert (tmp_path / "out" / f"{stem}.png").stat().st_size > 0
+
+
+def test_smoke_sized_campaign_with_one_run_per_cell(tmp_path):
+    """Two scenarios, one controller each, one generation: every CI is n/a, nothing crashes."""
+    finals = {("all_legs", "shape"): [0.8], ("all_legs", "control"): [0.4],
+              ("one_leg", "shape"): [0.6], ("one_leg", "control"): [0.6]}
+    path = write_synthetic_campaign(tmp_path / "smoke", finals, n_controllers=1, n_pretrain=1, preset="smoke",
+                                    generations={"pretrain": 1, "recovery": 1, "size_effect": 1}, big_finals=[1.0])
+    report = report_main(path, n_resamples=RESAMPLES)
+    assert report.missing == ()
+    rows = {row["scenario"]: row for row in _read_csv(report.out_dir / "results.csv")}
+    assert list(rows) == ["all_legs", "one_leg"]
+    assert rows["all_legs"]["ci_low_shape"] == "n/a" and rows["all_legs"]["winner"] == "neither"
+    assert float(rows["all_legs"]["p_bonferroni"]) == 1.0  # p = 1 with one run each, times 2 scenarios, capped
+    assert "Bonferroni x2" in (report.out_dir / "results.md").read_text()
+    assert (report.out_dir / "shapes" / "one_leg.svg").stat().st_size > 0
+
+
+def test_campaign_before_any_run(tmp_path):
+    path = tmp_path / "fresh"
+    path.mkdir()
+    design = {"scenarios": ["all_legs"], "options": ["shape", "control"], "n_pretrain": 2, "n_controllers": 2,
+              "generations": {"pretrain": 3, "recovery": 3, "size_effect": 3}}
+    (path / "campaign.json").write_text(json.dumps({"preset": "smoke", "config": {}, "code_version": "0",
+                                                    "design": design}))
+    report = report_main(path, n_resamples=RESAMPLES)
+    assert "no curves.csv yet: no run has logged a generation" in report.missing
+    assert "recovery/all_legs/shape: no runs, no picture" in report.missing
+    assert "| all_legs | 0 | 0 | n/a | n/a | n/a | n/a | n/a | n/a |" in (report.out_dir / "results.md").read_text()
+    assert (report.out_dir / "recovery.png").stat().st_size > 0
+    assert not (report.out_dir / "best_shapes.png").exists()
