@@ -11,11 +11,11 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 import sys
 
-from mjshift.export.inlets import GroupingCost, InletGrouping, PUNCTURED_SIZES, cluster_inlets, grouping_costs
-from mjshift.export.inlets import largest_on_one_inlet
+from mjshift.export.inlets import (PUNCTURED_SIZES, GroupingCost, InletGrouping, cluster_inlets, grouping_costs,
+                                   largest_on_one_inlet)
 from mjshift.export.pressure import MEMBRANES, PURPLE, Membrane, PressurePlan, plan_pressures, write_csv, write_json
-from mjshift.export.transfer import DEFAULT_THRESHOLD, TransferCheck, TransferRefused, require_transfer
-from mjshift.export.transfer import transfer_check
+from mjshift.export.transfer import (DEFAULT_THRESHOLD, TransferCheck, TransferRefused, require_transfer,
+                                     transfer_check)
 from mjshift.export.vxa import read_vxa, write_vxa
 from mjshift.physics import Physics
 from mjshift.robot import Robot
