@@ -158,16 +158,13 @@ def _grouped(robot: Robot, groups: np.ndarray, voxel_size: float, punctured: str
         raise ValueError(f"punctured must be one of {PUNCTURED_SIZES}, got {punctured!r}")
     rest = robot.rest_size
     grouped = np.full(len(rest), voxel_size) if punctured == "nominal" else np.minimum(rest, voxel_size)
-    present = [k for k in range(1, int(groups.max(initial=0)) + 1) if np.any(groups == k)]
-    inlet = np.zeros(len(rest), dtype=int)
     sizes = []
-    for number, k in enumerate(present, start=1):  # renumber 1..n without gaps
+    for k in range(1, int(groups.max(initial=0)) + 1):  # lines emptied by puncturing are the last (smallest) ones
         members = groups == k
-        inlet[members] = number
         sizes.append(float(np.mean(rest[members])))
         grouped[members] = sizes[-1]
     label = f"{robot.label} ({len(sizes)} inlet{'s' if len(sizes) != 1 else ''})".strip()
-    return InletGrouping(robot, Robot(robot.structure, grouped, robot.phase, label=label), inlet, tuple(sizes),
+    return InletGrouping(robot, Robot(robot.structure, grouped, robot.phase, label=label), groups, tuple(sizes),
                          punctured)
 
 

@@ -144,11 +144,18 @@ def test_minimum_size_clamp_on_import():
     assert rest[0] == pytest.approx(0.25 * CM) and rest[1] == pytest.approx(0.5 * CM)
 
 
-def test_missing_optional_fields_mean_nominal_size_and_zero_phase(shape_text):
+@pytest.mark.parametrize("growth", ["<GrowthAmplitude>0</GrowthAmplitude>", ""])
+def test_missing_optional_fields_mean_nominal_size_and_zero_phase(shape_text, growth):
+    """No PhaseOffset: phase 0. GrowthAmplitude 0 or absent (Voxelyze's default 0): InitialVoxelSize is ignored."""
     text = re.sub(r"<PhaseOffset>.*?</PhaseOffset>", "", shape_text, flags=re.S)
-    text = text.replace("<GrowthAmplitude>1</GrowthAmplitude>", "<GrowthAmplitude>0</GrowthAmplitude>")
+    text = text.replace("<GrowthAmplitude>1</GrowthAmplitude>", growth)
     robot = parse_vxa(text).robot
     assert np.all(robot.phase == 0) and np.all(robot.rest_size == CM)
+
+
+def test_gravity_off():
+    text = vxa_text(Robot(QUADRUPED), PRETRAIN).replace("<GravEnabled>1<", "<GravEnabled>0<")
+    assert parse_vxa(text).physics == replace(PRETRAIN, gravity=0.0)
 
 
 def test_write_and_read_file(shape_robot, tmp_path):
@@ -182,6 +189,10 @@ def _replace_tag(text, tag, content):
     (lambda t: t.replace("ASCII_READABLE", "ZLIB"), r'Compression="ZLIB"'),
     (lambda t: t.replace("<Layer><![CDATA[000000", "<Layer><![CDATA[300000", 1), r"materials \[3, 9\]"),
     (lambda t: t.replace("<Z_Voxels>5.0<", "<Z_Voxels>4.5<"), r"<Z_Voxels> must be a positive whole number"),
+    (lambda t: t.replace('Material ID="9"', 'Material ID="19"'), r"material 9, which the <Palette> does not define"),
+    (lambda t: t.replace("<Lattice_Dim>0.01<", "<Lattice_Dim>0<"), r"<Lattice_Dim> must be positive"),
+    (lambda t: t.replace("<VaryTempEnabled>1<", "<VaryTempEnabled>0<"), r"<VaryTempEnabled> is 0"),
+    (lambda t: _replace_tag(t, "TempPeriod", "inf"), r"<TempPeriod> .* must be finite"),
     (lambda t: t.replace("</VXA>", ""), r"not well-formed XML"),
     (lambda t: t.replace("<VXA Version", "<VXB Version").replace("</VXA>", "</VXB>"), r"root element must be <VXA>"),
 ])
