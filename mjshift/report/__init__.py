@@ -3,8 +3,18 @@
 from mjshift.report.completeness import CellStatus, completeness, missing_lines
 from mjshift.report.load import Campaign, Champion, Design, RunCurve, load_campaign, read_champion
 from mjshift.report.report import Report, report_main
-from mjshift.report.stats import (Comparison, MeanCI, RankSum, bonferroni, compare, hodges_lehmann, mean_ci,
-                                  mean_ci_columns, rank_biserial, rank_sum)
+from mjshift.report.stats import (
+                                  Comparison,
+                                  MeanCI,
+                                  RankSum,
+                                  bonferroni,
+                                  compare,
+                                  hodges_lehmann,
+                                  mean_ci,
+                                  mean_ci_columns,
+                                  rank_biserial,
+                                  rank_sum,
+)
 from mjshift.report.synthetic import example_finals, write_synthetic_campaign
 
 __all__ = [

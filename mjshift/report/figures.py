@@ -1,8 +1,8 @@
 """The paper's plots: recovery curves per damage scenario and the size-effect control, as PNG and SVG.
 
 Curves are means over runs with a shaded 99 % bootstrap CI at every generation; at each generation only the runs
-that have logged it count (a partial campaign's curves thin out where runs stopped). Matplotlib runs headless
-(Agg backend).
+that have logged it count (a partial campaign's curves thin out where runs stopped). Figures are built with
+matplotlib's object API (no pyplot, no display, no global state) and saved by the Agg and SVG canvases.
 """
 
 from __future__ import annotations
@@ -10,14 +10,11 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
-import matplotlib
+from matplotlib.figure import Figure
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402  (after choosing the backend)
-
-from mjshift.report.load import Campaign, RunCurve, stack_runs  # noqa: E402
-from mjshift.report.stats import CONFIDENCE, N_RESAMPLES, mean_ci, mean_ci_columns  # noqa: E402
-from mjshift.report.tables import SIZE_GROUPS  # noqa: E402
+from mjshift.report.load import Campaign, RunCurve, stack_runs
+from mjshift.report.stats import CONFIDENCE, N_RESAMPLES, mean_ci, mean_ci_columns
+from mjshift.report.tables import SIZE_GROUPS
 
 FORMATS = ("png", "svg")
 COLORS = {"shape": "tab:red", "control": "tab:blue", "both": "tab:purple", "big": "tab:green",
@@ -26,8 +23,8 @@ COLORS = {"shape": "tab:red", "control": "tab:blue", "both": "tab:purple", "big"
 DPI = 150
 
 
-def save_figure(figure, stem: Path) -> list[Path]:
-    """Writes a figure as stem.png and stem.svg and closes it.
+def save_figure(figure: Figure, stem: Path) -> list[Path]:
+    """Writes a figure as stem.png (Agg) and stem.svg.
 
     Returns:
       The written paths.
@@ -39,7 +36,6 @@ def save_figure(figure, stem: Path) -> list[Path]:
         path = stem.with_suffix(f".{extension}")
         figure.savefig(path, dpi=DPI, bbox_inches="tight")
         paths.append(path)
-    plt.close(figure)
     return paths
 
 
@@ -80,8 +76,8 @@ def recovery_figure(campaign: Campaign, stem: Path, n_resamples: int = N_RESAMPL
     scenarios = campaign.design.scenarios or ("(no scenarios)",)
     ncols = min(3, len(scenarios))
     nrows = math.ceil(len(scenarios) / ncols)
-    figure, grid = plt.subplots(nrows, ncols, figsize=(3.6 * ncols, 2.8 * nrows), sharex=True, sharey=True,
-                                squeeze=False)
+    figure = Figure(figsize=(3.6 * ncols, 2.8 * nrows))
+    grid = figure.subplots(nrows, ncols, sharex=True, sharey=True, squeeze=False)
     for axes in grid.ravel()[len(scenarios):]:
         axes.set_visible(False)
     for axes, scenario in zip(grid.ravel(), scenarios):
@@ -117,7 +113,8 @@ def size_effect_figure(campaign: Campaign, stem: Path, n_resamples: int = N_RESA
     Returns:
       The written paths.
     """
-    figure, (relative_axes, cm_axes) = plt.subplots(1, 2, figsize=(9, 3.4))
+    figure = Figure(figsize=(9, 3.4))
+    relative_axes, cm_axes = figure.subplots(1, 2)
     original, big, shape = SIZE_GROUPS
     drawn = False
     for axes, column in ((relative_axes, "relative"), (cm_axes, "best_fitness")):

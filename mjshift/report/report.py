@@ -14,8 +14,15 @@ from mjshift.report.figures import recovery_figure, size_effect_figure
 from mjshift.report.load import load_campaign
 from mjshift.report.shapes import best_shapes_figures
 from mjshift.report.stats import ALPHA, CONFIDENCE, N_RESAMPLES
-from mjshift.report.tables import (recovery_markdown, recovery_records, recovery_rows, size_effect_markdown,
-                                   size_effect_records, size_effect_rows, write_csv)
+from mjshift.report.tables import (
+    recovery_markdown,
+    recovery_records,
+    recovery_rows,
+    size_effect_markdown,
+    size_effect_records,
+    size_effect_rows,
+    write_csv,
+)
 
 
 @dataclass(frozen=True)
@@ -81,15 +88,22 @@ def report_main(campaign_dir: Path, out_dir: Path | None = None, n_resamples: in
     shape_files, no_picture = best_shapes_figures(campaign, out_dir)
     files += shape_files
     missing += no_picture
+    text = _report_text(campaign, missing, results_md, size_md, bool(shape_files), n_resamples, seed, alpha)
+    report_path = _write(out_dir / "report.md", text)
+    return Report(out_dir, (report_path, *files), tuple(missing))
+
+
+def _report_text(campaign, missing: list[str], results_md: str, size_md: str, has_shapes: bool, n_resamples: int,
+                 seed: int, alpha: float) -> str:
     design = campaign.design
-    text = "\n".join([
+    return "\n".join([
         f"# Campaign report: {design.preset}",
         "",
-        f"Campaign `{Path(campaign_dir)}`, code version {design.code_version}; {len(campaign.runs)} runs in "
-        f"curves.csv. Statistic per run: relative displacement (best displacement / the paired predamage "
-        f"champion's) at its last logged generation. CIs: {CONFIDENCE:.0%} percentile bootstrap of the mean "
-        f"({n_resamples} resamples, seed {seed}). Tests: two-sided Mann-Whitney U, Bonferroni-corrected, "
-        f"alpha = {alpha:g}.",
+        (f"Campaign `{campaign.path}`, code version {design.code_version}; {len(campaign.runs)} runs in "
+         f"curves.csv. Statistic per run: relative displacement (best displacement / the paired predamage "
+         f"champion's) at its last logged generation. CIs: {CONFIDENCE:.0%} percentile bootstrap of the mean "
+         f"({n_resamples} resamples, seed {seed}). Tests: two-sided Mann-Whitney U, Bonferroni-corrected, "
+         f"alpha = {alpha:g}."),
         "",
         "## What is missing",
         "",
@@ -109,11 +123,9 @@ def report_main(campaign_dir: Path, out_dir: Path | None = None, n_resamples: in
         "",
         "Cubes at their cells, edges at their resting sizes, coloured by resting size (a schematic, not a pose).",
         "",
-        "![best shapes](best_shapes.png)" if shape_files else "No shape runs with champions yet.",
+        ("![best shapes](best_shapes.png)" if has_shapes else "No shape runs with champions yet."),
         "",
     ])
-    report_path = _write(out_dir / "report.md", text)
-    return Report(out_dir, (report_path, *files), tuple(missing))
 
 
 def _write(path: Path, text: str) -> Path:

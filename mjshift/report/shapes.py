@@ -2,7 +2,8 @@
 
 A schematic of the shape genes, not a simulated pose: cube centres stay on the 1 cm lattice, so voxels larger than
 1 cm overlap their neighbours and smaller ones leave gaps. Drawn as a 2-D orthographic projection (the three faces
-of each cube that face the viewer, far cubes first), which avoids the face-sorting artefacts of 3-D axes.
+of each cube that face the viewer, far cubes first), which avoids the face-sorting artefacts of 3-D axes, with
+matplotlib's object API (saved by the Agg and SVG canvases).
 """
 
 from __future__ import annotations
@@ -11,17 +12,16 @@ import math
 from pathlib import Path
 
 import matplotlib
+import numpy as np
+from matplotlib.cm import ScalarMappable
+from matplotlib.collections import PolyCollection
+from matplotlib.colors import Normalize
+from matplotlib.figure import Figure
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402  (after choosing the backend)
-import numpy as np  # noqa: E402
-from matplotlib.collections import PolyCollection  # noqa: E402
-from matplotlib.colors import Normalize  # noqa: E402
-
-from mjshift.report.figures import save_figure  # noqa: E402
-from mjshift.report.load import Champion, Campaign, RunCurve, champion_path, read_champion  # noqa: E402
-from mjshift.robot import MAX_REST_SIZE, MIN_REST_SIZE  # noqa: E402
-from mjshift.units import CM  # noqa: E402
+from mjshift.report.figures import save_figure
+from mjshift.report.load import Campaign, Champion, RunCurve, champion_path, read_champion
+from mjshift.robot import MAX_REST_SIZE, MIN_REST_SIZE
+from mjshift.units import CM
 
 COLOR_MAP = "viridis"
 SIZE_RANGE_CM = (MIN_REST_SIZE / CM, MAX_REST_SIZE / CM)
@@ -80,7 +80,7 @@ def draw_shape(axes, champion: Champion, title: str) -> None:
     """Draws a champion's voxels on 2-D axes, coloured by resting size on the fixed SIZE_RANGE_CM scale; every
     picture of the same grid has the same scale and frame."""
     polygons, sizes, shade = visible_faces(champion.occupied, champion.rest_size)
-    colors = plt.get_cmap(COLOR_MAP)(Normalize(*SIZE_RANGE_CM)(sizes))
+    colors = matplotlib.colormaps[COLOR_MAP](Normalize(*SIZE_RANGE_CM)(sizes))
     colors[:, :3] *= shade[:, None]
     axes.add_collection(PolyCollection(polygons, facecolors=colors, edgecolors=(0, 0, 0, 0.3), linewidths=0.3))
     _, right, up = view_basis()
@@ -93,7 +93,7 @@ def draw_shape(axes, champion: Champion, title: str) -> None:
 
 
 def _colorbar(figure, axes) -> None:
-    mappable = plt.cm.ScalarMappable(norm=Normalize(*SIZE_RANGE_CM), cmap=COLOR_MAP)
+    mappable = ScalarMappable(norm=Normalize(*SIZE_RANGE_CM), cmap=COLOR_MAP)
     figure.colorbar(mappable, ax=axes, shrink=0.6, label="rest size (cm)")
 
 
@@ -137,7 +137,7 @@ def best_shapes_figures(campaign: Campaign, out_dir: Path) -> tuple[list[Path], 
     if champions:
         ncols = min(3, len(champions))
         nrows = math.ceil(len(champions) / ncols)
-        figure = plt.figure(figsize=(3.6 * ncols, 3.2 * nrows))
+        figure = Figure(figsize=(3.6 * ncols, 3.2 * nrows))
         panels = [figure.add_subplot(nrows, ncols, i + 1) for i in range(len(champions))]
         for axes, (champion, title) in zip(panels, champions.values()):
             draw_shape(axes, champion, title)
@@ -145,7 +145,7 @@ def best_shapes_figures(campaign: Campaign, out_dir: Path) -> tuple[list[Path], 
         figure.suptitle(f"Best shape per damage scenario ({campaign.design.preset})")
         paths += save_figure(figure, out_dir / "best_shapes")
     for scenario, (champion, title) in champions.items():
-        figure = plt.figure(figsize=(4.5, 4))
+        figure = Figure(figsize=(4.5, 4))
         axes = figure.add_subplot()
         draw_shape(axes, champion, title)
         _colorbar(figure, axes)

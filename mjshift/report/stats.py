@@ -215,7 +215,7 @@ def compare(a, b, names: tuple[str, str], n_comparisons: int, alpha: float = ALP
     p_corrected = bonferroni(test.p, n_comparisons)
     if np.isnan(test.p):
         winner = "n/a"
-    elif p_corrected < alpha and test.u != test.n_a * test.n_b / 2:
+    elif p_corrected < alpha:  # significance implies U differs from its null mean n_a n_b / 2
         winner = names[0] if test.u > test.n_a * test.n_b / 2 else names[1]
     else:
         winner = "neither"

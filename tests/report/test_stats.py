@@ -5,8 +5,7 @@ from math import comb
 import numpy as np
 import pytest
 
-from mjshift.report.stats import (bonferroni, compare, hodges_lehmann, mean_ci, mean_ci_columns, rank_biserial,
-                                  rank_sum)
+from mjshift.report.stats import bonferroni, compare, hodges_lehmann, mean_ci, mean_ci_columns, rank_biserial, rank_sum
 
 
 def test_rank_sum_on_a_tiny_sample_by_hand():
