@@ -1,13 +1,16 @@
 """What a campaign has run so far against what its design asks for.
 
-Expected cells: pretrain (scenario "intact", option "pretrain") and size_effect ("intact", "big") with n_pretrain
-runs each, and recovery with n_controllers runs per scenario and option. A run is finished when its last logged
-generation reaches the design's generation count for its experiment (generations run 0..G).
+Expected cells: pretrain (scenario "intact", option "pretrain") with n_pretrain runs, recovery with n_controllers
+runs per scenario and option, and size_effect ("intact", "big") with size_effect_runs runs. Controllers and runs
+are numbered from 0. A run is finished when its last logged generation reaches the design's generation count for
+its experiment (generations run 0..G) and its relative value is known.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+
+import numpy as np
 
 from mjshift.report.load import INTACT, Campaign
 
@@ -22,6 +25,8 @@ class CellStatus:
       present: controller indices with at least one logged generation.
       target_generation: the design's last generation for this experiment, or None if it does not say.
       short: (controller, last logged generation) of present runs that have not reached target_generation.
+      unscored: controllers whose last relative value is NaN (their predamage reference is not known yet); they
+        are left out of the statistics on relative displacement.
     """
 
     experiment: str
@@ -31,6 +36,7 @@ class CellStatus:
     present: tuple[int, ...]
     target_generation: int | None
     short: tuple[tuple[int, int], ...]
+    unscored: tuple[int, ...]
 
     @property
     def name(self) -> str:
@@ -40,7 +46,7 @@ class CellStatus:
     def complete(self) -> bool:
         """True only if the expected count and generations are known and met."""
         return (self.expected is not None and self.target_generation is not None
-                and len(self.present) >= self.expected and not self.short)
+                and len(self.present) >= self.expected and not self.short and not self.unscored)
 
     def describe(self) -> list[str]:
         """Lines saying what is missing; empty when complete."""
@@ -55,6 +61,8 @@ class CellStatus:
             lines.append(f"{self.name}: target generation unknown")
         for controller, last in self.short:
             lines.append(f"{self.name}: run {controller} at generation {last} of {self.target_generation}")
+        if self.unscored:
+            lines.append(f"{self.name}: no relative value yet for runs {_ranges(list(self.unscored))}")
         return lines
 
 
@@ -64,7 +72,7 @@ def expected_cells(campaign: Campaign) -> list[tuple[str, str, str, int | None]]
     cells = [("pretrain", INTACT, "pretrain", design.n_pretrain)]
     cells += [("recovery", scenario, option, design.n_controllers)
               for scenario in design.scenarios for option in design.options]
-    cells.append(("size_effect", INTACT, "big", design.n_pretrain))
+    cells.append(("size_effect", INTACT, "big", design.size_effect_runs))
     return cells
 
 
@@ -76,8 +84,9 @@ def completeness(campaign: Campaign) -> list[CellStatus]:
         runs = campaign.cell(experiment, scenario, option)
         short = tuple((run.controller, run.last_generation) for run in runs
                       if target is not None and run.last_generation < target)
+        unscored = tuple(run.controller for run in runs if np.isnan(run.final_relative))
         statuses.append(CellStatus(experiment, scenario, option, expected,
-                                   tuple(run.controller for run in runs), target, short))
+                                   tuple(run.controller for run in runs), target, short, unscored))
     return statuses
 
 

@@ -11,6 +11,7 @@ import math
 from pathlib import Path
 
 from matplotlib.figure import Figure
+from matplotlib.ticker import MaxNLocator
 
 from mjshift.report.load import Campaign, RunCurve, stack_runs
 from mjshift.report.stats import CONFIDENCE, N_RESAMPLES, mean_ci, mean_ci_columns
@@ -87,11 +88,12 @@ def recovery_figure(campaign: Campaign, stem: Path, n_resamples: int = N_RESAMPL
         axes.axhline(1.0, color="black", linestyle=":", linewidth=0.8)
         axes.set_title(scenario.replace("_", " "), fontsize=10)
         if any(drawn):
-            axes.legend(fontsize=7, loc="lower right")
+            axes.legend(fontsize=7, loc="best")
         else:
             axes.text(0.5, 0.5, "no runs yet", transform=axes.transAxes, ha="center", va="center", color="gray")
     for axes in grid[-1]:
         axes.set_xlabel("generation since damage")
+        axes.xaxis.set_major_locator(MaxNLocator(integer=True))
     for axes in grid[:, 0]:
         axes.set_ylabel("relative displacement")
     figure.suptitle(f"Mean relative displacement with {CONFIDENCE:.0%} CIs ({campaign.design.preset})")
@@ -122,6 +124,7 @@ def size_effect_figure(campaign: Campaign, stem: Path, n_resamples: int = N_RESA
             runs = campaign.cell(experiment, scenario, option)
             drawn |= plot_band(axes, runs, column, COLORS[option], label, n_resamples, seed)
         axes.set_xlabel("generation")
+        axes.xaxis.set_major_locator(MaxNLocator(integer=True))
     relative_axes.axhline(1.0, color=COLORS["pretrain"], linestyle=":", linewidth=1, label=original[0])
     pretrain = campaign.cell(*original[1:])
     if pretrain:
@@ -134,7 +137,7 @@ def size_effect_figure(campaign: Campaign, stem: Path, n_resamples: int = N_RESA
     cm_axes.set_ylabel("displacement (cm)")
     for axes in (relative_axes, cm_axes):
         if axes.get_legend_handles_labels()[0]:
-            axes.legend(fontsize=7, loc="lower right")
+            axes.legend(fontsize=7, loc="best")
     if not drawn:
         relative_axes.text(0.5, 0.5, "no runs yet", transform=relative_axes.transAxes, ha="center", color="gray")
     figure.suptitle(f"Size effect: mean with {CONFIDENCE:.0%} CIs ({campaign.design.preset})")

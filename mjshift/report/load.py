@@ -40,8 +40,9 @@ class Design:
       code_version: the package version that ran it.
       scenarios: damage scenario names in the order to report them.
       options: recovery options, e.g. ("shape", "control").
-      n_pretrain: predamage (and enlarged-quadruped) runs expected, or None if the design does not say.
+      n_pretrain: predamage runs expected, or None if the design does not say.
       n_controllers: runs expected per scenario and option, or None if the design does not say.
+      size_effect_runs: enlarged-quadruped runs expected (the optional design key "size_effect_runs"), or None.
       generations: last generation per experiment ({"pretrain": G, ...}); an experiment absent here is unknown.
       problems: one line per key the design lacks (empty for a complete design).
     """
@@ -52,6 +53,7 @@ class Design:
     options: tuple[str, ...]
     n_pretrain: int | None
     n_controllers: int | None
+    size_effect_runs: int | None
     generations: dict[str, int]
     problems: tuple[str, ...]
 
@@ -64,7 +66,8 @@ class RunCurve:
       experiment, scenario, option, controller: the run's key, as in curves.csv.
       generation: (g,) int generations logged, increasing.
       best_fitness: (g,) best displacement so far, cm.
-      relative: (g,) best_fitness / the paired predamage champion's displacement, dimensionless.
+      relative: (g,) best_fitness / the predamage reference displacement (recovery: the paired champion's;
+        pretrain and size_effect: the mean champion's), dimensionless; NaN while that reference is not known.
     """
 
     experiment: str
@@ -85,7 +88,7 @@ class RunCurve:
 
     @property
     def final_relative(self) -> float:
-        """The run's statistic: relative at its last logged generation."""
+        """The run's statistic: relative at its last logged generation (NaN if not known yet)."""
         return float(self.relative[-1])
 
     @property
@@ -178,6 +181,7 @@ def read_design(path: Path) -> Design:
         options=tuple(need("options", ())),
         n_pretrain=None if n_pretrain is None else int(n_pretrain),
         n_controllers=None if n_controllers is None else int(n_controllers),
+        size_effect_runs=None if design.get("size_effect_runs") is None else int(design["size_effect_runs"]),
         generations={name: int(g) for name, g in generations.items()},
         problems=tuple(problems),
     )

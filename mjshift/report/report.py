@@ -100,8 +100,8 @@ def _report_text(campaign, missing: list[str], results_md: str, size_md: str, ha
         f"# Campaign report: {design.preset}",
         "",
         (f"Campaign `{campaign.path}`, code version {design.code_version}; {len(campaign.runs)} runs in "
-         f"curves.csv. Statistic per run: relative displacement (best displacement / the paired predamage "
-         f"champion's) at its last logged generation. CIs: {CONFIDENCE:.0%} percentile bootstrap of the mean "
+         f"curves.csv. Statistic per run: its relative displacement (best displacement / the predamage "
+         f"reference, as in curves.csv) at its last logged generation. CIs: {CONFIDENCE:.0%} percentile bootstrap of the mean "
          f"({n_resamples} resamples, seed {seed}). Tests: two-sided Mann-Whitney U, Bonferroni-corrected, "
          f"alpha = {alpha:g}."),
         "",

@@ -99,10 +99,10 @@ def _colorbar(figure, axes) -> None:
 
 def best_runs(campaign: Campaign, option: str = "shape") -> dict[str, RunCurve]:
     """Per design scenario, the run of the given option with the highest final relative displacement (scenarios
-    without runs are left out)."""
+    without a run with a known relative value are left out)."""
     best = {}
     for scenario in campaign.design.scenarios:
-        runs = campaign.cell("recovery", scenario, option)
+        runs = [run for run in campaign.cell("recovery", scenario, option) if not np.isnan(run.final_relative)]
         if runs:
             best[scenario] = max(runs, key=lambda run: run.final_relative)
     return best
@@ -124,7 +124,7 @@ def best_shapes_figures(campaign: Campaign, out_dir: Path) -> tuple[list[Path], 
     best = best_runs(campaign)
     for scenario in campaign.design.scenarios:
         if scenario not in best:
-            missing.append(f"recovery/{scenario}/shape: no runs, no picture")
+            missing.append(f"recovery/{scenario}/shape: no scored runs, no picture")
             continue
         run = best[scenario]
         path = champion_path(campaign.path, run.key)

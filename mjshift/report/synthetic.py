@@ -57,6 +57,7 @@ def _write_champion(path: Path, structure_grid: np.ndarray, rest_size: float | n
 
 def write_synthetic_campaign(path: Path, finals: dict[tuple[str, str], list[float]], *, n_controllers: int,
                              n_pretrain: int, generations: dict[str, int], big_finals: list[float],
+                             n_size_effect: int | None = None,
                              stop_at: dict[tuple[str, str, str, int], int] | None = None,
                              preset: str = "synthetic", seed: int = 0) -> Path:
     """Writes campaign.json, curves.csv and one champion.npz per run.
@@ -67,10 +68,12 @@ def write_synthetic_campaign(path: Path, finals: dict[tuple[str, str], list[floa
         n_controllers make the missing controllers absent (a partial campaign). Scenarios and options are written
         to the design in the order they first appear.
       n_controllers: runs per scenario and option the design asks for.
-      n_pretrain: predamage runs (all written); pretrain run k has a displacement of 40 + k cm and is the paired
-        champion of recovery controller k % n_pretrain and of size-effect run k.
+      n_pretrain: predamage runs (all written); pretrain run k ends at a displacement of 40 + k cm and is the
+        paired champion of recovery controller c when k = c % n_pretrain. As in the campaign layer, pretrain and
+        size-effect runs are relative to the mean of these displacements.
       generations: last generation per experiment, {"pretrain": G, "recovery": G, "size_effect": G}.
-      big_finals: final relative value of each size-effect ("big") run; fewer than n_pretrain leaves runs absent.
+      big_finals: final relative value of each size-effect ("big") run present.
+      n_size_effect: size-effect runs the design asks for; default len(big_finals), more leaves runs absent.
       stop_at: {(experiment, scenario, option, controller): last logged generation} for runs cut short; their
         final value is then the curve's value there, below the one in finals.
       preset, seed: the preset name written to campaign.json; the seed of the made-up genes.
@@ -81,18 +84,20 @@ def write_synthetic_campaign(path: Path, finals: dict[tuple[str, str], list[floa
     path = Path(path)
     path.mkdir(parents=True, exist_ok=True)
     stop_at = stop_at or {}
+    n_size_effect = len(big_finals) if n_size_effect is None else n_size_effect
     rng = np.random.default_rng(seed)
     scenarios = list(dict.fromkeys(scenario for scenario, _ in finals))
     options = list(dict.fromkeys(option for _, option in finals))
     design = {"scenarios": scenarios, "options": options, "n_pretrain": n_pretrain, "n_controllers": n_controllers,
-              "generations": dict(generations)}
+              "size_effect_runs": n_size_effect, "generations": dict(generations)}
     (path / "campaign.json").write_text(json.dumps(
         {"preset": preset, "config": {}, "code_version": "synthetic", "design": design}, indent=2))
     predamage = 40.0 + np.arange(n_pretrain)
-    runs = [("pretrain", INTACT, "pretrain", k, 1.0, predamage[k]) for k in range(n_pretrain)]
+    mean = predamage.mean()
+    runs = [("pretrain", INTACT, "pretrain", k, predamage[k] / mean, mean) for k in range(n_pretrain)]
     runs += [("recovery", scenario, option, c, final, predamage[c % n_pretrain])
              for (scenario, option), values in finals.items() for c, final in enumerate(values)]
-    runs += [("size_effect", INTACT, "big", k, final, predamage[k]) for k, final in enumerate(big_finals)]
+    runs += [("size_effect", INTACT, "big", k, final, mean) for k, final in enumerate(big_finals)]
     with open(path / "curves.csv", "w", newline="") as file:
         writer = csv.writer(file)
         writer.writerow(CURVE_COLUMNS)

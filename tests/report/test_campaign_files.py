@@ -8,6 +8,7 @@ import pytest
 from mjshift.report.completeness import missing_lines
 from mjshift.report.load import load_campaign, read_champion, stack_runs
 from mjshift.report.synthetic import example_finals, write_synthetic_campaign
+from mjshift.report.tables import recovery_rows
 from mjshift.structure import DAMAGES
 
 GENERATIONS = {"pretrain": 6, "recovery": 5, "size_effect": 6}
@@ -16,7 +17,7 @@ GENERATIONS = {"pretrain": 6, "recovery": 5, "size_effect": 6}
 def _campaign(path, n_present=3, n_controllers=3, stop_at=None, big=(1.0, 1.0)):
     finals = {key: values[:n_present] for key, values in example_finals(3).items()}
     return write_synthetic_campaign(path, finals, n_controllers=n_controllers, n_pretrain=2, generations=GENERATIONS,
-                                    big_finals=list(big), stop_at=stop_at)
+                                    big_finals=list(big), n_size_effect=2, stop_at=stop_at)
 
 
 def test_reads_design_runs_and_finals(tmp_path):
@@ -43,6 +44,16 @@ def test_a_generation_logged_twice_keeps_the_later_row_and_a_cut_last_line_is_sk
     assert campaign.cell("recovery", "one_leg", "shape")[0].final_relative == 0.5
     assert campaign.cell("recovery", "one_leg", "shape")[1].final_relative == pytest.approx(0.91)
     assert any("skipped its last line" in line for line in missing_lines(campaign))
+
+
+def test_runs_without_a_relative_value_yet_are_reported_and_left_out(tmp_path):
+    path = _campaign(tmp_path)
+    with open(path / "curves.csv", "a") as file:
+        file.write("recovery,one_leg,control,1,6,30.0,nan\n")
+    campaign = load_campaign(path)
+    assert "recovery/one_leg/control: no relative value yet for runs 1" in missing_lines(campaign)
+    rows = {row.scenario: row for row in recovery_rows(campaign, n_resamples=100)}
+    assert rows["one_leg"].summaries["control"].n == 2 and rows["one_leg"].comparison.test.n_b == 2
 
 
 def test_a_bad_row_inside_the_file_is_an_error_naming_its_line(tmp_path):

@@ -26,8 +26,8 @@ def _read_csv(path):
 @pytest.fixture(scope="module")
 def full_report(tmp_path_factory):
     """The paper's answer: shape beats control in every scenario but two_adjacent_legs (equal there); the enlarged
-    quadruped moves as far as the original (40-47 cm), and shape after the all-legs cut (1.5-1.57 of that, 60-74 cm)
-    beats both."""
+    quadruped moves as far as the original (40-47 cm, mean 43.5), and shape after the all-legs cut (1.5-1.57 of the
+    paired champion's, 60-74 cm) beats both."""
     finals = example_finals(N)
     finals[("all_legs", "shape")] = list(1.5 + 0.01 * np.arange(N))
     path = write_synthetic_campaign(tmp_path_factory.mktemp("full"), finals, n_controllers=N, n_pretrain=N,
@@ -67,7 +67,9 @@ def test_size_effect_table(full_report):
     for other in ("enlarged", "original"):
         test = rows[f"all_legs cut (shape) vs {other} quadruped (control)"]
         assert float(test["u"]) == N * N and test["winner"] == "all_legs cut (shape)"
-        assert float(test["p_bonferroni"]) == pytest.approx(3 * 2 / comb(2 * N, N), rel=1e-5)
+    # no ties with the original's 40-47 cm: the exact p, times 3 comparisons
+    exact = rows["all_legs cut (shape) vs original quadruped (control)"]["p_bonferroni"]
+    assert float(exact) == pytest.approx(3 * 2 / comb(2 * N, N), rel=1e-5)
 
 
 def test_every_figure_is_written_as_png_and_svg(full_report):
@@ -94,7 +96,7 @@ def test_partial_campaign_reports_what_is_missing(tmp_path):
     finals[("half_leg", "control")] = []
     stop_at = {("recovery", "one_leg", "shape", 3): 1}
     path = write_synthetic_campaign(tmp_path / "partial", finals, n_controllers=4, n_pretrain=4,
-                                    generations=GENERATIONS, big_finals=[], stop_at=stop_at)
+                                    generations=GENERATIONS, big_finals=[], n_size_effect=4, stop_at=stop_at)
     report = report_main(path, tmp_path / "out", n_resamples=RESAMPLES)
     assert "recovery/half_leg/control: 0 of 4 runs present (missing 0-3)" in report.missing
     assert "recovery/one_leg/shape: run 3 at generation 1 of 5" in report.missing
@@ -136,7 +138,7 @@ def test_campaign_before_any_run(tmp_path):
                                                     "design": design}))
     report = report_main(path, n_resamples=RESAMPLES)
     assert "no curves.csv yet: no run has logged a generation" in report.missing
-    assert "recovery/all_legs/shape: no runs, no picture" in report.missing
+    assert "recovery/all_legs/shape: no scored runs, no picture" in report.missing
     assert "| all_legs | 0 | 0 | n/a | n/a | n/a | n/a | n/a | n/a |" in (report.out_dir / "results.md").read_text()
     assert (report.out_dir / "recovery.png").stat().st_size > 0
     assert not (report.out_dir / "best_shapes.png").exists()
