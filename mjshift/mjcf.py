@@ -28,7 +28,7 @@ from pathlib import Path
 import mujoco
 import numpy as np
 
-from mjshift.lattice import Springs, springs
+from mjshift.lattice import AXIAL, Springs, springs
 from mjshift.physics import Physics
 from mjshift.robot import Robot
 from mjshift.structure import DAMAGES, QUADRUPED, Structure
@@ -58,6 +58,26 @@ def contact_solref(physics: Physics) -> tuple[float, float]:
     m = physics.voxel_mass
     damping = physics.mujoco.contact_damping_ratio * 2.0 * math.sqrt(m * physics.spring_stiffness)
     return (-physics.mujoco.contact_stiffness / m, -damping / m)
+
+
+def relative_damping(physics: Physics) -> float:
+    """Damping of the relative velocity of two face neighbours, N s/m: Voxelyze's 0.5 BondDampingZ 2 sqrt(E L m)."""
+    return 0.5 * physics.damping.bond * 2.0 * math.sqrt(physics.spring_stiffness * physics.voxel_mass)
+
+
+def _add_relative_dampers(spec: mujoco.MjSpec, lattice: Springs, physics: Physics) -> None:
+    """Three fixed tendons per face bond, lengths x_j - x_i, y_j - y_i, z_j - z_i, that only damp.
+
+    Voxelyze damps the axial and the lateral relative velocity of bonded voxels alike; a spring tendon only damps
+    its own length. Fixed tendons are linear in the slide joints, so these cost little. They follow the springs
+    in the tendon list (simulation rewrites only the springs' rest lengths).
+    """
+    c = relative_damping(physics)
+    for n, (i, j) in enumerate(lattice.pairs[lattice.kind == AXIAL]):
+        for axis in "xyz":
+            damper = spec.add_tendon(name=f"d{n}{axis}", damping=c)
+            damper.wrap_joint(f"{voxel_body_name(i)}_{axis}", -1.0)
+            damper.wrap_joint(f"{voxel_body_name(j)}_{axis}", 1.0)
 
 
 def _add_grid_material(spec: mujoco.MjSpec) -> None:
@@ -130,6 +150,9 @@ def build_spec(structure: Structure, physics: Physics, robot: Robot | None = Non
         tendon = spec.add_tendon(name=f"s{n}", stiffness=k, damping=c, springlength=[length, length])
         tendon.wrap_site(f"{voxel_body_name(i)}_centre")
         tendon.wrap_site(f"{voxel_body_name(j)}_centre")
+
+    if settings.relative_damping:
+        _add_relative_dampers(spec, lattice, physics)
 
     solref = contact_solref(physics)
     mu = settings.friction

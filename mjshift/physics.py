@@ -36,7 +36,7 @@ class Actuation:
     """Shape growth and sinusoidal drive of every voxel (reference-spec section 4)."""
 
     frequency: float = 5.0  # drive frequency f, Hz (period 0.2 s)
-    amplitude: float = 1.44714e-3  # A: peak change of a voxel's edge length, m (CTE 0.01 * 14.4714 C * L)
+    amplitude: float = 1.44714242553e-3  # A: peak change of a voxel edge, m (CTE 0.01 x TempAmp 14.4714242553 C x L)
     growth_time: float = 0.2  # rest sizes ramp linearly from L to b over [0, growth_time], s
     start_time: float = 0.4  # drive switches on and displacement is measured from here, s
     min_scale: float = 0.1  # MinTempFact: a shrinking voxel never goes below min_scale * L
@@ -52,7 +52,9 @@ class MujocoLattice:
     """
 
     timestep: float = 4e-4  # s; Euler. Stable for 1 kg voxels, k = 1e5 N/m, zeta 0.5 (benchmarked)
-    spring_damping_ratio: float = 0.5  # zeta of each spring on 2 sqrt(k m / 2) (two 1 kg ends)
+    spring_damping_ratio: float = 0.5  # zeta of each spring on 2 sqrt(k m / 2) (two 1 kg ends), along the spring
+    relative_damping: bool = False  # damp the whole relative velocity of face neighbours (axial and lateral),
+    #                                 c = Damping.bond x 0.5 x 2 sqrt(E L m) = 316 N s/m, as Voxelyze's bonds do
     diagonal_stiffness: float = 1.0  # face-diagonal spring stiffness as a multiple of E L
     bracing: str = "both"  # face diagonals: "both" per complete square, or "alternate" (one, checkerboard)
     body_diagonals: bool = False  # add springs along cube body diagonals (stiffer, 30 % more springs)

@@ -105,7 +105,7 @@ def simulate(
 
     nsim = len(robots)
     batch = mj_batch.Batch(model, nsim, nthread)
-    rest_lengths = batch.expand("tendon_lengthspring")  # (nsim, n_springs, 2), m
+    rest_lengths = batch.expand("tendon_lengthspring")[:, :len(lattice)]  # (nsim, n_springs, 2), m; springs first
     radii = batch.expand("geom_size")[:, 1:, 0]  # (nsim, n_voxels) sphere radii, m (geom 0 is the floor)
     qpos = batch.bind("qpos")  # (nsim, 3 n_voxels) slide displacements from the nominal centres, m
     origin = model.body_pos[1:]  # (n_voxels, 3) nominal voxel centres, m

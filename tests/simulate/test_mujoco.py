@@ -112,3 +112,26 @@ def test_bad_inputs_raise_clear_errors():
     with pytest.raises(ValueError, match="one structure"):
         simulate([Robot(QUADRUPED), Robot(damage("all_legs"))], SHORT)
     assert evaluate([], SHORT) == []
+
+
+def test_relative_dampers_damp_lateral_motion_of_bonded_voxels():
+    """Voxelyze damps the lateral relative velocity of bonded voxels; spring tendons alone do not."""
+    from mjshift.lattice import AXIAL, springs
+    from mjshift.mjcf import build_spec, relative_damping
+    from mjshift.structure import Structure
+
+    pair = Structure(np.ones((2, 1, 1), bool), name="pair")
+    plain = replace(STILL, gravity=0.0, mujoco=replace(STILL.mujoco, spring_damping_ratio=0.0))
+    damped = replace(plain, mujoco=replace(plain.mujoco, relative_damping=True))
+    n_axial = int((springs(pair).kind == AXIAL).sum())
+    speeds = {}
+    for name, physics in (("plain", plain), ("damped", damped)):
+        model = build_spec(pair, physics).compile()
+        assert model.ntendon == len(springs(pair)) + (3 * n_axial if name == "damped" else 0)
+        data = mujoco.MjData(model)
+        data.qvel[1], data.qvel[4] = 0.01, -0.01  # opposite y velocities: shear, no stretch
+        for _ in range(100):
+            mujoco.mj_step(model, data)
+        speeds[name] = abs(data.qvel[4] - data.qvel[1])
+    assert relative_damping(PRETRAIN) == pytest.approx(316.23, rel=1e-4)
+    assert speeds["damped"] < 0.01 * speeds["plain"]
