@@ -59,8 +59,8 @@ def cmd_simulate(args) -> int:
     return 0
 
 
-def cmd_demo(args) -> int:
-    """The small default job: the quadruped and the legless body, synchronous pulsing and the travelling wave."""
+def cmd_gaits(args) -> int:
+    """The quadruped and the legless body with synchronous pulsing and the travelling wave (about 10 s)."""
     from mjshift.simulate.mujoco import evaluate
 
     physics = PRESETS["pretrain"]
@@ -74,6 +74,60 @@ def cmd_demo(args) -> int:
         value = "diverged" if outcome.diverged else f"{outcome.displacement:.3f}"
         print(f"{structure.name:>10} {pattern:>7} {value:>18}")
     print(f"{len(robots)} robots x {physics.duration} s simulated in {wall:.1f} s")
+    return 0
+
+
+def _backend(args):
+    from mjshift.evolve import make_backend
+
+    if args.backend == "dask":
+        return make_backend("dask", scheduler=args.scheduler, chunk_size=args.chunk_size)
+    return make_backend("local")
+
+
+def _run_campaign(directory, preset, args) -> int:
+    from mjshift.campaign import comparison_table, cost_table, run_campaign
+
+    print(cost_table(preset), flush=True)
+    backend = _backend(args)
+    start = time.perf_counter()
+    try:
+        summary = run_campaign(directory, preset, backend=backend, nthread=args.nthread,
+                               progress=not args.no_progress, report=lambda line: print(line, flush=True))
+    except KeyboardInterrupt:
+        print(f"interrupted: every finished generation is checkpointed; run the same command again to resume "
+              f"(partial table in {directory}/curves.csv)", file=sys.stderr)
+        return 130
+    finally:
+        backend.close()
+    print(comparison_table(summary))
+    print(f"{summary.ran} runs done now, {summary.skipped} already done, {summary.evaluations} evaluations in "
+          f"{time.perf_counter() - start:.0f} s; curves in {directory}/curves.csv")
+    return 0
+
+
+def cmd_demo(args) -> int:
+    """The default end-to-end job: train briefly, cut all four legs, recover by control and by shape, compare."""
+    from mjshift.campaign import DEMO
+
+    return _run_campaign(args.out, DEMO, args)
+
+
+def cmd_campaign(args) -> int:
+    from mjshift.campaign import cost_table, preset
+
+    chosen = preset(args.preset, scenarios=args.scenarios, options=args.options, n_controllers=args.controllers,
+                    control_start=args.control_start)
+    if args.plan:
+        print(cost_table(chosen))
+        return 0
+    return _run_campaign(args.directory, chosen, args)
+
+
+def cmd_presets(args) -> int:
+    from mjshift.campaign import PRESETS, cost_table
+
+    print("\n\n".join(cost_table(p) for p in PRESETS.values()))
     return 0
 
 
@@ -125,9 +179,38 @@ def parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="mjshift", description=__doc__)
     sub = p.add_subparsers(dest="command", required=True)
 
-    demo = sub.add_parser("demo", help="simulate the quadruped and the legless body and print displacements")
-    demo.add_argument("--nthread", type=int, default=0, help="threads (0: all CPUs)")
+    def add_run_arguments(command):
+        command.add_argument("--nthread", type=int, default=0, help="simulation threads per batch (0: all CPUs)")
+        command.add_argument("--backend", default="local", choices=["local", "dask"], help="where evaluations run")
+        command.add_argument("--scheduler", help="Dask scheduler address, e.g. tcp://host:8786 (--backend dask)")
+        command.add_argument("--chunk-size", type=int, help="phenotypes per Dask task (default: spread evenly)")
+        command.add_argument("--no-progress", action="store_true", help="no progress bars")
+
+    demo = sub.add_parser("demo", help="train briefly, cut the legs, recover by shape and by control, compare "
+                                       "(about 5 minutes; a second call reuses the finished runs)")
+    demo.add_argument("--out", default="mjshift-demo", help="campaign directory")
+    add_run_arguments(demo)
     demo.set_defaults(func=cmd_demo)
+
+    campaign = sub.add_parser("campaign", help="run (or resume) a whole campaign from a preset")
+    campaign.add_argument("directory", help="campaign directory; an existing one is resumed")
+    campaign.add_argument("--preset", default="smoke", choices=["smoke", "demo", "quick", "paper"])
+    campaign.add_argument("--scenarios", nargs="+", choices=list(DAMAGES), help="instead of the preset's")
+    campaign.add_argument("--options", nargs="+", choices=["control", "shape", "both"],
+                          help="recovery options instead of the preset's")
+    campaign.add_argument("--controllers", type=int, help="controllers per scenario and option")
+    campaign.add_argument("--control-start", choices=["random", "predamage"],
+                          help="control recovery from random CPPNs (the original) or the predamage CPPN")
+    campaign.add_argument("--plan", action="store_true", help="print the design and its cost, run nothing")
+    add_run_arguments(campaign)
+    campaign.set_defaults(func=cmd_campaign)
+
+    presets = sub.add_parser("presets", help="print every campaign preset's design and estimated cost")
+    presets.set_defaults(func=cmd_presets)
+
+    gaits = sub.add_parser("gaits", help="simulate the quadruped and the legless body with two fixed controllers")
+    gaits.add_argument("--nthread", type=int, default=0, help="threads (0: all CPUs)")
+    gaits.set_defaults(func=cmd_gaits)
 
     def add_robot_arguments(command):
         command.add_argument("--structure", default="quadruped", choices=["quadruped", *DAMAGES])

@@ -1,0 +1,60 @@
+"""The experiment layer: predamage training, damage, recovery by control, shape or both, the size effect, and a
+campaign runner that does a whole design from a preset (see mjshift.campaign.runner for the directory layout)."""
+
+from mjshift.campaign.champion import (
+    CHAMPION_NAME,
+    Champion,
+    ChampionError,
+    genome_from_json,
+    genome_to_json,
+    load_champion,
+    save_champion,
+)
+from mjshift.campaign.curves import CURVE_COLUMNS
+from mjshift.campaign.design import INTACT, Cost, RunSpec, cost_table, design, estimate
+from mjshift.campaign.evaluation import BodyFitness
+from mjshift.campaign.presets import DEMO, OPTIONS, PAPER, PRESETS, QUICK, SMOKE, CampaignPreset, preset
+from mjshift.campaign.recovery import pretrain, recover, size_effect
+from mjshift.campaign.runner import (
+    CAMPAIGN_FILE,
+    CURVES_FILE,
+    CampaignError,
+    CampaignSummary,
+    comparison_table,
+    run_campaign,
+)
+
+__all__ = [
+    "CAMPAIGN_FILE",
+    "CHAMPION_NAME",
+    "CURVES_FILE",
+    "CURVE_COLUMNS",
+    "DEMO",
+    "INTACT",
+    "OPTIONS",
+    "PAPER",
+    "PRESETS",
+    "QUICK",
+    "SMOKE",
+    "BodyFitness",
+    "CampaignError",
+    "CampaignPreset",
+    "CampaignSummary",
+    "Champion",
+    "ChampionError",
+    "Cost",
+    "RunSpec",
+    "comparison_table",
+    "cost_table",
+    "design",
+    "estimate",
+    "genome_from_json",
+    "genome_to_json",
+    "load_champion",
+    "pretrain",
+    "preset",
+    "recover",
+    "run_campaign",
+    "save_champion",
+    "size_effect",
+]

@@ -1,0 +1,150 @@
+"""Campaign presets: frozen descriptions of a whole experimental design and its sizes.
+
+    SMOKE   minutes: every scenario and all three options, tiny populations, 0.6 s simulations (the tests).
+    DEMO    the README's first command: one predamage run, the all-legs cut, recovery by shape and by control.
+    QUICK   a scaled-down design of the paper (all nine scenarios, control and shape) for about 1.5 h on 2 cores.
+    PAPER   the paper's numbers: population 50, 1500 + 500 generations, 20 controllers (meant for a cluster).
+
+A variant is one line, e.g. ``replace(QUICK, options=("control", "shape", "both"))``; ``preset(name, ...)`` does
+that with checks. ``mjshift presets`` prints what each costs (mjshift.campaign.design.estimate).
+
+Physics per experiment (reference-spec sections 0 and 2): predamage training "pretrain" (DtFrac 0.9,
+MinTempFact 0.1), control recovery "control" (MinTempFact 0.25), shape recovery and shape-plus-control "shape"
+(DtFrac 0.3, MinTempFact 0.25), size effect "big"; names of mjshift.physics.PRESETS.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+from types import MappingProxyType
+
+from mjshift.evolve import FILL_RULES
+from mjshift.physics import PRESETS as PHYSICS_PRESETS
+from mjshift.physics import Physics
+from mjshift.structure import DAMAGES
+
+OPTIONS = ("control", "shape", "both")
+"""Recovery options: re-evolve the phase CPPN (shape fixed at 1 cm); keep the turned predamage controller and
+evolve the rest-size CPPN; evolve both, starting from the turned predamage phase CPPN (the paper's future work)."""
+PAPER_OPTIONS = ("control", "shape")
+CONTROL_STARTS = ("random", "predamage")
+"""How control recovery starts: from random CPPNs (the original D scripts) or from the paired predamage CPPN."""
+PHYSICS_OF = MappingProxyType({"pretrain": "pretrain", "control": "control", "shape": "shape", "both": "shape",
+                               "big": "big"})
+"""The mjshift.physics preset each kind of run uses, by option ("pretrain" and "big" for the intact runs)."""
+
+
+@dataclass(frozen=True)
+class CampaignPreset:
+    """The design and sizes of a campaign.
+
+    Attributes:
+      name: the preset's name, recorded in campaign.json.
+      population: AFPO population (also the random individuals of generation 0).
+      pretrain_generations: generations of each predamage training run (the paper: 1500).
+      recovery_generations: generations of each recovery run (the paper: 500).
+      n_pretrain: predamage training runs (the original: 5).
+      n_controllers: recovery runs per scenario and option (the original: 20). Run c pairs with pretraining run
+        c % n_pretrain, its controller turned c // n_pretrain quarter-turns, so at most 4 * n_pretrain.
+      size_effect_runs: runs of the size-effect control (a phase CPPN on the intact quadruped at 2 cm).
+      size_effect_generations: generations of each size-effect run.
+      scenarios: damage scenarios, names of mjshift.structure.DAMAGES.
+      options: recovery options, a subset of OPTIONS.
+      control_start: "random" or "predamage" (CONTROL_STARTS).
+      duration: simulated time per evaluation, s; None keeps the physics presets' 4.4 s.
+      immigrants: random individuals added every generation.
+      fill: AFPO's fill rule, "log_rank" (the original code) or "proportional" (the paper's wording).
+      seed: the campaign seed every run's seed is derived from.
+    """
+
+    name: str
+    population: int
+    pretrain_generations: int
+    recovery_generations: int
+    n_pretrain: int
+    n_controllers: int
+    size_effect_runs: int
+    size_effect_generations: int
+    scenarios: tuple[str, ...] = tuple(DAMAGES)
+    options: tuple[str, ...] = PAPER_OPTIONS
+    control_start: str = "random"
+    duration: float | None = None
+    immigrants: int = 1
+    fill: str = "log_rank"
+    seed: int = 0
+
+    def __post_init__(self):
+        object.__setattr__(self, "scenarios", tuple(self.scenarios))
+        object.__setattr__(self, "options", tuple(self.options))
+        for name in ("population", "n_pretrain"):
+            if getattr(self, name) < 1:
+                raise ValueError(f"{name} must be at least 1, got {getattr(self, name)}")
+        for name in ("pretrain_generations", "recovery_generations", "size_effect_generations", "size_effect_runs",
+                     "immigrants"):
+            if getattr(self, name) < 0:
+                raise ValueError(f"{name} must be >= 0, got {getattr(self, name)}")
+        if not 1 <= self.n_controllers <= 4 * self.n_pretrain:
+            raise ValueError(f"n_controllers must lie in 1..{4 * self.n_pretrain} (4 quarter-turns of each of the "
+                             f"{self.n_pretrain} pretraining runs), got {self.n_controllers}")
+        unknown = [s for s in self.scenarios if s not in DAMAGES]
+        if unknown or len(set(self.scenarios)) != len(self.scenarios):
+            raise ValueError(f"scenarios must be distinct names out of {', '.join(DAMAGES)}; got {self.scenarios}")
+        unknown = [o for o in self.options if o not in OPTIONS]
+        if unknown or len(set(self.options)) != len(self.options):
+            raise ValueError(f"options must be distinct names out of {', '.join(OPTIONS)}; got {self.options}")
+        if self.control_start not in CONTROL_STARTS:
+            raise ValueError(f"control_start must be one of {', '.join(CONTROL_STARTS)}, got {self.control_start!r}")
+        if self.fill not in FILL_RULES:
+            raise ValueError(f"fill must be one of {', '.join(FILL_RULES)}, got {self.fill!r}")
+        if self.duration is not None:
+            start = min(PHYSICS_PRESETS[name].actuation.start_time for name in PHYSICS_OF.values())
+            if not self.duration > start:
+                raise ValueError(f"duration must exceed the drive start {start} s, got {self.duration}")
+
+    def physics(self, option: str) -> Physics:
+        """The physics of a kind of run ("pretrain", "big" or a recovery option), with this preset's duration."""
+        physics = PHYSICS_PRESETS[PHYSICS_OF[option]]
+        return physics if self.duration is None else replace(physics, duration=self.duration)
+
+
+SMOKE = CampaignPreset(
+    name="smoke", population=3, pretrain_generations=2, recovery_generations=1, n_pretrain=1, n_controllers=2,
+    size_effect_runs=1, size_effect_generations=1, options=OPTIONS, duration=0.6,
+)
+"""Every scenario with all three options and 2 controllers (the second turned a quarter), 0.6 s simulations."""
+
+DEMO = CampaignPreset(
+    name="demo", population=8, pretrain_generations=16, recovery_generations=10, n_pretrain=1, n_controllers=1,
+    size_effect_runs=0, size_effect_generations=0, scenarios=("all_legs",),
+)
+"""Train briefly, cut all four legs, recover by control and by shape: about 5 minutes on 2 cores."""
+
+QUICK = CampaignPreset(
+    name="quick", population=8, pretrain_generations=25, recovery_generations=8, n_pretrain=2, n_controllers=4,
+    size_effect_runs=2, size_effect_generations=25,
+)
+"""The paper's design scaled down: 2 pretraining runs x 2 quarter-turns = 4 controllers per scenario and option,
+population 8; sized from the measured evaluation cost to about 1.5 h on this 2-core machine."""
+
+PAPER = CampaignPreset(
+    name="paper", population=50, pretrain_generations=1500, recovery_generations=500, n_pretrain=5,
+    n_controllers=20, size_effect_runs=5, size_effect_generations=1500,
+)
+"""The paper: population 50, 1500 predamage and 500 postdamage generations, 5 runs x 4 quarter-turns = 20
+controllers; the size-effect control runs like pretraining (quadrupeds_BIG.py is quadrupeds.py at 2 cm)."""
+
+PRESETS = MappingProxyType({p.name: p for p in (SMOKE, DEMO, QUICK, PAPER)})
+"""Campaign presets by name."""
+
+
+def preset(name: str, **changes) -> CampaignPreset:
+    """The named preset, with the given fields replaced (checked like any preset); None values are ignored.
+
+    Raises:
+      KeyError: for an unknown name; the message lists the presets.
+      ValueError: for a bad field value (unknown scenario or option, ...).
+    """
+    if name not in PRESETS:
+        raise KeyError(f"unknown campaign preset {name!r}; choose one of: {', '.join(PRESETS)}")
+    changes = {key: value for key, value in changes.items() if value is not None}
+    return replace(PRESETS[name], **changes)

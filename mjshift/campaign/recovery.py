@@ -1,0 +1,115 @@
+"""The paper's three kinds of run, each an evolve run in its own directory ending in a champion file.
+
+  pretrain     a phase CPPN on the intact quadruped (1 cm voxels), physics "pretrain".
+  recover      after damage, one of:
+                 control  a phase CPPN on the damaged body at 1 cm, physics "control"; from random CPPNs as the
+                          original D scripts, or (control_start "predamage") from the paired predamage CPPN turned
+                          like the shape runs' controller;
+                 shape    the paired predamage controller turned k quarter-turns, frozen; a rest-size CPPN evolves;
+                          physics "shape";
+                 both     phase and rest-size CPPNs evolve together (the paper's future work): every random
+                          individual starts from the turned predamage phase CPPN plus a random rest-size CPPN;
+                          physics "shape".
+  size_effect  a phase CPPN on the intact quadruped with every voxel at 2 cm, physics "big" (quadrupeds_BIG.py).
+
+Every function resumes a run found in ``run_dir`` (evolve checkpoint) and returns the run's champion, which it
+also writes to ``run_dir / "champion.npz"``.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Callable, Sequence
+
+import numpy as np
+
+from mjshift.campaign.champion import CHAMPION_NAME, Champion, champion_from_robot, genome_to_json, save_champion
+from mjshift.campaign.design import RunSpec
+from mjshift.campaign.evaluation import BodyFitness
+from mjshift.campaign.presets import PHYSICS_OF, CampaignPreset
+from mjshift.evolve import Afpo, AfpoConfig, Backend, Encoding, GenerationStatus, Genome, run
+from mjshift.robot import MAX_REST_SIZE
+from mjshift.structure import rotate_quarter_turns
+
+Hooks = Sequence[Callable[[GenerationStatus], None]]
+
+
+def _afpo_config(preset: CampaignPreset) -> AfpoConfig:
+    return AfpoConfig(population=preset.population, immigrants=preset.immigrants, fill=preset.fill)
+
+
+def _encoding(spec: RunSpec, evolve: str, quarter_turns: int = 0) -> Encoding:
+    """The CPPNs' map on the body's grid; rest sizes 0.25-2 cm as in the paper (Encoding's default clamp)."""
+    return Encoding(evolve, grid_shape=spec.structure.shape, phase_quarter_turns=quarter_turns)
+
+
+def _evolve(
+    spec: RunSpec, preset: CampaignPreset, afpo: Afpo, fitness: BodyFitness, run_dir: Path, *,
+    backend: Backend | None, hooks: Hooks, code_version: str, metadata: dict,
+) -> Champion:
+    seed = spec.seed(preset.seed)
+    result = run(afpo, fitness, spec.generations, seed=seed, backend=backend, run_dir=run_dir, hooks=hooks)
+    best = result.champion
+    champion = champion_from_robot(fitness.robot(best.phenotype), best.fitness, {
+        "experiment": spec.experiment, "scenario": spec.scenario, "option": spec.option, "controller": spec.index,
+        "generation": result.state.generation, "physics": PHYSICS_OF[spec.option], "seed": seed,
+        "code_version": code_version, "genome": genome_to_json(best.genome), "preset": preset.name, **metadata,
+    })
+    save_champion(Path(run_dir) / CHAMPION_NAME, champion)
+    return champion
+
+
+def pretrain(
+    spec: RunSpec, preset: CampaignPreset, run_dir: Path, *, backend: Backend | None = None, nthread: int = 0,
+    hooks: Hooks = (), code_version: str = "",
+) -> Champion:
+    """Predamage training run ``spec`` (experiment "pretrain"): a phase CPPN on the intact quadruped."""
+    fitness = BodyFitness(spec.structure, "phase", preset.physics("pretrain"), PHYSICS_OF["pretrain"],
+                          nthread=nthread)
+    afpo = Afpo(_afpo_config(preset), _encoding(spec, "phase"))
+    return _evolve(spec, preset, afpo, fitness, run_dir, backend=backend, hooks=hooks, code_version=code_version,
+                   metadata={})
+
+
+def recover(
+    spec: RunSpec, preset: CampaignPreset, run_dir: Path, predamage: Champion, *, backend: Backend | None = None,
+    nthread: int = 0, hooks: Hooks = (), code_version: str = "",
+) -> Champion:
+    """Recovery run ``spec`` (experiment "recovery") from the paired predamage champion (pretraining run
+    ``spec.pretrain_run``), by ``spec.option``: "control", "shape" or "both" (see the module docstring)."""
+    physics = preset.physics(spec.option)
+    k = spec.quarter_turns
+    predamage_phase = Genome(phase=predamage.genome.phase)
+    if spec.option == "control":
+        fitness = BodyFitness(spec.structure, "phase", physics, PHYSICS_OF["control"], nthread=nthread)
+        if preset.control_start == "predamage":
+            afpo = Afpo(_afpo_config(preset), _encoding(spec, "phase", k), start=predamage_phase)
+        else:
+            afpo = Afpo(_afpo_config(preset), _encoding(spec, "phase"))
+    elif spec.option == "shape":
+        phase = rotate_quarter_turns(predamage.phase, k)
+        fitness = BodyFitness(spec.structure, "rest_size", physics, PHYSICS_OF["shape"], phase=phase,
+                              nthread=nthread)
+        afpo = Afpo(_afpo_config(preset), _encoding(spec, "rest_size"))
+    elif spec.option == "both":
+        fitness = BodyFitness(spec.structure, "both", physics, PHYSICS_OF["both"], nthread=nthread)
+        afpo = Afpo(_afpo_config(preset), _encoding(spec, "both", k), start=predamage_phase)
+    else:
+        raise ValueError(f"unknown recovery option {spec.option!r}; choose one of control, shape, both")
+    metadata = {"pretrain_run": spec.pretrain_run, "quarter_turns": k, "control_start": preset.control_start,
+                "predamage_fitness": predamage.fitness}
+    return _evolve(spec, preset, afpo, fitness, run_dir, backend=backend, hooks=hooks, code_version=code_version,
+                   metadata=metadata)
+
+
+def size_effect(
+    spec: RunSpec, preset: CampaignPreset, run_dir: Path, *, backend: Backend | None = None, nthread: int = 0,
+    hooks: Hooks = (), code_version: str = "",
+) -> Champion:
+    """Size-effect run ``spec`` (experiment "size_effect"): a phase CPPN on the intact quadruped at 2 cm."""
+    big = np.full(spec.structure.shape, MAX_REST_SIZE)
+    fitness = BodyFitness(spec.structure, "phase", preset.physics("big"), PHYSICS_OF["big"], rest_size=big,
+                          nthread=nthread)
+    afpo = Afpo(_afpo_config(preset), _encoding(spec, "phase"))
+    return _evolve(spec, preset, afpo, fitness, run_dir, backend=backend, hooks=hooks, code_version=code_version,
+                   metadata={})

@@ -1,0 +1,281 @@
+"""The campaign runner: every run of a preset's design in one directory, skipping what is done, resuming the rest.
+
+    summary = run_campaign("campaigns/quick", QUICK)       # or backend=make_backend("dask", scheduler=...)
+
+``campaign.json`` records the preset, the full configuration (preset, AFPO settings, every physics value), the
+code version and the expected design. Starting over a directory whose configuration differs is refused with a
+CampaignError naming the differences. A run with a champion file is done and skipped; any other run is started,
+or resumed from its checkpoint (a Ctrl-C at any moment leaves every run resumable: each generation is logged and
+checkpointed atomically by mjshift.evolve). ``curves.csv`` is rewritten from the run logs after every run and
+on an interruption, so a partial campaign has a partial table.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import datetime
+import importlib.metadata
+import json
+import os
+import subprocess
+import time
+from dataclasses import dataclass
+from pathlib import Path, PurePosixPath
+from typing import Callable, Sequence
+
+import numpy as np
+
+from mjshift.campaign.champion import CHAMPION_NAME, Champion, load_champion
+from mjshift.campaign.curves import best_so_far, curve_rows, write_curves
+from mjshift.campaign.design import RunSpec, design, pretrain_path
+from mjshift.campaign.presets import PHYSICS_OF, CampaignPreset
+from mjshift.campaign.recovery import pretrain, recover, size_effect
+from mjshift.evolve import AfpoConfig, Backend, GenerationStatus, ProgressBar
+
+CAMPAIGN_FILE = "campaign.json"
+CURVES_FILE = "curves.csv"
+FORMAT = "mjshift-campaign 1"
+LOG_NAME = "log.csv"
+
+
+class CampaignError(RuntimeError):
+    """A campaign directory that cannot be used with this configuration."""
+
+
+def code_version() -> str:
+    """The package version plus ``git describe --always --dirty`` of its checkout when there is one."""
+    try:
+        version = importlib.metadata.version("mjshift")
+    except importlib.metadata.PackageNotFoundError:
+        version = "unknown"
+    try:
+        described = subprocess.run(["git", "describe", "--always", "--dirty"], capture_output=True, text=True,
+                                   cwd=Path(__file__).resolve().parent, timeout=10)
+    except (OSError, subprocess.SubprocessError):
+        return version
+    return f"{version}+git.{described.stdout.strip()}" if described.returncode == 0 else version
+
+
+def configuration(preset: CampaignPreset) -> dict:
+    """Everything that decides a campaign's results, as JSON-ready data."""
+    kinds = ("pretrain", *preset.options, "big")
+    afpo = AfpoConfig(population=preset.population, immigrants=preset.immigrants, fill=preset.fill)
+    data = {"preset": dataclasses.asdict(preset), "afpo": dataclasses.asdict(afpo),
+            "physics": {kind: {"preset": PHYSICS_OF[kind], **dataclasses.asdict(preset.physics(kind))}
+                        for kind in kinds}}
+    return json.loads(json.dumps(data))
+
+
+def expected_design(preset: CampaignPreset) -> dict:
+    return {"scenarios": list(preset.scenarios), "options": list(preset.options), "n_pretrain": preset.n_pretrain,
+            "n_controllers": preset.n_controllers, "size_effect_runs": preset.size_effect_runs,
+            "generations": {"pretrain": preset.pretrain_generations, "recovery": preset.recovery_generations,
+                            "size_effect": preset.size_effect_generations},
+            "runs": [str(spec.path) for spec in design(preset)]}
+
+
+def _flat(data, prefix: str = "") -> dict:
+    if isinstance(data, dict):
+        out = {}
+        for key, value in data.items():
+            out.update(_flat(value, f"{prefix}{key}."))
+        return out
+    return {prefix[:-1]: data}
+
+
+def _atomic_write_text(path: Path, text: str) -> None:
+    tmp = path.with_name(path.name + ".tmp")
+    with open(tmp, "w") as file:
+        file.write(text)
+        file.flush()
+        os.fsync(file.fileno())
+    os.replace(tmp, path)
+
+
+def open_campaign(directory: Path, preset: CampaignPreset, version: str) -> dict:
+    """Creates campaign.json in a new directory, or checks the existing one against ``preset``.
+
+    Returns:
+      the campaign record (the contents of campaign.json).
+
+    Raises:
+      CampaignError: if the directory's campaign has another configuration, its campaign.json is unreadable, or
+        it holds run folders without a campaign.json.
+    """
+    directory = Path(directory)
+    path = directory / CAMPAIGN_FILE
+    wanted = configuration(preset)
+    if path.exists():
+        try:
+            record = json.loads(path.read_text())
+            existing = record["configuration"]
+        except (json.JSONDecodeError, KeyError, TypeError) as error:
+            raise CampaignError(f"{path} is not a readable campaign record ({error!r}); use a new directory") from None
+        if existing != wanted:
+            old, new = _flat(existing), _flat(wanted)
+            differences = [f"  {key}: {old.get(key, '(absent)')!r} there, {new.get(key, '(absent)')!r} now"
+                           for key in sorted(set(old) | set(new)) if old.get(key) != new.get(key)]
+            raise CampaignError(
+                f"{directory} holds a campaign with another configuration (preset {record.get('preset')!r}); "
+                f"refusing to mix runs. Use a new directory, or the same preset and options. Differences:\n"
+                + "\n".join(differences))
+        return record
+    if any((directory / name).exists() for name in ("pretrain", "recovery", "size_effect")):
+        raise CampaignError(f"{directory} holds run folders but no {CAMPAIGN_FILE}; refusing to guess their "
+                            "configuration. Use a new directory.")
+    directory.mkdir(parents=True, exist_ok=True)
+    record = {"format": FORMAT, "preset": preset.name, "configuration": wanted, "code_version": version,
+              "design": expected_design(preset),
+              "created": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds")}
+    _atomic_write_text(path, json.dumps(record, indent=1) + "\n")
+    return record
+
+
+@dataclass(frozen=True)
+class CampaignSummary:
+    """What a call of ``run_campaign`` did.
+
+    Attributes:
+      directory: the campaign directory.
+      preset: the preset it ran.
+      ran: runs started or resumed in this call.
+      skipped: runs that were already done.
+      evaluations: fitness evaluations in this call (cache hits excluded).
+      champions: run path -> champion, for every finished run.
+    """
+
+    directory: Path
+    preset: CampaignPreset
+    ran: int
+    skipped: int
+    evaluations: int
+    champions: dict[PurePosixPath, Champion]
+
+
+class _EvaluationCounter:
+    """A run hook that adds up the evaluations it sees."""
+
+    def __init__(self):
+        self.evaluations = 0
+
+    def __call__(self, status: GenerationStatus) -> None:
+        self.evaluations += status.evaluations
+
+
+def denominator(spec: RunSpec, preset: CampaignPreset, champions: dict) -> float | None:
+    """The displacement a run's relative performance is divided by, cm; None while unknown (or not positive).
+
+    Recovery: the paired pretraining run's champion. Pretrain and size effect: the mean over all pretraining
+    champions, once every one is done.
+    """
+    if spec.experiment == "recovery":
+        paired = champions.get(pretrain_path(spec.pretrain_run))
+        value = None if paired is None else paired.fitness
+    else:
+        done = [champions.get(pretrain_path(k)) for k in range(preset.n_pretrain)]
+        value = None if any(c is None for c in done) else float(np.mean([c.fitness for c in done]))
+    return value if value is not None and value > 0 else None
+
+
+def _write_curves(directory: Path, specs, preset, champions, curves) -> None:
+    rows = []
+    for spec in specs:
+        if spec.path in curves:
+            rows += curve_rows(spec, curves[spec.path], denominator(spec, preset, champions))
+    write_curves(directory / CURVES_FILE, rows)
+
+
+def _execute(spec: RunSpec, preset, run_dir: Path, champions, **options) -> Champion:
+    if spec.experiment == "pretrain":
+        return pretrain(spec, preset, run_dir, **options)
+    if spec.experiment == "recovery":
+        return recover(spec, preset, run_dir, champions[pretrain_path(spec.pretrain_run)], **options)
+    return size_effect(spec, preset, run_dir, **options)
+
+
+def run_campaign(
+    directory: Path,
+    preset: CampaignPreset,
+    *,
+    backend: Backend | None = None,
+    nthread: int = 0,
+    hooks: Sequence[Callable[[GenerationStatus], None]] = (),
+    progress: bool = False,
+    report: Callable[[str], None] = print,
+) -> CampaignSummary:
+    """Runs (or finishes) a whole campaign in ``directory``.
+
+    Args:
+      directory: the campaign directory (created if missing).
+      preset: the design and sizes.
+      backend: where evaluations run (mjshift.evolve.make_backend); None evaluates in this process.
+      nthread: simulation threads per evaluation batch (0: all CPUs).
+      hooks: extra GenerationStatus hooks, called in every run.
+      progress: show a progress bar over each run's generations (stderr).
+      report: called with one line per run started, finished or skipped.
+
+    Raises:
+      CampaignError: see ``open_campaign``.
+      ChampionError: if a champion file in the directory is corrupt.
+      KeyboardInterrupt: passed on after curves.csv is written; every run can then be resumed.
+    """
+    directory = Path(directory)
+    version = code_version()
+    open_campaign(directory, preset, version)
+    specs = design(preset)
+    counter = _EvaluationCounter()
+    run_hooks = [counter, *hooks, *([ProgressBar()] if progress else [])]
+    champions: dict[PurePosixPath, Champion] = {}
+    curves: dict[PurePosixPath, list] = {}
+    ran = skipped = 0
+    try:
+        for number, spec in enumerate(specs, 1):
+            run_dir = directory / spec.path
+            if (run_dir / CHAMPION_NAME).exists():
+                champions[spec.path] = load_champion(run_dir / CHAMPION_NAME)
+                curves[spec.path] = best_so_far(run_dir / LOG_NAME)
+                skipped += 1
+                continue
+            report(f"[{number}/{len(specs)}] {spec.path}: {spec.generations} generations")
+            start, before = time.perf_counter(), counter.evaluations
+            try:
+                champion = _execute(spec, preset, run_dir, champions, backend=backend, nthread=nthread,
+                                    hooks=run_hooks, code_version=version)
+            finally:
+                curves[spec.path] = best_so_far(run_dir / LOG_NAME)
+            champions[spec.path] = champion
+            ran += 1
+            relative = denominator(spec, preset, champions)
+            relative_text = "" if relative is None else f" (relative {champion.fitness / relative:.3g})"
+            report(f"[{number}/{len(specs)}] {spec.path}: best {champion.fitness:.4g} cm{relative_text}, "
+                   f"{counter.evaluations - before} evaluations, {time.perf_counter() - start:.0f} s")
+            _write_curves(directory, specs, preset, champions, curves)
+    finally:
+        _write_curves(directory, specs, preset, champions, curves)
+    if skipped:
+        report(f"{skipped} of {len(specs)} runs were already done")
+    return CampaignSummary(directory, preset, ran, skipped, counter.evaluations, champions)
+
+
+def comparison_table(summary: CampaignSummary) -> str:
+    """Per scenario and option: controllers done, mean champion displacement (cm) and mean relative performance;
+    then the predamage and size-effect champions."""
+    preset, champions = summary.preset, summary.champions
+    lines = [f"{'scenario':>20} {'option':>8} {'runs':>5} {'best (cm)':>10} {'relative':>9}"]
+
+    def line(scenario, option, specs):
+        done = [(s, champions[s.path]) for s in specs if s.path in champions]
+        if not done:
+            return
+        relatives = [c.fitness / d for s, c in done if (d := denominator(s, preset, champions)) is not None]
+        relative = f"{np.mean(relatives):9.3f}" if relatives else f"{'-':>9}"
+        mean = np.mean([c.fitness for _, c in done])
+        lines.append(f"{scenario:>20} {option:>8} {len(done):5d} {mean:10.3f} {relative}")
+
+    specs = design(preset)
+    line("intact", "pretrain", [s for s in specs if s.experiment == "pretrain"])
+    for scenario in preset.scenarios:
+        for option in preset.options:
+            line(scenario, option, [s for s in specs if s.scenario == scenario and s.option == option])
+    line("intact", "big", [s for s in specs if s.experiment == "size_effect"])
+    return "\n".join(lines)

@@ -1,0 +1,156 @@
+"""The campaign runner end to end: the smoke design, skipping, resuming after Ctrl-C, refusals, corrupt files."""
+
+import csv
+import json
+import shutil
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+import mjshift.campaign.evaluation as evaluation_module
+from mjshift.campaign import (
+    CURVE_COLUMNS,
+    OPTIONS,
+    SMOKE,
+    CampaignError,
+    ChampionError,
+    design,
+    load_champion,
+    run_campaign,
+)
+from mjshift.campaign.runner import open_campaign
+from mjshift.structure import DAMAGES
+
+
+def read_curves(directory):
+    with open(directory / "curves.csv", newline="") as file:
+        reader = csv.reader(file)
+        header = next(reader)
+        return header, list(reader)
+
+
+def test_the_smoke_campaign_covers_every_scenario_and_option(smoke):
+    directory, summary, lines = smoke
+    specs = design(SMOKE)
+    assert summary.ran == len(specs) == 1 + 9 * 3 * 2 + 1 and summary.skipped == 0
+    assert summary.evaluations > 0
+    assert {s.scenario for s in specs if s.experiment == "recovery"} == set(DAMAGES)
+    assert {s.option for s in specs if s.experiment == "recovery"} == set(OPTIONS)
+    for spec in specs:
+        champion = load_champion(directory / spec.path / "champion.npz")
+        assert (directory / spec.path / "log.csv").exists() and (directory / spec.path / "checkpoint.pkl").exists()
+        assert champion.metadata["experiment"] == spec.experiment and champion.metadata["option"] == spec.option
+        assert champion.metadata["generation"] == spec.generations
+        assert np.array_equal(champion.occupied, spec.structure.occupied)
+    record = json.loads((directory / "campaign.json").read_text())
+    assert record["preset"] == "smoke" and record["code_version"]
+    assert record["design"]["runs"] == [str(s.path) for s in specs]
+    assert record["configuration"]["physics"]["shape"]["duration"] == 0.6
+    assert any("recovery/all_legs/both/controller_1: best" in line for line in lines)
+
+
+def test_curves_hold_every_run_and_generation_with_paired_relatives(smoke):
+    directory, summary, _ = smoke
+    header, rows = read_curves(directory)
+    assert tuple(header) == CURVE_COLUMNS
+    predamage = load_champion(directory / "pretrain/run_0/champion.npz").fitness
+    seen = {}
+    for experiment, scenario, option, controller, generation, best, relative in rows:
+        seen.setdefault((experiment, scenario, option, int(controller)), []).append(int(generation))
+        assert float(relative) == pytest.approx(float(best) / predamage, rel=1e-12)
+    expected = {(s.experiment, s.scenario, s.option, s.index): list(range(s.generations + 1)) for s in design(SMOKE)}
+    assert seen == expected
+    # best so far never decreases, and its last value is the run's champion
+    for spec in design(SMOKE):
+        bests = [float(r[5]) for r in rows if tuple(r[:4]) == (spec.experiment, spec.scenario, spec.option,
+                                                               str(spec.index))]
+        assert bests == sorted(bests)
+        assert bests[-1] == summary.champions[spec.path].fitness
+
+
+def test_a_second_invocation_skips_every_run_and_evaluates_nothing(smoke, monkeypatch):
+    directory, _, _ = smoke
+    before = (directory / "curves.csv").read_bytes()
+
+    def no_simulation(*args, **kwargs):
+        raise AssertionError("a finished campaign must not simulate anything")
+
+    monkeypatch.setattr(evaluation_module, "evaluate", no_simulation)
+    lines = []
+    summary = run_campaign(directory, SMOKE, report=lines.append)
+    assert (summary.ran, summary.skipped, summary.evaluations) == (0, len(design(SMOKE)), 0)
+    assert lines == ["56 of 56 runs were already done"]
+    assert (directory / "curves.csv").read_bytes() == before
+
+
+def test_ctrl_c_inside_runs_leaves_everything_resumable_to_identical_results(smoke, tiny, tmp_path, monkeypatch):
+    """Interrupted in the middle of an evaluation batch, then between the last checkpoint of a run and its
+    champion file, the campaign resumes to the same logs, champions and curves as the uninterrupted smoke run."""
+    smoke_dir = smoke[0]
+    real = evaluation_module.evaluate
+    calls = {"n": 0}
+
+    def interrupt_on_third_batch(robots, physics, nthread=0):
+        calls["n"] += 1
+        if calls["n"] == 3:
+            raise KeyboardInterrupt
+        return real(robots, physics, nthread)
+
+    monkeypatch.setattr(evaluation_module, "evaluate", interrupt_on_third_batch)
+    with pytest.raises(KeyboardInterrupt):
+        run_campaign(tmp_path, tiny, report=lambda line: None)
+    monkeypatch.setattr(evaluation_module, "evaluate", real)
+    assert (tmp_path / "pretrain/run_0/checkpoint.pkl").exists()
+    assert not (tmp_path / "pretrain/run_0/champion.npz").exists()
+    assert read_curves(tmp_path)[1]  # the partial table has the generations done so far
+
+    def interrupt_after_the_last_generation(status):
+        if status.generation == status.generations:
+            raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        run_campaign(tmp_path, tiny, hooks=[interrupt_after_the_last_generation], report=lambda line: None)
+    assert not (tmp_path / "pretrain/run_0/champion.npz").exists()
+
+    summary = run_campaign(tmp_path, tiny, report=lambda line: None)
+    assert summary.ran == len(design(tiny))
+    for spec in design(tiny):
+        assert (tmp_path / spec.path / "log.csv").read_bytes() == (smoke_dir / spec.path / "log.csv").read_bytes()
+        mine, theirs = load_champion(tmp_path / spec.path / "champion.npz"), summary.champions[spec.path]
+        reference = load_champion(smoke_dir / spec.path / "champion.npz")
+        assert mine.fitness == theirs.fitness == reference.fitness
+        assert np.array_equal(mine.rest_size, reference.rest_size) and np.array_equal(mine.phase, reference.phase)
+    smoke_rows = {tuple(r[:5]): r for r in read_curves(smoke_dir)[1]}
+    for row in read_curves(tmp_path)[1]:
+        assert smoke_rows[tuple(row[:5])] == row
+
+
+def test_a_different_configuration_is_refused_with_the_differences(tmp_path):
+    open_campaign(tmp_path, SMOKE, "test")
+    with pytest.raises(CampaignError, match=r"(?s)another configuration.*preset.population: 3 there, 4 now"):
+        run_campaign(tmp_path, replace(SMOKE, population=4))
+    with pytest.raises(CampaignError, match=r"physics.pretrain.duration: 0.6 there, 1.0 now"):
+        run_campaign(tmp_path, replace(SMOKE, duration=1.0))
+    with pytest.raises(CampaignError, match=r"preset.options: \['control', 'shape', 'both'\] there, \['shape'\] now"):
+        run_campaign(tmp_path, replace(SMOKE, options=("shape",)))
+    assert open_campaign(tmp_path, SMOKE, "another code version")["code_version"] == "test"
+
+
+def test_run_folders_without_a_campaign_record_and_an_unreadable_record_are_refused(tmp_path):
+    (tmp_path / "a" / "pretrain").mkdir(parents=True)
+    with pytest.raises(CampaignError, match="holds run folders but no campaign.json"):
+        run_campaign(tmp_path / "a", SMOKE)
+    (tmp_path / "b").mkdir()
+    (tmp_path / "b" / "campaign.json").write_text("{not json")
+    with pytest.raises(CampaignError, match="not a readable campaign record"):
+        run_campaign(tmp_path / "b", SMOKE)
+
+
+def test_a_corrupt_champion_file_stops_the_campaign_with_its_path(smoke, tiny, tmp_path):
+    copy = tmp_path / "campaign"
+    open_campaign(copy, tiny, "test")
+    shutil.copytree(smoke[0] / "pretrain", copy / "pretrain")
+    (copy / "pretrain/run_0/champion.npz").write_bytes(b"not an npz file")
+    with pytest.raises(ChampionError, match=r"pretrain/run_0/champion.npz is not a readable champion file.*delete it"):
+        run_campaign(copy, tiny, report=lambda line: None)
