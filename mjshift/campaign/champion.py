@@ -29,6 +29,8 @@ from mjshift.robot import Robot
 from mjshift.structure import GRID_SHAPE, Structure
 
 CHAMPION_NAME = "champion.npz"
+ARRAYS = ("occupied", "rest_size", "phase", "fitness", "metadata_json")
+"""The arrays of a champion file."""
 METADATA_KEYS = ("experiment", "scenario", "option", "controller", "generation", "physics", "seed", "code_version",
                  "genome")
 """Keys every champion's metadata has."""
@@ -124,11 +126,12 @@ def load_champion(path: Path) -> Champion:
         raise ChampionError(f"champion file {path} does not exist")
     try:
         with np.load(path, allow_pickle=False) as data:
-            arrays = {name: data[name] for name in ("occupied", "rest_size", "phase", "fitness", "metadata_json")}
+            missing = [name for name in ARRAYS if name not in data.files]
+            if missing:
+                raise ChampionError(f"{path} is not a champion file: it has no array {', '.join(missing)}; {hint}")
+            arrays = {name: data[name] for name in ARRAYS}
     except (OSError, ValueError, EOFError, zipfile.BadZipFile) as error:
         raise ChampionError(f"{path} is not a readable champion file ({error}); {hint}") from None
-    except KeyError as error:
-        raise ChampionError(f"{path} is not a champion file: it has no array {error}; {hint}") from None
     for name in ("occupied", "rest_size", "phase"):
         if arrays[name].shape != GRID_SHAPE:
             raise ChampionError(f"{path}: {name} must have shape {GRID_SHAPE}, got {arrays[name].shape}; {hint}")

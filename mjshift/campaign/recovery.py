@@ -26,7 +26,7 @@ import numpy as np
 from mjshift.campaign.champion import CHAMPION_NAME, Champion, champion_from_robot, genome_to_json, save_champion
 from mjshift.campaign.design import RunSpec
 from mjshift.campaign.evaluation import BodyFitness
-from mjshift.campaign.presets import PHYSICS_OF, CampaignPreset
+from mjshift.campaign.presets import OPTIONS, PHYSICS_OF, CampaignPreset
 from mjshift.evolve import Afpo, AfpoConfig, Backend, Encoding, GenerationStatus, Genome, run
 from mjshift.robot import MAX_REST_SIZE
 from mjshift.structure import rotate_quarter_turns
@@ -77,6 +77,8 @@ def recover(
 ) -> Champion:
     """Recovery run ``spec`` (experiment "recovery") from the paired predamage champion (pretraining run
     ``spec.pretrain_run``), by ``spec.option``: "control", "shape" or "both" (see the module docstring)."""
+    if spec.option not in OPTIONS:
+        raise ValueError(f"unknown recovery option {spec.option!r}; choose one of {', '.join(OPTIONS)}")
     physics = preset.physics(spec.option)
     k = spec.quarter_turns
     predamage_phase = Genome(phase=predamage.genome.phase)
@@ -91,11 +93,9 @@ def recover(
         fitness = BodyFitness(spec.structure, "rest_size", physics, PHYSICS_OF["shape"], phase=phase,
                               nthread=nthread)
         afpo = Afpo(_afpo_config(preset), _encoding(spec, "rest_size"))
-    elif spec.option == "both":
+    else:
         fitness = BodyFitness(spec.structure, "both", physics, PHYSICS_OF["both"], nthread=nthread)
         afpo = Afpo(_afpo_config(preset), _encoding(spec, "both", k), start=predamage_phase)
-    else:
-        raise ValueError(f"unknown recovery option {spec.option!r}; choose one of control, shape, both")
     metadata = {"pretrain_run": spec.pretrain_run, "quarter_turns": k, "control_start": preset.control_start,
                 "predamage_fitness": predamage.fitness}
     return _evolve(spec, preset, afpo, fitness, run_dir, backend=backend, hooks=hooks, code_version=code_version,

@@ -1,0 +1,71 @@
+"""Presets: the paper's numbers, what quick and smoke cover, the cost estimate, checks on names and sizes."""
+
+import pytest
+
+from mjshift.campaign import DEMO, OPTIONS, PAPER, PRESETS, QUICK, SMOKE, design, estimate, preset
+from mjshift.campaign.design import SECONDS_PER_VOXEL_STEP, max_evaluations
+from mjshift.cli import parser
+from mjshift.structure import DAMAGES
+
+
+def test_the_paper_preset_has_the_papers_design():
+    assert (PAPER.population, PAPER.pretrain_generations, PAPER.recovery_generations) == (50, 1500, 500)
+    assert (PAPER.n_pretrain, PAPER.n_controllers, PAPER.immigrants) == (5, 20, 1)
+    assert PAPER.scenarios == tuple(DAMAGES) and PAPER.options == ("control", "shape") and PAPER.duration is None
+    recovery = [s for s in design(PAPER) if s.experiment == "recovery"]
+    assert len(recovery) == 9 * 2 * 20 == 360
+    # 20 controllers = 5 pretraining runs x 4 quarter-turns, each pair once
+    pairs = {(s.pretrain_run, s.quarter_turns) for s in recovery if s.scenario == "half_leg" and s.option == "shape"}
+    assert pairs == {(k, t) for k in range(5) for t in range(4)}
+    assert PAPER.physics("shape").duration == 4.4
+
+
+def test_quick_covers_the_papers_design_and_fits_in_two_hours_here():
+    assert QUICK.scenarios == tuple(DAMAGES) and set(QUICK.options) == {"control", "shape"}
+    assert QUICK.duration is None
+    total = estimate(QUICK)[-1]
+    assert total.label == "total" and total.hours <= 2.0
+    assert total.runs == len(design(QUICK))
+
+
+def test_smoke_covers_every_scenario_and_option_and_demo_the_all_legs_cut():
+    assert SMOKE.scenarios == tuple(DAMAGES) and SMOKE.options == OPTIONS
+    assert SMOKE.n_controllers > SMOKE.n_pretrain  # a turned controller is exercised
+    assert DEMO.scenarios == ("all_legs",) and set(DEMO.options) == {"control", "shape"}
+    assert estimate(DEMO)[-1].hours < 10 / 60
+
+
+def test_the_estimate_counts_evaluations_and_voxel_steps():
+    assert max_evaluations(PAPER, 500) == 50 + 500 * 51
+    pretrain, recovery, size_effect, total = estimate(PAPER)
+    assert recovery.evaluations == 360 * (50 + 500 * 51)
+    assert pretrain.evaluations == size_effect.evaluations == 5 * (50 + 1500 * 51)
+    steps = 11001  # 4.4 s / 4e-4 s, plus the state after the last step
+    quadruped_hours = 5 * (50 + 1500 * 51) * 140 * steps * SECONDS_PER_VOXEL_STEP / 3600
+    assert pretrain.hours == pytest.approx(quadruped_hours, rel=0.01)
+    assert total.evaluations == pretrain.evaluations + recovery.evaluations + size_effect.evaluations
+
+
+def test_bad_names_and_sizes_are_refused_with_the_choices():
+    with pytest.raises(KeyError, match="unknown campaign preset 'huge'; choose one of: smoke, demo, quick, paper"):
+        preset("huge")
+    with pytest.raises(ValueError, match="scenarios must be distinct names out of half_leg, one_leg"):
+        preset("smoke", scenarios=("legs",))
+    with pytest.raises(ValueError, match="options must be distinct names out of control, shape, both"):
+        preset("smoke", options=("regrow",))
+    with pytest.raises(ValueError, match=r"n_controllers must lie in 1..4"):
+        preset("smoke", n_controllers=5)
+    with pytest.raises(ValueError, match="control_start must be one of random, predamage"):
+        preset("smoke", control_start="warm")
+    with pytest.raises(ValueError, match="duration must exceed the drive start"):
+        preset("smoke", duration=0.3)
+    assert preset("quick", options=None) == QUICK
+    assert preset("quick", options=["both"]).options == ("both",)
+
+
+def test_the_command_line_offers_exactly_the_library_names():
+    campaign = parser()._subparsers._group_actions[0].choices["campaign"]
+    choices = {action.dest: action.choices for action in campaign._actions if action.choices}
+    assert list(choices["preset"]) == list(PRESETS)
+    assert list(choices["scenarios"]) == list(DAMAGES)
+    assert list(choices["options"]) == list(OPTIONS)
