@@ -25,12 +25,13 @@ EXPERIMENTS = ("pretrain", "recovery", "size_effect")
 INTACT = "intact"
 """The scenario name of runs on the undamaged quadruped."""
 
-SECONDS_PER_VOXEL_STEP = 6.5e-7
-"""Wall seconds per voxel per MuJoCo step, batches of ~10 robots on 2 threads of this 2-core machine, while the
-other engineers' jobs ran too (experiments/time_evaluation.py: 5.2e-7 s alone, 6.5e-7 to 9.5e-7 s under load);
-a 4.4 s quadruped evaluation is 140 voxels x 11001 steps, about 1.0 s."""
-SECONDS_PER_BATCH_STEP = 1.0e-5
-"""Wall seconds per step of a whole batch, besides its voxels (the Python side of the step loop)."""
+SECONDS_PER_VOXEL_STEP = 9.0e-7
+"""Wall seconds per voxel per MuJoCo step on this 2-core machine (2 simulation threads), everything included.
+
+Measured over a whole `mjshift demo` campaign (344 evaluations of 140 and 108 voxels, 4.4 s each: 413 s for
+4.6e8 voxel-steps) while another engineer's simulation job held one of the two cores. Batches alone on an idle
+machine run at 5.2e-7 s and under moderate load at 6.5e-7 s (experiments/time_evaluation.py), so estimates are
+upper bounds there. A 4.4 s quadruped evaluation is 140 voxels x 11001 steps."""
 
 
 @dataclass(frozen=True)
@@ -97,11 +98,10 @@ def max_evaluations(preset: CampaignPreset, generations: int) -> int:
 
 
 def run_seconds(preset: CampaignPreset, spec: RunSpec) -> float:
-    """Estimated wall seconds of one run on this machine (SECONDS_PER_VOXEL_STEP, SECONDS_PER_BATCH_STEP)."""
+    """Estimated wall seconds of one run on this machine: its voxel-steps at SECONDS_PER_VOXEL_STEP."""
     physics = preset.physics(spec.option)
     steps = steps_after(physics.duration, physics.mujoco.timestep)
-    voxel_steps = max_evaluations(preset, spec.generations) * spec.structure.n_voxels * steps
-    return voxel_steps * SECONDS_PER_VOXEL_STEP + (spec.generations + 1) * steps * SECONDS_PER_BATCH_STEP
+    return max_evaluations(preset, spec.generations) * spec.structure.n_voxels * steps * SECONDS_PER_VOXEL_STEP
 
 
 @dataclass(frozen=True)
@@ -138,5 +138,6 @@ def cost_table(preset: CampaignPreset) -> str:
     ]
     for cost in estimate(preset):
         lines.append(f"{cost.label:>12} {cost.runs:6d} {cost.evaluations:12d} {cost.hours:11.3g}")
-    lines.append(f"(at {SECONDS_PER_VOXEL_STEP:.2g} s per voxel-step on 2 cores; evaluations are an upper bound)")
+    lines.append(f"(hours at the measured {SECONDS_PER_VOXEL_STEP:.2g} s per voxel-step on this 2-core machine; "
+                 "evaluations are an upper bound)")
     return "\n".join(lines)

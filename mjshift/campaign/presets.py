@@ -2,7 +2,7 @@
 
     SMOKE   minutes: every scenario and all three options, tiny populations, 0.6 s simulations (the tests).
     DEMO    the README's first command: one predamage run, the all-legs cut, recovery by shape and by control.
-    QUICK   a scaled-down design of the paper (all nine scenarios, control and shape) for about 1.5 h on 2 cores.
+    QUICK   a scaled-down design of the paper (all nine scenarios, control and shape): at most 2 h on 2 cores.
     PAPER   the paper's numbers: population 50, 1500 + 500 generations, 20 controllers (meant for a cluster).
 
 A variant is one line, e.g. ``replace(QUICK, options=("control", "shape", "both"))``; ``preset(name, ...)`` does
@@ -117,14 +117,16 @@ DEMO = CampaignPreset(
     name="demo", population=8, pretrain_generations=16, recovery_generations=10, n_pretrain=1, n_controllers=1,
     size_effect_runs=0, size_effect_generations=0, scenarios=("all_legs",),
 )
-"""Train briefly, cut all four legs, recover by control and by shape: about 5 minutes on 2 cores."""
+"""Train briefly, cut all four legs, recover by control and by shape: 7 minutes on 2 cores (one busy elsewhere)."""
 
 QUICK = CampaignPreset(
-    name="quick", population=8, pretrain_generations=25, recovery_generations=8, n_pretrain=2, n_controllers=4,
-    size_effect_runs=2, size_effect_generations=25,
+    name="quick", population=8, pretrain_generations=20, recovery_generations=7, n_pretrain=2, n_controllers=4,
+    size_effect_runs=2, size_effect_generations=20,
 )
 """The paper's design scaled down: 2 pretraining runs x 2 quarter-turns = 4 controllers per scenario and option,
-population 8; sized from the measured evaluation cost to about 1.5 h on this 2-core machine."""
+population 8, 20 predamage and 7 postdamage generations. Sized from the measured evaluation cost
+(mjshift.campaign.design.SECONDS_PER_VOXEL_STEP) to 1.8 h on this 2-core machine with one core busy elsewhere,
+about 1.1 h when it is idle."""
 
 PAPER = CampaignPreset(
     name="paper", population=50, pretrain_generations=1500, recovery_generations=500, n_pretrain=5,

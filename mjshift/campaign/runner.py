@@ -221,7 +221,10 @@ def run_campaign(
     """
     directory = Path(directory)
     version = code_version()
-    open_campaign(directory, preset, version)
+    record = open_campaign(directory, preset, version)
+    if record["code_version"] != version:
+        report(f"note: {directory} was started with code {record['code_version']}, continuing with {version} "
+               "(each champion file records the code that finished it)")
     specs = design(preset)
     counter = _EvaluationCounter()
     run_hooks = [counter, *hooks, *([ProgressBar()] if progress else [])]

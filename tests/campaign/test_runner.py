@@ -81,6 +81,14 @@ def test_a_second_invocation_skips_every_run_and_evaluates_nothing(smoke, monkey
     summary = run_campaign(directory, SMOKE, report=lines.append)
     assert (summary.ran, summary.skipped, summary.evaluations) == (0, len(design(SMOKE)), 0)
     assert lines == ["56 of 56 runs were already done"]
+    original = (directory / "campaign.json").read_text()
+    record = json.loads(original)
+    record["code_version"] = "0.0.1+git.old"
+    (directory / "campaign.json").write_text(json.dumps(record))
+    lines.clear()
+    run_campaign(directory, SMOKE, report=lines.append)
+    (directory / "campaign.json").write_text(original)
+    assert lines[0].startswith(f"note: {directory} was started with code 0.0.1+git.old, continuing with")
     assert (directory / "curves.csv").read_bytes() == before
 
 

@@ -1,0 +1,80 @@
+"""The campaign commands: plan, run, skip on a second call, refusals, and the Dask backend."""
+
+import csv
+from dataclasses import replace
+
+import pytest
+
+from mjshift.campaign import SMOKE, load_champion, run_campaign
+from mjshift.cli import main
+from mjshift.evolve import make_backend
+
+ARGS = ["--preset", "smoke", "--scenarios", "three_quarter_body", "--options", "shape", "--no-progress"]
+
+
+def test_campaign_prints_its_cost_runs_then_skips_on_a_second_call(tmp_path, capsys):
+    directory = str(tmp_path / "c")
+    assert main(["campaign", directory, *ARGS]) == 0
+    out = capsys.readouterr().out
+    assert out.startswith("preset smoke: 1 scenarios x 1 options (shape) x 2 controllers")
+    assert "hours here" in out and "recovery/three_quarter_body/shape/controller_1: best" in out
+    assert "three_quarter_body    shape     2" in out and "4 runs done now, 0 already done" in out
+    assert main(["campaign", directory, *ARGS]) == 0
+    out = capsys.readouterr().out
+    assert "4 of 4 runs were already done" in out and "0 runs done now, 4 already done, 0 evaluations" in out
+
+
+def test_plan_runs_nothing_and_bad_configurations_are_refused(tmp_path, capsys):
+    assert main(["campaign", str(tmp_path / "p"), "--preset", "paper", "--plan"]) == 0
+    assert "recovery    360      9198000" in capsys.readouterr().out
+    assert not (tmp_path / "p").exists()
+    assert main(["campaign", str(tmp_path / "c"), *ARGS, "--plan"]) == 0
+    with pytest.raises(SystemExit):
+        main(["campaign", str(tmp_path / "c"), "--options", "regrow"])
+    assert "invalid choice: 'regrow'" in capsys.readouterr().err
+    assert main(["campaign", str(tmp_path / "c"), "--controllers", "9"]) == 2
+    assert "n_controllers must lie in 1..4" in capsys.readouterr().err
+
+
+def test_presets_prints_every_preset(capsys):
+    assert main(["presets"]) == 0
+    out = capsys.readouterr().out
+    assert all(f"preset {name}:" in out for name in ("smoke", "demo", "quick", "paper"))
+
+
+def test_a_campaign_over_another_configuration_fails_with_a_message(tmp_path, capsys):
+    directory = str(tmp_path / "c")
+    run_campaign(directory, replace(SMOKE, scenarios=("three_quarter_body",), options=("shape",), n_controllers=1,
+                                    pretrain_generations=0, size_effect_runs=0), report=lambda line: None)
+    assert main(["campaign", directory, *ARGS]) == 2
+    err = capsys.readouterr().err
+    assert "another configuration" in err and "preset.n_controllers: 1 there, 2 now" in err
+
+
+def test_the_dask_backend_gives_the_same_campaign(tmp_path):
+    distributed = pytest.importorskip("distributed")
+    preset = replace(SMOKE, scenarios=("three_quarter_body",), options=("both",), n_controllers=1,
+                     size_effect_runs=0)
+    local = run_campaign(tmp_path / "local", preset, report=lambda line: None)
+    with distributed.LocalCluster(n_workers=1, threads_per_worker=2, processes=False, dashboard_address=":0") as cluster:
+        backend = make_backend("dask", scheduler=cluster.scheduler_address)
+        try:
+            dask = run_campaign(tmp_path / "dask", preset, backend=backend, report=lambda line: None)
+        finally:
+            backend.close()
+    assert dask.evaluations == local.evaluations > 0
+    for path in local.champions:
+        assert load_champion(tmp_path / "dask" / path / "champion.npz").fitness == local.champions[path].fitness
+    with open(tmp_path / "dask" / "curves.csv") as a, open(tmp_path / "local" / "curves.csv") as b:
+        assert list(csv.reader(a)) == list(csv.reader(b))
+
+
+def test_ctrl_c_prints_how_to_resume_and_exits_130(tmp_path, capsys, monkeypatch):
+    import mjshift.campaign
+
+    def interrupted(*args, **kwargs):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(mjshift.campaign, "run_campaign", interrupted)
+    assert main(["campaign", str(tmp_path / "c"), *ARGS]) == 130
+    assert "run the same command again to resume" in capsys.readouterr().err
