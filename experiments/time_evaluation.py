@@ -3,7 +3,8 @@
 Evaluates batches of random robots (random phases and rest sizes) of the intact quadruped and of three damaged
 bodies, for the paper's 4.4 s, with the given threads, and prints the wall time per evaluation and per
 voxel-step. The campaign's cost estimates use one number, wall seconds per voxel-step at 2 threads
-(mjshift.campaign.design.SECONDS_PER_VOXEL_STEP); this script is how that number was found.
+(mjshift.campaign.design.SECONDS_PER_VOXEL_STEP), measured over a whole `mjshift demo` campaign; this script
+measures bare batches, to see how far the machine's load moves it (5.2e-7 s idle, 6.5e-7 s under moderate load).
 
   python experiments/time_evaluation.py                  # batches of 10, 2 threads (about 20 s)
   python experiments/time_evaluation.py --robots 20 --nthread 1

@@ -188,7 +188,7 @@ def parser() -> argparse.ArgumentParser:
 
     demo = sub.add_parser("demo", help="train briefly, cut the legs, recover by shape and by control, compare "
                                        "(about 7 minutes; a second call reuses the finished runs)")
-    demo.add_argument("--out", default="mjshift-demo", help="campaign directory")
+    demo.add_argument("--out", default="runs/demo", help="campaign directory")
     add_run_arguments(demo)
     demo.set_defaults(func=cmd_demo)
 
