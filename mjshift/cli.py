@@ -167,6 +167,20 @@ def cmd_crosscheck(args) -> int:
     return 0
 
 
+def cmd_report(args) -> int:
+    from mjshift.report import report_main
+
+    report = report_main(args.run_dir, args.out, args.resamples, args.seed, args.alpha)
+    print(report.summary())
+    return 0
+
+
+def cmd_export(args) -> int:
+    from mjshift.export.command import cli_export
+
+    return cli_export(args)
+
+
 def cmd_export_mjcf(args) -> int:
     from mjshift.mjcf import write_paper_models
 
@@ -247,6 +261,21 @@ def parser() -> argparse.ArgumentParser:
     check.add_argument("--nthread", type=int, default=0)
     check.add_argument("--csv", help="also write the table to this CSV file")
     check.set_defaults(func=cmd_crosscheck)
+
+    report = sub.add_parser("report", help="statistics, tables and figures of a (possibly partial) campaign")
+    report.add_argument("run_dir", help="the campaign directory")
+    report.add_argument("--out", help="output folder (default: RUN_DIR/report)")
+    report.add_argument("--resamples", type=int, default=9999, help="bootstrap resamples per confidence interval")
+    report.add_argument("--seed", type=int, default=0, help="bootstrap seed")
+    report.add_argument("--alpha", type=float, default=0.01, help="significance level of the corrected p-values")
+    report.set_defaults(func=cmd_report)
+
+    from mjshift.export.command import add_export_arguments
+
+    hardware = sub.add_parser("export", help="cross-check a design, then write pressures and .vxa files for "
+                                             "the inflatable robot and for Voxelyze")
+    add_export_arguments(hardware)
+    hardware.set_defaults(func=cmd_export)
 
     export = sub.add_parser("export-mjcf", help="write the quadruped and the nine damaged bodies as MJCF")
     export.add_argument("--out", default="models", help="output folder")

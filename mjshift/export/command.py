@@ -97,7 +97,8 @@ def export_design(robot: Robot, physics: Physics, out_dir: str | Path, membrane:
 
 def add_export_arguments(parser: argparse.ArgumentParser) -> None:
     """The arguments of ``mjshift export``."""
-    parser.add_argument("vxa", help="the design: a .vxa file (robot and physics), e.g. written by write_vxa")
+    parser.add_argument("vxa", metavar="DESIGN",
+                        help="the design: a .vxa file (robot and physics) or a campaign's champion.npz")
     parser.add_argument("--out", required=True, help="folder for the exported files")
     parser.add_argument("--membrane", default="purple", choices=list(MEMBRANES),
                         help="physical voxel wall: the paper's blue (one layer) or purple (two layers) robot")
@@ -114,15 +115,28 @@ def add_export_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--nthread", type=int, default=0, help="MuJoCo threads (0: all CPUs)")
 
 
+def load_design(path: str | Path) -> tuple[Robot, Physics]:
+    """The robot and physics in a .vxa file, or in a campaign's champion.npz (with its run's physics preset)."""
+    path = Path(path)
+    if path.suffix == ".npz":
+        from mjshift.campaign.champion import load_champion
+        from mjshift.physics import PRESETS
+
+        champion = load_champion(path)
+        return champion.robot(), PRESETS[champion.metadata["physics"]]
+    design = read_vxa(path)
+    return design.robot, design.physics
+
+
 def cli_export(args: argparse.Namespace) -> int:
     """Runs export_design on the robot in args.vxa; prints the report. Returns 0, or 2 if export was refused."""
-    design = read_vxa(args.vxa)
-    physics = design.physics if args.duration is None else replace(design.physics, duration=args.duration)
+    robot, physics = load_design(args.vxa)
+    physics = physics if args.duration is None else replace(physics, duration=args.duration)
     membrane = MEMBRANES[args.membrane]
     if args.max_pressure is not None:
         membrane = replace(membrane, max_pressure=args.max_pressure * 1e3)
     try:
-        report = export_design(design.robot, physics, args.out, membrane=membrane, n_inlets=args.inlets,
+        report = export_design(robot, physics, args.out, membrane=membrane, n_inlets=args.inlets,
                                inlet_count=args.inlet_count, punctured=args.punctured, threshold=args.threshold,
                                force=args.force, nthread=args.nthread)
     except TransferRefused as refusal:
