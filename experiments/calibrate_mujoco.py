@@ -39,6 +39,11 @@ def test_sets(n: int, seed: int) -> dict[str, tuple[list, Physics]]:
     }
 
 
+def beam_settings(physics: Physics) -> str:
+    """What the beam model's result depends on: everything but the MuJoCo mapping."""
+    return repr(replace(physics, mujoco=None))
+
+
 def beam_reference(sets, cache: Path) -> dict[str, list[Outcome]]:
     """The beam model's outcomes per set, from the cache when its robots match, else simulated and cached."""
     stored = json.loads(cache.read_text()) if cache.exists() else {}
@@ -46,11 +51,11 @@ def beam_reference(sets, cache: Path) -> dict[str, list[Outcome]]:
     for name, (robots, physics) in sets.items():
         keys = [r.key for r in robots]
         entry = stored.get(name)
-        if entry is None or entry["keys"] != keys or entry["physics"] != repr(physics):
+        if entry is None or entry["keys"] != keys or entry["physics"] != beam_settings(physics):
             start = time.perf_counter()
             outcomes = beam.evaluate(robots, physics)
             print(f"beam model, {name}: {len(robots)} robots in {time.perf_counter() - start:.0f} s", flush=True)
-            entry = {"keys": keys, "physics": repr(physics),
+            entry = {"keys": keys, "physics": beam_settings(physics),
                      "outcomes": [[o.displacement, list(o.com_start), list(o.com_end), o.diverged, o.reason]
                                   for o in outcomes]}
             stored[name] = entry
@@ -84,14 +89,16 @@ def main():
 
     sets = {k: v for k, v in test_sets(args.robots, args.seed).items() if k in args.sets}
     reference = beam_reference(sets, args.cache)
-    print(f"{'setting':50s} " + " ".join(f"{name + ' rho':>16} {'ratio':>6}" for name in sets) + f" {'wall':>5}")
+    print("rho: Spearman; (n): robots diverged in either engine; ratio: median MuJoCo / beam displacement")
+    print(f"{'setting':50s} " + " ".join(f"{name + ' rho (n)':>21} {'ratio':>6}" for name in sets) + f" {'wall':>5}")
     for setting in parse_grid(args.grid):
         start = time.perf_counter()
         cells = []
         for name, (robots, physics) in sets.items():
             tuned = replace(physics, mujoco=replace(physics.mujoco, **setting))
             check = crosscheck(robots, tuned, beam_outcomes=reference[name])
-            cells.append(f"{check.spearman:16.3f} {check.median_ratio:6.2f}")
+            failed = len(check.rows) - len(check.valid)
+            cells.append(f"{check.spearman:12.3f} ({failed:2d}) {check.median_ratio:6.2f}")
         label = ", ".join(f"{k}={v}" for k, v in setting.items()) or "defaults"
         print(f"{label:50s} " + " ".join(cells) + f" {time.perf_counter() - start:5.0f}", flush=True)
 

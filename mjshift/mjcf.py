@@ -34,6 +34,7 @@ from mjshift.robot import Robot
 from mjshift.structure import DAMAGES, QUADRUPED, Structure
 
 FLOOR = "floor"
+INTEGRATORS = {"euler": mujoco.mjtIntegrator.mjINT_EULER, "implicitfast": mujoco.mjtIntegrator.mjINT_IMPLICITFAST}
 FLOOR_MATERIAL = "grid"
 
 
@@ -117,7 +118,7 @@ def build_spec(structure: Structure, physics: Physics, robot: Robot | None = Non
     spec.memory = 4 * 1024 * 1024  # bytes of arena; the default reserves ~40 MB per MjData
     opt = spec.option
     opt.timestep = settings.timestep
-    opt.integrator = mujoco.mjtIntegrator.mjINT_EULER
+    opt.integrator = INTEGRATORS[settings.integrator]
     opt.gravity = [0.0, 0.0, -physics.gravity]
     opt.solver = mujoco.mjtSolver.mjSOL_NEWTON
     opt.cone = mujoco.mjtCone.mjCONE_PYRAMIDAL

@@ -49,18 +49,31 @@ class MujocoLattice:
 
     The spring stiffness is the Voxelyze axial bond stiffness k = E L (1e5 N/m for 1 cm voxels);
     diagonal springs give the lattice the shear and bending stiffness that beams have in Voxelyze.
+    Calibrated against the reference beam model with experiments/calibrate_mujoco.py (30 random phase CPPNs on
+    the quadruped, 30 random shape CPPNs on the legless body; the issue-3 note has the whole table).
     """
 
-    timestep: float = 4e-4  # s; Euler. Stable for 1 kg voxels, k = 1e5 N/m, zeta 0.5 (benchmarked)
-    spring_damping_ratio: float = 0.5  # zeta of each spring on 2 sqrt(k m / 2) (two 1 kg ends), along the spring
-    relative_damping: bool = False  # damp the whole relative velocity of face neighbours (axial and lateral),
-    #                                 c = Damping.bond x 0.5 x 2 sqrt(E L m) = 316 N s/m, as Voxelyze's bonds do
-    diagonal_stiffness: float = 1.0  # face-diagonal spring stiffness as a multiple of E L
-    bracing: str = "both"  # face diagonals: "both" per complete square, or "alternate" (one, checkerboard)
+    integrator: str = "euler"  # "euler" (semi-implicit: springs and tendon damping explicit) or "implicitfast"
+    #                            (damping implicit too)
+    timestep: float = 4e-4  # s. experiments/stability_scan.py: uniform bodies diverge at 8e-4 s, bodies of
+    #                         random voxel sizes misbehave from 5e-4 s
+    spring_damping_ratio: float = 0.5  # zeta of each spring on 2 sqrt(k m / 2), along the spring; explicit in
+    #                                    Euler: zeta 1 diverges at 4e-4 s
+    relative_damping: bool = True  # damp the whole relative velocity of face neighbours (axial and lateral),
+    #                                c = Damping.bond x 0.5 x 2 sqrt(E L m) = 316 N s/m, as Voxelyze's bonds do.
+    #                                Calibration: without it feet flail (3x the beam model's foot motion) and the
+    #                                quadruped set's Spearman is 0.53 (median ratio 2.7); with it 0.72 (0.97)
+    bracing: str = "both"  # face diagonals: "both" per complete square, or "alternate" (one, checkerboard);
+    #                        alternate is 20 % faster but chiral: an x-wave walks diagonally
+    diagonal_stiffness: float = 0.5  # face-diagonal spring stiffness as a multiple of E L. Calibration: 0.5 gives
+    #                                  median MuJoCo/beam ratios 0.97 (controllers) and 1.01 (shapes); 1.0 gives
+    #                                  2.05 and 1.31. Static cantilevers match the beam model within 3 % at 1.0
     body_diagonals: bool = False  # add springs along cube body diagonals (stiffer, 30 % more springs)
     contact_stiffness: float = 2e5  # floor normal stiffness per voxel, N/m (Voxelyze: 2 E L)
     contact_damping_ratio: float = 0.8  # floor damping c = ratio * 2 sqrt(m E L) = 506 N s/m (ColDampingZ)
-    friction: float = 1.0  # MuJoCo's single Coulomb coefficient (Voxelyze: mu_s 1.0, mu_d 0.5)
+    friction: float = 1.0  # MuJoCo's single Coulomb coefficient (Voxelyze: mu_s 1.0, mu_d 0.5). Calibration:
+    #                        0.75 and 1.0 agree alike (Spearman 0.73 / 0.72); switching 1.0 / 0.5 by sliding
+    #                        speed, as Voxelyze does, did not improve agreement
     solver_iterations: int = 4  # Newton iterations of the contact solve
     divergence_strain: float = 5.0  # a spring stretched beyond this engineering strain means divergence
 

@@ -1177,869 +1177,2657 @@
       <site site="v51_centre"/>
       <site site="v69_centre"/>
     </spatial>
-    <spatial name="s149" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s149" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v16_centre"/>
       <site site="v23_centre"/>
     </spatial>
-    <spatial name="s150" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s150" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v34_centre"/>
       <site site="v41_centre"/>
     </spatial>
-    <spatial name="s151" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s151" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v52_centre"/>
       <site site="v59_centre"/>
     </spatial>
-    <spatial name="s152" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s152" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v0_centre"/>
       <site site="v5_centre"/>
     </spatial>
-    <spatial name="s153" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s153" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v8_centre"/>
       <site site="v13_centre"/>
     </spatial>
-    <spatial name="s154" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s154" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v22_centre"/>
       <site site="v29_centre"/>
     </spatial>
-    <spatial name="s155" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s155" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v40_centre"/>
       <site site="v47_centre"/>
     </spatial>
-    <spatial name="s156" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s156" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v58_centre"/>
       <site site="v65_centre"/>
     </spatial>
-    <spatial name="s157" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s157" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v17_centre"/>
       <site site="v24_centre"/>
     </spatial>
-    <spatial name="s158" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s158" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v35_centre"/>
       <site site="v42_centre"/>
     </spatial>
-    <spatial name="s159" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s159" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v53_centre"/>
       <site site="v60_centre"/>
     </spatial>
-    <spatial name="s160" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s160" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v23_centre"/>
       <site site="v30_centre"/>
     </spatial>
-    <spatial name="s161" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s161" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v41_centre"/>
       <site site="v48_centre"/>
     </spatial>
-    <spatial name="s162" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s162" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v59_centre"/>
       <site site="v66_centre"/>
     </spatial>
-    <spatial name="s163" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s163" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v18_centre"/>
       <site site="v25_centre"/>
     </spatial>
-    <spatial name="s164" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s164" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v36_centre"/>
       <site site="v43_centre"/>
     </spatial>
-    <spatial name="s165" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s165" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v54_centre"/>
       <site site="v61_centre"/>
     </spatial>
-    <spatial name="s166" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s166" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v24_centre"/>
       <site site="v31_centre"/>
     </spatial>
-    <spatial name="s167" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s167" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v42_centre"/>
       <site site="v49_centre"/>
     </spatial>
-    <spatial name="s168" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s168" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v60_centre"/>
       <site site="v67_centre"/>
     </spatial>
-    <spatial name="s169" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s169" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v19_centre"/>
       <site site="v26_centre"/>
     </spatial>
-    <spatial name="s170" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s170" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v37_centre"/>
       <site site="v44_centre"/>
     </spatial>
-    <spatial name="s171" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s171" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v55_centre"/>
       <site site="v62_centre"/>
     </spatial>
-    <spatial name="s172" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s172" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v25_centre"/>
       <site site="v32_centre"/>
     </spatial>
-    <spatial name="s173" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s173" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v43_centre"/>
       <site site="v50_centre"/>
     </spatial>
-    <spatial name="s174" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s174" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v61_centre"/>
       <site site="v68_centre"/>
     </spatial>
-    <spatial name="s175" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s175" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v20_centre"/>
       <site site="v27_centre"/>
     </spatial>
-    <spatial name="s176" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s176" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v38_centre"/>
       <site site="v45_centre"/>
     </spatial>
-    <spatial name="s177" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s177" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v56_centre"/>
       <site site="v63_centre"/>
     </spatial>
-    <spatial name="s178" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s178" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v2_centre"/>
       <site site="v7_centre"/>
     </spatial>
-    <spatial name="s179" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s179" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v10_centre"/>
       <site site="v15_centre"/>
     </spatial>
-    <spatial name="s180" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s180" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v26_centre"/>
       <site site="v33_centre"/>
     </spatial>
-    <spatial name="s181" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s181" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v44_centre"/>
       <site site="v51_centre"/>
     </spatial>
-    <spatial name="s182" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s182" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v62_centre"/>
       <site site="v69_centre"/>
     </spatial>
-    <spatial name="s183" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s183" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v17_centre"/>
       <site site="v22_centre"/>
     </spatial>
-    <spatial name="s184" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s184" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v35_centre"/>
       <site site="v40_centre"/>
     </spatial>
-    <spatial name="s185" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s185" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v53_centre"/>
       <site site="v58_centre"/>
     </spatial>
-    <spatial name="s186" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s186" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v1_centre"/>
       <site site="v4_centre"/>
     </spatial>
-    <spatial name="s187" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s187" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v9_centre"/>
       <site site="v12_centre"/>
     </spatial>
-    <spatial name="s188" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s188" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v23_centre"/>
       <site site="v28_centre"/>
     </spatial>
-    <spatial name="s189" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s189" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v41_centre"/>
       <site site="v46_centre"/>
     </spatial>
-    <spatial name="s190" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s190" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v59_centre"/>
       <site site="v64_centre"/>
     </spatial>
-    <spatial name="s191" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s191" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v18_centre"/>
       <site site="v23_centre"/>
     </spatial>
-    <spatial name="s192" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s192" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v36_centre"/>
       <site site="v41_centre"/>
     </spatial>
-    <spatial name="s193" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s193" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v54_centre"/>
       <site site="v59_centre"/>
     </spatial>
-    <spatial name="s194" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s194" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v24_centre"/>
       <site site="v29_centre"/>
     </spatial>
-    <spatial name="s195" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s195" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v42_centre"/>
       <site site="v47_centre"/>
     </spatial>
-    <spatial name="s196" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s196" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v60_centre"/>
       <site site="v65_centre"/>
     </spatial>
-    <spatial name="s197" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s197" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v19_centre"/>
       <site site="v24_centre"/>
     </spatial>
-    <spatial name="s198" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s198" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v37_centre"/>
       <site site="v42_centre"/>
     </spatial>
-    <spatial name="s199" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s199" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v55_centre"/>
       <site site="v60_centre"/>
     </spatial>
-    <spatial name="s200" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s200" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v25_centre"/>
       <site site="v30_centre"/>
     </spatial>
-    <spatial name="s201" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s201" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v43_centre"/>
       <site site="v48_centre"/>
     </spatial>
-    <spatial name="s202" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s202" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v61_centre"/>
       <site site="v66_centre"/>
     </spatial>
-    <spatial name="s203" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s203" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v20_centre"/>
       <site site="v25_centre"/>
     </spatial>
-    <spatial name="s204" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s204" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v38_centre"/>
       <site site="v43_centre"/>
     </spatial>
-    <spatial name="s205" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s205" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v56_centre"/>
       <site site="v61_centre"/>
     </spatial>
-    <spatial name="s206" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s206" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v26_centre"/>
       <site site="v31_centre"/>
     </spatial>
-    <spatial name="s207" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s207" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v44_centre"/>
       <site site="v49_centre"/>
     </spatial>
-    <spatial name="s208" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s208" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v62_centre"/>
       <site site="v67_centre"/>
     </spatial>
-    <spatial name="s209" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s209" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v21_centre"/>
       <site site="v26_centre"/>
     </spatial>
-    <spatial name="s210" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s210" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v39_centre"/>
       <site site="v44_centre"/>
     </spatial>
-    <spatial name="s211" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s211" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v57_centre"/>
       <site site="v62_centre"/>
     </spatial>
-    <spatial name="s212" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s212" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v3_centre"/>
       <site site="v6_centre"/>
     </spatial>
-    <spatial name="s213" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s213" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v11_centre"/>
       <site site="v14_centre"/>
     </spatial>
-    <spatial name="s214" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s214" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v27_centre"/>
       <site site="v32_centre"/>
     </spatial>
-    <spatial name="s215" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s215" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v45_centre"/>
       <site site="v50_centre"/>
     </spatial>
-    <spatial name="s216" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s216" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v63_centre"/>
       <site site="v68_centre"/>
     </spatial>
-    <spatial name="s217" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s217" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v16_centre"/>
       <site site="v35_centre"/>
     </spatial>
-    <spatial name="s218" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s218" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v34_centre"/>
       <site site="v53_centre"/>
     </spatial>
-    <spatial name="s219" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s219" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v0_centre"/>
       <site site="v9_centre"/>
     </spatial>
-    <spatial name="s220" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s220" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v8_centre"/>
       <site site="v23_centre"/>
     </spatial>
-    <spatial name="s221" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s221" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v22_centre"/>
       <site site="v41_centre"/>
     </spatial>
-    <spatial name="s222" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s222" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v40_centre"/>
       <site site="v59_centre"/>
     </spatial>
-    <spatial name="s223" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s223" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v4_centre"/>
       <site site="v13_centre"/>
     </spatial>
-    <spatial name="s224" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s224" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v12_centre"/>
       <site site="v29_centre"/>
     </spatial>
-    <spatial name="s225" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s225" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v28_centre"/>
       <site site="v47_centre"/>
     </spatial>
-    <spatial name="s226" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s226" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v46_centre"/>
       <site site="v65_centre"/>
     </spatial>
-    <spatial name="s227" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s227" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v17_centre"/>
       <site site="v36_centre"/>
     </spatial>
-    <spatial name="s228" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s228" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v35_centre"/>
       <site site="v54_centre"/>
     </spatial>
-    <spatial name="s229" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s229" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v9_centre"/>
       <site site="v24_centre"/>
     </spatial>
-    <spatial name="s230" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s230" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v23_centre"/>
       <site site="v42_centre"/>
     </spatial>
-    <spatial name="s231" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s231" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v41_centre"/>
       <site site="v60_centre"/>
     </spatial>
-    <spatial name="s232" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s232" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v13_centre"/>
       <site site="v30_centre"/>
     </spatial>
-    <spatial name="s233" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s233" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v29_centre"/>
       <site site="v48_centre"/>
     </spatial>
-    <spatial name="s234" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s234" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v47_centre"/>
       <site site="v66_centre"/>
     </spatial>
-    <spatial name="s235" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s235" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v18_centre"/>
       <site site="v37_centre"/>
     </spatial>
-    <spatial name="s236" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s236" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v36_centre"/>
       <site site="v55_centre"/>
     </spatial>
-    <spatial name="s237" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s237" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v24_centre"/>
       <site site="v43_centre"/>
     </spatial>
-    <spatial name="s238" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s238" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v42_centre"/>
       <site site="v61_centre"/>
     </spatial>
-    <spatial name="s239" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s239" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v30_centre"/>
       <site site="v49_centre"/>
     </spatial>
-    <spatial name="s240" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s240" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v48_centre"/>
       <site site="v67_centre"/>
     </spatial>
-    <spatial name="s241" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s241" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v19_centre"/>
       <site site="v38_centre"/>
     </spatial>
-    <spatial name="s242" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s242" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v37_centre"/>
       <site site="v56_centre"/>
     </spatial>
-    <spatial name="s243" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s243" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v25_centre"/>
       <site site="v44_centre"/>
     </spatial>
-    <spatial name="s244" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s244" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v43_centre"/>
       <site site="v62_centre"/>
     </spatial>
-    <spatial name="s245" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s245" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v31_centre"/>
       <site site="v50_centre"/>
     </spatial>
-    <spatial name="s246" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s246" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v49_centre"/>
       <site site="v68_centre"/>
     </spatial>
-    <spatial name="s247" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s247" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v20_centre"/>
       <site site="v39_centre"/>
     </spatial>
-    <spatial name="s248" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s248" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v38_centre"/>
       <site site="v57_centre"/>
     </spatial>
-    <spatial name="s249" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s249" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v2_centre"/>
       <site site="v11_centre"/>
     </spatial>
-    <spatial name="s250" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s250" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v10_centre"/>
       <site site="v27_centre"/>
     </spatial>
-    <spatial name="s251" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s251" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v26_centre"/>
       <site site="v45_centre"/>
     </spatial>
-    <spatial name="s252" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s252" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v44_centre"/>
       <site site="v63_centre"/>
     </spatial>
-    <spatial name="s253" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s253" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v6_centre"/>
       <site site="v15_centre"/>
     </spatial>
-    <spatial name="s254" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s254" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v14_centre"/>
       <site site="v33_centre"/>
     </spatial>
-    <spatial name="s255" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s255" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v32_centre"/>
       <site site="v51_centre"/>
     </spatial>
-    <spatial name="s256" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s256" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v50_centre"/>
       <site site="v69_centre"/>
     </spatial>
-    <spatial name="s257" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s257" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v17_centre"/>
       <site site="v34_centre"/>
     </spatial>
-    <spatial name="s258" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s258" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v35_centre"/>
       <site site="v52_centre"/>
     </spatial>
-    <spatial name="s259" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s259" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v1_centre"/>
       <site site="v8_centre"/>
     </spatial>
-    <spatial name="s260" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s260" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v9_centre"/>
       <site site="v22_centre"/>
     </spatial>
-    <spatial name="s261" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s261" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v23_centre"/>
       <site site="v40_centre"/>
     </spatial>
-    <spatial name="s262" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s262" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v41_centre"/>
       <site site="v58_centre"/>
     </spatial>
-    <spatial name="s263" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s263" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v5_centre"/>
       <site site="v12_centre"/>
     </spatial>
-    <spatial name="s264" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s264" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v13_centre"/>
       <site site="v28_centre"/>
     </spatial>
-    <spatial name="s265" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s265" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v29_centre"/>
       <site site="v46_centre"/>
     </spatial>
-    <spatial name="s266" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s266" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v47_centre"/>
       <site site="v64_centre"/>
     </spatial>
-    <spatial name="s267" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s267" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v18_centre"/>
       <site site="v35_centre"/>
     </spatial>
-    <spatial name="s268" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s268" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v36_centre"/>
       <site site="v53_centre"/>
     </spatial>
-    <spatial name="s269" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s269" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v24_centre"/>
       <site site="v41_centre"/>
     </spatial>
-    <spatial name="s270" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s270" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v42_centre"/>
       <site site="v59_centre"/>
     </spatial>
-    <spatial name="s271" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s271" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v30_centre"/>
       <site site="v47_centre"/>
     </spatial>
-    <spatial name="s272" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s272" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v48_centre"/>
       <site site="v65_centre"/>
     </spatial>
-    <spatial name="s273" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s273" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v19_centre"/>
       <site site="v36_centre"/>
     </spatial>
-    <spatial name="s274" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s274" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v37_centre"/>
       <site site="v54_centre"/>
     </spatial>
-    <spatial name="s275" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s275" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v25_centre"/>
       <site site="v42_centre"/>
     </spatial>
-    <spatial name="s276" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s276" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v43_centre"/>
       <site site="v60_centre"/>
     </spatial>
-    <spatial name="s277" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s277" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v31_centre"/>
       <site site="v48_centre"/>
     </spatial>
-    <spatial name="s278" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s278" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v49_centre"/>
       <site site="v66_centre"/>
     </spatial>
-    <spatial name="s279" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s279" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v20_centre"/>
       <site site="v37_centre"/>
     </spatial>
-    <spatial name="s280" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s280" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v38_centre"/>
       <site site="v55_centre"/>
     </spatial>
-    <spatial name="s281" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s281" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v10_centre"/>
       <site site="v25_centre"/>
     </spatial>
-    <spatial name="s282" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s282" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v26_centre"/>
       <site site="v43_centre"/>
     </spatial>
-    <spatial name="s283" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s283" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v44_centre"/>
       <site site="v61_centre"/>
     </spatial>
-    <spatial name="s284" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s284" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v14_centre"/>
       <site site="v31_centre"/>
     </spatial>
-    <spatial name="s285" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s285" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v32_centre"/>
       <site site="v49_centre"/>
     </spatial>
-    <spatial name="s286" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s286" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v50_centre"/>
       <site site="v67_centre"/>
     </spatial>
-    <spatial name="s287" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s287" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v21_centre"/>
       <site site="v38_centre"/>
     </spatial>
-    <spatial name="s288" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s288" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v39_centre"/>
       <site site="v56_centre"/>
     </spatial>
-    <spatial name="s289" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s289" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v3_centre"/>
       <site site="v10_centre"/>
     </spatial>
-    <spatial name="s290" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s290" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v11_centre"/>
       <site site="v26_centre"/>
     </spatial>
-    <spatial name="s291" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s291" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v27_centre"/>
       <site site="v44_centre"/>
     </spatial>
-    <spatial name="s292" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s292" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v45_centre"/>
       <site site="v62_centre"/>
     </spatial>
-    <spatial name="s293" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s293" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v7_centre"/>
       <site site="v14_centre"/>
     </spatial>
-    <spatial name="s294" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s294" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v15_centre"/>
       <site site="v32_centre"/>
     </spatial>
-    <spatial name="s295" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s295" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v33_centre"/>
       <site site="v50_centre"/>
     </spatial>
-    <spatial name="s296" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s296" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v51_centre"/>
       <site site="v68_centre"/>
     </spatial>
-    <spatial name="s297" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s297" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v16_centre"/>
       <site site="v40_centre"/>
     </spatial>
-    <spatial name="s298" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s298" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v34_centre"/>
       <site site="v58_centre"/>
     </spatial>
-    <spatial name="s299" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s299" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v0_centre"/>
       <site site="v12_centre"/>
     </spatial>
-    <spatial name="s300" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s300" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v8_centre"/>
       <site site="v28_centre"/>
     </spatial>
-    <spatial name="s301" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s301" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v22_centre"/>
       <site site="v46_centre"/>
     </spatial>
-    <spatial name="s302" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s302" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v40_centre"/>
       <site site="v64_centre"/>
     </spatial>
-    <spatial name="s303" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s303" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v17_centre"/>
       <site site="v41_centre"/>
     </spatial>
-    <spatial name="s304" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s304" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v35_centre"/>
       <site site="v59_centre"/>
     </spatial>
-    <spatial name="s305" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s305" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v1_centre"/>
       <site site="v13_centre"/>
     </spatial>
-    <spatial name="s306" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s306" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v9_centre"/>
       <site site="v29_centre"/>
     </spatial>
-    <spatial name="s307" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s307" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v23_centre"/>
       <site site="v47_centre"/>
     </spatial>
-    <spatial name="s308" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s308" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v41_centre"/>
       <site site="v65_centre"/>
     </spatial>
-    <spatial name="s309" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s309" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v18_centre"/>
       <site site="v42_centre"/>
     </spatial>
-    <spatial name="s310" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s310" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v36_centre"/>
       <site site="v60_centre"/>
     </spatial>
-    <spatial name="s311" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s311" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v24_centre"/>
       <site site="v48_centre"/>
     </spatial>
-    <spatial name="s312" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s312" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v42_centre"/>
       <site site="v66_centre"/>
     </spatial>
-    <spatial name="s313" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s313" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v19_centre"/>
       <site site="v43_centre"/>
     </spatial>
-    <spatial name="s314" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s314" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v37_centre"/>
       <site site="v61_centre"/>
     </spatial>
-    <spatial name="s315" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s315" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v25_centre"/>
       <site site="v49_centre"/>
     </spatial>
-    <spatial name="s316" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s316" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v43_centre"/>
       <site site="v67_centre"/>
     </spatial>
-    <spatial name="s317" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s317" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v20_centre"/>
       <site site="v44_centre"/>
     </spatial>
-    <spatial name="s318" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s318" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v38_centre"/>
       <site site="v62_centre"/>
     </spatial>
-    <spatial name="s319" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s319" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v2_centre"/>
       <site site="v14_centre"/>
     </spatial>
-    <spatial name="s320" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s320" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v10_centre"/>
       <site site="v32_centre"/>
     </spatial>
-    <spatial name="s321" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s321" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v26_centre"/>
       <site site="v50_centre"/>
     </spatial>
-    <spatial name="s322" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s322" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v44_centre"/>
       <site site="v68_centre"/>
     </spatial>
-    <spatial name="s323" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s323" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v21_centre"/>
       <site site="v45_centre"/>
     </spatial>
-    <spatial name="s324" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s324" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v39_centre"/>
       <site site="v63_centre"/>
     </spatial>
-    <spatial name="s325" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s325" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v3_centre"/>
       <site site="v15_centre"/>
     </spatial>
-    <spatial name="s326" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s326" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v11_centre"/>
       <site site="v33_centre"/>
     </spatial>
-    <spatial name="s327" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s327" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v27_centre"/>
       <site site="v51_centre"/>
     </spatial>
-    <spatial name="s328" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s328" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v45_centre"/>
       <site site="v69_centre"/>
     </spatial>
-    <spatial name="s329" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s329" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v8_centre"/>
       <site site="v16_centre"/>
     </spatial>
-    <spatial name="s330" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s330" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v22_centre"/>
       <site site="v34_centre"/>
     </spatial>
-    <spatial name="s331" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s331" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v40_centre"/>
       <site site="v52_centre"/>
     </spatial>
-    <spatial name="s332" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s332" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v4_centre"/>
       <site site="v8_centre"/>
     </spatial>
-    <spatial name="s333" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s333" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v12_centre"/>
       <site site="v22_centre"/>
     </spatial>
-    <spatial name="s334" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s334" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v28_centre"/>
       <site site="v40_centre"/>
     </spatial>
-    <spatial name="s335" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s335" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v46_centre"/>
       <site site="v58_centre"/>
     </spatial>
-    <spatial name="s336" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s336" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v9_centre"/>
       <site site="v17_centre"/>
     </spatial>
-    <spatial name="s337" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s337" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v23_centre"/>
       <site site="v35_centre"/>
     </spatial>
-    <spatial name="s338" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s338" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v41_centre"/>
       <site site="v53_centre"/>
     </spatial>
-    <spatial name="s339" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s339" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v5_centre"/>
       <site site="v9_centre"/>
     </spatial>
-    <spatial name="s340" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s340" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v13_centre"/>
       <site site="v23_centre"/>
     </spatial>
-    <spatial name="s341" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s341" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v29_centre"/>
       <site site="v41_centre"/>
     </spatial>
-    <spatial name="s342" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s342" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v47_centre"/>
       <site site="v59_centre"/>
     </spatial>
-    <spatial name="s343" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s343" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v24_centre"/>
       <site site="v36_centre"/>
     </spatial>
-    <spatial name="s344" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s344" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v42_centre"/>
       <site site="v54_centre"/>
     </spatial>
-    <spatial name="s345" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s345" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v30_centre"/>
       <site site="v42_centre"/>
     </spatial>
-    <spatial name="s346" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s346" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v48_centre"/>
       <site site="v60_centre"/>
     </spatial>
-    <spatial name="s347" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s347" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v25_centre"/>
       <site site="v37_centre"/>
     </spatial>
-    <spatial name="s348" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s348" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v43_centre"/>
       <site site="v55_centre"/>
     </spatial>
-    <spatial name="s349" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s349" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v31_centre"/>
       <site site="v43_centre"/>
     </spatial>
-    <spatial name="s350" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s350" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v49_centre"/>
       <site site="v61_centre"/>
     </spatial>
-    <spatial name="s351" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s351" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v10_centre"/>
       <site site="v20_centre"/>
     </spatial>
-    <spatial name="s352" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s352" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v26_centre"/>
       <site site="v38_centre"/>
     </spatial>
-    <spatial name="s353" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s353" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v44_centre"/>
       <site site="v56_centre"/>
     </spatial>
-    <spatial name="s354" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s354" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v6_centre"/>
       <site site="v10_centre"/>
     </spatial>
-    <spatial name="s355" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s355" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v14_centre"/>
       <site site="v26_centre"/>
     </spatial>
-    <spatial name="s356" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s356" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v32_centre"/>
       <site site="v44_centre"/>
     </spatial>
-    <spatial name="s357" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s357" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v50_centre"/>
       <site site="v62_centre"/>
     </spatial>
-    <spatial name="s358" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s358" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v11_centre"/>
       <site site="v21_centre"/>
     </spatial>
-    <spatial name="s359" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s359" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v27_centre"/>
       <site site="v39_centre"/>
     </spatial>
-    <spatial name="s360" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s360" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v45_centre"/>
       <site site="v57_centre"/>
     </spatial>
-    <spatial name="s361" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s361" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v7_centre"/>
       <site site="v11_centre"/>
     </spatial>
-    <spatial name="s362" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s362" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v15_centre"/>
       <site site="v27_centre"/>
     </spatial>
-    <spatial name="s363" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s363" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v33_centre"/>
       <site site="v45_centre"/>
     </spatial>
-    <spatial name="s364" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s364" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v51_centre"/>
       <site site="v63_centre"/>
     </spatial>
+    <fixed name="d0x" damping="316.228" springlength="0">
+      <joint joint="v16_x" coef="-1"/>
+      <joint joint="v17_x" coef="1"/>
+    </fixed>
+    <fixed name="d0y" damping="316.228" springlength="0">
+      <joint joint="v16_y" coef="-1"/>
+      <joint joint="v17_y" coef="1"/>
+    </fixed>
+    <fixed name="d0z" damping="316.228" springlength="0">
+      <joint joint="v16_z" coef="-1"/>
+      <joint joint="v17_z" coef="1"/>
+    </fixed>
+    <fixed name="d1x" damping="316.228" springlength="0">
+      <joint joint="v34_x" coef="-1"/>
+      <joint joint="v35_x" coef="1"/>
+    </fixed>
+    <fixed name="d1y" damping="316.228" springlength="0">
+      <joint joint="v34_y" coef="-1"/>
+      <joint joint="v35_y" coef="1"/>
+    </fixed>
+    <fixed name="d1z" damping="316.228" springlength="0">
+      <joint joint="v34_z" coef="-1"/>
+      <joint joint="v35_z" coef="1"/>
+    </fixed>
+    <fixed name="d2x" damping="316.228" springlength="0">
+      <joint joint="v52_x" coef="-1"/>
+      <joint joint="v53_x" coef="1"/>
+    </fixed>
+    <fixed name="d2y" damping="316.228" springlength="0">
+      <joint joint="v52_y" coef="-1"/>
+      <joint joint="v53_y" coef="1"/>
+    </fixed>
+    <fixed name="d2z" damping="316.228" springlength="0">
+      <joint joint="v52_z" coef="-1"/>
+      <joint joint="v53_z" coef="1"/>
+    </fixed>
+    <fixed name="d3x" damping="316.228" springlength="0">
+      <joint joint="v0_x" coef="-1"/>
+      <joint joint="v1_x" coef="1"/>
+    </fixed>
+    <fixed name="d3y" damping="316.228" springlength="0">
+      <joint joint="v0_y" coef="-1"/>
+      <joint joint="v1_y" coef="1"/>
+    </fixed>
+    <fixed name="d3z" damping="316.228" springlength="0">
+      <joint joint="v0_z" coef="-1"/>
+      <joint joint="v1_z" coef="1"/>
+    </fixed>
+    <fixed name="d4x" damping="316.228" springlength="0">
+      <joint joint="v8_x" coef="-1"/>
+      <joint joint="v9_x" coef="1"/>
+    </fixed>
+    <fixed name="d4y" damping="316.228" springlength="0">
+      <joint joint="v8_y" coef="-1"/>
+      <joint joint="v9_y" coef="1"/>
+    </fixed>
+    <fixed name="d4z" damping="316.228" springlength="0">
+      <joint joint="v8_z" coef="-1"/>
+      <joint joint="v9_z" coef="1"/>
+    </fixed>
+    <fixed name="d5x" damping="316.228" springlength="0">
+      <joint joint="v22_x" coef="-1"/>
+      <joint joint="v23_x" coef="1"/>
+    </fixed>
+    <fixed name="d5y" damping="316.228" springlength="0">
+      <joint joint="v22_y" coef="-1"/>
+      <joint joint="v23_y" coef="1"/>
+    </fixed>
+    <fixed name="d5z" damping="316.228" springlength="0">
+      <joint joint="v22_z" coef="-1"/>
+      <joint joint="v23_z" coef="1"/>
+    </fixed>
+    <fixed name="d6x" damping="316.228" springlength="0">
+      <joint joint="v40_x" coef="-1"/>
+      <joint joint="v41_x" coef="1"/>
+    </fixed>
+    <fixed name="d6y" damping="316.228" springlength="0">
+      <joint joint="v40_y" coef="-1"/>
+      <joint joint="v41_y" coef="1"/>
+    </fixed>
+    <fixed name="d6z" damping="316.228" springlength="0">
+      <joint joint="v40_z" coef="-1"/>
+      <joint joint="v41_z" coef="1"/>
+    </fixed>
+    <fixed name="d7x" damping="316.228" springlength="0">
+      <joint joint="v58_x" coef="-1"/>
+      <joint joint="v59_x" coef="1"/>
+    </fixed>
+    <fixed name="d7y" damping="316.228" springlength="0">
+      <joint joint="v58_y" coef="-1"/>
+      <joint joint="v59_y" coef="1"/>
+    </fixed>
+    <fixed name="d7z" damping="316.228" springlength="0">
+      <joint joint="v58_z" coef="-1"/>
+      <joint joint="v59_z" coef="1"/>
+    </fixed>
+    <fixed name="d8x" damping="316.228" springlength="0">
+      <joint joint="v4_x" coef="-1"/>
+      <joint joint="v5_x" coef="1"/>
+    </fixed>
+    <fixed name="d8y" damping="316.228" springlength="0">
+      <joint joint="v4_y" coef="-1"/>
+      <joint joint="v5_y" coef="1"/>
+    </fixed>
+    <fixed name="d8z" damping="316.228" springlength="0">
+      <joint joint="v4_z" coef="-1"/>
+      <joint joint="v5_z" coef="1"/>
+    </fixed>
+    <fixed name="d9x" damping="316.228" springlength="0">
+      <joint joint="v12_x" coef="-1"/>
+      <joint joint="v13_x" coef="1"/>
+    </fixed>
+    <fixed name="d9y" damping="316.228" springlength="0">
+      <joint joint="v12_y" coef="-1"/>
+      <joint joint="v13_y" coef="1"/>
+    </fixed>
+    <fixed name="d9z" damping="316.228" springlength="0">
+      <joint joint="v12_z" coef="-1"/>
+      <joint joint="v13_z" coef="1"/>
+    </fixed>
+    <fixed name="d10x" damping="316.228" springlength="0">
+      <joint joint="v28_x" coef="-1"/>
+      <joint joint="v29_x" coef="1"/>
+    </fixed>
+    <fixed name="d10y" damping="316.228" springlength="0">
+      <joint joint="v28_y" coef="-1"/>
+      <joint joint="v29_y" coef="1"/>
+    </fixed>
+    <fixed name="d10z" damping="316.228" springlength="0">
+      <joint joint="v28_z" coef="-1"/>
+      <joint joint="v29_z" coef="1"/>
+    </fixed>
+    <fixed name="d11x" damping="316.228" springlength="0">
+      <joint joint="v46_x" coef="-1"/>
+      <joint joint="v47_x" coef="1"/>
+    </fixed>
+    <fixed name="d11y" damping="316.228" springlength="0">
+      <joint joint="v46_y" coef="-1"/>
+      <joint joint="v47_y" coef="1"/>
+    </fixed>
+    <fixed name="d11z" damping="316.228" springlength="0">
+      <joint joint="v46_z" coef="-1"/>
+      <joint joint="v47_z" coef="1"/>
+    </fixed>
+    <fixed name="d12x" damping="316.228" springlength="0">
+      <joint joint="v64_x" coef="-1"/>
+      <joint joint="v65_x" coef="1"/>
+    </fixed>
+    <fixed name="d12y" damping="316.228" springlength="0">
+      <joint joint="v64_y" coef="-1"/>
+      <joint joint="v65_y" coef="1"/>
+    </fixed>
+    <fixed name="d12z" damping="316.228" springlength="0">
+      <joint joint="v64_z" coef="-1"/>
+      <joint joint="v65_z" coef="1"/>
+    </fixed>
+    <fixed name="d13x" damping="316.228" springlength="0">
+      <joint joint="v17_x" coef="-1"/>
+      <joint joint="v18_x" coef="1"/>
+    </fixed>
+    <fixed name="d13y" damping="316.228" springlength="0">
+      <joint joint="v17_y" coef="-1"/>
+      <joint joint="v18_y" coef="1"/>
+    </fixed>
+    <fixed name="d13z" damping="316.228" springlength="0">
+      <joint joint="v17_z" coef="-1"/>
+      <joint joint="v18_z" coef="1"/>
+    </fixed>
+    <fixed name="d14x" damping="316.228" springlength="0">
+      <joint joint="v35_x" coef="-1"/>
+      <joint joint="v36_x" coef="1"/>
+    </fixed>
+    <fixed name="d14y" damping="316.228" springlength="0">
+      <joint joint="v35_y" coef="-1"/>
+      <joint joint="v36_y" coef="1"/>
+    </fixed>
+    <fixed name="d14z" damping="316.228" springlength="0">
+      <joint joint="v35_z" coef="-1"/>
+      <joint joint="v36_z" coef="1"/>
+    </fixed>
+    <fixed name="d15x" damping="316.228" springlength="0">
+      <joint joint="v53_x" coef="-1"/>
+      <joint joint="v54_x" coef="1"/>
+    </fixed>
+    <fixed name="d15y" damping="316.228" springlength="0">
+      <joint joint="v53_y" coef="-1"/>
+      <joint joint="v54_y" coef="1"/>
+    </fixed>
+    <fixed name="d15z" damping="316.228" springlength="0">
+      <joint joint="v53_z" coef="-1"/>
+      <joint joint="v54_z" coef="1"/>
+    </fixed>
+    <fixed name="d16x" damping="316.228" springlength="0">
+      <joint joint="v23_x" coef="-1"/>
+      <joint joint="v24_x" coef="1"/>
+    </fixed>
+    <fixed name="d16y" damping="316.228" springlength="0">
+      <joint joint="v23_y" coef="-1"/>
+      <joint joint="v24_y" coef="1"/>
+    </fixed>
+    <fixed name="d16z" damping="316.228" springlength="0">
+      <joint joint="v23_z" coef="-1"/>
+      <joint joint="v24_z" coef="1"/>
+    </fixed>
+    <fixed name="d17x" damping="316.228" springlength="0">
+      <joint joint="v41_x" coef="-1"/>
+      <joint joint="v42_x" coef="1"/>
+    </fixed>
+    <fixed name="d17y" damping="316.228" springlength="0">
+      <joint joint="v41_y" coef="-1"/>
+      <joint joint="v42_y" coef="1"/>
+    </fixed>
+    <fixed name="d17z" damping="316.228" springlength="0">
+      <joint joint="v41_z" coef="-1"/>
+      <joint joint="v42_z" coef="1"/>
+    </fixed>
+    <fixed name="d18x" damping="316.228" springlength="0">
+      <joint joint="v59_x" coef="-1"/>
+      <joint joint="v60_x" coef="1"/>
+    </fixed>
+    <fixed name="d18y" damping="316.228" springlength="0">
+      <joint joint="v59_y" coef="-1"/>
+      <joint joint="v60_y" coef="1"/>
+    </fixed>
+    <fixed name="d18z" damping="316.228" springlength="0">
+      <joint joint="v59_z" coef="-1"/>
+      <joint joint="v60_z" coef="1"/>
+    </fixed>
+    <fixed name="d19x" damping="316.228" springlength="0">
+      <joint joint="v29_x" coef="-1"/>
+      <joint joint="v30_x" coef="1"/>
+    </fixed>
+    <fixed name="d19y" damping="316.228" springlength="0">
+      <joint joint="v29_y" coef="-1"/>
+      <joint joint="v30_y" coef="1"/>
+    </fixed>
+    <fixed name="d19z" damping="316.228" springlength="0">
+      <joint joint="v29_z" coef="-1"/>
+      <joint joint="v30_z" coef="1"/>
+    </fixed>
+    <fixed name="d20x" damping="316.228" springlength="0">
+      <joint joint="v47_x" coef="-1"/>
+      <joint joint="v48_x" coef="1"/>
+    </fixed>
+    <fixed name="d20y" damping="316.228" springlength="0">
+      <joint joint="v47_y" coef="-1"/>
+      <joint joint="v48_y" coef="1"/>
+    </fixed>
+    <fixed name="d20z" damping="316.228" springlength="0">
+      <joint joint="v47_z" coef="-1"/>
+      <joint joint="v48_z" coef="1"/>
+    </fixed>
+    <fixed name="d21x" damping="316.228" springlength="0">
+      <joint joint="v65_x" coef="-1"/>
+      <joint joint="v66_x" coef="1"/>
+    </fixed>
+    <fixed name="d21y" damping="316.228" springlength="0">
+      <joint joint="v65_y" coef="-1"/>
+      <joint joint="v66_y" coef="1"/>
+    </fixed>
+    <fixed name="d21z" damping="316.228" springlength="0">
+      <joint joint="v65_z" coef="-1"/>
+      <joint joint="v66_z" coef="1"/>
+    </fixed>
+    <fixed name="d22x" damping="316.228" springlength="0">
+      <joint joint="v18_x" coef="-1"/>
+      <joint joint="v19_x" coef="1"/>
+    </fixed>
+    <fixed name="d22y" damping="316.228" springlength="0">
+      <joint joint="v18_y" coef="-1"/>
+      <joint joint="v19_y" coef="1"/>
+    </fixed>
+    <fixed name="d22z" damping="316.228" springlength="0">
+      <joint joint="v18_z" coef="-1"/>
+      <joint joint="v19_z" coef="1"/>
+    </fixed>
+    <fixed name="d23x" damping="316.228" springlength="0">
+      <joint joint="v36_x" coef="-1"/>
+      <joint joint="v37_x" coef="1"/>
+    </fixed>
+    <fixed name="d23y" damping="316.228" springlength="0">
+      <joint joint="v36_y" coef="-1"/>
+      <joint joint="v37_y" coef="1"/>
+    </fixed>
+    <fixed name="d23z" damping="316.228" springlength="0">
+      <joint joint="v36_z" coef="-1"/>
+      <joint joint="v37_z" coef="1"/>
+    </fixed>
+    <fixed name="d24x" damping="316.228" springlength="0">
+      <joint joint="v54_x" coef="-1"/>
+      <joint joint="v55_x" coef="1"/>
+    </fixed>
+    <fixed name="d24y" damping="316.228" springlength="0">
+      <joint joint="v54_y" coef="-1"/>
+      <joint joint="v55_y" coef="1"/>
+    </fixed>
+    <fixed name="d24z" damping="316.228" springlength="0">
+      <joint joint="v54_z" coef="-1"/>
+      <joint joint="v55_z" coef="1"/>
+    </fixed>
+    <fixed name="d25x" damping="316.228" springlength="0">
+      <joint joint="v24_x" coef="-1"/>
+      <joint joint="v25_x" coef="1"/>
+    </fixed>
+    <fixed name="d25y" damping="316.228" springlength="0">
+      <joint joint="v24_y" coef="-1"/>
+      <joint joint="v25_y" coef="1"/>
+    </fixed>
+    <fixed name="d25z" damping="316.228" springlength="0">
+      <joint joint="v24_z" coef="-1"/>
+      <joint joint="v25_z" coef="1"/>
+    </fixed>
+    <fixed name="d26x" damping="316.228" springlength="0">
+      <joint joint="v42_x" coef="-1"/>
+      <joint joint="v43_x" coef="1"/>
+    </fixed>
+    <fixed name="d26y" damping="316.228" springlength="0">
+      <joint joint="v42_y" coef="-1"/>
+      <joint joint="v43_y" coef="1"/>
+    </fixed>
+    <fixed name="d26z" damping="316.228" springlength="0">
+      <joint joint="v42_z" coef="-1"/>
+      <joint joint="v43_z" coef="1"/>
+    </fixed>
+    <fixed name="d27x" damping="316.228" springlength="0">
+      <joint joint="v60_x" coef="-1"/>
+      <joint joint="v61_x" coef="1"/>
+    </fixed>
+    <fixed name="d27y" damping="316.228" springlength="0">
+      <joint joint="v60_y" coef="-1"/>
+      <joint joint="v61_y" coef="1"/>
+    </fixed>
+    <fixed name="d27z" damping="316.228" springlength="0">
+      <joint joint="v60_z" coef="-1"/>
+      <joint joint="v61_z" coef="1"/>
+    </fixed>
+    <fixed name="d28x" damping="316.228" springlength="0">
+      <joint joint="v30_x" coef="-1"/>
+      <joint joint="v31_x" coef="1"/>
+    </fixed>
+    <fixed name="d28y" damping="316.228" springlength="0">
+      <joint joint="v30_y" coef="-1"/>
+      <joint joint="v31_y" coef="1"/>
+    </fixed>
+    <fixed name="d28z" damping="316.228" springlength="0">
+      <joint joint="v30_z" coef="-1"/>
+      <joint joint="v31_z" coef="1"/>
+    </fixed>
+    <fixed name="d29x" damping="316.228" springlength="0">
+      <joint joint="v48_x" coef="-1"/>
+      <joint joint="v49_x" coef="1"/>
+    </fixed>
+    <fixed name="d29y" damping="316.228" springlength="0">
+      <joint joint="v48_y" coef="-1"/>
+      <joint joint="v49_y" coef="1"/>
+    </fixed>
+    <fixed name="d29z" damping="316.228" springlength="0">
+      <joint joint="v48_z" coef="-1"/>
+      <joint joint="v49_z" coef="1"/>
+    </fixed>
+    <fixed name="d30x" damping="316.228" springlength="0">
+      <joint joint="v66_x" coef="-1"/>
+      <joint joint="v67_x" coef="1"/>
+    </fixed>
+    <fixed name="d30y" damping="316.228" springlength="0">
+      <joint joint="v66_y" coef="-1"/>
+      <joint joint="v67_y" coef="1"/>
+    </fixed>
+    <fixed name="d30z" damping="316.228" springlength="0">
+      <joint joint="v66_z" coef="-1"/>
+      <joint joint="v67_z" coef="1"/>
+    </fixed>
+    <fixed name="d31x" damping="316.228" springlength="0">
+      <joint joint="v19_x" coef="-1"/>
+      <joint joint="v20_x" coef="1"/>
+    </fixed>
+    <fixed name="d31y" damping="316.228" springlength="0">
+      <joint joint="v19_y" coef="-1"/>
+      <joint joint="v20_y" coef="1"/>
+    </fixed>
+    <fixed name="d31z" damping="316.228" springlength="0">
+      <joint joint="v19_z" coef="-1"/>
+      <joint joint="v20_z" coef="1"/>
+    </fixed>
+    <fixed name="d32x" damping="316.228" springlength="0">
+      <joint joint="v37_x" coef="-1"/>
+      <joint joint="v38_x" coef="1"/>
+    </fixed>
+    <fixed name="d32y" damping="316.228" springlength="0">
+      <joint joint="v37_y" coef="-1"/>
+      <joint joint="v38_y" coef="1"/>
+    </fixed>
+    <fixed name="d32z" damping="316.228" springlength="0">
+      <joint joint="v37_z" coef="-1"/>
+      <joint joint="v38_z" coef="1"/>
+    </fixed>
+    <fixed name="d33x" damping="316.228" springlength="0">
+      <joint joint="v55_x" coef="-1"/>
+      <joint joint="v56_x" coef="1"/>
+    </fixed>
+    <fixed name="d33y" damping="316.228" springlength="0">
+      <joint joint="v55_y" coef="-1"/>
+      <joint joint="v56_y" coef="1"/>
+    </fixed>
+    <fixed name="d33z" damping="316.228" springlength="0">
+      <joint joint="v55_z" coef="-1"/>
+      <joint joint="v56_z" coef="1"/>
+    </fixed>
+    <fixed name="d34x" damping="316.228" springlength="0">
+      <joint joint="v25_x" coef="-1"/>
+      <joint joint="v26_x" coef="1"/>
+    </fixed>
+    <fixed name="d34y" damping="316.228" springlength="0">
+      <joint joint="v25_y" coef="-1"/>
+      <joint joint="v26_y" coef="1"/>
+    </fixed>
+    <fixed name="d34z" damping="316.228" springlength="0">
+      <joint joint="v25_z" coef="-1"/>
+      <joint joint="v26_z" coef="1"/>
+    </fixed>
+    <fixed name="d35x" damping="316.228" springlength="0">
+      <joint joint="v43_x" coef="-1"/>
+      <joint joint="v44_x" coef="1"/>
+    </fixed>
+    <fixed name="d35y" damping="316.228" springlength="0">
+      <joint joint="v43_y" coef="-1"/>
+      <joint joint="v44_y" coef="1"/>
+    </fixed>
+    <fixed name="d35z" damping="316.228" springlength="0">
+      <joint joint="v43_z" coef="-1"/>
+      <joint joint="v44_z" coef="1"/>
+    </fixed>
+    <fixed name="d36x" damping="316.228" springlength="0">
+      <joint joint="v61_x" coef="-1"/>
+      <joint joint="v62_x" coef="1"/>
+    </fixed>
+    <fixed name="d36y" damping="316.228" springlength="0">
+      <joint joint="v61_y" coef="-1"/>
+      <joint joint="v62_y" coef="1"/>
+    </fixed>
+    <fixed name="d36z" damping="316.228" springlength="0">
+      <joint joint="v61_z" coef="-1"/>
+      <joint joint="v62_z" coef="1"/>
+    </fixed>
+    <fixed name="d37x" damping="316.228" springlength="0">
+      <joint joint="v31_x" coef="-1"/>
+      <joint joint="v32_x" coef="1"/>
+    </fixed>
+    <fixed name="d37y" damping="316.228" springlength="0">
+      <joint joint="v31_y" coef="-1"/>
+      <joint joint="v32_y" coef="1"/>
+    </fixed>
+    <fixed name="d37z" damping="316.228" springlength="0">
+      <joint joint="v31_z" coef="-1"/>
+      <joint joint="v32_z" coef="1"/>
+    </fixed>
+    <fixed name="d38x" damping="316.228" springlength="0">
+      <joint joint="v49_x" coef="-1"/>
+      <joint joint="v50_x" coef="1"/>
+    </fixed>
+    <fixed name="d38y" damping="316.228" springlength="0">
+      <joint joint="v49_y" coef="-1"/>
+      <joint joint="v50_y" coef="1"/>
+    </fixed>
+    <fixed name="d38z" damping="316.228" springlength="0">
+      <joint joint="v49_z" coef="-1"/>
+      <joint joint="v50_z" coef="1"/>
+    </fixed>
+    <fixed name="d39x" damping="316.228" springlength="0">
+      <joint joint="v67_x" coef="-1"/>
+      <joint joint="v68_x" coef="1"/>
+    </fixed>
+    <fixed name="d39y" damping="316.228" springlength="0">
+      <joint joint="v67_y" coef="-1"/>
+      <joint joint="v68_y" coef="1"/>
+    </fixed>
+    <fixed name="d39z" damping="316.228" springlength="0">
+      <joint joint="v67_z" coef="-1"/>
+      <joint joint="v68_z" coef="1"/>
+    </fixed>
+    <fixed name="d40x" damping="316.228" springlength="0">
+      <joint joint="v20_x" coef="-1"/>
+      <joint joint="v21_x" coef="1"/>
+    </fixed>
+    <fixed name="d40y" damping="316.228" springlength="0">
+      <joint joint="v20_y" coef="-1"/>
+      <joint joint="v21_y" coef="1"/>
+    </fixed>
+    <fixed name="d40z" damping="316.228" springlength="0">
+      <joint joint="v20_z" coef="-1"/>
+      <joint joint="v21_z" coef="1"/>
+    </fixed>
+    <fixed name="d41x" damping="316.228" springlength="0">
+      <joint joint="v38_x" coef="-1"/>
+      <joint joint="v39_x" coef="1"/>
+    </fixed>
+    <fixed name="d41y" damping="316.228" springlength="0">
+      <joint joint="v38_y" coef="-1"/>
+      <joint joint="v39_y" coef="1"/>
+    </fixed>
+    <fixed name="d41z" damping="316.228" springlength="0">
+      <joint joint="v38_z" coef="-1"/>
+      <joint joint="v39_z" coef="1"/>
+    </fixed>
+    <fixed name="d42x" damping="316.228" springlength="0">
+      <joint joint="v56_x" coef="-1"/>
+      <joint joint="v57_x" coef="1"/>
+    </fixed>
+    <fixed name="d42y" damping="316.228" springlength="0">
+      <joint joint="v56_y" coef="-1"/>
+      <joint joint="v57_y" coef="1"/>
+    </fixed>
+    <fixed name="d42z" damping="316.228" springlength="0">
+      <joint joint="v56_z" coef="-1"/>
+      <joint joint="v57_z" coef="1"/>
+    </fixed>
+    <fixed name="d43x" damping="316.228" springlength="0">
+      <joint joint="v2_x" coef="-1"/>
+      <joint joint="v3_x" coef="1"/>
+    </fixed>
+    <fixed name="d43y" damping="316.228" springlength="0">
+      <joint joint="v2_y" coef="-1"/>
+      <joint joint="v3_y" coef="1"/>
+    </fixed>
+    <fixed name="d43z" damping="316.228" springlength="0">
+      <joint joint="v2_z" coef="-1"/>
+      <joint joint="v3_z" coef="1"/>
+    </fixed>
+    <fixed name="d44x" damping="316.228" springlength="0">
+      <joint joint="v10_x" coef="-1"/>
+      <joint joint="v11_x" coef="1"/>
+    </fixed>
+    <fixed name="d44y" damping="316.228" springlength="0">
+      <joint joint="v10_y" coef="-1"/>
+      <joint joint="v11_y" coef="1"/>
+    </fixed>
+    <fixed name="d44z" damping="316.228" springlength="0">
+      <joint joint="v10_z" coef="-1"/>
+      <joint joint="v11_z" coef="1"/>
+    </fixed>
+    <fixed name="d45x" damping="316.228" springlength="0">
+      <joint joint="v26_x" coef="-1"/>
+      <joint joint="v27_x" coef="1"/>
+    </fixed>
+    <fixed name="d45y" damping="316.228" springlength="0">
+      <joint joint="v26_y" coef="-1"/>
+      <joint joint="v27_y" coef="1"/>
+    </fixed>
+    <fixed name="d45z" damping="316.228" springlength="0">
+      <joint joint="v26_z" coef="-1"/>
+      <joint joint="v27_z" coef="1"/>
+    </fixed>
+    <fixed name="d46x" damping="316.228" springlength="0">
+      <joint joint="v44_x" coef="-1"/>
+      <joint joint="v45_x" coef="1"/>
+    </fixed>
+    <fixed name="d46y" damping="316.228" springlength="0">
+      <joint joint="v44_y" coef="-1"/>
+      <joint joint="v45_y" coef="1"/>
+    </fixed>
+    <fixed name="d46z" damping="316.228" springlength="0">
+      <joint joint="v44_z" coef="-1"/>
+      <joint joint="v45_z" coef="1"/>
+    </fixed>
+    <fixed name="d47x" damping="316.228" springlength="0">
+      <joint joint="v62_x" coef="-1"/>
+      <joint joint="v63_x" coef="1"/>
+    </fixed>
+    <fixed name="d47y" damping="316.228" springlength="0">
+      <joint joint="v62_y" coef="-1"/>
+      <joint joint="v63_y" coef="1"/>
+    </fixed>
+    <fixed name="d47z" damping="316.228" springlength="0">
+      <joint joint="v62_z" coef="-1"/>
+      <joint joint="v63_z" coef="1"/>
+    </fixed>
+    <fixed name="d48x" damping="316.228" springlength="0">
+      <joint joint="v6_x" coef="-1"/>
+      <joint joint="v7_x" coef="1"/>
+    </fixed>
+    <fixed name="d48y" damping="316.228" springlength="0">
+      <joint joint="v6_y" coef="-1"/>
+      <joint joint="v7_y" coef="1"/>
+    </fixed>
+    <fixed name="d48z" damping="316.228" springlength="0">
+      <joint joint="v6_z" coef="-1"/>
+      <joint joint="v7_z" coef="1"/>
+    </fixed>
+    <fixed name="d49x" damping="316.228" springlength="0">
+      <joint joint="v14_x" coef="-1"/>
+      <joint joint="v15_x" coef="1"/>
+    </fixed>
+    <fixed name="d49y" damping="316.228" springlength="0">
+      <joint joint="v14_y" coef="-1"/>
+      <joint joint="v15_y" coef="1"/>
+    </fixed>
+    <fixed name="d49z" damping="316.228" springlength="0">
+      <joint joint="v14_z" coef="-1"/>
+      <joint joint="v15_z" coef="1"/>
+    </fixed>
+    <fixed name="d50x" damping="316.228" springlength="0">
+      <joint joint="v32_x" coef="-1"/>
+      <joint joint="v33_x" coef="1"/>
+    </fixed>
+    <fixed name="d50y" damping="316.228" springlength="0">
+      <joint joint="v32_y" coef="-1"/>
+      <joint joint="v33_y" coef="1"/>
+    </fixed>
+    <fixed name="d50z" damping="316.228" springlength="0">
+      <joint joint="v32_z" coef="-1"/>
+      <joint joint="v33_z" coef="1"/>
+    </fixed>
+    <fixed name="d51x" damping="316.228" springlength="0">
+      <joint joint="v50_x" coef="-1"/>
+      <joint joint="v51_x" coef="1"/>
+    </fixed>
+    <fixed name="d51y" damping="316.228" springlength="0">
+      <joint joint="v50_y" coef="-1"/>
+      <joint joint="v51_y" coef="1"/>
+    </fixed>
+    <fixed name="d51z" damping="316.228" springlength="0">
+      <joint joint="v50_z" coef="-1"/>
+      <joint joint="v51_z" coef="1"/>
+    </fixed>
+    <fixed name="d52x" damping="316.228" springlength="0">
+      <joint joint="v68_x" coef="-1"/>
+      <joint joint="v69_x" coef="1"/>
+    </fixed>
+    <fixed name="d52y" damping="316.228" springlength="0">
+      <joint joint="v68_y" coef="-1"/>
+      <joint joint="v69_y" coef="1"/>
+    </fixed>
+    <fixed name="d52z" damping="316.228" springlength="0">
+      <joint joint="v68_z" coef="-1"/>
+      <joint joint="v69_z" coef="1"/>
+    </fixed>
+    <fixed name="d53x" damping="316.228" springlength="0">
+      <joint joint="v16_x" coef="-1"/>
+      <joint joint="v22_x" coef="1"/>
+    </fixed>
+    <fixed name="d53y" damping="316.228" springlength="0">
+      <joint joint="v16_y" coef="-1"/>
+      <joint joint="v22_y" coef="1"/>
+    </fixed>
+    <fixed name="d53z" damping="316.228" springlength="0">
+      <joint joint="v16_z" coef="-1"/>
+      <joint joint="v22_z" coef="1"/>
+    </fixed>
+    <fixed name="d54x" damping="316.228" springlength="0">
+      <joint joint="v34_x" coef="-1"/>
+      <joint joint="v40_x" coef="1"/>
+    </fixed>
+    <fixed name="d54y" damping="316.228" springlength="0">
+      <joint joint="v34_y" coef="-1"/>
+      <joint joint="v40_y" coef="1"/>
+    </fixed>
+    <fixed name="d54z" damping="316.228" springlength="0">
+      <joint joint="v34_z" coef="-1"/>
+      <joint joint="v40_z" coef="1"/>
+    </fixed>
+    <fixed name="d55x" damping="316.228" springlength="0">
+      <joint joint="v52_x" coef="-1"/>
+      <joint joint="v58_x" coef="1"/>
+    </fixed>
+    <fixed name="d55y" damping="316.228" springlength="0">
+      <joint joint="v52_y" coef="-1"/>
+      <joint joint="v58_y" coef="1"/>
+    </fixed>
+    <fixed name="d55z" damping="316.228" springlength="0">
+      <joint joint="v52_z" coef="-1"/>
+      <joint joint="v58_z" coef="1"/>
+    </fixed>
+    <fixed name="d56x" damping="316.228" springlength="0">
+      <joint joint="v0_x" coef="-1"/>
+      <joint joint="v4_x" coef="1"/>
+    </fixed>
+    <fixed name="d56y" damping="316.228" springlength="0">
+      <joint joint="v0_y" coef="-1"/>
+      <joint joint="v4_y" coef="1"/>
+    </fixed>
+    <fixed name="d56z" damping="316.228" springlength="0">
+      <joint joint="v0_z" coef="-1"/>
+      <joint joint="v4_z" coef="1"/>
+    </fixed>
+    <fixed name="d57x" damping="316.228" springlength="0">
+      <joint joint="v8_x" coef="-1"/>
+      <joint joint="v12_x" coef="1"/>
+    </fixed>
+    <fixed name="d57y" damping="316.228" springlength="0">
+      <joint joint="v8_y" coef="-1"/>
+      <joint joint="v12_y" coef="1"/>
+    </fixed>
+    <fixed name="d57z" damping="316.228" springlength="0">
+      <joint joint="v8_z" coef="-1"/>
+      <joint joint="v12_z" coef="1"/>
+    </fixed>
+    <fixed name="d58x" damping="316.228" springlength="0">
+      <joint joint="v22_x" coef="-1"/>
+      <joint joint="v28_x" coef="1"/>
+    </fixed>
+    <fixed name="d58y" damping="316.228" springlength="0">
+      <joint joint="v22_y" coef="-1"/>
+      <joint joint="v28_y" coef="1"/>
+    </fixed>
+    <fixed name="d58z" damping="316.228" springlength="0">
+      <joint joint="v22_z" coef="-1"/>
+      <joint joint="v28_z" coef="1"/>
+    </fixed>
+    <fixed name="d59x" damping="316.228" springlength="0">
+      <joint joint="v40_x" coef="-1"/>
+      <joint joint="v46_x" coef="1"/>
+    </fixed>
+    <fixed name="d59y" damping="316.228" springlength="0">
+      <joint joint="v40_y" coef="-1"/>
+      <joint joint="v46_y" coef="1"/>
+    </fixed>
+    <fixed name="d59z" damping="316.228" springlength="0">
+      <joint joint="v40_z" coef="-1"/>
+      <joint joint="v46_z" coef="1"/>
+    </fixed>
+    <fixed name="d60x" damping="316.228" springlength="0">
+      <joint joint="v58_x" coef="-1"/>
+      <joint joint="v64_x" coef="1"/>
+    </fixed>
+    <fixed name="d60y" damping="316.228" springlength="0">
+      <joint joint="v58_y" coef="-1"/>
+      <joint joint="v64_y" coef="1"/>
+    </fixed>
+    <fixed name="d60z" damping="316.228" springlength="0">
+      <joint joint="v58_z" coef="-1"/>
+      <joint joint="v64_z" coef="1"/>
+    </fixed>
+    <fixed name="d61x" damping="316.228" springlength="0">
+      <joint joint="v17_x" coef="-1"/>
+      <joint joint="v23_x" coef="1"/>
+    </fixed>
+    <fixed name="d61y" damping="316.228" springlength="0">
+      <joint joint="v17_y" coef="-1"/>
+      <joint joint="v23_y" coef="1"/>
+    </fixed>
+    <fixed name="d61z" damping="316.228" springlength="0">
+      <joint joint="v17_z" coef="-1"/>
+      <joint joint="v23_z" coef="1"/>
+    </fixed>
+    <fixed name="d62x" damping="316.228" springlength="0">
+      <joint joint="v35_x" coef="-1"/>
+      <joint joint="v41_x" coef="1"/>
+    </fixed>
+    <fixed name="d62y" damping="316.228" springlength="0">
+      <joint joint="v35_y" coef="-1"/>
+      <joint joint="v41_y" coef="1"/>
+    </fixed>
+    <fixed name="d62z" damping="316.228" springlength="0">
+      <joint joint="v35_z" coef="-1"/>
+      <joint joint="v41_z" coef="1"/>
+    </fixed>
+    <fixed name="d63x" damping="316.228" springlength="0">
+      <joint joint="v53_x" coef="-1"/>
+      <joint joint="v59_x" coef="1"/>
+    </fixed>
+    <fixed name="d63y" damping="316.228" springlength="0">
+      <joint joint="v53_y" coef="-1"/>
+      <joint joint="v59_y" coef="1"/>
+    </fixed>
+    <fixed name="d63z" damping="316.228" springlength="0">
+      <joint joint="v53_z" coef="-1"/>
+      <joint joint="v59_z" coef="1"/>
+    </fixed>
+    <fixed name="d64x" damping="316.228" springlength="0">
+      <joint joint="v1_x" coef="-1"/>
+      <joint joint="v5_x" coef="1"/>
+    </fixed>
+    <fixed name="d64y" damping="316.228" springlength="0">
+      <joint joint="v1_y" coef="-1"/>
+      <joint joint="v5_y" coef="1"/>
+    </fixed>
+    <fixed name="d64z" damping="316.228" springlength="0">
+      <joint joint="v1_z" coef="-1"/>
+      <joint joint="v5_z" coef="1"/>
+    </fixed>
+    <fixed name="d65x" damping="316.228" springlength="0">
+      <joint joint="v9_x" coef="-1"/>
+      <joint joint="v13_x" coef="1"/>
+    </fixed>
+    <fixed name="d65y" damping="316.228" springlength="0">
+      <joint joint="v9_y" coef="-1"/>
+      <joint joint="v13_y" coef="1"/>
+    </fixed>
+    <fixed name="d65z" damping="316.228" springlength="0">
+      <joint joint="v9_z" coef="-1"/>
+      <joint joint="v13_z" coef="1"/>
+    </fixed>
+    <fixed name="d66x" damping="316.228" springlength="0">
+      <joint joint="v23_x" coef="-1"/>
+      <joint joint="v29_x" coef="1"/>
+    </fixed>
+    <fixed name="d66y" damping="316.228" springlength="0">
+      <joint joint="v23_y" coef="-1"/>
+      <joint joint="v29_y" coef="1"/>
+    </fixed>
+    <fixed name="d66z" damping="316.228" springlength="0">
+      <joint joint="v23_z" coef="-1"/>
+      <joint joint="v29_z" coef="1"/>
+    </fixed>
+    <fixed name="d67x" damping="316.228" springlength="0">
+      <joint joint="v41_x" coef="-1"/>
+      <joint joint="v47_x" coef="1"/>
+    </fixed>
+    <fixed name="d67y" damping="316.228" springlength="0">
+      <joint joint="v41_y" coef="-1"/>
+      <joint joint="v47_y" coef="1"/>
+    </fixed>
+    <fixed name="d67z" damping="316.228" springlength="0">
+      <joint joint="v41_z" coef="-1"/>
+      <joint joint="v47_z" coef="1"/>
+    </fixed>
+    <fixed name="d68x" damping="316.228" springlength="0">
+      <joint joint="v59_x" coef="-1"/>
+      <joint joint="v65_x" coef="1"/>
+    </fixed>
+    <fixed name="d68y" damping="316.228" springlength="0">
+      <joint joint="v59_y" coef="-1"/>
+      <joint joint="v65_y" coef="1"/>
+    </fixed>
+    <fixed name="d68z" damping="316.228" springlength="0">
+      <joint joint="v59_z" coef="-1"/>
+      <joint joint="v65_z" coef="1"/>
+    </fixed>
+    <fixed name="d69x" damping="316.228" springlength="0">
+      <joint joint="v18_x" coef="-1"/>
+      <joint joint="v24_x" coef="1"/>
+    </fixed>
+    <fixed name="d69y" damping="316.228" springlength="0">
+      <joint joint="v18_y" coef="-1"/>
+      <joint joint="v24_y" coef="1"/>
+    </fixed>
+    <fixed name="d69z" damping="316.228" springlength="0">
+      <joint joint="v18_z" coef="-1"/>
+      <joint joint="v24_z" coef="1"/>
+    </fixed>
+    <fixed name="d70x" damping="316.228" springlength="0">
+      <joint joint="v36_x" coef="-1"/>
+      <joint joint="v42_x" coef="1"/>
+    </fixed>
+    <fixed name="d70y" damping="316.228" springlength="0">
+      <joint joint="v36_y" coef="-1"/>
+      <joint joint="v42_y" coef="1"/>
+    </fixed>
+    <fixed name="d70z" damping="316.228" springlength="0">
+      <joint joint="v36_z" coef="-1"/>
+      <joint joint="v42_z" coef="1"/>
+    </fixed>
+    <fixed name="d71x" damping="316.228" springlength="0">
+      <joint joint="v54_x" coef="-1"/>
+      <joint joint="v60_x" coef="1"/>
+    </fixed>
+    <fixed name="d71y" damping="316.228" springlength="0">
+      <joint joint="v54_y" coef="-1"/>
+      <joint joint="v60_y" coef="1"/>
+    </fixed>
+    <fixed name="d71z" damping="316.228" springlength="0">
+      <joint joint="v54_z" coef="-1"/>
+      <joint joint="v60_z" coef="1"/>
+    </fixed>
+    <fixed name="d72x" damping="316.228" springlength="0">
+      <joint joint="v24_x" coef="-1"/>
+      <joint joint="v30_x" coef="1"/>
+    </fixed>
+    <fixed name="d72y" damping="316.228" springlength="0">
+      <joint joint="v24_y" coef="-1"/>
+      <joint joint="v30_y" coef="1"/>
+    </fixed>
+    <fixed name="d72z" damping="316.228" springlength="0">
+      <joint joint="v24_z" coef="-1"/>
+      <joint joint="v30_z" coef="1"/>
+    </fixed>
+    <fixed name="d73x" damping="316.228" springlength="0">
+      <joint joint="v42_x" coef="-1"/>
+      <joint joint="v48_x" coef="1"/>
+    </fixed>
+    <fixed name="d73y" damping="316.228" springlength="0">
+      <joint joint="v42_y" coef="-1"/>
+      <joint joint="v48_y" coef="1"/>
+    </fixed>
+    <fixed name="d73z" damping="316.228" springlength="0">
+      <joint joint="v42_z" coef="-1"/>
+      <joint joint="v48_z" coef="1"/>
+    </fixed>
+    <fixed name="d74x" damping="316.228" springlength="0">
+      <joint joint="v60_x" coef="-1"/>
+      <joint joint="v66_x" coef="1"/>
+    </fixed>
+    <fixed name="d74y" damping="316.228" springlength="0">
+      <joint joint="v60_y" coef="-1"/>
+      <joint joint="v66_y" coef="1"/>
+    </fixed>
+    <fixed name="d74z" damping="316.228" springlength="0">
+      <joint joint="v60_z" coef="-1"/>
+      <joint joint="v66_z" coef="1"/>
+    </fixed>
+    <fixed name="d75x" damping="316.228" springlength="0">
+      <joint joint="v19_x" coef="-1"/>
+      <joint joint="v25_x" coef="1"/>
+    </fixed>
+    <fixed name="d75y" damping="316.228" springlength="0">
+      <joint joint="v19_y" coef="-1"/>
+      <joint joint="v25_y" coef="1"/>
+    </fixed>
+    <fixed name="d75z" damping="316.228" springlength="0">
+      <joint joint="v19_z" coef="-1"/>
+      <joint joint="v25_z" coef="1"/>
+    </fixed>
+    <fixed name="d76x" damping="316.228" springlength="0">
+      <joint joint="v37_x" coef="-1"/>
+      <joint joint="v43_x" coef="1"/>
+    </fixed>
+    <fixed name="d76y" damping="316.228" springlength="0">
+      <joint joint="v37_y" coef="-1"/>
+      <joint joint="v43_y" coef="1"/>
+    </fixed>
+    <fixed name="d76z" damping="316.228" springlength="0">
+      <joint joint="v37_z" coef="-1"/>
+      <joint joint="v43_z" coef="1"/>
+    </fixed>
+    <fixed name="d77x" damping="316.228" springlength="0">
+      <joint joint="v55_x" coef="-1"/>
+      <joint joint="v61_x" coef="1"/>
+    </fixed>
+    <fixed name="d77y" damping="316.228" springlength="0">
+      <joint joint="v55_y" coef="-1"/>
+      <joint joint="v61_y" coef="1"/>
+    </fixed>
+    <fixed name="d77z" damping="316.228" springlength="0">
+      <joint joint="v55_z" coef="-1"/>
+      <joint joint="v61_z" coef="1"/>
+    </fixed>
+    <fixed name="d78x" damping="316.228" springlength="0">
+      <joint joint="v25_x" coef="-1"/>
+      <joint joint="v31_x" coef="1"/>
+    </fixed>
+    <fixed name="d78y" damping="316.228" springlength="0">
+      <joint joint="v25_y" coef="-1"/>
+      <joint joint="v31_y" coef="1"/>
+    </fixed>
+    <fixed name="d78z" damping="316.228" springlength="0">
+      <joint joint="v25_z" coef="-1"/>
+      <joint joint="v31_z" coef="1"/>
+    </fixed>
+    <fixed name="d79x" damping="316.228" springlength="0">
+      <joint joint="v43_x" coef="-1"/>
+      <joint joint="v49_x" coef="1"/>
+    </fixed>
+    <fixed name="d79y" damping="316.228" springlength="0">
+      <joint joint="v43_y" coef="-1"/>
+      <joint joint="v49_y" coef="1"/>
+    </fixed>
+    <fixed name="d79z" damping="316.228" springlength="0">
+      <joint joint="v43_z" coef="-1"/>
+      <joint joint="v49_z" coef="1"/>
+    </fixed>
+    <fixed name="d80x" damping="316.228" springlength="0">
+      <joint joint="v61_x" coef="-1"/>
+      <joint joint="v67_x" coef="1"/>
+    </fixed>
+    <fixed name="d80y" damping="316.228" springlength="0">
+      <joint joint="v61_y" coef="-1"/>
+      <joint joint="v67_y" coef="1"/>
+    </fixed>
+    <fixed name="d80z" damping="316.228" springlength="0">
+      <joint joint="v61_z" coef="-1"/>
+      <joint joint="v67_z" coef="1"/>
+    </fixed>
+    <fixed name="d81x" damping="316.228" springlength="0">
+      <joint joint="v20_x" coef="-1"/>
+      <joint joint="v26_x" coef="1"/>
+    </fixed>
+    <fixed name="d81y" damping="316.228" springlength="0">
+      <joint joint="v20_y" coef="-1"/>
+      <joint joint="v26_y" coef="1"/>
+    </fixed>
+    <fixed name="d81z" damping="316.228" springlength="0">
+      <joint joint="v20_z" coef="-1"/>
+      <joint joint="v26_z" coef="1"/>
+    </fixed>
+    <fixed name="d82x" damping="316.228" springlength="0">
+      <joint joint="v38_x" coef="-1"/>
+      <joint joint="v44_x" coef="1"/>
+    </fixed>
+    <fixed name="d82y" damping="316.228" springlength="0">
+      <joint joint="v38_y" coef="-1"/>
+      <joint joint="v44_y" coef="1"/>
+    </fixed>
+    <fixed name="d82z" damping="316.228" springlength="0">
+      <joint joint="v38_z" coef="-1"/>
+      <joint joint="v44_z" coef="1"/>
+    </fixed>
+    <fixed name="d83x" damping="316.228" springlength="0">
+      <joint joint="v56_x" coef="-1"/>
+      <joint joint="v62_x" coef="1"/>
+    </fixed>
+    <fixed name="d83y" damping="316.228" springlength="0">
+      <joint joint="v56_y" coef="-1"/>
+      <joint joint="v62_y" coef="1"/>
+    </fixed>
+    <fixed name="d83z" damping="316.228" springlength="0">
+      <joint joint="v56_z" coef="-1"/>
+      <joint joint="v62_z" coef="1"/>
+    </fixed>
+    <fixed name="d84x" damping="316.228" springlength="0">
+      <joint joint="v2_x" coef="-1"/>
+      <joint joint="v6_x" coef="1"/>
+    </fixed>
+    <fixed name="d84y" damping="316.228" springlength="0">
+      <joint joint="v2_y" coef="-1"/>
+      <joint joint="v6_y" coef="1"/>
+    </fixed>
+    <fixed name="d84z" damping="316.228" springlength="0">
+      <joint joint="v2_z" coef="-1"/>
+      <joint joint="v6_z" coef="1"/>
+    </fixed>
+    <fixed name="d85x" damping="316.228" springlength="0">
+      <joint joint="v10_x" coef="-1"/>
+      <joint joint="v14_x" coef="1"/>
+    </fixed>
+    <fixed name="d85y" damping="316.228" springlength="0">
+      <joint joint="v10_y" coef="-1"/>
+      <joint joint="v14_y" coef="1"/>
+    </fixed>
+    <fixed name="d85z" damping="316.228" springlength="0">
+      <joint joint="v10_z" coef="-1"/>
+      <joint joint="v14_z" coef="1"/>
+    </fixed>
+    <fixed name="d86x" damping="316.228" springlength="0">
+      <joint joint="v26_x" coef="-1"/>
+      <joint joint="v32_x" coef="1"/>
+    </fixed>
+    <fixed name="d86y" damping="316.228" springlength="0">
+      <joint joint="v26_y" coef="-1"/>
+      <joint joint="v32_y" coef="1"/>
+    </fixed>
+    <fixed name="d86z" damping="316.228" springlength="0">
+      <joint joint="v26_z" coef="-1"/>
+      <joint joint="v32_z" coef="1"/>
+    </fixed>
+    <fixed name="d87x" damping="316.228" springlength="0">
+      <joint joint="v44_x" coef="-1"/>
+      <joint joint="v50_x" coef="1"/>
+    </fixed>
+    <fixed name="d87y" damping="316.228" springlength="0">
+      <joint joint="v44_y" coef="-1"/>
+      <joint joint="v50_y" coef="1"/>
+    </fixed>
+    <fixed name="d87z" damping="316.228" springlength="0">
+      <joint joint="v44_z" coef="-1"/>
+      <joint joint="v50_z" coef="1"/>
+    </fixed>
+    <fixed name="d88x" damping="316.228" springlength="0">
+      <joint joint="v62_x" coef="-1"/>
+      <joint joint="v68_x" coef="1"/>
+    </fixed>
+    <fixed name="d88y" damping="316.228" springlength="0">
+      <joint joint="v62_y" coef="-1"/>
+      <joint joint="v68_y" coef="1"/>
+    </fixed>
+    <fixed name="d88z" damping="316.228" springlength="0">
+      <joint joint="v62_z" coef="-1"/>
+      <joint joint="v68_z" coef="1"/>
+    </fixed>
+    <fixed name="d89x" damping="316.228" springlength="0">
+      <joint joint="v21_x" coef="-1"/>
+      <joint joint="v27_x" coef="1"/>
+    </fixed>
+    <fixed name="d89y" damping="316.228" springlength="0">
+      <joint joint="v21_y" coef="-1"/>
+      <joint joint="v27_y" coef="1"/>
+    </fixed>
+    <fixed name="d89z" damping="316.228" springlength="0">
+      <joint joint="v21_z" coef="-1"/>
+      <joint joint="v27_z" coef="1"/>
+    </fixed>
+    <fixed name="d90x" damping="316.228" springlength="0">
+      <joint joint="v39_x" coef="-1"/>
+      <joint joint="v45_x" coef="1"/>
+    </fixed>
+    <fixed name="d90y" damping="316.228" springlength="0">
+      <joint joint="v39_y" coef="-1"/>
+      <joint joint="v45_y" coef="1"/>
+    </fixed>
+    <fixed name="d90z" damping="316.228" springlength="0">
+      <joint joint="v39_z" coef="-1"/>
+      <joint joint="v45_z" coef="1"/>
+    </fixed>
+    <fixed name="d91x" damping="316.228" springlength="0">
+      <joint joint="v57_x" coef="-1"/>
+      <joint joint="v63_x" coef="1"/>
+    </fixed>
+    <fixed name="d91y" damping="316.228" springlength="0">
+      <joint joint="v57_y" coef="-1"/>
+      <joint joint="v63_y" coef="1"/>
+    </fixed>
+    <fixed name="d91z" damping="316.228" springlength="0">
+      <joint joint="v57_z" coef="-1"/>
+      <joint joint="v63_z" coef="1"/>
+    </fixed>
+    <fixed name="d92x" damping="316.228" springlength="0">
+      <joint joint="v3_x" coef="-1"/>
+      <joint joint="v7_x" coef="1"/>
+    </fixed>
+    <fixed name="d92y" damping="316.228" springlength="0">
+      <joint joint="v3_y" coef="-1"/>
+      <joint joint="v7_y" coef="1"/>
+    </fixed>
+    <fixed name="d92z" damping="316.228" springlength="0">
+      <joint joint="v3_z" coef="-1"/>
+      <joint joint="v7_z" coef="1"/>
+    </fixed>
+    <fixed name="d93x" damping="316.228" springlength="0">
+      <joint joint="v11_x" coef="-1"/>
+      <joint joint="v15_x" coef="1"/>
+    </fixed>
+    <fixed name="d93y" damping="316.228" springlength="0">
+      <joint joint="v11_y" coef="-1"/>
+      <joint joint="v15_y" coef="1"/>
+    </fixed>
+    <fixed name="d93z" damping="316.228" springlength="0">
+      <joint joint="v11_z" coef="-1"/>
+      <joint joint="v15_z" coef="1"/>
+    </fixed>
+    <fixed name="d94x" damping="316.228" springlength="0">
+      <joint joint="v27_x" coef="-1"/>
+      <joint joint="v33_x" coef="1"/>
+    </fixed>
+    <fixed name="d94y" damping="316.228" springlength="0">
+      <joint joint="v27_y" coef="-1"/>
+      <joint joint="v33_y" coef="1"/>
+    </fixed>
+    <fixed name="d94z" damping="316.228" springlength="0">
+      <joint joint="v27_z" coef="-1"/>
+      <joint joint="v33_z" coef="1"/>
+    </fixed>
+    <fixed name="d95x" damping="316.228" springlength="0">
+      <joint joint="v45_x" coef="-1"/>
+      <joint joint="v51_x" coef="1"/>
+    </fixed>
+    <fixed name="d95y" damping="316.228" springlength="0">
+      <joint joint="v45_y" coef="-1"/>
+      <joint joint="v51_y" coef="1"/>
+    </fixed>
+    <fixed name="d95z" damping="316.228" springlength="0">
+      <joint joint="v45_z" coef="-1"/>
+      <joint joint="v51_z" coef="1"/>
+    </fixed>
+    <fixed name="d96x" damping="316.228" springlength="0">
+      <joint joint="v63_x" coef="-1"/>
+      <joint joint="v69_x" coef="1"/>
+    </fixed>
+    <fixed name="d96y" damping="316.228" springlength="0">
+      <joint joint="v63_y" coef="-1"/>
+      <joint joint="v69_y" coef="1"/>
+    </fixed>
+    <fixed name="d96z" damping="316.228" springlength="0">
+      <joint joint="v63_z" coef="-1"/>
+      <joint joint="v69_z" coef="1"/>
+    </fixed>
+    <fixed name="d97x" damping="316.228" springlength="0">
+      <joint joint="v16_x" coef="-1"/>
+      <joint joint="v34_x" coef="1"/>
+    </fixed>
+    <fixed name="d97y" damping="316.228" springlength="0">
+      <joint joint="v16_y" coef="-1"/>
+      <joint joint="v34_y" coef="1"/>
+    </fixed>
+    <fixed name="d97z" damping="316.228" springlength="0">
+      <joint joint="v16_z" coef="-1"/>
+      <joint joint="v34_z" coef="1"/>
+    </fixed>
+    <fixed name="d98x" damping="316.228" springlength="0">
+      <joint joint="v34_x" coef="-1"/>
+      <joint joint="v52_x" coef="1"/>
+    </fixed>
+    <fixed name="d98y" damping="316.228" springlength="0">
+      <joint joint="v34_y" coef="-1"/>
+      <joint joint="v52_y" coef="1"/>
+    </fixed>
+    <fixed name="d98z" damping="316.228" springlength="0">
+      <joint joint="v34_z" coef="-1"/>
+      <joint joint="v52_z" coef="1"/>
+    </fixed>
+    <fixed name="d99x" damping="316.228" springlength="0">
+      <joint joint="v0_x" coef="-1"/>
+      <joint joint="v8_x" coef="1"/>
+    </fixed>
+    <fixed name="d99y" damping="316.228" springlength="0">
+      <joint joint="v0_y" coef="-1"/>
+      <joint joint="v8_y" coef="1"/>
+    </fixed>
+    <fixed name="d99z" damping="316.228" springlength="0">
+      <joint joint="v0_z" coef="-1"/>
+      <joint joint="v8_z" coef="1"/>
+    </fixed>
+    <fixed name="d100x" damping="316.228" springlength="0">
+      <joint joint="v8_x" coef="-1"/>
+      <joint joint="v22_x" coef="1"/>
+    </fixed>
+    <fixed name="d100y" damping="316.228" springlength="0">
+      <joint joint="v8_y" coef="-1"/>
+      <joint joint="v22_y" coef="1"/>
+    </fixed>
+    <fixed name="d100z" damping="316.228" springlength="0">
+      <joint joint="v8_z" coef="-1"/>
+      <joint joint="v22_z" coef="1"/>
+    </fixed>
+    <fixed name="d101x" damping="316.228" springlength="0">
+      <joint joint="v22_x" coef="-1"/>
+      <joint joint="v40_x" coef="1"/>
+    </fixed>
+    <fixed name="d101y" damping="316.228" springlength="0">
+      <joint joint="v22_y" coef="-1"/>
+      <joint joint="v40_y" coef="1"/>
+    </fixed>
+    <fixed name="d101z" damping="316.228" springlength="0">
+      <joint joint="v22_z" coef="-1"/>
+      <joint joint="v40_z" coef="1"/>
+    </fixed>
+    <fixed name="d102x" damping="316.228" springlength="0">
+      <joint joint="v40_x" coef="-1"/>
+      <joint joint="v58_x" coef="1"/>
+    </fixed>
+    <fixed name="d102y" damping="316.228" springlength="0">
+      <joint joint="v40_y" coef="-1"/>
+      <joint joint="v58_y" coef="1"/>
+    </fixed>
+    <fixed name="d102z" damping="316.228" springlength="0">
+      <joint joint="v40_z" coef="-1"/>
+      <joint joint="v58_z" coef="1"/>
+    </fixed>
+    <fixed name="d103x" damping="316.228" springlength="0">
+      <joint joint="v4_x" coef="-1"/>
+      <joint joint="v12_x" coef="1"/>
+    </fixed>
+    <fixed name="d103y" damping="316.228" springlength="0">
+      <joint joint="v4_y" coef="-1"/>
+      <joint joint="v12_y" coef="1"/>
+    </fixed>
+    <fixed name="d103z" damping="316.228" springlength="0">
+      <joint joint="v4_z" coef="-1"/>
+      <joint joint="v12_z" coef="1"/>
+    </fixed>
+    <fixed name="d104x" damping="316.228" springlength="0">
+      <joint joint="v12_x" coef="-1"/>
+      <joint joint="v28_x" coef="1"/>
+    </fixed>
+    <fixed name="d104y" damping="316.228" springlength="0">
+      <joint joint="v12_y" coef="-1"/>
+      <joint joint="v28_y" coef="1"/>
+    </fixed>
+    <fixed name="d104z" damping="316.228" springlength="0">
+      <joint joint="v12_z" coef="-1"/>
+      <joint joint="v28_z" coef="1"/>
+    </fixed>
+    <fixed name="d105x" damping="316.228" springlength="0">
+      <joint joint="v28_x" coef="-1"/>
+      <joint joint="v46_x" coef="1"/>
+    </fixed>
+    <fixed name="d105y" damping="316.228" springlength="0">
+      <joint joint="v28_y" coef="-1"/>
+      <joint joint="v46_y" coef="1"/>
+    </fixed>
+    <fixed name="d105z" damping="316.228" springlength="0">
+      <joint joint="v28_z" coef="-1"/>
+      <joint joint="v46_z" coef="1"/>
+    </fixed>
+    <fixed name="d106x" damping="316.228" springlength="0">
+      <joint joint="v46_x" coef="-1"/>
+      <joint joint="v64_x" coef="1"/>
+    </fixed>
+    <fixed name="d106y" damping="316.228" springlength="0">
+      <joint joint="v46_y" coef="-1"/>
+      <joint joint="v64_y" coef="1"/>
+    </fixed>
+    <fixed name="d106z" damping="316.228" springlength="0">
+      <joint joint="v46_z" coef="-1"/>
+      <joint joint="v64_z" coef="1"/>
+    </fixed>
+    <fixed name="d107x" damping="316.228" springlength="0">
+      <joint joint="v17_x" coef="-1"/>
+      <joint joint="v35_x" coef="1"/>
+    </fixed>
+    <fixed name="d107y" damping="316.228" springlength="0">
+      <joint joint="v17_y" coef="-1"/>
+      <joint joint="v35_y" coef="1"/>
+    </fixed>
+    <fixed name="d107z" damping="316.228" springlength="0">
+      <joint joint="v17_z" coef="-1"/>
+      <joint joint="v35_z" coef="1"/>
+    </fixed>
+    <fixed name="d108x" damping="316.228" springlength="0">
+      <joint joint="v35_x" coef="-1"/>
+      <joint joint="v53_x" coef="1"/>
+    </fixed>
+    <fixed name="d108y" damping="316.228" springlength="0">
+      <joint joint="v35_y" coef="-1"/>
+      <joint joint="v53_y" coef="1"/>
+    </fixed>
+    <fixed name="d108z" damping="316.228" springlength="0">
+      <joint joint="v35_z" coef="-1"/>
+      <joint joint="v53_z" coef="1"/>
+    </fixed>
+    <fixed name="d109x" damping="316.228" springlength="0">
+      <joint joint="v1_x" coef="-1"/>
+      <joint joint="v9_x" coef="1"/>
+    </fixed>
+    <fixed name="d109y" damping="316.228" springlength="0">
+      <joint joint="v1_y" coef="-1"/>
+      <joint joint="v9_y" coef="1"/>
+    </fixed>
+    <fixed name="d109z" damping="316.228" springlength="0">
+      <joint joint="v1_z" coef="-1"/>
+      <joint joint="v9_z" coef="1"/>
+    </fixed>
+    <fixed name="d110x" damping="316.228" springlength="0">
+      <joint joint="v9_x" coef="-1"/>
+      <joint joint="v23_x" coef="1"/>
+    </fixed>
+    <fixed name="d110y" damping="316.228" springlength="0">
+      <joint joint="v9_y" coef="-1"/>
+      <joint joint="v23_y" coef="1"/>
+    </fixed>
+    <fixed name="d110z" damping="316.228" springlength="0">
+      <joint joint="v9_z" coef="-1"/>
+      <joint joint="v23_z" coef="1"/>
+    </fixed>
+    <fixed name="d111x" damping="316.228" springlength="0">
+      <joint joint="v23_x" coef="-1"/>
+      <joint joint="v41_x" coef="1"/>
+    </fixed>
+    <fixed name="d111y" damping="316.228" springlength="0">
+      <joint joint="v23_y" coef="-1"/>
+      <joint joint="v41_y" coef="1"/>
+    </fixed>
+    <fixed name="d111z" damping="316.228" springlength="0">
+      <joint joint="v23_z" coef="-1"/>
+      <joint joint="v41_z" coef="1"/>
+    </fixed>
+    <fixed name="d112x" damping="316.228" springlength="0">
+      <joint joint="v41_x" coef="-1"/>
+      <joint joint="v59_x" coef="1"/>
+    </fixed>
+    <fixed name="d112y" damping="316.228" springlength="0">
+      <joint joint="v41_y" coef="-1"/>
+      <joint joint="v59_y" coef="1"/>
+    </fixed>
+    <fixed name="d112z" damping="316.228" springlength="0">
+      <joint joint="v41_z" coef="-1"/>
+      <joint joint="v59_z" coef="1"/>
+    </fixed>
+    <fixed name="d113x" damping="316.228" springlength="0">
+      <joint joint="v5_x" coef="-1"/>
+      <joint joint="v13_x" coef="1"/>
+    </fixed>
+    <fixed name="d113y" damping="316.228" springlength="0">
+      <joint joint="v5_y" coef="-1"/>
+      <joint joint="v13_y" coef="1"/>
+    </fixed>
+    <fixed name="d113z" damping="316.228" springlength="0">
+      <joint joint="v5_z" coef="-1"/>
+      <joint joint="v13_z" coef="1"/>
+    </fixed>
+    <fixed name="d114x" damping="316.228" springlength="0">
+      <joint joint="v13_x" coef="-1"/>
+      <joint joint="v29_x" coef="1"/>
+    </fixed>
+    <fixed name="d114y" damping="316.228" springlength="0">
+      <joint joint="v13_y" coef="-1"/>
+      <joint joint="v29_y" coef="1"/>
+    </fixed>
+    <fixed name="d114z" damping="316.228" springlength="0">
+      <joint joint="v13_z" coef="-1"/>
+      <joint joint="v29_z" coef="1"/>
+    </fixed>
+    <fixed name="d115x" damping="316.228" springlength="0">
+      <joint joint="v29_x" coef="-1"/>
+      <joint joint="v47_x" coef="1"/>
+    </fixed>
+    <fixed name="d115y" damping="316.228" springlength="0">
+      <joint joint="v29_y" coef="-1"/>
+      <joint joint="v47_y" coef="1"/>
+    </fixed>
+    <fixed name="d115z" damping="316.228" springlength="0">
+      <joint joint="v29_z" coef="-1"/>
+      <joint joint="v47_z" coef="1"/>
+    </fixed>
+    <fixed name="d116x" damping="316.228" springlength="0">
+      <joint joint="v47_x" coef="-1"/>
+      <joint joint="v65_x" coef="1"/>
+    </fixed>
+    <fixed name="d116y" damping="316.228" springlength="0">
+      <joint joint="v47_y" coef="-1"/>
+      <joint joint="v65_y" coef="1"/>
+    </fixed>
+    <fixed name="d116z" damping="316.228" springlength="0">
+      <joint joint="v47_z" coef="-1"/>
+      <joint joint="v65_z" coef="1"/>
+    </fixed>
+    <fixed name="d117x" damping="316.228" springlength="0">
+      <joint joint="v18_x" coef="-1"/>
+      <joint joint="v36_x" coef="1"/>
+    </fixed>
+    <fixed name="d117y" damping="316.228" springlength="0">
+      <joint joint="v18_y" coef="-1"/>
+      <joint joint="v36_y" coef="1"/>
+    </fixed>
+    <fixed name="d117z" damping="316.228" springlength="0">
+      <joint joint="v18_z" coef="-1"/>
+      <joint joint="v36_z" coef="1"/>
+    </fixed>
+    <fixed name="d118x" damping="316.228" springlength="0">
+      <joint joint="v36_x" coef="-1"/>
+      <joint joint="v54_x" coef="1"/>
+    </fixed>
+    <fixed name="d118y" damping="316.228" springlength="0">
+      <joint joint="v36_y" coef="-1"/>
+      <joint joint="v54_y" coef="1"/>
+    </fixed>
+    <fixed name="d118z" damping="316.228" springlength="0">
+      <joint joint="v36_z" coef="-1"/>
+      <joint joint="v54_z" coef="1"/>
+    </fixed>
+    <fixed name="d119x" damping="316.228" springlength="0">
+      <joint joint="v24_x" coef="-1"/>
+      <joint joint="v42_x" coef="1"/>
+    </fixed>
+    <fixed name="d119y" damping="316.228" springlength="0">
+      <joint joint="v24_y" coef="-1"/>
+      <joint joint="v42_y" coef="1"/>
+    </fixed>
+    <fixed name="d119z" damping="316.228" springlength="0">
+      <joint joint="v24_z" coef="-1"/>
+      <joint joint="v42_z" coef="1"/>
+    </fixed>
+    <fixed name="d120x" damping="316.228" springlength="0">
+      <joint joint="v42_x" coef="-1"/>
+      <joint joint="v60_x" coef="1"/>
+    </fixed>
+    <fixed name="d120y" damping="316.228" springlength="0">
+      <joint joint="v42_y" coef="-1"/>
+      <joint joint="v60_y" coef="1"/>
+    </fixed>
+    <fixed name="d120z" damping="316.228" springlength="0">
+      <joint joint="v42_z" coef="-1"/>
+      <joint joint="v60_z" coef="1"/>
+    </fixed>
+    <fixed name="d121x" damping="316.228" springlength="0">
+      <joint joint="v30_x" coef="-1"/>
+      <joint joint="v48_x" coef="1"/>
+    </fixed>
+    <fixed name="d121y" damping="316.228" springlength="0">
+      <joint joint="v30_y" coef="-1"/>
+      <joint joint="v48_y" coef="1"/>
+    </fixed>
+    <fixed name="d121z" damping="316.228" springlength="0">
+      <joint joint="v30_z" coef="-1"/>
+      <joint joint="v48_z" coef="1"/>
+    </fixed>
+    <fixed name="d122x" damping="316.228" springlength="0">
+      <joint joint="v48_x" coef="-1"/>
+      <joint joint="v66_x" coef="1"/>
+    </fixed>
+    <fixed name="d122y" damping="316.228" springlength="0">
+      <joint joint="v48_y" coef="-1"/>
+      <joint joint="v66_y" coef="1"/>
+    </fixed>
+    <fixed name="d122z" damping="316.228" springlength="0">
+      <joint joint="v48_z" coef="-1"/>
+      <joint joint="v66_z" coef="1"/>
+    </fixed>
+    <fixed name="d123x" damping="316.228" springlength="0">
+      <joint joint="v19_x" coef="-1"/>
+      <joint joint="v37_x" coef="1"/>
+    </fixed>
+    <fixed name="d123y" damping="316.228" springlength="0">
+      <joint joint="v19_y" coef="-1"/>
+      <joint joint="v37_y" coef="1"/>
+    </fixed>
+    <fixed name="d123z" damping="316.228" springlength="0">
+      <joint joint="v19_z" coef="-1"/>
+      <joint joint="v37_z" coef="1"/>
+    </fixed>
+    <fixed name="d124x" damping="316.228" springlength="0">
+      <joint joint="v37_x" coef="-1"/>
+      <joint joint="v55_x" coef="1"/>
+    </fixed>
+    <fixed name="d124y" damping="316.228" springlength="0">
+      <joint joint="v37_y" coef="-1"/>
+      <joint joint="v55_y" coef="1"/>
+    </fixed>
+    <fixed name="d124z" damping="316.228" springlength="0">
+      <joint joint="v37_z" coef="-1"/>
+      <joint joint="v55_z" coef="1"/>
+    </fixed>
+    <fixed name="d125x" damping="316.228" springlength="0">
+      <joint joint="v25_x" coef="-1"/>
+      <joint joint="v43_x" coef="1"/>
+    </fixed>
+    <fixed name="d125y" damping="316.228" springlength="0">
+      <joint joint="v25_y" coef="-1"/>
+      <joint joint="v43_y" coef="1"/>
+    </fixed>
+    <fixed name="d125z" damping="316.228" springlength="0">
+      <joint joint="v25_z" coef="-1"/>
+      <joint joint="v43_z" coef="1"/>
+    </fixed>
+    <fixed name="d126x" damping="316.228" springlength="0">
+      <joint joint="v43_x" coef="-1"/>
+      <joint joint="v61_x" coef="1"/>
+    </fixed>
+    <fixed name="d126y" damping="316.228" springlength="0">
+      <joint joint="v43_y" coef="-1"/>
+      <joint joint="v61_y" coef="1"/>
+    </fixed>
+    <fixed name="d126z" damping="316.228" springlength="0">
+      <joint joint="v43_z" coef="-1"/>
+      <joint joint="v61_z" coef="1"/>
+    </fixed>
+    <fixed name="d127x" damping="316.228" springlength="0">
+      <joint joint="v31_x" coef="-1"/>
+      <joint joint="v49_x" coef="1"/>
+    </fixed>
+    <fixed name="d127y" damping="316.228" springlength="0">
+      <joint joint="v31_y" coef="-1"/>
+      <joint joint="v49_y" coef="1"/>
+    </fixed>
+    <fixed name="d127z" damping="316.228" springlength="0">
+      <joint joint="v31_z" coef="-1"/>
+      <joint joint="v49_z" coef="1"/>
+    </fixed>
+    <fixed name="d128x" damping="316.228" springlength="0">
+      <joint joint="v49_x" coef="-1"/>
+      <joint joint="v67_x" coef="1"/>
+    </fixed>
+    <fixed name="d128y" damping="316.228" springlength="0">
+      <joint joint="v49_y" coef="-1"/>
+      <joint joint="v67_y" coef="1"/>
+    </fixed>
+    <fixed name="d128z" damping="316.228" springlength="0">
+      <joint joint="v49_z" coef="-1"/>
+      <joint joint="v67_z" coef="1"/>
+    </fixed>
+    <fixed name="d129x" damping="316.228" springlength="0">
+      <joint joint="v20_x" coef="-1"/>
+      <joint joint="v38_x" coef="1"/>
+    </fixed>
+    <fixed name="d129y" damping="316.228" springlength="0">
+      <joint joint="v20_y" coef="-1"/>
+      <joint joint="v38_y" coef="1"/>
+    </fixed>
+    <fixed name="d129z" damping="316.228" springlength="0">
+      <joint joint="v20_z" coef="-1"/>
+      <joint joint="v38_z" coef="1"/>
+    </fixed>
+    <fixed name="d130x" damping="316.228" springlength="0">
+      <joint joint="v38_x" coef="-1"/>
+      <joint joint="v56_x" coef="1"/>
+    </fixed>
+    <fixed name="d130y" damping="316.228" springlength="0">
+      <joint joint="v38_y" coef="-1"/>
+      <joint joint="v56_y" coef="1"/>
+    </fixed>
+    <fixed name="d130z" damping="316.228" springlength="0">
+      <joint joint="v38_z" coef="-1"/>
+      <joint joint="v56_z" coef="1"/>
+    </fixed>
+    <fixed name="d131x" damping="316.228" springlength="0">
+      <joint joint="v2_x" coef="-1"/>
+      <joint joint="v10_x" coef="1"/>
+    </fixed>
+    <fixed name="d131y" damping="316.228" springlength="0">
+      <joint joint="v2_y" coef="-1"/>
+      <joint joint="v10_y" coef="1"/>
+    </fixed>
+    <fixed name="d131z" damping="316.228" springlength="0">
+      <joint joint="v2_z" coef="-1"/>
+      <joint joint="v10_z" coef="1"/>
+    </fixed>
+    <fixed name="d132x" damping="316.228" springlength="0">
+      <joint joint="v10_x" coef="-1"/>
+      <joint joint="v26_x" coef="1"/>
+    </fixed>
+    <fixed name="d132y" damping="316.228" springlength="0">
+      <joint joint="v10_y" coef="-1"/>
+      <joint joint="v26_y" coef="1"/>
+    </fixed>
+    <fixed name="d132z" damping="316.228" springlength="0">
+      <joint joint="v10_z" coef="-1"/>
+      <joint joint="v26_z" coef="1"/>
+    </fixed>
+    <fixed name="d133x" damping="316.228" springlength="0">
+      <joint joint="v26_x" coef="-1"/>
+      <joint joint="v44_x" coef="1"/>
+    </fixed>
+    <fixed name="d133y" damping="316.228" springlength="0">
+      <joint joint="v26_y" coef="-1"/>
+      <joint joint="v44_y" coef="1"/>
+    </fixed>
+    <fixed name="d133z" damping="316.228" springlength="0">
+      <joint joint="v26_z" coef="-1"/>
+      <joint joint="v44_z" coef="1"/>
+    </fixed>
+    <fixed name="d134x" damping="316.228" springlength="0">
+      <joint joint="v44_x" coef="-1"/>
+      <joint joint="v62_x" coef="1"/>
+    </fixed>
+    <fixed name="d134y" damping="316.228" springlength="0">
+      <joint joint="v44_y" coef="-1"/>
+      <joint joint="v62_y" coef="1"/>
+    </fixed>
+    <fixed name="d134z" damping="316.228" springlength="0">
+      <joint joint="v44_z" coef="-1"/>
+      <joint joint="v62_z" coef="1"/>
+    </fixed>
+    <fixed name="d135x" damping="316.228" springlength="0">
+      <joint joint="v6_x" coef="-1"/>
+      <joint joint="v14_x" coef="1"/>
+    </fixed>
+    <fixed name="d135y" damping="316.228" springlength="0">
+      <joint joint="v6_y" coef="-1"/>
+      <joint joint="v14_y" coef="1"/>
+    </fixed>
+    <fixed name="d135z" damping="316.228" springlength="0">
+      <joint joint="v6_z" coef="-1"/>
+      <joint joint="v14_z" coef="1"/>
+    </fixed>
+    <fixed name="d136x" damping="316.228" springlength="0">
+      <joint joint="v14_x" coef="-1"/>
+      <joint joint="v32_x" coef="1"/>
+    </fixed>
+    <fixed name="d136y" damping="316.228" springlength="0">
+      <joint joint="v14_y" coef="-1"/>
+      <joint joint="v32_y" coef="1"/>
+    </fixed>
+    <fixed name="d136z" damping="316.228" springlength="0">
+      <joint joint="v14_z" coef="-1"/>
+      <joint joint="v32_z" coef="1"/>
+    </fixed>
+    <fixed name="d137x" damping="316.228" springlength="0">
+      <joint joint="v32_x" coef="-1"/>
+      <joint joint="v50_x" coef="1"/>
+    </fixed>
+    <fixed name="d137y" damping="316.228" springlength="0">
+      <joint joint="v32_y" coef="-1"/>
+      <joint joint="v50_y" coef="1"/>
+    </fixed>
+    <fixed name="d137z" damping="316.228" springlength="0">
+      <joint joint="v32_z" coef="-1"/>
+      <joint joint="v50_z" coef="1"/>
+    </fixed>
+    <fixed name="d138x" damping="316.228" springlength="0">
+      <joint joint="v50_x" coef="-1"/>
+      <joint joint="v68_x" coef="1"/>
+    </fixed>
+    <fixed name="d138y" damping="316.228" springlength="0">
+      <joint joint="v50_y" coef="-1"/>
+      <joint joint="v68_y" coef="1"/>
+    </fixed>
+    <fixed name="d138z" damping="316.228" springlength="0">
+      <joint joint="v50_z" coef="-1"/>
+      <joint joint="v68_z" coef="1"/>
+    </fixed>
+    <fixed name="d139x" damping="316.228" springlength="0">
+      <joint joint="v21_x" coef="-1"/>
+      <joint joint="v39_x" coef="1"/>
+    </fixed>
+    <fixed name="d139y" damping="316.228" springlength="0">
+      <joint joint="v21_y" coef="-1"/>
+      <joint joint="v39_y" coef="1"/>
+    </fixed>
+    <fixed name="d139z" damping="316.228" springlength="0">
+      <joint joint="v21_z" coef="-1"/>
+      <joint joint="v39_z" coef="1"/>
+    </fixed>
+    <fixed name="d140x" damping="316.228" springlength="0">
+      <joint joint="v39_x" coef="-1"/>
+      <joint joint="v57_x" coef="1"/>
+    </fixed>
+    <fixed name="d140y" damping="316.228" springlength="0">
+      <joint joint="v39_y" coef="-1"/>
+      <joint joint="v57_y" coef="1"/>
+    </fixed>
+    <fixed name="d140z" damping="316.228" springlength="0">
+      <joint joint="v39_z" coef="-1"/>
+      <joint joint="v57_z" coef="1"/>
+    </fixed>
+    <fixed name="d141x" damping="316.228" springlength="0">
+      <joint joint="v3_x" coef="-1"/>
+      <joint joint="v11_x" coef="1"/>
+    </fixed>
+    <fixed name="d141y" damping="316.228" springlength="0">
+      <joint joint="v3_y" coef="-1"/>
+      <joint joint="v11_y" coef="1"/>
+    </fixed>
+    <fixed name="d141z" damping="316.228" springlength="0">
+      <joint joint="v3_z" coef="-1"/>
+      <joint joint="v11_z" coef="1"/>
+    </fixed>
+    <fixed name="d142x" damping="316.228" springlength="0">
+      <joint joint="v11_x" coef="-1"/>
+      <joint joint="v27_x" coef="1"/>
+    </fixed>
+    <fixed name="d142y" damping="316.228" springlength="0">
+      <joint joint="v11_y" coef="-1"/>
+      <joint joint="v27_y" coef="1"/>
+    </fixed>
+    <fixed name="d142z" damping="316.228" springlength="0">
+      <joint joint="v11_z" coef="-1"/>
+      <joint joint="v27_z" coef="1"/>
+    </fixed>
+    <fixed name="d143x" damping="316.228" springlength="0">
+      <joint joint="v27_x" coef="-1"/>
+      <joint joint="v45_x" coef="1"/>
+    </fixed>
+    <fixed name="d143y" damping="316.228" springlength="0">
+      <joint joint="v27_y" coef="-1"/>
+      <joint joint="v45_y" coef="1"/>
+    </fixed>
+    <fixed name="d143z" damping="316.228" springlength="0">
+      <joint joint="v27_z" coef="-1"/>
+      <joint joint="v45_z" coef="1"/>
+    </fixed>
+    <fixed name="d144x" damping="316.228" springlength="0">
+      <joint joint="v45_x" coef="-1"/>
+      <joint joint="v63_x" coef="1"/>
+    </fixed>
+    <fixed name="d144y" damping="316.228" springlength="0">
+      <joint joint="v45_y" coef="-1"/>
+      <joint joint="v63_y" coef="1"/>
+    </fixed>
+    <fixed name="d144z" damping="316.228" springlength="0">
+      <joint joint="v45_z" coef="-1"/>
+      <joint joint="v63_z" coef="1"/>
+    </fixed>
+    <fixed name="d145x" damping="316.228" springlength="0">
+      <joint joint="v7_x" coef="-1"/>
+      <joint joint="v15_x" coef="1"/>
+    </fixed>
+    <fixed name="d145y" damping="316.228" springlength="0">
+      <joint joint="v7_y" coef="-1"/>
+      <joint joint="v15_y" coef="1"/>
+    </fixed>
+    <fixed name="d145z" damping="316.228" springlength="0">
+      <joint joint="v7_z" coef="-1"/>
+      <joint joint="v15_z" coef="1"/>
+    </fixed>
+    <fixed name="d146x" damping="316.228" springlength="0">
+      <joint joint="v15_x" coef="-1"/>
+      <joint joint="v33_x" coef="1"/>
+    </fixed>
+    <fixed name="d146y" damping="316.228" springlength="0">
+      <joint joint="v15_y" coef="-1"/>
+      <joint joint="v33_y" coef="1"/>
+    </fixed>
+    <fixed name="d146z" damping="316.228" springlength="0">
+      <joint joint="v15_z" coef="-1"/>
+      <joint joint="v33_z" coef="1"/>
+    </fixed>
+    <fixed name="d147x" damping="316.228" springlength="0">
+      <joint joint="v33_x" coef="-1"/>
+      <joint joint="v51_x" coef="1"/>
+    </fixed>
+    <fixed name="d147y" damping="316.228" springlength="0">
+      <joint joint="v33_y" coef="-1"/>
+      <joint joint="v51_y" coef="1"/>
+    </fixed>
+    <fixed name="d147z" damping="316.228" springlength="0">
+      <joint joint="v33_z" coef="-1"/>
+      <joint joint="v51_z" coef="1"/>
+    </fixed>
+    <fixed name="d148x" damping="316.228" springlength="0">
+      <joint joint="v51_x" coef="-1"/>
+      <joint joint="v69_x" coef="1"/>
+    </fixed>
+    <fixed name="d148y" damping="316.228" springlength="0">
+      <joint joint="v51_y" coef="-1"/>
+      <joint joint="v69_y" coef="1"/>
+    </fixed>
+    <fixed name="d148z" damping="316.228" springlength="0">
+      <joint joint="v51_z" coef="-1"/>
+      <joint joint="v69_z" coef="1"/>
+    </fixed>
   </tendon>
 </mujoco>

@@ -581,389 +581,1229 @@
       <site site="v25_centre"/>
       <site site="v34_centre"/>
     </spatial>
-    <spatial name="s70" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s70" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v8_centre"/>
       <site site="v12_centre"/>
     </spatial>
-    <spatial name="s71" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s71" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v17_centre"/>
       <site site="v21_centre"/>
     </spatial>
-    <spatial name="s72" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s72" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v26_centre"/>
       <site site="v30_centre"/>
     </spatial>
-    <spatial name="s73" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s73" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v11_centre"/>
       <site site="v15_centre"/>
     </spatial>
-    <spatial name="s74" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s74" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v20_centre"/>
       <site site="v24_centre"/>
     </spatial>
-    <spatial name="s75" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s75" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v29_centre"/>
       <site site="v33_centre"/>
     </spatial>
-    <spatial name="s76" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s76" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v9_centre"/>
       <site site="v13_centre"/>
     </spatial>
-    <spatial name="s77" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s77" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v18_centre"/>
       <site site="v22_centre"/>
     </spatial>
-    <spatial name="s78" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s78" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v27_centre"/>
       <site site="v31_centre"/>
     </spatial>
-    <spatial name="s79" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s79" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v0_centre"/>
       <site site="v3_centre"/>
     </spatial>
-    <spatial name="s80" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s80" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v4_centre"/>
       <site site="v7_centre"/>
     </spatial>
-    <spatial name="s81" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s81" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v12_centre"/>
       <site site="v16_centre"/>
     </spatial>
-    <spatial name="s82" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s82" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v21_centre"/>
       <site site="v25_centre"/>
     </spatial>
-    <spatial name="s83" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s83" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v30_centre"/>
       <site site="v34_centre"/>
     </spatial>
-    <spatial name="s84" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s84" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v9_centre"/>
       <site site="v11_centre"/>
     </spatial>
-    <spatial name="s85" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s85" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v18_centre"/>
       <site site="v20_centre"/>
     </spatial>
-    <spatial name="s86" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s86" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v27_centre"/>
       <site site="v29_centre"/>
     </spatial>
-    <spatial name="s87" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s87" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v12_centre"/>
       <site site="v14_centre"/>
     </spatial>
-    <spatial name="s88" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s88" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v21_centre"/>
       <site site="v23_centre"/>
     </spatial>
-    <spatial name="s89" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s89" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v30_centre"/>
       <site site="v32_centre"/>
     </spatial>
-    <spatial name="s90" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s90" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v10_centre"/>
       <site site="v12_centre"/>
     </spatial>
-    <spatial name="s91" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s91" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v19_centre"/>
       <site site="v21_centre"/>
     </spatial>
-    <spatial name="s92" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s92" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v28_centre"/>
       <site site="v30_centre"/>
     </spatial>
-    <spatial name="s93" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s93" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v1_centre"/>
       <site site="v2_centre"/>
     </spatial>
-    <spatial name="s94" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s94" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v5_centre"/>
       <site site="v6_centre"/>
     </spatial>
-    <spatial name="s95" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s95" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v13_centre"/>
       <site site="v15_centre"/>
     </spatial>
-    <spatial name="s96" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s96" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v22_centre"/>
       <site site="v24_centre"/>
     </spatial>
-    <spatial name="s97" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s97" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v31_centre"/>
       <site site="v33_centre"/>
     </spatial>
-    <spatial name="s98" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s98" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v8_centre"/>
       <site site="v18_centre"/>
     </spatial>
-    <spatial name="s99" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s99" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v17_centre"/>
       <site site="v27_centre"/>
     </spatial>
-    <spatial name="s100" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s100" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v11_centre"/>
       <site site="v21_centre"/>
     </spatial>
-    <spatial name="s101" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s101" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v20_centre"/>
       <site site="v30_centre"/>
     </spatial>
-    <spatial name="s102" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s102" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v14_centre"/>
       <site site="v24_centre"/>
     </spatial>
-    <spatial name="s103" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s103" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v23_centre"/>
       <site site="v33_centre"/>
     </spatial>
-    <spatial name="s104" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s104" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v9_centre"/>
       <site site="v19_centre"/>
     </spatial>
-    <spatial name="s105" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s105" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v18_centre"/>
       <site site="v28_centre"/>
     </spatial>
-    <spatial name="s106" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s106" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v0_centre"/>
       <site site="v5_centre"/>
     </spatial>
-    <spatial name="s107" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s107" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v4_centre"/>
       <site site="v13_centre"/>
     </spatial>
-    <spatial name="s108" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s108" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v12_centre"/>
       <site site="v22_centre"/>
     </spatial>
-    <spatial name="s109" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s109" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v21_centre"/>
       <site site="v31_centre"/>
     </spatial>
-    <spatial name="s110" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s110" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v2_centre"/>
       <site site="v7_centre"/>
     </spatial>
-    <spatial name="s111" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s111" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v6_centre"/>
       <site site="v16_centre"/>
     </spatial>
-    <spatial name="s112" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s112" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v15_centre"/>
       <site site="v25_centre"/>
     </spatial>
-    <spatial name="s113" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s113" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v24_centre"/>
       <site site="v34_centre"/>
     </spatial>
-    <spatial name="s114" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s114" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v9_centre"/>
       <site site="v17_centre"/>
     </spatial>
-    <spatial name="s115" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s115" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v18_centre"/>
       <site site="v26_centre"/>
     </spatial>
-    <spatial name="s116" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s116" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v4_centre"/>
       <site site="v11_centre"/>
     </spatial>
-    <spatial name="s117" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s117" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v12_centre"/>
       <site site="v20_centre"/>
     </spatial>
-    <spatial name="s118" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s118" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v21_centre"/>
       <site site="v29_centre"/>
     </spatial>
-    <spatial name="s119" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s119" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v6_centre"/>
       <site site="v14_centre"/>
     </spatial>
-    <spatial name="s120" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s120" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v15_centre"/>
       <site site="v23_centre"/>
     </spatial>
-    <spatial name="s121" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s121" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v24_centre"/>
       <site site="v32_centre"/>
     </spatial>
-    <spatial name="s122" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s122" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v10_centre"/>
       <site site="v18_centre"/>
     </spatial>
-    <spatial name="s123" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s123" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v19_centre"/>
       <site site="v27_centre"/>
     </spatial>
-    <spatial name="s124" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s124" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v1_centre"/>
       <site site="v4_centre"/>
     </spatial>
-    <spatial name="s125" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s125" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v5_centre"/>
       <site site="v12_centre"/>
     </spatial>
-    <spatial name="s126" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s126" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v13_centre"/>
       <site site="v21_centre"/>
     </spatial>
-    <spatial name="s127" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s127" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v22_centre"/>
       <site site="v30_centre"/>
     </spatial>
-    <spatial name="s128" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s128" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v3_centre"/>
       <site site="v6_centre"/>
     </spatial>
-    <spatial name="s129" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s129" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v7_centre"/>
       <site site="v15_centre"/>
     </spatial>
-    <spatial name="s130" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s130" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v16_centre"/>
       <site site="v24_centre"/>
     </spatial>
-    <spatial name="s131" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s131" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v25_centre"/>
       <site site="v33_centre"/>
     </spatial>
-    <spatial name="s132" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s132" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v8_centre"/>
       <site site="v20_centre"/>
     </spatial>
-    <spatial name="s133" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s133" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v17_centre"/>
       <site site="v29_centre"/>
     </spatial>
-    <spatial name="s134" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s134" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v11_centre"/>
       <site site="v23_centre"/>
     </spatial>
-    <spatial name="s135" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s135" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v20_centre"/>
       <site site="v32_centre"/>
     </spatial>
-    <spatial name="s136" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s136" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v9_centre"/>
       <site site="v21_centre"/>
     </spatial>
-    <spatial name="s137" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s137" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v18_centre"/>
       <site site="v30_centre"/>
     </spatial>
-    <spatial name="s138" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s138" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v0_centre"/>
       <site site="v6_centre"/>
     </spatial>
-    <spatial name="s139" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s139" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v4_centre"/>
       <site site="v15_centre"/>
     </spatial>
-    <spatial name="s140" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s140" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v12_centre"/>
       <site site="v24_centre"/>
     </spatial>
-    <spatial name="s141" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s141" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v21_centre"/>
       <site site="v33_centre"/>
     </spatial>
-    <spatial name="s142" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s142" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v10_centre"/>
       <site site="v22_centre"/>
     </spatial>
-    <spatial name="s143" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s143" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v19_centre"/>
       <site site="v31_centre"/>
     </spatial>
-    <spatial name="s144" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s144" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v1_centre"/>
       <site site="v7_centre"/>
     </spatial>
-    <spatial name="s145" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s145" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v5_centre"/>
       <site site="v16_centre"/>
     </spatial>
-    <spatial name="s146" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s146" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v13_centre"/>
       <site site="v25_centre"/>
     </spatial>
-    <spatial name="s147" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s147" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v22_centre"/>
       <site site="v34_centre"/>
     </spatial>
-    <spatial name="s148" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s148" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v11_centre"/>
       <site site="v17_centre"/>
     </spatial>
-    <spatial name="s149" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s149" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v20_centre"/>
       <site site="v26_centre"/>
     </spatial>
-    <spatial name="s150" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s150" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v14_centre"/>
       <site site="v20_centre"/>
     </spatial>
-    <spatial name="s151" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s151" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v23_centre"/>
       <site site="v29_centre"/>
     </spatial>
-    <spatial name="s152" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s152" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v4_centre"/>
       <site site="v9_centre"/>
     </spatial>
-    <spatial name="s153" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s153" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v12_centre"/>
       <site site="v18_centre"/>
     </spatial>
-    <spatial name="s154" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s154" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v21_centre"/>
       <site site="v27_centre"/>
     </spatial>
-    <spatial name="s155" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s155" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v2_centre"/>
       <site site="v4_centre"/>
     </spatial>
-    <spatial name="s156" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s156" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v6_centre"/>
       <site site="v12_centre"/>
     </spatial>
-    <spatial name="s157" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s157" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v15_centre"/>
       <site site="v21_centre"/>
     </spatial>
-    <spatial name="s158" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s158" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v24_centre"/>
       <site site="v30_centre"/>
     </spatial>
-    <spatial name="s159" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s159" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v5_centre"/>
       <site site="v10_centre"/>
     </spatial>
-    <spatial name="s160" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s160" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v13_centre"/>
       <site site="v19_centre"/>
     </spatial>
-    <spatial name="s161" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s161" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v22_centre"/>
       <site site="v28_centre"/>
     </spatial>
-    <spatial name="s162" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s162" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v3_centre"/>
       <site site="v5_centre"/>
     </spatial>
-    <spatial name="s163" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s163" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v7_centre"/>
       <site site="v13_centre"/>
     </spatial>
-    <spatial name="s164" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s164" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v16_centre"/>
       <site site="v22_centre"/>
     </spatial>
-    <spatial name="s165" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s165" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v25_centre"/>
       <site site="v31_centre"/>
     </spatial>
+    <fixed name="d0x" damping="316.228" springlength="0">
+      <joint joint="v8_x" coef="-1"/>
+      <joint joint="v9_x" coef="1"/>
+    </fixed>
+    <fixed name="d0y" damping="316.228" springlength="0">
+      <joint joint="v8_y" coef="-1"/>
+      <joint joint="v9_y" coef="1"/>
+    </fixed>
+    <fixed name="d0z" damping="316.228" springlength="0">
+      <joint joint="v8_z" coef="-1"/>
+      <joint joint="v9_z" coef="1"/>
+    </fixed>
+    <fixed name="d1x" damping="316.228" springlength="0">
+      <joint joint="v17_x" coef="-1"/>
+      <joint joint="v18_x" coef="1"/>
+    </fixed>
+    <fixed name="d1y" damping="316.228" springlength="0">
+      <joint joint="v17_y" coef="-1"/>
+      <joint joint="v18_y" coef="1"/>
+    </fixed>
+    <fixed name="d1z" damping="316.228" springlength="0">
+      <joint joint="v17_z" coef="-1"/>
+      <joint joint="v18_z" coef="1"/>
+    </fixed>
+    <fixed name="d2x" damping="316.228" springlength="0">
+      <joint joint="v26_x" coef="-1"/>
+      <joint joint="v27_x" coef="1"/>
+    </fixed>
+    <fixed name="d2y" damping="316.228" springlength="0">
+      <joint joint="v26_y" coef="-1"/>
+      <joint joint="v27_y" coef="1"/>
+    </fixed>
+    <fixed name="d2z" damping="316.228" springlength="0">
+      <joint joint="v26_z" coef="-1"/>
+      <joint joint="v27_z" coef="1"/>
+    </fixed>
+    <fixed name="d3x" damping="316.228" springlength="0">
+      <joint joint="v11_x" coef="-1"/>
+      <joint joint="v12_x" coef="1"/>
+    </fixed>
+    <fixed name="d3y" damping="316.228" springlength="0">
+      <joint joint="v11_y" coef="-1"/>
+      <joint joint="v12_y" coef="1"/>
+    </fixed>
+    <fixed name="d3z" damping="316.228" springlength="0">
+      <joint joint="v11_z" coef="-1"/>
+      <joint joint="v12_z" coef="1"/>
+    </fixed>
+    <fixed name="d4x" damping="316.228" springlength="0">
+      <joint joint="v20_x" coef="-1"/>
+      <joint joint="v21_x" coef="1"/>
+    </fixed>
+    <fixed name="d4y" damping="316.228" springlength="0">
+      <joint joint="v20_y" coef="-1"/>
+      <joint joint="v21_y" coef="1"/>
+    </fixed>
+    <fixed name="d4z" damping="316.228" springlength="0">
+      <joint joint="v20_z" coef="-1"/>
+      <joint joint="v21_z" coef="1"/>
+    </fixed>
+    <fixed name="d5x" damping="316.228" springlength="0">
+      <joint joint="v29_x" coef="-1"/>
+      <joint joint="v30_x" coef="1"/>
+    </fixed>
+    <fixed name="d5y" damping="316.228" springlength="0">
+      <joint joint="v29_y" coef="-1"/>
+      <joint joint="v30_y" coef="1"/>
+    </fixed>
+    <fixed name="d5z" damping="316.228" springlength="0">
+      <joint joint="v29_z" coef="-1"/>
+      <joint joint="v30_z" coef="1"/>
+    </fixed>
+    <fixed name="d6x" damping="316.228" springlength="0">
+      <joint joint="v14_x" coef="-1"/>
+      <joint joint="v15_x" coef="1"/>
+    </fixed>
+    <fixed name="d6y" damping="316.228" springlength="0">
+      <joint joint="v14_y" coef="-1"/>
+      <joint joint="v15_y" coef="1"/>
+    </fixed>
+    <fixed name="d6z" damping="316.228" springlength="0">
+      <joint joint="v14_z" coef="-1"/>
+      <joint joint="v15_z" coef="1"/>
+    </fixed>
+    <fixed name="d7x" damping="316.228" springlength="0">
+      <joint joint="v23_x" coef="-1"/>
+      <joint joint="v24_x" coef="1"/>
+    </fixed>
+    <fixed name="d7y" damping="316.228" springlength="0">
+      <joint joint="v23_y" coef="-1"/>
+      <joint joint="v24_y" coef="1"/>
+    </fixed>
+    <fixed name="d7z" damping="316.228" springlength="0">
+      <joint joint="v23_z" coef="-1"/>
+      <joint joint="v24_z" coef="1"/>
+    </fixed>
+    <fixed name="d8x" damping="316.228" springlength="0">
+      <joint joint="v32_x" coef="-1"/>
+      <joint joint="v33_x" coef="1"/>
+    </fixed>
+    <fixed name="d8y" damping="316.228" springlength="0">
+      <joint joint="v32_y" coef="-1"/>
+      <joint joint="v33_y" coef="1"/>
+    </fixed>
+    <fixed name="d8z" damping="316.228" springlength="0">
+      <joint joint="v32_z" coef="-1"/>
+      <joint joint="v33_z" coef="1"/>
+    </fixed>
+    <fixed name="d9x" damping="316.228" springlength="0">
+      <joint joint="v9_x" coef="-1"/>
+      <joint joint="v10_x" coef="1"/>
+    </fixed>
+    <fixed name="d9y" damping="316.228" springlength="0">
+      <joint joint="v9_y" coef="-1"/>
+      <joint joint="v10_y" coef="1"/>
+    </fixed>
+    <fixed name="d9z" damping="316.228" springlength="0">
+      <joint joint="v9_z" coef="-1"/>
+      <joint joint="v10_z" coef="1"/>
+    </fixed>
+    <fixed name="d10x" damping="316.228" springlength="0">
+      <joint joint="v18_x" coef="-1"/>
+      <joint joint="v19_x" coef="1"/>
+    </fixed>
+    <fixed name="d10y" damping="316.228" springlength="0">
+      <joint joint="v18_y" coef="-1"/>
+      <joint joint="v19_y" coef="1"/>
+    </fixed>
+    <fixed name="d10z" damping="316.228" springlength="0">
+      <joint joint="v18_z" coef="-1"/>
+      <joint joint="v19_z" coef="1"/>
+    </fixed>
+    <fixed name="d11x" damping="316.228" springlength="0">
+      <joint joint="v27_x" coef="-1"/>
+      <joint joint="v28_x" coef="1"/>
+    </fixed>
+    <fixed name="d11y" damping="316.228" springlength="0">
+      <joint joint="v27_y" coef="-1"/>
+      <joint joint="v28_y" coef="1"/>
+    </fixed>
+    <fixed name="d11z" damping="316.228" springlength="0">
+      <joint joint="v27_z" coef="-1"/>
+      <joint joint="v28_z" coef="1"/>
+    </fixed>
+    <fixed name="d12x" damping="316.228" springlength="0">
+      <joint joint="v0_x" coef="-1"/>
+      <joint joint="v1_x" coef="1"/>
+    </fixed>
+    <fixed name="d12y" damping="316.228" springlength="0">
+      <joint joint="v0_y" coef="-1"/>
+      <joint joint="v1_y" coef="1"/>
+    </fixed>
+    <fixed name="d12z" damping="316.228" springlength="0">
+      <joint joint="v0_z" coef="-1"/>
+      <joint joint="v1_z" coef="1"/>
+    </fixed>
+    <fixed name="d13x" damping="316.228" springlength="0">
+      <joint joint="v4_x" coef="-1"/>
+      <joint joint="v5_x" coef="1"/>
+    </fixed>
+    <fixed name="d13y" damping="316.228" springlength="0">
+      <joint joint="v4_y" coef="-1"/>
+      <joint joint="v5_y" coef="1"/>
+    </fixed>
+    <fixed name="d13z" damping="316.228" springlength="0">
+      <joint joint="v4_z" coef="-1"/>
+      <joint joint="v5_z" coef="1"/>
+    </fixed>
+    <fixed name="d14x" damping="316.228" springlength="0">
+      <joint joint="v12_x" coef="-1"/>
+      <joint joint="v13_x" coef="1"/>
+    </fixed>
+    <fixed name="d14y" damping="316.228" springlength="0">
+      <joint joint="v12_y" coef="-1"/>
+      <joint joint="v13_y" coef="1"/>
+    </fixed>
+    <fixed name="d14z" damping="316.228" springlength="0">
+      <joint joint="v12_z" coef="-1"/>
+      <joint joint="v13_z" coef="1"/>
+    </fixed>
+    <fixed name="d15x" damping="316.228" springlength="0">
+      <joint joint="v21_x" coef="-1"/>
+      <joint joint="v22_x" coef="1"/>
+    </fixed>
+    <fixed name="d15y" damping="316.228" springlength="0">
+      <joint joint="v21_y" coef="-1"/>
+      <joint joint="v22_y" coef="1"/>
+    </fixed>
+    <fixed name="d15z" damping="316.228" springlength="0">
+      <joint joint="v21_z" coef="-1"/>
+      <joint joint="v22_z" coef="1"/>
+    </fixed>
+    <fixed name="d16x" damping="316.228" springlength="0">
+      <joint joint="v30_x" coef="-1"/>
+      <joint joint="v31_x" coef="1"/>
+    </fixed>
+    <fixed name="d16y" damping="316.228" springlength="0">
+      <joint joint="v30_y" coef="-1"/>
+      <joint joint="v31_y" coef="1"/>
+    </fixed>
+    <fixed name="d16z" damping="316.228" springlength="0">
+      <joint joint="v30_z" coef="-1"/>
+      <joint joint="v31_z" coef="1"/>
+    </fixed>
+    <fixed name="d17x" damping="316.228" springlength="0">
+      <joint joint="v2_x" coef="-1"/>
+      <joint joint="v3_x" coef="1"/>
+    </fixed>
+    <fixed name="d17y" damping="316.228" springlength="0">
+      <joint joint="v2_y" coef="-1"/>
+      <joint joint="v3_y" coef="1"/>
+    </fixed>
+    <fixed name="d17z" damping="316.228" springlength="0">
+      <joint joint="v2_z" coef="-1"/>
+      <joint joint="v3_z" coef="1"/>
+    </fixed>
+    <fixed name="d18x" damping="316.228" springlength="0">
+      <joint joint="v6_x" coef="-1"/>
+      <joint joint="v7_x" coef="1"/>
+    </fixed>
+    <fixed name="d18y" damping="316.228" springlength="0">
+      <joint joint="v6_y" coef="-1"/>
+      <joint joint="v7_y" coef="1"/>
+    </fixed>
+    <fixed name="d18z" damping="316.228" springlength="0">
+      <joint joint="v6_z" coef="-1"/>
+      <joint joint="v7_z" coef="1"/>
+    </fixed>
+    <fixed name="d19x" damping="316.228" springlength="0">
+      <joint joint="v15_x" coef="-1"/>
+      <joint joint="v16_x" coef="1"/>
+    </fixed>
+    <fixed name="d19y" damping="316.228" springlength="0">
+      <joint joint="v15_y" coef="-1"/>
+      <joint joint="v16_y" coef="1"/>
+    </fixed>
+    <fixed name="d19z" damping="316.228" springlength="0">
+      <joint joint="v15_z" coef="-1"/>
+      <joint joint="v16_z" coef="1"/>
+    </fixed>
+    <fixed name="d20x" damping="316.228" springlength="0">
+      <joint joint="v24_x" coef="-1"/>
+      <joint joint="v25_x" coef="1"/>
+    </fixed>
+    <fixed name="d20y" damping="316.228" springlength="0">
+      <joint joint="v24_y" coef="-1"/>
+      <joint joint="v25_y" coef="1"/>
+    </fixed>
+    <fixed name="d20z" damping="316.228" springlength="0">
+      <joint joint="v24_z" coef="-1"/>
+      <joint joint="v25_z" coef="1"/>
+    </fixed>
+    <fixed name="d21x" damping="316.228" springlength="0">
+      <joint joint="v33_x" coef="-1"/>
+      <joint joint="v34_x" coef="1"/>
+    </fixed>
+    <fixed name="d21y" damping="316.228" springlength="0">
+      <joint joint="v33_y" coef="-1"/>
+      <joint joint="v34_y" coef="1"/>
+    </fixed>
+    <fixed name="d21z" damping="316.228" springlength="0">
+      <joint joint="v33_z" coef="-1"/>
+      <joint joint="v34_z" coef="1"/>
+    </fixed>
+    <fixed name="d22x" damping="316.228" springlength="0">
+      <joint joint="v8_x" coef="-1"/>
+      <joint joint="v11_x" coef="1"/>
+    </fixed>
+    <fixed name="d22y" damping="316.228" springlength="0">
+      <joint joint="v8_y" coef="-1"/>
+      <joint joint="v11_y" coef="1"/>
+    </fixed>
+    <fixed name="d22z" damping="316.228" springlength="0">
+      <joint joint="v8_z" coef="-1"/>
+      <joint joint="v11_z" coef="1"/>
+    </fixed>
+    <fixed name="d23x" damping="316.228" springlength="0">
+      <joint joint="v17_x" coef="-1"/>
+      <joint joint="v20_x" coef="1"/>
+    </fixed>
+    <fixed name="d23y" damping="316.228" springlength="0">
+      <joint joint="v17_y" coef="-1"/>
+      <joint joint="v20_y" coef="1"/>
+    </fixed>
+    <fixed name="d23z" damping="316.228" springlength="0">
+      <joint joint="v17_z" coef="-1"/>
+      <joint joint="v20_z" coef="1"/>
+    </fixed>
+    <fixed name="d24x" damping="316.228" springlength="0">
+      <joint joint="v26_x" coef="-1"/>
+      <joint joint="v29_x" coef="1"/>
+    </fixed>
+    <fixed name="d24y" damping="316.228" springlength="0">
+      <joint joint="v26_y" coef="-1"/>
+      <joint joint="v29_y" coef="1"/>
+    </fixed>
+    <fixed name="d24z" damping="316.228" springlength="0">
+      <joint joint="v26_z" coef="-1"/>
+      <joint joint="v29_z" coef="1"/>
+    </fixed>
+    <fixed name="d25x" damping="316.228" springlength="0">
+      <joint joint="v11_x" coef="-1"/>
+      <joint joint="v14_x" coef="1"/>
+    </fixed>
+    <fixed name="d25y" damping="316.228" springlength="0">
+      <joint joint="v11_y" coef="-1"/>
+      <joint joint="v14_y" coef="1"/>
+    </fixed>
+    <fixed name="d25z" damping="316.228" springlength="0">
+      <joint joint="v11_z" coef="-1"/>
+      <joint joint="v14_z" coef="1"/>
+    </fixed>
+    <fixed name="d26x" damping="316.228" springlength="0">
+      <joint joint="v20_x" coef="-1"/>
+      <joint joint="v23_x" coef="1"/>
+    </fixed>
+    <fixed name="d26y" damping="316.228" springlength="0">
+      <joint joint="v20_y" coef="-1"/>
+      <joint joint="v23_y" coef="1"/>
+    </fixed>
+    <fixed name="d26z" damping="316.228" springlength="0">
+      <joint joint="v20_z" coef="-1"/>
+      <joint joint="v23_z" coef="1"/>
+    </fixed>
+    <fixed name="d27x" damping="316.228" springlength="0">
+      <joint joint="v29_x" coef="-1"/>
+      <joint joint="v32_x" coef="1"/>
+    </fixed>
+    <fixed name="d27y" damping="316.228" springlength="0">
+      <joint joint="v29_y" coef="-1"/>
+      <joint joint="v32_y" coef="1"/>
+    </fixed>
+    <fixed name="d27z" damping="316.228" springlength="0">
+      <joint joint="v29_z" coef="-1"/>
+      <joint joint="v32_z" coef="1"/>
+    </fixed>
+    <fixed name="d28x" damping="316.228" springlength="0">
+      <joint joint="v9_x" coef="-1"/>
+      <joint joint="v12_x" coef="1"/>
+    </fixed>
+    <fixed name="d28y" damping="316.228" springlength="0">
+      <joint joint="v9_y" coef="-1"/>
+      <joint joint="v12_y" coef="1"/>
+    </fixed>
+    <fixed name="d28z" damping="316.228" springlength="0">
+      <joint joint="v9_z" coef="-1"/>
+      <joint joint="v12_z" coef="1"/>
+    </fixed>
+    <fixed name="d29x" damping="316.228" springlength="0">
+      <joint joint="v18_x" coef="-1"/>
+      <joint joint="v21_x" coef="1"/>
+    </fixed>
+    <fixed name="d29y" damping="316.228" springlength="0">
+      <joint joint="v18_y" coef="-1"/>
+      <joint joint="v21_y" coef="1"/>
+    </fixed>
+    <fixed name="d29z" damping="316.228" springlength="0">
+      <joint joint="v18_z" coef="-1"/>
+      <joint joint="v21_z" coef="1"/>
+    </fixed>
+    <fixed name="d30x" damping="316.228" springlength="0">
+      <joint joint="v27_x" coef="-1"/>
+      <joint joint="v30_x" coef="1"/>
+    </fixed>
+    <fixed name="d30y" damping="316.228" springlength="0">
+      <joint joint="v27_y" coef="-1"/>
+      <joint joint="v30_y" coef="1"/>
+    </fixed>
+    <fixed name="d30z" damping="316.228" springlength="0">
+      <joint joint="v27_z" coef="-1"/>
+      <joint joint="v30_z" coef="1"/>
+    </fixed>
+    <fixed name="d31x" damping="316.228" springlength="0">
+      <joint joint="v0_x" coef="-1"/>
+      <joint joint="v2_x" coef="1"/>
+    </fixed>
+    <fixed name="d31y" damping="316.228" springlength="0">
+      <joint joint="v0_y" coef="-1"/>
+      <joint joint="v2_y" coef="1"/>
+    </fixed>
+    <fixed name="d31z" damping="316.228" springlength="0">
+      <joint joint="v0_z" coef="-1"/>
+      <joint joint="v2_z" coef="1"/>
+    </fixed>
+    <fixed name="d32x" damping="316.228" springlength="0">
+      <joint joint="v4_x" coef="-1"/>
+      <joint joint="v6_x" coef="1"/>
+    </fixed>
+    <fixed name="d32y" damping="316.228" springlength="0">
+      <joint joint="v4_y" coef="-1"/>
+      <joint joint="v6_y" coef="1"/>
+    </fixed>
+    <fixed name="d32z" damping="316.228" springlength="0">
+      <joint joint="v4_z" coef="-1"/>
+      <joint joint="v6_z" coef="1"/>
+    </fixed>
+    <fixed name="d33x" damping="316.228" springlength="0">
+      <joint joint="v12_x" coef="-1"/>
+      <joint joint="v15_x" coef="1"/>
+    </fixed>
+    <fixed name="d33y" damping="316.228" springlength="0">
+      <joint joint="v12_y" coef="-1"/>
+      <joint joint="v15_y" coef="1"/>
+    </fixed>
+    <fixed name="d33z" damping="316.228" springlength="0">
+      <joint joint="v12_z" coef="-1"/>
+      <joint joint="v15_z" coef="1"/>
+    </fixed>
+    <fixed name="d34x" damping="316.228" springlength="0">
+      <joint joint="v21_x" coef="-1"/>
+      <joint joint="v24_x" coef="1"/>
+    </fixed>
+    <fixed name="d34y" damping="316.228" springlength="0">
+      <joint joint="v21_y" coef="-1"/>
+      <joint joint="v24_y" coef="1"/>
+    </fixed>
+    <fixed name="d34z" damping="316.228" springlength="0">
+      <joint joint="v21_z" coef="-1"/>
+      <joint joint="v24_z" coef="1"/>
+    </fixed>
+    <fixed name="d35x" damping="316.228" springlength="0">
+      <joint joint="v30_x" coef="-1"/>
+      <joint joint="v33_x" coef="1"/>
+    </fixed>
+    <fixed name="d35y" damping="316.228" springlength="0">
+      <joint joint="v30_y" coef="-1"/>
+      <joint joint="v33_y" coef="1"/>
+    </fixed>
+    <fixed name="d35z" damping="316.228" springlength="0">
+      <joint joint="v30_z" coef="-1"/>
+      <joint joint="v33_z" coef="1"/>
+    </fixed>
+    <fixed name="d36x" damping="316.228" springlength="0">
+      <joint joint="v10_x" coef="-1"/>
+      <joint joint="v13_x" coef="1"/>
+    </fixed>
+    <fixed name="d36y" damping="316.228" springlength="0">
+      <joint joint="v10_y" coef="-1"/>
+      <joint joint="v13_y" coef="1"/>
+    </fixed>
+    <fixed name="d36z" damping="316.228" springlength="0">
+      <joint joint="v10_z" coef="-1"/>
+      <joint joint="v13_z" coef="1"/>
+    </fixed>
+    <fixed name="d37x" damping="316.228" springlength="0">
+      <joint joint="v19_x" coef="-1"/>
+      <joint joint="v22_x" coef="1"/>
+    </fixed>
+    <fixed name="d37y" damping="316.228" springlength="0">
+      <joint joint="v19_y" coef="-1"/>
+      <joint joint="v22_y" coef="1"/>
+    </fixed>
+    <fixed name="d37z" damping="316.228" springlength="0">
+      <joint joint="v19_z" coef="-1"/>
+      <joint joint="v22_z" coef="1"/>
+    </fixed>
+    <fixed name="d38x" damping="316.228" springlength="0">
+      <joint joint="v28_x" coef="-1"/>
+      <joint joint="v31_x" coef="1"/>
+    </fixed>
+    <fixed name="d38y" damping="316.228" springlength="0">
+      <joint joint="v28_y" coef="-1"/>
+      <joint joint="v31_y" coef="1"/>
+    </fixed>
+    <fixed name="d38z" damping="316.228" springlength="0">
+      <joint joint="v28_z" coef="-1"/>
+      <joint joint="v31_z" coef="1"/>
+    </fixed>
+    <fixed name="d39x" damping="316.228" springlength="0">
+      <joint joint="v1_x" coef="-1"/>
+      <joint joint="v3_x" coef="1"/>
+    </fixed>
+    <fixed name="d39y" damping="316.228" springlength="0">
+      <joint joint="v1_y" coef="-1"/>
+      <joint joint="v3_y" coef="1"/>
+    </fixed>
+    <fixed name="d39z" damping="316.228" springlength="0">
+      <joint joint="v1_z" coef="-1"/>
+      <joint joint="v3_z" coef="1"/>
+    </fixed>
+    <fixed name="d40x" damping="316.228" springlength="0">
+      <joint joint="v5_x" coef="-1"/>
+      <joint joint="v7_x" coef="1"/>
+    </fixed>
+    <fixed name="d40y" damping="316.228" springlength="0">
+      <joint joint="v5_y" coef="-1"/>
+      <joint joint="v7_y" coef="1"/>
+    </fixed>
+    <fixed name="d40z" damping="316.228" springlength="0">
+      <joint joint="v5_z" coef="-1"/>
+      <joint joint="v7_z" coef="1"/>
+    </fixed>
+    <fixed name="d41x" damping="316.228" springlength="0">
+      <joint joint="v13_x" coef="-1"/>
+      <joint joint="v16_x" coef="1"/>
+    </fixed>
+    <fixed name="d41y" damping="316.228" springlength="0">
+      <joint joint="v13_y" coef="-1"/>
+      <joint joint="v16_y" coef="1"/>
+    </fixed>
+    <fixed name="d41z" damping="316.228" springlength="0">
+      <joint joint="v13_z" coef="-1"/>
+      <joint joint="v16_z" coef="1"/>
+    </fixed>
+    <fixed name="d42x" damping="316.228" springlength="0">
+      <joint joint="v22_x" coef="-1"/>
+      <joint joint="v25_x" coef="1"/>
+    </fixed>
+    <fixed name="d42y" damping="316.228" springlength="0">
+      <joint joint="v22_y" coef="-1"/>
+      <joint joint="v25_y" coef="1"/>
+    </fixed>
+    <fixed name="d42z" damping="316.228" springlength="0">
+      <joint joint="v22_z" coef="-1"/>
+      <joint joint="v25_z" coef="1"/>
+    </fixed>
+    <fixed name="d43x" damping="316.228" springlength="0">
+      <joint joint="v31_x" coef="-1"/>
+      <joint joint="v34_x" coef="1"/>
+    </fixed>
+    <fixed name="d43y" damping="316.228" springlength="0">
+      <joint joint="v31_y" coef="-1"/>
+      <joint joint="v34_y" coef="1"/>
+    </fixed>
+    <fixed name="d43z" damping="316.228" springlength="0">
+      <joint joint="v31_z" coef="-1"/>
+      <joint joint="v34_z" coef="1"/>
+    </fixed>
+    <fixed name="d44x" damping="316.228" springlength="0">
+      <joint joint="v8_x" coef="-1"/>
+      <joint joint="v17_x" coef="1"/>
+    </fixed>
+    <fixed name="d44y" damping="316.228" springlength="0">
+      <joint joint="v8_y" coef="-1"/>
+      <joint joint="v17_y" coef="1"/>
+    </fixed>
+    <fixed name="d44z" damping="316.228" springlength="0">
+      <joint joint="v8_z" coef="-1"/>
+      <joint joint="v17_z" coef="1"/>
+    </fixed>
+    <fixed name="d45x" damping="316.228" springlength="0">
+      <joint joint="v17_x" coef="-1"/>
+      <joint joint="v26_x" coef="1"/>
+    </fixed>
+    <fixed name="d45y" damping="316.228" springlength="0">
+      <joint joint="v17_y" coef="-1"/>
+      <joint joint="v26_y" coef="1"/>
+    </fixed>
+    <fixed name="d45z" damping="316.228" springlength="0">
+      <joint joint="v17_z" coef="-1"/>
+      <joint joint="v26_z" coef="1"/>
+    </fixed>
+    <fixed name="d46x" damping="316.228" springlength="0">
+      <joint joint="v11_x" coef="-1"/>
+      <joint joint="v20_x" coef="1"/>
+    </fixed>
+    <fixed name="d46y" damping="316.228" springlength="0">
+      <joint joint="v11_y" coef="-1"/>
+      <joint joint="v20_y" coef="1"/>
+    </fixed>
+    <fixed name="d46z" damping="316.228" springlength="0">
+      <joint joint="v11_z" coef="-1"/>
+      <joint joint="v20_z" coef="1"/>
+    </fixed>
+    <fixed name="d47x" damping="316.228" springlength="0">
+      <joint joint="v20_x" coef="-1"/>
+      <joint joint="v29_x" coef="1"/>
+    </fixed>
+    <fixed name="d47y" damping="316.228" springlength="0">
+      <joint joint="v20_y" coef="-1"/>
+      <joint joint="v29_y" coef="1"/>
+    </fixed>
+    <fixed name="d47z" damping="316.228" springlength="0">
+      <joint joint="v20_z" coef="-1"/>
+      <joint joint="v29_z" coef="1"/>
+    </fixed>
+    <fixed name="d48x" damping="316.228" springlength="0">
+      <joint joint="v14_x" coef="-1"/>
+      <joint joint="v23_x" coef="1"/>
+    </fixed>
+    <fixed name="d48y" damping="316.228" springlength="0">
+      <joint joint="v14_y" coef="-1"/>
+      <joint joint="v23_y" coef="1"/>
+    </fixed>
+    <fixed name="d48z" damping="316.228" springlength="0">
+      <joint joint="v14_z" coef="-1"/>
+      <joint joint="v23_z" coef="1"/>
+    </fixed>
+    <fixed name="d49x" damping="316.228" springlength="0">
+      <joint joint="v23_x" coef="-1"/>
+      <joint joint="v32_x" coef="1"/>
+    </fixed>
+    <fixed name="d49y" damping="316.228" springlength="0">
+      <joint joint="v23_y" coef="-1"/>
+      <joint joint="v32_y" coef="1"/>
+    </fixed>
+    <fixed name="d49z" damping="316.228" springlength="0">
+      <joint joint="v23_z" coef="-1"/>
+      <joint joint="v32_z" coef="1"/>
+    </fixed>
+    <fixed name="d50x" damping="316.228" springlength="0">
+      <joint joint="v9_x" coef="-1"/>
+      <joint joint="v18_x" coef="1"/>
+    </fixed>
+    <fixed name="d50y" damping="316.228" springlength="0">
+      <joint joint="v9_y" coef="-1"/>
+      <joint joint="v18_y" coef="1"/>
+    </fixed>
+    <fixed name="d50z" damping="316.228" springlength="0">
+      <joint joint="v9_z" coef="-1"/>
+      <joint joint="v18_z" coef="1"/>
+    </fixed>
+    <fixed name="d51x" damping="316.228" springlength="0">
+      <joint joint="v18_x" coef="-1"/>
+      <joint joint="v27_x" coef="1"/>
+    </fixed>
+    <fixed name="d51y" damping="316.228" springlength="0">
+      <joint joint="v18_y" coef="-1"/>
+      <joint joint="v27_y" coef="1"/>
+    </fixed>
+    <fixed name="d51z" damping="316.228" springlength="0">
+      <joint joint="v18_z" coef="-1"/>
+      <joint joint="v27_z" coef="1"/>
+    </fixed>
+    <fixed name="d52x" damping="316.228" springlength="0">
+      <joint joint="v0_x" coef="-1"/>
+      <joint joint="v4_x" coef="1"/>
+    </fixed>
+    <fixed name="d52y" damping="316.228" springlength="0">
+      <joint joint="v0_y" coef="-1"/>
+      <joint joint="v4_y" coef="1"/>
+    </fixed>
+    <fixed name="d52z" damping="316.228" springlength="0">
+      <joint joint="v0_z" coef="-1"/>
+      <joint joint="v4_z" coef="1"/>
+    </fixed>
+    <fixed name="d53x" damping="316.228" springlength="0">
+      <joint joint="v4_x" coef="-1"/>
+      <joint joint="v12_x" coef="1"/>
+    </fixed>
+    <fixed name="d53y" damping="316.228" springlength="0">
+      <joint joint="v4_y" coef="-1"/>
+      <joint joint="v12_y" coef="1"/>
+    </fixed>
+    <fixed name="d53z" damping="316.228" springlength="0">
+      <joint joint="v4_z" coef="-1"/>
+      <joint joint="v12_z" coef="1"/>
+    </fixed>
+    <fixed name="d54x" damping="316.228" springlength="0">
+      <joint joint="v12_x" coef="-1"/>
+      <joint joint="v21_x" coef="1"/>
+    </fixed>
+    <fixed name="d54y" damping="316.228" springlength="0">
+      <joint joint="v12_y" coef="-1"/>
+      <joint joint="v21_y" coef="1"/>
+    </fixed>
+    <fixed name="d54z" damping="316.228" springlength="0">
+      <joint joint="v12_z" coef="-1"/>
+      <joint joint="v21_z" coef="1"/>
+    </fixed>
+    <fixed name="d55x" damping="316.228" springlength="0">
+      <joint joint="v21_x" coef="-1"/>
+      <joint joint="v30_x" coef="1"/>
+    </fixed>
+    <fixed name="d55y" damping="316.228" springlength="0">
+      <joint joint="v21_y" coef="-1"/>
+      <joint joint="v30_y" coef="1"/>
+    </fixed>
+    <fixed name="d55z" damping="316.228" springlength="0">
+      <joint joint="v21_z" coef="-1"/>
+      <joint joint="v30_z" coef="1"/>
+    </fixed>
+    <fixed name="d56x" damping="316.228" springlength="0">
+      <joint joint="v2_x" coef="-1"/>
+      <joint joint="v6_x" coef="1"/>
+    </fixed>
+    <fixed name="d56y" damping="316.228" springlength="0">
+      <joint joint="v2_y" coef="-1"/>
+      <joint joint="v6_y" coef="1"/>
+    </fixed>
+    <fixed name="d56z" damping="316.228" springlength="0">
+      <joint joint="v2_z" coef="-1"/>
+      <joint joint="v6_z" coef="1"/>
+    </fixed>
+    <fixed name="d57x" damping="316.228" springlength="0">
+      <joint joint="v6_x" coef="-1"/>
+      <joint joint="v15_x" coef="1"/>
+    </fixed>
+    <fixed name="d57y" damping="316.228" springlength="0">
+      <joint joint="v6_y" coef="-1"/>
+      <joint joint="v15_y" coef="1"/>
+    </fixed>
+    <fixed name="d57z" damping="316.228" springlength="0">
+      <joint joint="v6_z" coef="-1"/>
+      <joint joint="v15_z" coef="1"/>
+    </fixed>
+    <fixed name="d58x" damping="316.228" springlength="0">
+      <joint joint="v15_x" coef="-1"/>
+      <joint joint="v24_x" coef="1"/>
+    </fixed>
+    <fixed name="d58y" damping="316.228" springlength="0">
+      <joint joint="v15_y" coef="-1"/>
+      <joint joint="v24_y" coef="1"/>
+    </fixed>
+    <fixed name="d58z" damping="316.228" springlength="0">
+      <joint joint="v15_z" coef="-1"/>
+      <joint joint="v24_z" coef="1"/>
+    </fixed>
+    <fixed name="d59x" damping="316.228" springlength="0">
+      <joint joint="v24_x" coef="-1"/>
+      <joint joint="v33_x" coef="1"/>
+    </fixed>
+    <fixed name="d59y" damping="316.228" springlength="0">
+      <joint joint="v24_y" coef="-1"/>
+      <joint joint="v33_y" coef="1"/>
+    </fixed>
+    <fixed name="d59z" damping="316.228" springlength="0">
+      <joint joint="v24_z" coef="-1"/>
+      <joint joint="v33_z" coef="1"/>
+    </fixed>
+    <fixed name="d60x" damping="316.228" springlength="0">
+      <joint joint="v10_x" coef="-1"/>
+      <joint joint="v19_x" coef="1"/>
+    </fixed>
+    <fixed name="d60y" damping="316.228" springlength="0">
+      <joint joint="v10_y" coef="-1"/>
+      <joint joint="v19_y" coef="1"/>
+    </fixed>
+    <fixed name="d60z" damping="316.228" springlength="0">
+      <joint joint="v10_z" coef="-1"/>
+      <joint joint="v19_z" coef="1"/>
+    </fixed>
+    <fixed name="d61x" damping="316.228" springlength="0">
+      <joint joint="v19_x" coef="-1"/>
+      <joint joint="v28_x" coef="1"/>
+    </fixed>
+    <fixed name="d61y" damping="316.228" springlength="0">
+      <joint joint="v19_y" coef="-1"/>
+      <joint joint="v28_y" coef="1"/>
+    </fixed>
+    <fixed name="d61z" damping="316.228" springlength="0">
+      <joint joint="v19_z" coef="-1"/>
+      <joint joint="v28_z" coef="1"/>
+    </fixed>
+    <fixed name="d62x" damping="316.228" springlength="0">
+      <joint joint="v1_x" coef="-1"/>
+      <joint joint="v5_x" coef="1"/>
+    </fixed>
+    <fixed name="d62y" damping="316.228" springlength="0">
+      <joint joint="v1_y" coef="-1"/>
+      <joint joint="v5_y" coef="1"/>
+    </fixed>
+    <fixed name="d62z" damping="316.228" springlength="0">
+      <joint joint="v1_z" coef="-1"/>
+      <joint joint="v5_z" coef="1"/>
+    </fixed>
+    <fixed name="d63x" damping="316.228" springlength="0">
+      <joint joint="v5_x" coef="-1"/>
+      <joint joint="v13_x" coef="1"/>
+    </fixed>
+    <fixed name="d63y" damping="316.228" springlength="0">
+      <joint joint="v5_y" coef="-1"/>
+      <joint joint="v13_y" coef="1"/>
+    </fixed>
+    <fixed name="d63z" damping="316.228" springlength="0">
+      <joint joint="v5_z" coef="-1"/>
+      <joint joint="v13_z" coef="1"/>
+    </fixed>
+    <fixed name="d64x" damping="316.228" springlength="0">
+      <joint joint="v13_x" coef="-1"/>
+      <joint joint="v22_x" coef="1"/>
+    </fixed>
+    <fixed name="d64y" damping="316.228" springlength="0">
+      <joint joint="v13_y" coef="-1"/>
+      <joint joint="v22_y" coef="1"/>
+    </fixed>
+    <fixed name="d64z" damping="316.228" springlength="0">
+      <joint joint="v13_z" coef="-1"/>
+      <joint joint="v22_z" coef="1"/>
+    </fixed>
+    <fixed name="d65x" damping="316.228" springlength="0">
+      <joint joint="v22_x" coef="-1"/>
+      <joint joint="v31_x" coef="1"/>
+    </fixed>
+    <fixed name="d65y" damping="316.228" springlength="0">
+      <joint joint="v22_y" coef="-1"/>
+      <joint joint="v31_y" coef="1"/>
+    </fixed>
+    <fixed name="d65z" damping="316.228" springlength="0">
+      <joint joint="v22_z" coef="-1"/>
+      <joint joint="v31_z" coef="1"/>
+    </fixed>
+    <fixed name="d66x" damping="316.228" springlength="0">
+      <joint joint="v3_x" coef="-1"/>
+      <joint joint="v7_x" coef="1"/>
+    </fixed>
+    <fixed name="d66y" damping="316.228" springlength="0">
+      <joint joint="v3_y" coef="-1"/>
+      <joint joint="v7_y" coef="1"/>
+    </fixed>
+    <fixed name="d66z" damping="316.228" springlength="0">
+      <joint joint="v3_z" coef="-1"/>
+      <joint joint="v7_z" coef="1"/>
+    </fixed>
+    <fixed name="d67x" damping="316.228" springlength="0">
+      <joint joint="v7_x" coef="-1"/>
+      <joint joint="v16_x" coef="1"/>
+    </fixed>
+    <fixed name="d67y" damping="316.228" springlength="0">
+      <joint joint="v7_y" coef="-1"/>
+      <joint joint="v16_y" coef="1"/>
+    </fixed>
+    <fixed name="d67z" damping="316.228" springlength="0">
+      <joint joint="v7_z" coef="-1"/>
+      <joint joint="v16_z" coef="1"/>
+    </fixed>
+    <fixed name="d68x" damping="316.228" springlength="0">
+      <joint joint="v16_x" coef="-1"/>
+      <joint joint="v25_x" coef="1"/>
+    </fixed>
+    <fixed name="d68y" damping="316.228" springlength="0">
+      <joint joint="v16_y" coef="-1"/>
+      <joint joint="v25_y" coef="1"/>
+    </fixed>
+    <fixed name="d68z" damping="316.228" springlength="0">
+      <joint joint="v16_z" coef="-1"/>
+      <joint joint="v25_z" coef="1"/>
+    </fixed>
+    <fixed name="d69x" damping="316.228" springlength="0">
+      <joint joint="v25_x" coef="-1"/>
+      <joint joint="v34_x" coef="1"/>
+    </fixed>
+    <fixed name="d69y" damping="316.228" springlength="0">
+      <joint joint="v25_y" coef="-1"/>
+      <joint joint="v34_y" coef="1"/>
+    </fixed>
+    <fixed name="d69z" damping="316.228" springlength="0">
+      <joint joint="v25_z" coef="-1"/>
+      <joint joint="v34_z" coef="1"/>
+    </fixed>
   </tendon>
 </mujoco>

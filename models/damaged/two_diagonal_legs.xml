@@ -2149,1757 +2149,5165 @@
       <site site="v87_centre"/>
       <site site="v123_centre"/>
     </spatial>
-    <spatial name="s284" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s284" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v16_centre"/>
       <site site="v23_centre"/>
     </spatial>
-    <spatial name="s285" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s285" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v52_centre"/>
       <site site="v59_centre"/>
     </spatial>
-    <spatial name="s286" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s286" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v88_centre"/>
       <site site="v95_centre"/>
     </spatial>
-    <spatial name="s287" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s287" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v22_centre"/>
       <site site="v29_centre"/>
     </spatial>
-    <spatial name="s288" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s288" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v58_centre"/>
       <site site="v65_centre"/>
     </spatial>
-    <spatial name="s289" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s289" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v94_centre"/>
       <site site="v101_centre"/>
     </spatial>
-    <spatial name="s290" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s290" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v28_centre"/>
       <site site="v35_centre"/>
     </spatial>
-    <spatial name="s291" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s291" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v64_centre"/>
       <site site="v71_centre"/>
     </spatial>
-    <spatial name="s292" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s292" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v100_centre"/>
       <site site="v107_centre"/>
     </spatial>
-    <spatial name="s293" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s293" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v34_centre"/>
       <site site="v41_centre"/>
     </spatial>
-    <spatial name="s294" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s294" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v70_centre"/>
       <site site="v77_centre"/>
     </spatial>
-    <spatial name="s295" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s295" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v106_centre"/>
       <site site="v113_centre"/>
     </spatial>
-    <spatial name="s296" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s296" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v4_centre"/>
       <site site="v7_centre"/>
     </spatial>
-    <spatial name="s297" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s297" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v12_centre"/>
       <site site="v15_centre"/>
     </spatial>
-    <spatial name="s298" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s298" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v40_centre"/>
       <site site="v47_centre"/>
     </spatial>
-    <spatial name="s299" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s299" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v76_centre"/>
       <site site="v83_centre"/>
     </spatial>
-    <spatial name="s300" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s300" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v112_centre"/>
       <site site="v119_centre"/>
     </spatial>
-    <spatial name="s301" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s301" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v17_centre"/>
       <site site="v24_centre"/>
     </spatial>
-    <spatial name="s302" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s302" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v53_centre"/>
       <site site="v60_centre"/>
     </spatial>
-    <spatial name="s303" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s303" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v89_centre"/>
       <site site="v96_centre"/>
     </spatial>
-    <spatial name="s304" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s304" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v23_centre"/>
       <site site="v30_centre"/>
     </spatial>
-    <spatial name="s305" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s305" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v59_centre"/>
       <site site="v66_centre"/>
     </spatial>
-    <spatial name="s306" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s306" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v95_centre"/>
       <site site="v102_centre"/>
     </spatial>
-    <spatial name="s307" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s307" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v29_centre"/>
       <site site="v36_centre"/>
     </spatial>
-    <spatial name="s308" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s308" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v65_centre"/>
       <site site="v72_centre"/>
     </spatial>
-    <spatial name="s309" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s309" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v101_centre"/>
       <site site="v108_centre"/>
     </spatial>
-    <spatial name="s310" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s310" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v35_centre"/>
       <site site="v42_centre"/>
     </spatial>
-    <spatial name="s311" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s311" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v71_centre"/>
       <site site="v78_centre"/>
     </spatial>
-    <spatial name="s312" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s312" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v107_centre"/>
       <site site="v114_centre"/>
     </spatial>
-    <spatial name="s313" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s313" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v41_centre"/>
       <site site="v48_centre"/>
     </spatial>
-    <spatial name="s314" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s314" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v77_centre"/>
       <site site="v84_centre"/>
     </spatial>
-    <spatial name="s315" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s315" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v113_centre"/>
       <site site="v120_centre"/>
     </spatial>
-    <spatial name="s316" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s316" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v18_centre"/>
       <site site="v25_centre"/>
     </spatial>
-    <spatial name="s317" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s317" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v54_centre"/>
       <site site="v61_centre"/>
     </spatial>
-    <spatial name="s318" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s318" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v90_centre"/>
       <site site="v97_centre"/>
     </spatial>
-    <spatial name="s319" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s319" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v24_centre"/>
       <site site="v31_centre"/>
     </spatial>
-    <spatial name="s320" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s320" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v60_centre"/>
       <site site="v67_centre"/>
     </spatial>
-    <spatial name="s321" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s321" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v96_centre"/>
       <site site="v103_centre"/>
     </spatial>
-    <spatial name="s322" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s322" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v30_centre"/>
       <site site="v37_centre"/>
     </spatial>
-    <spatial name="s323" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s323" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v66_centre"/>
       <site site="v73_centre"/>
     </spatial>
-    <spatial name="s324" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s324" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v102_centre"/>
       <site site="v109_centre"/>
     </spatial>
-    <spatial name="s325" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s325" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v36_centre"/>
       <site site="v43_centre"/>
     </spatial>
-    <spatial name="s326" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s326" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v72_centre"/>
       <site site="v79_centre"/>
     </spatial>
-    <spatial name="s327" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s327" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v108_centre"/>
       <site site="v115_centre"/>
     </spatial>
-    <spatial name="s328" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s328" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v42_centre"/>
       <site site="v49_centre"/>
     </spatial>
-    <spatial name="s329" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s329" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v78_centre"/>
       <site site="v85_centre"/>
     </spatial>
-    <spatial name="s330" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s330" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v114_centre"/>
       <site site="v121_centre"/>
     </spatial>
-    <spatial name="s331" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s331" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v19_centre"/>
       <site site="v26_centre"/>
     </spatial>
-    <spatial name="s332" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s332" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v55_centre"/>
       <site site="v62_centre"/>
     </spatial>
-    <spatial name="s333" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s333" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v91_centre"/>
       <site site="v98_centre"/>
     </spatial>
-    <spatial name="s334" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s334" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v25_centre"/>
       <site site="v32_centre"/>
     </spatial>
-    <spatial name="s335" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s335" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v61_centre"/>
       <site site="v68_centre"/>
     </spatial>
-    <spatial name="s336" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s336" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v97_centre"/>
       <site site="v104_centre"/>
     </spatial>
-    <spatial name="s337" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s337" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v31_centre"/>
       <site site="v38_centre"/>
     </spatial>
-    <spatial name="s338" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s338" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v67_centre"/>
       <site site="v74_centre"/>
     </spatial>
-    <spatial name="s339" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s339" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v103_centre"/>
       <site site="v110_centre"/>
     </spatial>
-    <spatial name="s340" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s340" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v37_centre"/>
       <site site="v44_centre"/>
     </spatial>
-    <spatial name="s341" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s341" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v73_centre"/>
       <site site="v80_centre"/>
     </spatial>
-    <spatial name="s342" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s342" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v109_centre"/>
       <site site="v116_centre"/>
     </spatial>
-    <spatial name="s343" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s343" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v43_centre"/>
       <site site="v50_centre"/>
     </spatial>
-    <spatial name="s344" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s344" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v79_centre"/>
       <site site="v86_centre"/>
     </spatial>
-    <spatial name="s345" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s345" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v115_centre"/>
       <site site="v122_centre"/>
     </spatial>
-    <spatial name="s346" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s346" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v0_centre"/>
       <site site="v3_centre"/>
     </spatial>
-    <spatial name="s347" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s347" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v8_centre"/>
       <site site="v11_centre"/>
     </spatial>
-    <spatial name="s348" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s348" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v20_centre"/>
       <site site="v27_centre"/>
     </spatial>
-    <spatial name="s349" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s349" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v56_centre"/>
       <site site="v63_centre"/>
     </spatial>
-    <spatial name="s350" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s350" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v92_centre"/>
       <site site="v99_centre"/>
     </spatial>
-    <spatial name="s351" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s351" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v26_centre"/>
       <site site="v33_centre"/>
     </spatial>
-    <spatial name="s352" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s352" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v62_centre"/>
       <site site="v69_centre"/>
     </spatial>
-    <spatial name="s353" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s353" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v98_centre"/>
       <site site="v105_centre"/>
     </spatial>
-    <spatial name="s354" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s354" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v32_centre"/>
       <site site="v39_centre"/>
     </spatial>
-    <spatial name="s355" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s355" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v68_centre"/>
       <site site="v75_centre"/>
     </spatial>
-    <spatial name="s356" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s356" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v104_centre"/>
       <site site="v111_centre"/>
     </spatial>
-    <spatial name="s357" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s357" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v38_centre"/>
       <site site="v45_centre"/>
     </spatial>
-    <spatial name="s358" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s358" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v74_centre"/>
       <site site="v81_centre"/>
     </spatial>
-    <spatial name="s359" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s359" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v110_centre"/>
       <site site="v117_centre"/>
     </spatial>
-    <spatial name="s360" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s360" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v44_centre"/>
       <site site="v51_centre"/>
     </spatial>
-    <spatial name="s361" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s361" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v80_centre"/>
       <site site="v87_centre"/>
     </spatial>
-    <spatial name="s362" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s362" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v116_centre"/>
       <site site="v123_centre"/>
     </spatial>
-    <spatial name="s363" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s363" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v17_centre"/>
       <site site="v22_centre"/>
     </spatial>
-    <spatial name="s364" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s364" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v53_centre"/>
       <site site="v58_centre"/>
     </spatial>
-    <spatial name="s365" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s365" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v89_centre"/>
       <site site="v94_centre"/>
     </spatial>
-    <spatial name="s366" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s366" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v23_centre"/>
       <site site="v28_centre"/>
     </spatial>
-    <spatial name="s367" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s367" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v59_centre"/>
       <site site="v64_centre"/>
     </spatial>
-    <spatial name="s368" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s368" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v95_centre"/>
       <site site="v100_centre"/>
     </spatial>
-    <spatial name="s369" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s369" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v29_centre"/>
       <site site="v34_centre"/>
     </spatial>
-    <spatial name="s370" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s370" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v65_centre"/>
       <site site="v70_centre"/>
     </spatial>
-    <spatial name="s371" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s371" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v101_centre"/>
       <site site="v106_centre"/>
     </spatial>
-    <spatial name="s372" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s372" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v35_centre"/>
       <site site="v40_centre"/>
     </spatial>
-    <spatial name="s373" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s373" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v71_centre"/>
       <site site="v76_centre"/>
     </spatial>
-    <spatial name="s374" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s374" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v107_centre"/>
       <site site="v112_centre"/>
     </spatial>
-    <spatial name="s375" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s375" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v5_centre"/>
       <site site="v6_centre"/>
     </spatial>
-    <spatial name="s376" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s376" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v13_centre"/>
       <site site="v14_centre"/>
     </spatial>
-    <spatial name="s377" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s377" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v41_centre"/>
       <site site="v46_centre"/>
     </spatial>
-    <spatial name="s378" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s378" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v77_centre"/>
       <site site="v82_centre"/>
     </spatial>
-    <spatial name="s379" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s379" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v113_centre"/>
       <site site="v118_centre"/>
     </spatial>
-    <spatial name="s380" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s380" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v18_centre"/>
       <site site="v23_centre"/>
     </spatial>
-    <spatial name="s381" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s381" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v54_centre"/>
       <site site="v59_centre"/>
     </spatial>
-    <spatial name="s382" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s382" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v90_centre"/>
       <site site="v95_centre"/>
     </spatial>
-    <spatial name="s383" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s383" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v24_centre"/>
       <site site="v29_centre"/>
     </spatial>
-    <spatial name="s384" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s384" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v60_centre"/>
       <site site="v65_centre"/>
     </spatial>
-    <spatial name="s385" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s385" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v96_centre"/>
       <site site="v101_centre"/>
     </spatial>
-    <spatial name="s386" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s386" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v30_centre"/>
       <site site="v35_centre"/>
     </spatial>
-    <spatial name="s387" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s387" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v66_centre"/>
       <site site="v71_centre"/>
     </spatial>
-    <spatial name="s388" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s388" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v102_centre"/>
       <site site="v107_centre"/>
     </spatial>
-    <spatial name="s389" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s389" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v36_centre"/>
       <site site="v41_centre"/>
     </spatial>
-    <spatial name="s390" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s390" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v72_centre"/>
       <site site="v77_centre"/>
     </spatial>
-    <spatial name="s391" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s391" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v108_centre"/>
       <site site="v113_centre"/>
     </spatial>
-    <spatial name="s392" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s392" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v42_centre"/>
       <site site="v47_centre"/>
     </spatial>
-    <spatial name="s393" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s393" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v78_centre"/>
       <site site="v83_centre"/>
     </spatial>
-    <spatial name="s394" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s394" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v114_centre"/>
       <site site="v119_centre"/>
     </spatial>
-    <spatial name="s395" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s395" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v19_centre"/>
       <site site="v24_centre"/>
     </spatial>
-    <spatial name="s396" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s396" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v55_centre"/>
       <site site="v60_centre"/>
     </spatial>
-    <spatial name="s397" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s397" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v91_centre"/>
       <site site="v96_centre"/>
     </spatial>
-    <spatial name="s398" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s398" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v25_centre"/>
       <site site="v30_centre"/>
     </spatial>
-    <spatial name="s399" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s399" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v61_centre"/>
       <site site="v66_centre"/>
     </spatial>
-    <spatial name="s400" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s400" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v97_centre"/>
       <site site="v102_centre"/>
     </spatial>
-    <spatial name="s401" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s401" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v31_centre"/>
       <site site="v36_centre"/>
     </spatial>
-    <spatial name="s402" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s402" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v67_centre"/>
       <site site="v72_centre"/>
     </spatial>
-    <spatial name="s403" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s403" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v103_centre"/>
       <site site="v108_centre"/>
     </spatial>
-    <spatial name="s404" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s404" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v37_centre"/>
       <site site="v42_centre"/>
     </spatial>
-    <spatial name="s405" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s405" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v73_centre"/>
       <site site="v78_centre"/>
     </spatial>
-    <spatial name="s406" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s406" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v109_centre"/>
       <site site="v114_centre"/>
     </spatial>
-    <spatial name="s407" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s407" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v43_centre"/>
       <site site="v48_centre"/>
     </spatial>
-    <spatial name="s408" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s408" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v79_centre"/>
       <site site="v84_centre"/>
     </spatial>
-    <spatial name="s409" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s409" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v115_centre"/>
       <site site="v120_centre"/>
     </spatial>
-    <spatial name="s410" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s410" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v20_centre"/>
       <site site="v25_centre"/>
     </spatial>
-    <spatial name="s411" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s411" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v56_centre"/>
       <site site="v61_centre"/>
     </spatial>
-    <spatial name="s412" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s412" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v92_centre"/>
       <site site="v97_centre"/>
     </spatial>
-    <spatial name="s413" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s413" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v26_centre"/>
       <site site="v31_centre"/>
     </spatial>
-    <spatial name="s414" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s414" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v62_centre"/>
       <site site="v67_centre"/>
     </spatial>
-    <spatial name="s415" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s415" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v98_centre"/>
       <site site="v103_centre"/>
     </spatial>
-    <spatial name="s416" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s416" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v32_centre"/>
       <site site="v37_centre"/>
     </spatial>
-    <spatial name="s417" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s417" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v68_centre"/>
       <site site="v73_centre"/>
     </spatial>
-    <spatial name="s418" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s418" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v104_centre"/>
       <site site="v109_centre"/>
     </spatial>
-    <spatial name="s419" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s419" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v38_centre"/>
       <site site="v43_centre"/>
     </spatial>
-    <spatial name="s420" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s420" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v74_centre"/>
       <site site="v79_centre"/>
     </spatial>
-    <spatial name="s421" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s421" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v110_centre"/>
       <site site="v115_centre"/>
     </spatial>
-    <spatial name="s422" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s422" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v44_centre"/>
       <site site="v49_centre"/>
     </spatial>
-    <spatial name="s423" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s423" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v80_centre"/>
       <site site="v85_centre"/>
     </spatial>
-    <spatial name="s424" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s424" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v116_centre"/>
       <site site="v121_centre"/>
     </spatial>
-    <spatial name="s425" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s425" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v1_centre"/>
       <site site="v2_centre"/>
     </spatial>
-    <spatial name="s426" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s426" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v9_centre"/>
       <site site="v10_centre"/>
     </spatial>
-    <spatial name="s427" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s427" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v21_centre"/>
       <site site="v26_centre"/>
     </spatial>
-    <spatial name="s428" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s428" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v57_centre"/>
       <site site="v62_centre"/>
     </spatial>
-    <spatial name="s429" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s429" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v93_centre"/>
       <site site="v98_centre"/>
     </spatial>
-    <spatial name="s430" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s430" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v27_centre"/>
       <site site="v32_centre"/>
     </spatial>
-    <spatial name="s431" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s431" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v63_centre"/>
       <site site="v68_centre"/>
     </spatial>
-    <spatial name="s432" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s432" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v99_centre"/>
       <site site="v104_centre"/>
     </spatial>
-    <spatial name="s433" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s433" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v33_centre"/>
       <site site="v38_centre"/>
     </spatial>
-    <spatial name="s434" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s434" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v69_centre"/>
       <site site="v74_centre"/>
     </spatial>
-    <spatial name="s435" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s435" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v105_centre"/>
       <site site="v110_centre"/>
     </spatial>
-    <spatial name="s436" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s436" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v39_centre"/>
       <site site="v44_centre"/>
     </spatial>
-    <spatial name="s437" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s437" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v75_centre"/>
       <site site="v80_centre"/>
     </spatial>
-    <spatial name="s438" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s438" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v111_centre"/>
       <site site="v116_centre"/>
     </spatial>
-    <spatial name="s439" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s439" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v45_centre"/>
       <site site="v50_centre"/>
     </spatial>
-    <spatial name="s440" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s440" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v81_centre"/>
       <site site="v86_centre"/>
     </spatial>
-    <spatial name="s441" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s441" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v117_centre"/>
       <site site="v122_centre"/>
     </spatial>
-    <spatial name="s442" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s442" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v16_centre"/>
       <site site="v53_centre"/>
     </spatial>
-    <spatial name="s443" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s443" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v52_centre"/>
       <site site="v89_centre"/>
     </spatial>
-    <spatial name="s444" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s444" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v22_centre"/>
       <site site="v59_centre"/>
     </spatial>
-    <spatial name="s445" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s445" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v58_centre"/>
       <site site="v95_centre"/>
     </spatial>
-    <spatial name="s446" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s446" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v28_centre"/>
       <site site="v65_centre"/>
     </spatial>
-    <spatial name="s447" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s447" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v64_centre"/>
       <site site="v101_centre"/>
     </spatial>
-    <spatial name="s448" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s448" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v34_centre"/>
       <site site="v71_centre"/>
     </spatial>
-    <spatial name="s449" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s449" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v70_centre"/>
       <site site="v107_centre"/>
     </spatial>
-    <spatial name="s450" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s450" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v4_centre"/>
       <site site="v13_centre"/>
     </spatial>
-    <spatial name="s451" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s451" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v12_centre"/>
       <site site="v41_centre"/>
     </spatial>
-    <spatial name="s452" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s452" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v40_centre"/>
       <site site="v77_centre"/>
     </spatial>
-    <spatial name="s453" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s453" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v76_centre"/>
       <site site="v113_centre"/>
     </spatial>
-    <spatial name="s454" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s454" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v6_centre"/>
       <site site="v15_centre"/>
     </spatial>
-    <spatial name="s455" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s455" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v14_centre"/>
       <site site="v47_centre"/>
     </spatial>
-    <spatial name="s456" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s456" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v46_centre"/>
       <site site="v83_centre"/>
     </spatial>
-    <spatial name="s457" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s457" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v82_centre"/>
       <site site="v119_centre"/>
     </spatial>
-    <spatial name="s458" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s458" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v17_centre"/>
       <site site="v54_centre"/>
     </spatial>
-    <spatial name="s459" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s459" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v53_centre"/>
       <site site="v90_centre"/>
     </spatial>
-    <spatial name="s460" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s460" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v23_centre"/>
       <site site="v60_centre"/>
     </spatial>
-    <spatial name="s461" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s461" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v59_centre"/>
       <site site="v96_centre"/>
     </spatial>
-    <spatial name="s462" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s462" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v29_centre"/>
       <site site="v66_centre"/>
     </spatial>
-    <spatial name="s463" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s463" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v65_centre"/>
       <site site="v102_centre"/>
     </spatial>
-    <spatial name="s464" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s464" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v35_centre"/>
       <site site="v72_centre"/>
     </spatial>
-    <spatial name="s465" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s465" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v71_centre"/>
       <site site="v108_centre"/>
     </spatial>
-    <spatial name="s466" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s466" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v13_centre"/>
       <site site="v42_centre"/>
     </spatial>
-    <spatial name="s467" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s467" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v41_centre"/>
       <site site="v78_centre"/>
     </spatial>
-    <spatial name="s468" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s468" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v77_centre"/>
       <site site="v114_centre"/>
     </spatial>
-    <spatial name="s469" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s469" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v15_centre"/>
       <site site="v48_centre"/>
     </spatial>
-    <spatial name="s470" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s470" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v47_centre"/>
       <site site="v84_centre"/>
     </spatial>
-    <spatial name="s471" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s471" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v83_centre"/>
       <site site="v120_centre"/>
     </spatial>
-    <spatial name="s472" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s472" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v18_centre"/>
       <site site="v55_centre"/>
     </spatial>
-    <spatial name="s473" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s473" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v54_centre"/>
       <site site="v91_centre"/>
     </spatial>
-    <spatial name="s474" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s474" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v24_centre"/>
       <site site="v61_centre"/>
     </spatial>
-    <spatial name="s475" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s475" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v60_centre"/>
       <site site="v97_centre"/>
     </spatial>
-    <spatial name="s476" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s476" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v30_centre"/>
       <site site="v67_centre"/>
     </spatial>
-    <spatial name="s477" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s477" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v66_centre"/>
       <site site="v103_centre"/>
     </spatial>
-    <spatial name="s478" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s478" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v36_centre"/>
       <site site="v73_centre"/>
     </spatial>
-    <spatial name="s479" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s479" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v72_centre"/>
       <site site="v109_centre"/>
     </spatial>
-    <spatial name="s480" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s480" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v42_centre"/>
       <site site="v79_centre"/>
     </spatial>
-    <spatial name="s481" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s481" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v78_centre"/>
       <site site="v115_centre"/>
     </spatial>
-    <spatial name="s482" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s482" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v48_centre"/>
       <site site="v85_centre"/>
     </spatial>
-    <spatial name="s483" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s483" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v84_centre"/>
       <site site="v121_centre"/>
     </spatial>
-    <spatial name="s484" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s484" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v19_centre"/>
       <site site="v56_centre"/>
     </spatial>
-    <spatial name="s485" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s485" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v55_centre"/>
       <site site="v92_centre"/>
     </spatial>
-    <spatial name="s486" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s486" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v25_centre"/>
       <site site="v62_centre"/>
     </spatial>
-    <spatial name="s487" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s487" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v61_centre"/>
       <site site="v98_centre"/>
     </spatial>
-    <spatial name="s488" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s488" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v31_centre"/>
       <site site="v68_centre"/>
     </spatial>
-    <spatial name="s489" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s489" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v67_centre"/>
       <site site="v104_centre"/>
     </spatial>
-    <spatial name="s490" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s490" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v37_centre"/>
       <site site="v74_centre"/>
     </spatial>
-    <spatial name="s491" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s491" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v73_centre"/>
       <site site="v110_centre"/>
     </spatial>
-    <spatial name="s492" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s492" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v43_centre"/>
       <site site="v80_centre"/>
     </spatial>
-    <spatial name="s493" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s493" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v79_centre"/>
       <site site="v116_centre"/>
     </spatial>
-    <spatial name="s494" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s494" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v49_centre"/>
       <site site="v86_centre"/>
     </spatial>
-    <spatial name="s495" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s495" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v85_centre"/>
       <site site="v122_centre"/>
     </spatial>
-    <spatial name="s496" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s496" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v0_centre"/>
       <site site="v9_centre"/>
     </spatial>
-    <spatial name="s497" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s497" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v8_centre"/>
       <site site="v21_centre"/>
     </spatial>
-    <spatial name="s498" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s498" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v20_centre"/>
       <site site="v57_centre"/>
     </spatial>
-    <spatial name="s499" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s499" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v56_centre"/>
       <site site="v93_centre"/>
     </spatial>
-    <spatial name="s500" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s500" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v2_centre"/>
       <site site="v11_centre"/>
     </spatial>
-    <spatial name="s501" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s501" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v10_centre"/>
       <site site="v27_centre"/>
     </spatial>
-    <spatial name="s502" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s502" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v26_centre"/>
       <site site="v63_centre"/>
     </spatial>
-    <spatial name="s503" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s503" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v62_centre"/>
       <site site="v99_centre"/>
     </spatial>
-    <spatial name="s504" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s504" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v32_centre"/>
       <site site="v69_centre"/>
     </spatial>
-    <spatial name="s505" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s505" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v68_centre"/>
       <site site="v105_centre"/>
     </spatial>
-    <spatial name="s506" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s506" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v38_centre"/>
       <site site="v75_centre"/>
     </spatial>
-    <spatial name="s507" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s507" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v74_centre"/>
       <site site="v111_centre"/>
     </spatial>
-    <spatial name="s508" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s508" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v44_centre"/>
       <site site="v81_centre"/>
     </spatial>
-    <spatial name="s509" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s509" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v80_centre"/>
       <site site="v117_centre"/>
     </spatial>
-    <spatial name="s510" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s510" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v50_centre"/>
       <site site="v87_centre"/>
     </spatial>
-    <spatial name="s511" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s511" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v86_centre"/>
       <site site="v123_centre"/>
     </spatial>
-    <spatial name="s512" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s512" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v17_centre"/>
       <site site="v52_centre"/>
     </spatial>
-    <spatial name="s513" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s513" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v53_centre"/>
       <site site="v88_centre"/>
     </spatial>
-    <spatial name="s514" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s514" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v23_centre"/>
       <site site="v58_centre"/>
     </spatial>
-    <spatial name="s515" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s515" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v59_centre"/>
       <site site="v94_centre"/>
     </spatial>
-    <spatial name="s516" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s516" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v29_centre"/>
       <site site="v64_centre"/>
     </spatial>
-    <spatial name="s517" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s517" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v65_centre"/>
       <site site="v100_centre"/>
     </spatial>
-    <spatial name="s518" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s518" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v35_centre"/>
       <site site="v70_centre"/>
     </spatial>
-    <spatial name="s519" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s519" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v71_centre"/>
       <site site="v106_centre"/>
     </spatial>
-    <spatial name="s520" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s520" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v5_centre"/>
       <site site="v12_centre"/>
     </spatial>
-    <spatial name="s521" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s521" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v13_centre"/>
       <site site="v40_centre"/>
     </spatial>
-    <spatial name="s522" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s522" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v41_centre"/>
       <site site="v76_centre"/>
     </spatial>
-    <spatial name="s523" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s523" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v77_centre"/>
       <site site="v112_centre"/>
     </spatial>
-    <spatial name="s524" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s524" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v7_centre"/>
       <site site="v14_centre"/>
     </spatial>
-    <spatial name="s525" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s525" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v15_centre"/>
       <site site="v46_centre"/>
     </spatial>
-    <spatial name="s526" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s526" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v47_centre"/>
       <site site="v82_centre"/>
     </spatial>
-    <spatial name="s527" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s527" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v83_centre"/>
       <site site="v118_centre"/>
     </spatial>
-    <spatial name="s528" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s528" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v18_centre"/>
       <site site="v53_centre"/>
     </spatial>
-    <spatial name="s529" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s529" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v54_centre"/>
       <site site="v89_centre"/>
     </spatial>
-    <spatial name="s530" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s530" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v24_centre"/>
       <site site="v59_centre"/>
     </spatial>
-    <spatial name="s531" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s531" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v60_centre"/>
       <site site="v95_centre"/>
     </spatial>
-    <spatial name="s532" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s532" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v30_centre"/>
       <site site="v65_centre"/>
     </spatial>
-    <spatial name="s533" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s533" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v66_centre"/>
       <site site="v101_centre"/>
     </spatial>
-    <spatial name="s534" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s534" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v36_centre"/>
       <site site="v71_centre"/>
     </spatial>
-    <spatial name="s535" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s535" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v72_centre"/>
       <site site="v107_centre"/>
     </spatial>
-    <spatial name="s536" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s536" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v42_centre"/>
       <site site="v77_centre"/>
     </spatial>
-    <spatial name="s537" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s537" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v78_centre"/>
       <site site="v113_centre"/>
     </spatial>
-    <spatial name="s538" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s538" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v48_centre"/>
       <site site="v83_centre"/>
     </spatial>
-    <spatial name="s539" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s539" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v84_centre"/>
       <site site="v119_centre"/>
     </spatial>
-    <spatial name="s540" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s540" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v19_centre"/>
       <site site="v54_centre"/>
     </spatial>
-    <spatial name="s541" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s541" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v55_centre"/>
       <site site="v90_centre"/>
     </spatial>
-    <spatial name="s542" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s542" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v25_centre"/>
       <site site="v60_centre"/>
     </spatial>
-    <spatial name="s543" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s543" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v61_centre"/>
       <site site="v96_centre"/>
     </spatial>
-    <spatial name="s544" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s544" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v31_centre"/>
       <site site="v66_centre"/>
     </spatial>
-    <spatial name="s545" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s545" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v67_centre"/>
       <site site="v102_centre"/>
     </spatial>
-    <spatial name="s546" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s546" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v37_centre"/>
       <site site="v72_centre"/>
     </spatial>
-    <spatial name="s547" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s547" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v73_centre"/>
       <site site="v108_centre"/>
     </spatial>
-    <spatial name="s548" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s548" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v43_centre"/>
       <site site="v78_centre"/>
     </spatial>
-    <spatial name="s549" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s549" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v79_centre"/>
       <site site="v114_centre"/>
     </spatial>
-    <spatial name="s550" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s550" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v49_centre"/>
       <site site="v84_centre"/>
     </spatial>
-    <spatial name="s551" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s551" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v85_centre"/>
       <site site="v120_centre"/>
     </spatial>
-    <spatial name="s552" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s552" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v8_centre"/>
       <site site="v19_centre"/>
     </spatial>
-    <spatial name="s553" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s553" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v20_centre"/>
       <site site="v55_centre"/>
     </spatial>
-    <spatial name="s554" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s554" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v56_centre"/>
       <site site="v91_centre"/>
     </spatial>
-    <spatial name="s555" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s555" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v10_centre"/>
       <site site="v25_centre"/>
     </spatial>
-    <spatial name="s556" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s556" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v26_centre"/>
       <site site="v61_centre"/>
     </spatial>
-    <spatial name="s557" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s557" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v62_centre"/>
       <site site="v97_centre"/>
     </spatial>
-    <spatial name="s558" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s558" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v32_centre"/>
       <site site="v67_centre"/>
     </spatial>
-    <spatial name="s559" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s559" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v68_centre"/>
       <site site="v103_centre"/>
     </spatial>
-    <spatial name="s560" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s560" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v38_centre"/>
       <site site="v73_centre"/>
     </spatial>
-    <spatial name="s561" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s561" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v74_centre"/>
       <site site="v109_centre"/>
     </spatial>
-    <spatial name="s562" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s562" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v44_centre"/>
       <site site="v79_centre"/>
     </spatial>
-    <spatial name="s563" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s563" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v80_centre"/>
       <site site="v115_centre"/>
     </spatial>
-    <spatial name="s564" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s564" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v50_centre"/>
       <site site="v85_centre"/>
     </spatial>
-    <spatial name="s565" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s565" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v86_centre"/>
       <site site="v121_centre"/>
     </spatial>
-    <spatial name="s566" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s566" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v1_centre"/>
       <site site="v8_centre"/>
     </spatial>
-    <spatial name="s567" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s567" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v9_centre"/>
       <site site="v20_centre"/>
     </spatial>
-    <spatial name="s568" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s568" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v21_centre"/>
       <site site="v56_centre"/>
     </spatial>
-    <spatial name="s569" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s569" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v57_centre"/>
       <site site="v92_centre"/>
     </spatial>
-    <spatial name="s570" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s570" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v3_centre"/>
       <site site="v10_centre"/>
     </spatial>
-    <spatial name="s571" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s571" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v11_centre"/>
       <site site="v26_centre"/>
     </spatial>
-    <spatial name="s572" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s572" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v27_centre"/>
       <site site="v62_centre"/>
     </spatial>
-    <spatial name="s573" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s573" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v63_centre"/>
       <site site="v98_centre"/>
     </spatial>
-    <spatial name="s574" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s574" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v33_centre"/>
       <site site="v68_centre"/>
     </spatial>
-    <spatial name="s575" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s575" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v69_centre"/>
       <site site="v104_centre"/>
     </spatial>
-    <spatial name="s576" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s576" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v39_centre"/>
       <site site="v74_centre"/>
     </spatial>
-    <spatial name="s577" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s577" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v75_centre"/>
       <site site="v110_centre"/>
     </spatial>
-    <spatial name="s578" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s578" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v45_centre"/>
       <site site="v80_centre"/>
     </spatial>
-    <spatial name="s579" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s579" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v81_centre"/>
       <site site="v116_centre"/>
     </spatial>
-    <spatial name="s580" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s580" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v51_centre"/>
       <site site="v86_centre"/>
     </spatial>
-    <spatial name="s581" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s581" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v87_centre"/>
       <site site="v122_centre"/>
     </spatial>
-    <spatial name="s582" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s582" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v16_centre"/>
       <site site="v58_centre"/>
     </spatial>
-    <spatial name="s583" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s583" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v52_centre"/>
       <site site="v94_centre"/>
     </spatial>
-    <spatial name="s584" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s584" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v22_centre"/>
       <site site="v64_centre"/>
     </spatial>
-    <spatial name="s585" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s585" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v58_centre"/>
       <site site="v100_centre"/>
     </spatial>
-    <spatial name="s586" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s586" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v28_centre"/>
       <site site="v70_centre"/>
     </spatial>
-    <spatial name="s587" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s587" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v64_centre"/>
       <site site="v106_centre"/>
     </spatial>
-    <spatial name="s588" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s588" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v34_centre"/>
       <site site="v76_centre"/>
     </spatial>
-    <spatial name="s589" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s589" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v70_centre"/>
       <site site="v112_centre"/>
     </spatial>
-    <spatial name="s590" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s590" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v4_centre"/>
       <site site="v14_centre"/>
     </spatial>
-    <spatial name="s591" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s591" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v12_centre"/>
       <site site="v46_centre"/>
     </spatial>
-    <spatial name="s592" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s592" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v40_centre"/>
       <site site="v82_centre"/>
     </spatial>
-    <spatial name="s593" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s593" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v76_centre"/>
       <site site="v118_centre"/>
     </spatial>
-    <spatial name="s594" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s594" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v17_centre"/>
       <site site="v59_centre"/>
     </spatial>
-    <spatial name="s595" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s595" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v53_centre"/>
       <site site="v95_centre"/>
     </spatial>
-    <spatial name="s596" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s596" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v23_centre"/>
       <site site="v65_centre"/>
     </spatial>
-    <spatial name="s597" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s597" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v59_centre"/>
       <site site="v101_centre"/>
     </spatial>
-    <spatial name="s598" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s598" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v29_centre"/>
       <site site="v71_centre"/>
     </spatial>
-    <spatial name="s599" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s599" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v65_centre"/>
       <site site="v107_centre"/>
     </spatial>
-    <spatial name="s600" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s600" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v35_centre"/>
       <site site="v77_centre"/>
     </spatial>
-    <spatial name="s601" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s601" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v71_centre"/>
       <site site="v113_centre"/>
     </spatial>
-    <spatial name="s602" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s602" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v5_centre"/>
       <site site="v15_centre"/>
     </spatial>
-    <spatial name="s603" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s603" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v13_centre"/>
       <site site="v47_centre"/>
     </spatial>
-    <spatial name="s604" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s604" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v41_centre"/>
       <site site="v83_centre"/>
     </spatial>
-    <spatial name="s605" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s605" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v77_centre"/>
       <site site="v119_centre"/>
     </spatial>
-    <spatial name="s606" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s606" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v18_centre"/>
       <site site="v60_centre"/>
     </spatial>
-    <spatial name="s607" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s607" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v54_centre"/>
       <site site="v96_centre"/>
     </spatial>
-    <spatial name="s608" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s608" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v24_centre"/>
       <site site="v66_centre"/>
     </spatial>
-    <spatial name="s609" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s609" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v60_centre"/>
       <site site="v102_centre"/>
     </spatial>
-    <spatial name="s610" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s610" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v30_centre"/>
       <site site="v72_centre"/>
     </spatial>
-    <spatial name="s611" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s611" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v66_centre"/>
       <site site="v108_centre"/>
     </spatial>
-    <spatial name="s612" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s612" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v36_centre"/>
       <site site="v78_centre"/>
     </spatial>
-    <spatial name="s613" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s613" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v72_centre"/>
       <site site="v114_centre"/>
     </spatial>
-    <spatial name="s614" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s614" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v42_centre"/>
       <site site="v84_centre"/>
     </spatial>
-    <spatial name="s615" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s615" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v78_centre"/>
       <site site="v120_centre"/>
     </spatial>
-    <spatial name="s616" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s616" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v19_centre"/>
       <site site="v61_centre"/>
     </spatial>
-    <spatial name="s617" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s617" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v55_centre"/>
       <site site="v97_centre"/>
     </spatial>
-    <spatial name="s618" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s618" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v25_centre"/>
       <site site="v67_centre"/>
     </spatial>
-    <spatial name="s619" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s619" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v61_centre"/>
       <site site="v103_centre"/>
     </spatial>
-    <spatial name="s620" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s620" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v31_centre"/>
       <site site="v73_centre"/>
     </spatial>
-    <spatial name="s621" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s621" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v67_centre"/>
       <site site="v109_centre"/>
     </spatial>
-    <spatial name="s622" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s622" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v37_centre"/>
       <site site="v79_centre"/>
     </spatial>
-    <spatial name="s623" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s623" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v73_centre"/>
       <site site="v115_centre"/>
     </spatial>
-    <spatial name="s624" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s624" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v43_centre"/>
       <site site="v85_centre"/>
     </spatial>
-    <spatial name="s625" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s625" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v79_centre"/>
       <site site="v121_centre"/>
     </spatial>
-    <spatial name="s626" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s626" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v0_centre"/>
       <site site="v10_centre"/>
     </spatial>
-    <spatial name="s627" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s627" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v8_centre"/>
       <site site="v26_centre"/>
     </spatial>
-    <spatial name="s628" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s628" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v20_centre"/>
       <site site="v62_centre"/>
     </spatial>
-    <spatial name="s629" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s629" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v56_centre"/>
       <site site="v98_centre"/>
     </spatial>
-    <spatial name="s630" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s630" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v10_centre"/>
       <site site="v32_centre"/>
     </spatial>
-    <spatial name="s631" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s631" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v26_centre"/>
       <site site="v68_centre"/>
     </spatial>
-    <spatial name="s632" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s632" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v62_centre"/>
       <site site="v104_centre"/>
     </spatial>
-    <spatial name="s633" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s633" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v32_centre"/>
       <site site="v74_centre"/>
     </spatial>
-    <spatial name="s634" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s634" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v68_centre"/>
       <site site="v110_centre"/>
     </spatial>
-    <spatial name="s635" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s635" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v38_centre"/>
       <site site="v80_centre"/>
     </spatial>
-    <spatial name="s636" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s636" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v74_centre"/>
       <site site="v116_centre"/>
     </spatial>
-    <spatial name="s637" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s637" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v44_centre"/>
       <site site="v86_centre"/>
     </spatial>
-    <spatial name="s638" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s638" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v80_centre"/>
       <site site="v122_centre"/>
     </spatial>
-    <spatial name="s639" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s639" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v1_centre"/>
       <site site="v11_centre"/>
     </spatial>
-    <spatial name="s640" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s640" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v9_centre"/>
       <site site="v27_centre"/>
     </spatial>
-    <spatial name="s641" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s641" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v21_centre"/>
       <site site="v63_centre"/>
     </spatial>
-    <spatial name="s642" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s642" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v57_centre"/>
       <site site="v99_centre"/>
     </spatial>
-    <spatial name="s643" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s643" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v11_centre"/>
       <site site="v33_centre"/>
     </spatial>
-    <spatial name="s644" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s644" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v27_centre"/>
       <site site="v69_centre"/>
     </spatial>
-    <spatial name="s645" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s645" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v63_centre"/>
       <site site="v105_centre"/>
     </spatial>
-    <spatial name="s646" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s646" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v33_centre"/>
       <site site="v75_centre"/>
     </spatial>
-    <spatial name="s647" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s647" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v69_centre"/>
       <site site="v111_centre"/>
     </spatial>
-    <spatial name="s648" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s648" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v39_centre"/>
       <site site="v81_centre"/>
     </spatial>
-    <spatial name="s649" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s649" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v75_centre"/>
       <site site="v117_centre"/>
     </spatial>
-    <spatial name="s650" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s650" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v45_centre"/>
       <site site="v87_centre"/>
     </spatial>
-    <spatial name="s651" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s651" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v81_centre"/>
       <site site="v123_centre"/>
     </spatial>
-    <spatial name="s652" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s652" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v22_centre"/>
       <site site="v52_centre"/>
     </spatial>
-    <spatial name="s653" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s653" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v58_centre"/>
       <site site="v88_centre"/>
     </spatial>
-    <spatial name="s654" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s654" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v28_centre"/>
       <site site="v58_centre"/>
     </spatial>
-    <spatial name="s655" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s655" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v64_centre"/>
       <site site="v94_centre"/>
     </spatial>
-    <spatial name="s656" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s656" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v34_centre"/>
       <site site="v64_centre"/>
     </spatial>
-    <spatial name="s657" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s657" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v70_centre"/>
       <site site="v100_centre"/>
     </spatial>
-    <spatial name="s658" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s658" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v12_centre"/>
       <site site="v34_centre"/>
     </spatial>
-    <spatial name="s659" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s659" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v40_centre"/>
       <site site="v70_centre"/>
     </spatial>
-    <spatial name="s660" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s660" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v76_centre"/>
       <site site="v106_centre"/>
     </spatial>
-    <spatial name="s661" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s661" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v6_centre"/>
       <site site="v12_centre"/>
     </spatial>
-    <spatial name="s662" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s662" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v14_centre"/>
       <site site="v40_centre"/>
     </spatial>
-    <spatial name="s663" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s663" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v46_centre"/>
       <site site="v76_centre"/>
     </spatial>
-    <spatial name="s664" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s664" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v82_centre"/>
       <site site="v112_centre"/>
     </spatial>
-    <spatial name="s665" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s665" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v23_centre"/>
       <site site="v53_centre"/>
     </spatial>
-    <spatial name="s666" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s666" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v59_centre"/>
       <site site="v89_centre"/>
     </spatial>
-    <spatial name="s667" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s667" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v29_centre"/>
       <site site="v59_centre"/>
     </spatial>
-    <spatial name="s668" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s668" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v65_centre"/>
       <site site="v95_centre"/>
     </spatial>
-    <spatial name="s669" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s669" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v35_centre"/>
       <site site="v65_centre"/>
     </spatial>
-    <spatial name="s670" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s670" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v71_centre"/>
       <site site="v101_centre"/>
     </spatial>
-    <spatial name="s671" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s671" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v13_centre"/>
       <site site="v35_centre"/>
     </spatial>
-    <spatial name="s672" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s672" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v41_centre"/>
       <site site="v71_centre"/>
     </spatial>
-    <spatial name="s673" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s673" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v77_centre"/>
       <site site="v107_centre"/>
     </spatial>
-    <spatial name="s674" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s674" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v7_centre"/>
       <site site="v13_centre"/>
     </spatial>
-    <spatial name="s675" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s675" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v15_centre"/>
       <site site="v41_centre"/>
     </spatial>
-    <spatial name="s676" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s676" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v47_centre"/>
       <site site="v77_centre"/>
     </spatial>
-    <spatial name="s677" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s677" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v83_centre"/>
       <site site="v113_centre"/>
     </spatial>
-    <spatial name="s678" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s678" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v24_centre"/>
       <site site="v54_centre"/>
     </spatial>
-    <spatial name="s679" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s679" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v60_centre"/>
       <site site="v90_centre"/>
     </spatial>
-    <spatial name="s680" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s680" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v30_centre"/>
       <site site="v60_centre"/>
     </spatial>
-    <spatial name="s681" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s681" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v66_centre"/>
       <site site="v96_centre"/>
     </spatial>
-    <spatial name="s682" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s682" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v36_centre"/>
       <site site="v66_centre"/>
     </spatial>
-    <spatial name="s683" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s683" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v72_centre"/>
       <site site="v102_centre"/>
     </spatial>
-    <spatial name="s684" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s684" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v42_centre"/>
       <site site="v72_centre"/>
     </spatial>
-    <spatial name="s685" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s685" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v78_centre"/>
       <site site="v108_centre"/>
     </spatial>
-    <spatial name="s686" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s686" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v48_centre"/>
       <site site="v78_centre"/>
     </spatial>
-    <spatial name="s687" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s687" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v84_centre"/>
       <site site="v114_centre"/>
     </spatial>
-    <spatial name="s688" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s688" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v25_centre"/>
       <site site="v55_centre"/>
     </spatial>
-    <spatial name="s689" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s689" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v61_centre"/>
       <site site="v91_centre"/>
     </spatial>
-    <spatial name="s690" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s690" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v31_centre"/>
       <site site="v61_centre"/>
     </spatial>
-    <spatial name="s691" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s691" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v67_centre"/>
       <site site="v97_centre"/>
     </spatial>
-    <spatial name="s692" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s692" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v37_centre"/>
       <site site="v67_centre"/>
     </spatial>
-    <spatial name="s693" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s693" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v73_centre"/>
       <site site="v103_centre"/>
     </spatial>
-    <spatial name="s694" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s694" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v43_centre"/>
       <site site="v73_centre"/>
     </spatial>
-    <spatial name="s695" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s695" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v79_centre"/>
       <site site="v109_centre"/>
     </spatial>
-    <spatial name="s696" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s696" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v49_centre"/>
       <site site="v79_centre"/>
     </spatial>
-    <spatial name="s697" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s697" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v85_centre"/>
       <site site="v115_centre"/>
     </spatial>
-    <spatial name="s698" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s698" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v2_centre"/>
       <site site="v8_centre"/>
     </spatial>
-    <spatial name="s699" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s699" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v10_centre"/>
       <site site="v20_centre"/>
     </spatial>
-    <spatial name="s700" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s700" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v26_centre"/>
       <site site="v56_centre"/>
     </spatial>
-    <spatial name="s701" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s701" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v62_centre"/>
       <site site="v92_centre"/>
     </spatial>
-    <spatial name="s702" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s702" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v32_centre"/>
       <site site="v62_centre"/>
     </spatial>
-    <spatial name="s703" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s703" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v68_centre"/>
       <site site="v98_centre"/>
     </spatial>
-    <spatial name="s704" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s704" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v38_centre"/>
       <site site="v68_centre"/>
     </spatial>
-    <spatial name="s705" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s705" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v74_centre"/>
       <site site="v104_centre"/>
     </spatial>
-    <spatial name="s706" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s706" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v44_centre"/>
       <site site="v74_centre"/>
     </spatial>
-    <spatial name="s707" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s707" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v80_centre"/>
       <site site="v110_centre"/>
     </spatial>
-    <spatial name="s708" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s708" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v50_centre"/>
       <site site="v80_centre"/>
     </spatial>
-    <spatial name="s709" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s709" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v86_centre"/>
       <site site="v116_centre"/>
     </spatial>
-    <spatial name="s710" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s710" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v3_centre"/>
       <site site="v9_centre"/>
     </spatial>
-    <spatial name="s711" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s711" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v11_centre"/>
       <site site="v21_centre"/>
     </spatial>
-    <spatial name="s712" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s712" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v27_centre"/>
       <site site="v57_centre"/>
     </spatial>
-    <spatial name="s713" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s713" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v63_centre"/>
       <site site="v93_centre"/>
     </spatial>
-    <spatial name="s714" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s714" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v33_centre"/>
       <site site="v63_centre"/>
     </spatial>
-    <spatial name="s715" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s715" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v69_centre"/>
       <site site="v99_centre"/>
     </spatial>
-    <spatial name="s716" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s716" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v39_centre"/>
       <site site="v69_centre"/>
     </spatial>
-    <spatial name="s717" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s717" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v75_centre"/>
       <site site="v105_centre"/>
     </spatial>
-    <spatial name="s718" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s718" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v45_centre"/>
       <site site="v75_centre"/>
     </spatial>
-    <spatial name="s719" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s719" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v81_centre"/>
       <site site="v111_centre"/>
     </spatial>
-    <spatial name="s720" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s720" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v51_centre"/>
       <site site="v81_centre"/>
     </spatial>
-    <spatial name="s721" stiffness="100000" damping="223.607" springlength="0.0141421">
+    <spatial name="s721" stiffness="50000" damping="158.114" springlength="0.0141421">
       <site site="v87_centre"/>
       <site site="v117_centre"/>
     </spatial>
+    <fixed name="d0x" damping="316.228" springlength="0">
+      <joint joint="v16_x" coef="-1"/>
+      <joint joint="v17_x" coef="1"/>
+    </fixed>
+    <fixed name="d0y" damping="316.228" springlength="0">
+      <joint joint="v16_y" coef="-1"/>
+      <joint joint="v17_y" coef="1"/>
+    </fixed>
+    <fixed name="d0z" damping="316.228" springlength="0">
+      <joint joint="v16_z" coef="-1"/>
+      <joint joint="v17_z" coef="1"/>
+    </fixed>
+    <fixed name="d1x" damping="316.228" springlength="0">
+      <joint joint="v52_x" coef="-1"/>
+      <joint joint="v53_x" coef="1"/>
+    </fixed>
+    <fixed name="d1y" damping="316.228" springlength="0">
+      <joint joint="v52_y" coef="-1"/>
+      <joint joint="v53_y" coef="1"/>
+    </fixed>
+    <fixed name="d1z" damping="316.228" springlength="0">
+      <joint joint="v52_z" coef="-1"/>
+      <joint joint="v53_z" coef="1"/>
+    </fixed>
+    <fixed name="d2x" damping="316.228" springlength="0">
+      <joint joint="v88_x" coef="-1"/>
+      <joint joint="v89_x" coef="1"/>
+    </fixed>
+    <fixed name="d2y" damping="316.228" springlength="0">
+      <joint joint="v88_y" coef="-1"/>
+      <joint joint="v89_y" coef="1"/>
+    </fixed>
+    <fixed name="d2z" damping="316.228" springlength="0">
+      <joint joint="v88_z" coef="-1"/>
+      <joint joint="v89_z" coef="1"/>
+    </fixed>
+    <fixed name="d3x" damping="316.228" springlength="0">
+      <joint joint="v22_x" coef="-1"/>
+      <joint joint="v23_x" coef="1"/>
+    </fixed>
+    <fixed name="d3y" damping="316.228" springlength="0">
+      <joint joint="v22_y" coef="-1"/>
+      <joint joint="v23_y" coef="1"/>
+    </fixed>
+    <fixed name="d3z" damping="316.228" springlength="0">
+      <joint joint="v22_z" coef="-1"/>
+      <joint joint="v23_z" coef="1"/>
+    </fixed>
+    <fixed name="d4x" damping="316.228" springlength="0">
+      <joint joint="v58_x" coef="-1"/>
+      <joint joint="v59_x" coef="1"/>
+    </fixed>
+    <fixed name="d4y" damping="316.228" springlength="0">
+      <joint joint="v58_y" coef="-1"/>
+      <joint joint="v59_y" coef="1"/>
+    </fixed>
+    <fixed name="d4z" damping="316.228" springlength="0">
+      <joint joint="v58_z" coef="-1"/>
+      <joint joint="v59_z" coef="1"/>
+    </fixed>
+    <fixed name="d5x" damping="316.228" springlength="0">
+      <joint joint="v94_x" coef="-1"/>
+      <joint joint="v95_x" coef="1"/>
+    </fixed>
+    <fixed name="d5y" damping="316.228" springlength="0">
+      <joint joint="v94_y" coef="-1"/>
+      <joint joint="v95_y" coef="1"/>
+    </fixed>
+    <fixed name="d5z" damping="316.228" springlength="0">
+      <joint joint="v94_z" coef="-1"/>
+      <joint joint="v95_z" coef="1"/>
+    </fixed>
+    <fixed name="d6x" damping="316.228" springlength="0">
+      <joint joint="v28_x" coef="-1"/>
+      <joint joint="v29_x" coef="1"/>
+    </fixed>
+    <fixed name="d6y" damping="316.228" springlength="0">
+      <joint joint="v28_y" coef="-1"/>
+      <joint joint="v29_y" coef="1"/>
+    </fixed>
+    <fixed name="d6z" damping="316.228" springlength="0">
+      <joint joint="v28_z" coef="-1"/>
+      <joint joint="v29_z" coef="1"/>
+    </fixed>
+    <fixed name="d7x" damping="316.228" springlength="0">
+      <joint joint="v64_x" coef="-1"/>
+      <joint joint="v65_x" coef="1"/>
+    </fixed>
+    <fixed name="d7y" damping="316.228" springlength="0">
+      <joint joint="v64_y" coef="-1"/>
+      <joint joint="v65_y" coef="1"/>
+    </fixed>
+    <fixed name="d7z" damping="316.228" springlength="0">
+      <joint joint="v64_z" coef="-1"/>
+      <joint joint="v65_z" coef="1"/>
+    </fixed>
+    <fixed name="d8x" damping="316.228" springlength="0">
+      <joint joint="v100_x" coef="-1"/>
+      <joint joint="v101_x" coef="1"/>
+    </fixed>
+    <fixed name="d8y" damping="316.228" springlength="0">
+      <joint joint="v100_y" coef="-1"/>
+      <joint joint="v101_y" coef="1"/>
+    </fixed>
+    <fixed name="d8z" damping="316.228" springlength="0">
+      <joint joint="v100_z" coef="-1"/>
+      <joint joint="v101_z" coef="1"/>
+    </fixed>
+    <fixed name="d9x" damping="316.228" springlength="0">
+      <joint joint="v34_x" coef="-1"/>
+      <joint joint="v35_x" coef="1"/>
+    </fixed>
+    <fixed name="d9y" damping="316.228" springlength="0">
+      <joint joint="v34_y" coef="-1"/>
+      <joint joint="v35_y" coef="1"/>
+    </fixed>
+    <fixed name="d9z" damping="316.228" springlength="0">
+      <joint joint="v34_z" coef="-1"/>
+      <joint joint="v35_z" coef="1"/>
+    </fixed>
+    <fixed name="d10x" damping="316.228" springlength="0">
+      <joint joint="v70_x" coef="-1"/>
+      <joint joint="v71_x" coef="1"/>
+    </fixed>
+    <fixed name="d10y" damping="316.228" springlength="0">
+      <joint joint="v70_y" coef="-1"/>
+      <joint joint="v71_y" coef="1"/>
+    </fixed>
+    <fixed name="d10z" damping="316.228" springlength="0">
+      <joint joint="v70_z" coef="-1"/>
+      <joint joint="v71_z" coef="1"/>
+    </fixed>
+    <fixed name="d11x" damping="316.228" springlength="0">
+      <joint joint="v106_x" coef="-1"/>
+      <joint joint="v107_x" coef="1"/>
+    </fixed>
+    <fixed name="d11y" damping="316.228" springlength="0">
+      <joint joint="v106_y" coef="-1"/>
+      <joint joint="v107_y" coef="1"/>
+    </fixed>
+    <fixed name="d11z" damping="316.228" springlength="0">
+      <joint joint="v106_z" coef="-1"/>
+      <joint joint="v107_z" coef="1"/>
+    </fixed>
+    <fixed name="d12x" damping="316.228" springlength="0">
+      <joint joint="v4_x" coef="-1"/>
+      <joint joint="v5_x" coef="1"/>
+    </fixed>
+    <fixed name="d12y" damping="316.228" springlength="0">
+      <joint joint="v4_y" coef="-1"/>
+      <joint joint="v5_y" coef="1"/>
+    </fixed>
+    <fixed name="d12z" damping="316.228" springlength="0">
+      <joint joint="v4_z" coef="-1"/>
+      <joint joint="v5_z" coef="1"/>
+    </fixed>
+    <fixed name="d13x" damping="316.228" springlength="0">
+      <joint joint="v12_x" coef="-1"/>
+      <joint joint="v13_x" coef="1"/>
+    </fixed>
+    <fixed name="d13y" damping="316.228" springlength="0">
+      <joint joint="v12_y" coef="-1"/>
+      <joint joint="v13_y" coef="1"/>
+    </fixed>
+    <fixed name="d13z" damping="316.228" springlength="0">
+      <joint joint="v12_z" coef="-1"/>
+      <joint joint="v13_z" coef="1"/>
+    </fixed>
+    <fixed name="d14x" damping="316.228" springlength="0">
+      <joint joint="v40_x" coef="-1"/>
+      <joint joint="v41_x" coef="1"/>
+    </fixed>
+    <fixed name="d14y" damping="316.228" springlength="0">
+      <joint joint="v40_y" coef="-1"/>
+      <joint joint="v41_y" coef="1"/>
+    </fixed>
+    <fixed name="d14z" damping="316.228" springlength="0">
+      <joint joint="v40_z" coef="-1"/>
+      <joint joint="v41_z" coef="1"/>
+    </fixed>
+    <fixed name="d15x" damping="316.228" springlength="0">
+      <joint joint="v76_x" coef="-1"/>
+      <joint joint="v77_x" coef="1"/>
+    </fixed>
+    <fixed name="d15y" damping="316.228" springlength="0">
+      <joint joint="v76_y" coef="-1"/>
+      <joint joint="v77_y" coef="1"/>
+    </fixed>
+    <fixed name="d15z" damping="316.228" springlength="0">
+      <joint joint="v76_z" coef="-1"/>
+      <joint joint="v77_z" coef="1"/>
+    </fixed>
+    <fixed name="d16x" damping="316.228" springlength="0">
+      <joint joint="v112_x" coef="-1"/>
+      <joint joint="v113_x" coef="1"/>
+    </fixed>
+    <fixed name="d16y" damping="316.228" springlength="0">
+      <joint joint="v112_y" coef="-1"/>
+      <joint joint="v113_y" coef="1"/>
+    </fixed>
+    <fixed name="d16z" damping="316.228" springlength="0">
+      <joint joint="v112_z" coef="-1"/>
+      <joint joint="v113_z" coef="1"/>
+    </fixed>
+    <fixed name="d17x" damping="316.228" springlength="0">
+      <joint joint="v6_x" coef="-1"/>
+      <joint joint="v7_x" coef="1"/>
+    </fixed>
+    <fixed name="d17y" damping="316.228" springlength="0">
+      <joint joint="v6_y" coef="-1"/>
+      <joint joint="v7_y" coef="1"/>
+    </fixed>
+    <fixed name="d17z" damping="316.228" springlength="0">
+      <joint joint="v6_z" coef="-1"/>
+      <joint joint="v7_z" coef="1"/>
+    </fixed>
+    <fixed name="d18x" damping="316.228" springlength="0">
+      <joint joint="v14_x" coef="-1"/>
+      <joint joint="v15_x" coef="1"/>
+    </fixed>
+    <fixed name="d18y" damping="316.228" springlength="0">
+      <joint joint="v14_y" coef="-1"/>
+      <joint joint="v15_y" coef="1"/>
+    </fixed>
+    <fixed name="d18z" damping="316.228" springlength="0">
+      <joint joint="v14_z" coef="-1"/>
+      <joint joint="v15_z" coef="1"/>
+    </fixed>
+    <fixed name="d19x" damping="316.228" springlength="0">
+      <joint joint="v46_x" coef="-1"/>
+      <joint joint="v47_x" coef="1"/>
+    </fixed>
+    <fixed name="d19y" damping="316.228" springlength="0">
+      <joint joint="v46_y" coef="-1"/>
+      <joint joint="v47_y" coef="1"/>
+    </fixed>
+    <fixed name="d19z" damping="316.228" springlength="0">
+      <joint joint="v46_z" coef="-1"/>
+      <joint joint="v47_z" coef="1"/>
+    </fixed>
+    <fixed name="d20x" damping="316.228" springlength="0">
+      <joint joint="v82_x" coef="-1"/>
+      <joint joint="v83_x" coef="1"/>
+    </fixed>
+    <fixed name="d20y" damping="316.228" springlength="0">
+      <joint joint="v82_y" coef="-1"/>
+      <joint joint="v83_y" coef="1"/>
+    </fixed>
+    <fixed name="d20z" damping="316.228" springlength="0">
+      <joint joint="v82_z" coef="-1"/>
+      <joint joint="v83_z" coef="1"/>
+    </fixed>
+    <fixed name="d21x" damping="316.228" springlength="0">
+      <joint joint="v118_x" coef="-1"/>
+      <joint joint="v119_x" coef="1"/>
+    </fixed>
+    <fixed name="d21y" damping="316.228" springlength="0">
+      <joint joint="v118_y" coef="-1"/>
+      <joint joint="v119_y" coef="1"/>
+    </fixed>
+    <fixed name="d21z" damping="316.228" springlength="0">
+      <joint joint="v118_z" coef="-1"/>
+      <joint joint="v119_z" coef="1"/>
+    </fixed>
+    <fixed name="d22x" damping="316.228" springlength="0">
+      <joint joint="v17_x" coef="-1"/>
+      <joint joint="v18_x" coef="1"/>
+    </fixed>
+    <fixed name="d22y" damping="316.228" springlength="0">
+      <joint joint="v17_y" coef="-1"/>
+      <joint joint="v18_y" coef="1"/>
+    </fixed>
+    <fixed name="d22z" damping="316.228" springlength="0">
+      <joint joint="v17_z" coef="-1"/>
+      <joint joint="v18_z" coef="1"/>
+    </fixed>
+    <fixed name="d23x" damping="316.228" springlength="0">
+      <joint joint="v53_x" coef="-1"/>
+      <joint joint="v54_x" coef="1"/>
+    </fixed>
+    <fixed name="d23y" damping="316.228" springlength="0">
+      <joint joint="v53_y" coef="-1"/>
+      <joint joint="v54_y" coef="1"/>
+    </fixed>
+    <fixed name="d23z" damping="316.228" springlength="0">
+      <joint joint="v53_z" coef="-1"/>
+      <joint joint="v54_z" coef="1"/>
+    </fixed>
+    <fixed name="d24x" damping="316.228" springlength="0">
+      <joint joint="v89_x" coef="-1"/>
+      <joint joint="v90_x" coef="1"/>
+    </fixed>
+    <fixed name="d24y" damping="316.228" springlength="0">
+      <joint joint="v89_y" coef="-1"/>
+      <joint joint="v90_y" coef="1"/>
+    </fixed>
+    <fixed name="d24z" damping="316.228" springlength="0">
+      <joint joint="v89_z" coef="-1"/>
+      <joint joint="v90_z" coef="1"/>
+    </fixed>
+    <fixed name="d25x" damping="316.228" springlength="0">
+      <joint joint="v23_x" coef="-1"/>
+      <joint joint="v24_x" coef="1"/>
+    </fixed>
+    <fixed name="d25y" damping="316.228" springlength="0">
+      <joint joint="v23_y" coef="-1"/>
+      <joint joint="v24_y" coef="1"/>
+    </fixed>
+    <fixed name="d25z" damping="316.228" springlength="0">
+      <joint joint="v23_z" coef="-1"/>
+      <joint joint="v24_z" coef="1"/>
+    </fixed>
+    <fixed name="d26x" damping="316.228" springlength="0">
+      <joint joint="v59_x" coef="-1"/>
+      <joint joint="v60_x" coef="1"/>
+    </fixed>
+    <fixed name="d26y" damping="316.228" springlength="0">
+      <joint joint="v59_y" coef="-1"/>
+      <joint joint="v60_y" coef="1"/>
+    </fixed>
+    <fixed name="d26z" damping="316.228" springlength="0">
+      <joint joint="v59_z" coef="-1"/>
+      <joint joint="v60_z" coef="1"/>
+    </fixed>
+    <fixed name="d27x" damping="316.228" springlength="0">
+      <joint joint="v95_x" coef="-1"/>
+      <joint joint="v96_x" coef="1"/>
+    </fixed>
+    <fixed name="d27y" damping="316.228" springlength="0">
+      <joint joint="v95_y" coef="-1"/>
+      <joint joint="v96_y" coef="1"/>
+    </fixed>
+    <fixed name="d27z" damping="316.228" springlength="0">
+      <joint joint="v95_z" coef="-1"/>
+      <joint joint="v96_z" coef="1"/>
+    </fixed>
+    <fixed name="d28x" damping="316.228" springlength="0">
+      <joint joint="v29_x" coef="-1"/>
+      <joint joint="v30_x" coef="1"/>
+    </fixed>
+    <fixed name="d28y" damping="316.228" springlength="0">
+      <joint joint="v29_y" coef="-1"/>
+      <joint joint="v30_y" coef="1"/>
+    </fixed>
+    <fixed name="d28z" damping="316.228" springlength="0">
+      <joint joint="v29_z" coef="-1"/>
+      <joint joint="v30_z" coef="1"/>
+    </fixed>
+    <fixed name="d29x" damping="316.228" springlength="0">
+      <joint joint="v65_x" coef="-1"/>
+      <joint joint="v66_x" coef="1"/>
+    </fixed>
+    <fixed name="d29y" damping="316.228" springlength="0">
+      <joint joint="v65_y" coef="-1"/>
+      <joint joint="v66_y" coef="1"/>
+    </fixed>
+    <fixed name="d29z" damping="316.228" springlength="0">
+      <joint joint="v65_z" coef="-1"/>
+      <joint joint="v66_z" coef="1"/>
+    </fixed>
+    <fixed name="d30x" damping="316.228" springlength="0">
+      <joint joint="v101_x" coef="-1"/>
+      <joint joint="v102_x" coef="1"/>
+    </fixed>
+    <fixed name="d30y" damping="316.228" springlength="0">
+      <joint joint="v101_y" coef="-1"/>
+      <joint joint="v102_y" coef="1"/>
+    </fixed>
+    <fixed name="d30z" damping="316.228" springlength="0">
+      <joint joint="v101_z" coef="-1"/>
+      <joint joint="v102_z" coef="1"/>
+    </fixed>
+    <fixed name="d31x" damping="316.228" springlength="0">
+      <joint joint="v35_x" coef="-1"/>
+      <joint joint="v36_x" coef="1"/>
+    </fixed>
+    <fixed name="d31y" damping="316.228" springlength="0">
+      <joint joint="v35_y" coef="-1"/>
+      <joint joint="v36_y" coef="1"/>
+    </fixed>
+    <fixed name="d31z" damping="316.228" springlength="0">
+      <joint joint="v35_z" coef="-1"/>
+      <joint joint="v36_z" coef="1"/>
+    </fixed>
+    <fixed name="d32x" damping="316.228" springlength="0">
+      <joint joint="v71_x" coef="-1"/>
+      <joint joint="v72_x" coef="1"/>
+    </fixed>
+    <fixed name="d32y" damping="316.228" springlength="0">
+      <joint joint="v71_y" coef="-1"/>
+      <joint joint="v72_y" coef="1"/>
+    </fixed>
+    <fixed name="d32z" damping="316.228" springlength="0">
+      <joint joint="v71_z" coef="-1"/>
+      <joint joint="v72_z" coef="1"/>
+    </fixed>
+    <fixed name="d33x" damping="316.228" springlength="0">
+      <joint joint="v107_x" coef="-1"/>
+      <joint joint="v108_x" coef="1"/>
+    </fixed>
+    <fixed name="d33y" damping="316.228" springlength="0">
+      <joint joint="v107_y" coef="-1"/>
+      <joint joint="v108_y" coef="1"/>
+    </fixed>
+    <fixed name="d33z" damping="316.228" springlength="0">
+      <joint joint="v107_z" coef="-1"/>
+      <joint joint="v108_z" coef="1"/>
+    </fixed>
+    <fixed name="d34x" damping="316.228" springlength="0">
+      <joint joint="v41_x" coef="-1"/>
+      <joint joint="v42_x" coef="1"/>
+    </fixed>
+    <fixed name="d34y" damping="316.228" springlength="0">
+      <joint joint="v41_y" coef="-1"/>
+      <joint joint="v42_y" coef="1"/>
+    </fixed>
+    <fixed name="d34z" damping="316.228" springlength="0">
+      <joint joint="v41_z" coef="-1"/>
+      <joint joint="v42_z" coef="1"/>
+    </fixed>
+    <fixed name="d35x" damping="316.228" springlength="0">
+      <joint joint="v77_x" coef="-1"/>
+      <joint joint="v78_x" coef="1"/>
+    </fixed>
+    <fixed name="d35y" damping="316.228" springlength="0">
+      <joint joint="v77_y" coef="-1"/>
+      <joint joint="v78_y" coef="1"/>
+    </fixed>
+    <fixed name="d35z" damping="316.228" springlength="0">
+      <joint joint="v77_z" coef="-1"/>
+      <joint joint="v78_z" coef="1"/>
+    </fixed>
+    <fixed name="d36x" damping="316.228" springlength="0">
+      <joint joint="v113_x" coef="-1"/>
+      <joint joint="v114_x" coef="1"/>
+    </fixed>
+    <fixed name="d36y" damping="316.228" springlength="0">
+      <joint joint="v113_y" coef="-1"/>
+      <joint joint="v114_y" coef="1"/>
+    </fixed>
+    <fixed name="d36z" damping="316.228" springlength="0">
+      <joint joint="v113_z" coef="-1"/>
+      <joint joint="v114_z" coef="1"/>
+    </fixed>
+    <fixed name="d37x" damping="316.228" springlength="0">
+      <joint joint="v47_x" coef="-1"/>
+      <joint joint="v48_x" coef="1"/>
+    </fixed>
+    <fixed name="d37y" damping="316.228" springlength="0">
+      <joint joint="v47_y" coef="-1"/>
+      <joint joint="v48_y" coef="1"/>
+    </fixed>
+    <fixed name="d37z" damping="316.228" springlength="0">
+      <joint joint="v47_z" coef="-1"/>
+      <joint joint="v48_z" coef="1"/>
+    </fixed>
+    <fixed name="d38x" damping="316.228" springlength="0">
+      <joint joint="v83_x" coef="-1"/>
+      <joint joint="v84_x" coef="1"/>
+    </fixed>
+    <fixed name="d38y" damping="316.228" springlength="0">
+      <joint joint="v83_y" coef="-1"/>
+      <joint joint="v84_y" coef="1"/>
+    </fixed>
+    <fixed name="d38z" damping="316.228" springlength="0">
+      <joint joint="v83_z" coef="-1"/>
+      <joint joint="v84_z" coef="1"/>
+    </fixed>
+    <fixed name="d39x" damping="316.228" springlength="0">
+      <joint joint="v119_x" coef="-1"/>
+      <joint joint="v120_x" coef="1"/>
+    </fixed>
+    <fixed name="d39y" damping="316.228" springlength="0">
+      <joint joint="v119_y" coef="-1"/>
+      <joint joint="v120_y" coef="1"/>
+    </fixed>
+    <fixed name="d39z" damping="316.228" springlength="0">
+      <joint joint="v119_z" coef="-1"/>
+      <joint joint="v120_z" coef="1"/>
+    </fixed>
+    <fixed name="d40x" damping="316.228" springlength="0">
+      <joint joint="v18_x" coef="-1"/>
+      <joint joint="v19_x" coef="1"/>
+    </fixed>
+    <fixed name="d40y" damping="316.228" springlength="0">
+      <joint joint="v18_y" coef="-1"/>
+      <joint joint="v19_y" coef="1"/>
+    </fixed>
+    <fixed name="d40z" damping="316.228" springlength="0">
+      <joint joint="v18_z" coef="-1"/>
+      <joint joint="v19_z" coef="1"/>
+    </fixed>
+    <fixed name="d41x" damping="316.228" springlength="0">
+      <joint joint="v54_x" coef="-1"/>
+      <joint joint="v55_x" coef="1"/>
+    </fixed>
+    <fixed name="d41y" damping="316.228" springlength="0">
+      <joint joint="v54_y" coef="-1"/>
+      <joint joint="v55_y" coef="1"/>
+    </fixed>
+    <fixed name="d41z" damping="316.228" springlength="0">
+      <joint joint="v54_z" coef="-1"/>
+      <joint joint="v55_z" coef="1"/>
+    </fixed>
+    <fixed name="d42x" damping="316.228" springlength="0">
+      <joint joint="v90_x" coef="-1"/>
+      <joint joint="v91_x" coef="1"/>
+    </fixed>
+    <fixed name="d42y" damping="316.228" springlength="0">
+      <joint joint="v90_y" coef="-1"/>
+      <joint joint="v91_y" coef="1"/>
+    </fixed>
+    <fixed name="d42z" damping="316.228" springlength="0">
+      <joint joint="v90_z" coef="-1"/>
+      <joint joint="v91_z" coef="1"/>
+    </fixed>
+    <fixed name="d43x" damping="316.228" springlength="0">
+      <joint joint="v24_x" coef="-1"/>
+      <joint joint="v25_x" coef="1"/>
+    </fixed>
+    <fixed name="d43y" damping="316.228" springlength="0">
+      <joint joint="v24_y" coef="-1"/>
+      <joint joint="v25_y" coef="1"/>
+    </fixed>
+    <fixed name="d43z" damping="316.228" springlength="0">
+      <joint joint="v24_z" coef="-1"/>
+      <joint joint="v25_z" coef="1"/>
+    </fixed>
+    <fixed name="d44x" damping="316.228" springlength="0">
+      <joint joint="v60_x" coef="-1"/>
+      <joint joint="v61_x" coef="1"/>
+    </fixed>
+    <fixed name="d44y" damping="316.228" springlength="0">
+      <joint joint="v60_y" coef="-1"/>
+      <joint joint="v61_y" coef="1"/>
+    </fixed>
+    <fixed name="d44z" damping="316.228" springlength="0">
+      <joint joint="v60_z" coef="-1"/>
+      <joint joint="v61_z" coef="1"/>
+    </fixed>
+    <fixed name="d45x" damping="316.228" springlength="0">
+      <joint joint="v96_x" coef="-1"/>
+      <joint joint="v97_x" coef="1"/>
+    </fixed>
+    <fixed name="d45y" damping="316.228" springlength="0">
+      <joint joint="v96_y" coef="-1"/>
+      <joint joint="v97_y" coef="1"/>
+    </fixed>
+    <fixed name="d45z" damping="316.228" springlength="0">
+      <joint joint="v96_z" coef="-1"/>
+      <joint joint="v97_z" coef="1"/>
+    </fixed>
+    <fixed name="d46x" damping="316.228" springlength="0">
+      <joint joint="v30_x" coef="-1"/>
+      <joint joint="v31_x" coef="1"/>
+    </fixed>
+    <fixed name="d46y" damping="316.228" springlength="0">
+      <joint joint="v30_y" coef="-1"/>
+      <joint joint="v31_y" coef="1"/>
+    </fixed>
+    <fixed name="d46z" damping="316.228" springlength="0">
+      <joint joint="v30_z" coef="-1"/>
+      <joint joint="v31_z" coef="1"/>
+    </fixed>
+    <fixed name="d47x" damping="316.228" springlength="0">
+      <joint joint="v66_x" coef="-1"/>
+      <joint joint="v67_x" coef="1"/>
+    </fixed>
+    <fixed name="d47y" damping="316.228" springlength="0">
+      <joint joint="v66_y" coef="-1"/>
+      <joint joint="v67_y" coef="1"/>
+    </fixed>
+    <fixed name="d47z" damping="316.228" springlength="0">
+      <joint joint="v66_z" coef="-1"/>
+      <joint joint="v67_z" coef="1"/>
+    </fixed>
+    <fixed name="d48x" damping="316.228" springlength="0">
+      <joint joint="v102_x" coef="-1"/>
+      <joint joint="v103_x" coef="1"/>
+    </fixed>
+    <fixed name="d48y" damping="316.228" springlength="0">
+      <joint joint="v102_y" coef="-1"/>
+      <joint joint="v103_y" coef="1"/>
+    </fixed>
+    <fixed name="d48z" damping="316.228" springlength="0">
+      <joint joint="v102_z" coef="-1"/>
+      <joint joint="v103_z" coef="1"/>
+    </fixed>
+    <fixed name="d49x" damping="316.228" springlength="0">
+      <joint joint="v36_x" coef="-1"/>
+      <joint joint="v37_x" coef="1"/>
+    </fixed>
+    <fixed name="d49y" damping="316.228" springlength="0">
+      <joint joint="v36_y" coef="-1"/>
+      <joint joint="v37_y" coef="1"/>
+    </fixed>
+    <fixed name="d49z" damping="316.228" springlength="0">
+      <joint joint="v36_z" coef="-1"/>
+      <joint joint="v37_z" coef="1"/>
+    </fixed>
+    <fixed name="d50x" damping="316.228" springlength="0">
+      <joint joint="v72_x" coef="-1"/>
+      <joint joint="v73_x" coef="1"/>
+    </fixed>
+    <fixed name="d50y" damping="316.228" springlength="0">
+      <joint joint="v72_y" coef="-1"/>
+      <joint joint="v73_y" coef="1"/>
+    </fixed>
+    <fixed name="d50z" damping="316.228" springlength="0">
+      <joint joint="v72_z" coef="-1"/>
+      <joint joint="v73_z" coef="1"/>
+    </fixed>
+    <fixed name="d51x" damping="316.228" springlength="0">
+      <joint joint="v108_x" coef="-1"/>
+      <joint joint="v109_x" coef="1"/>
+    </fixed>
+    <fixed name="d51y" damping="316.228" springlength="0">
+      <joint joint="v108_y" coef="-1"/>
+      <joint joint="v109_y" coef="1"/>
+    </fixed>
+    <fixed name="d51z" damping="316.228" springlength="0">
+      <joint joint="v108_z" coef="-1"/>
+      <joint joint="v109_z" coef="1"/>
+    </fixed>
+    <fixed name="d52x" damping="316.228" springlength="0">
+      <joint joint="v42_x" coef="-1"/>
+      <joint joint="v43_x" coef="1"/>
+    </fixed>
+    <fixed name="d52y" damping="316.228" springlength="0">
+      <joint joint="v42_y" coef="-1"/>
+      <joint joint="v43_y" coef="1"/>
+    </fixed>
+    <fixed name="d52z" damping="316.228" springlength="0">
+      <joint joint="v42_z" coef="-1"/>
+      <joint joint="v43_z" coef="1"/>
+    </fixed>
+    <fixed name="d53x" damping="316.228" springlength="0">
+      <joint joint="v78_x" coef="-1"/>
+      <joint joint="v79_x" coef="1"/>
+    </fixed>
+    <fixed name="d53y" damping="316.228" springlength="0">
+      <joint joint="v78_y" coef="-1"/>
+      <joint joint="v79_y" coef="1"/>
+    </fixed>
+    <fixed name="d53z" damping="316.228" springlength="0">
+      <joint joint="v78_z" coef="-1"/>
+      <joint joint="v79_z" coef="1"/>
+    </fixed>
+    <fixed name="d54x" damping="316.228" springlength="0">
+      <joint joint="v114_x" coef="-1"/>
+      <joint joint="v115_x" coef="1"/>
+    </fixed>
+    <fixed name="d54y" damping="316.228" springlength="0">
+      <joint joint="v114_y" coef="-1"/>
+      <joint joint="v115_y" coef="1"/>
+    </fixed>
+    <fixed name="d54z" damping="316.228" springlength="0">
+      <joint joint="v114_z" coef="-1"/>
+      <joint joint="v115_z" coef="1"/>
+    </fixed>
+    <fixed name="d55x" damping="316.228" springlength="0">
+      <joint joint="v48_x" coef="-1"/>
+      <joint joint="v49_x" coef="1"/>
+    </fixed>
+    <fixed name="d55y" damping="316.228" springlength="0">
+      <joint joint="v48_y" coef="-1"/>
+      <joint joint="v49_y" coef="1"/>
+    </fixed>
+    <fixed name="d55z" damping="316.228" springlength="0">
+      <joint joint="v48_z" coef="-1"/>
+      <joint joint="v49_z" coef="1"/>
+    </fixed>
+    <fixed name="d56x" damping="316.228" springlength="0">
+      <joint joint="v84_x" coef="-1"/>
+      <joint joint="v85_x" coef="1"/>
+    </fixed>
+    <fixed name="d56y" damping="316.228" springlength="0">
+      <joint joint="v84_y" coef="-1"/>
+      <joint joint="v85_y" coef="1"/>
+    </fixed>
+    <fixed name="d56z" damping="316.228" springlength="0">
+      <joint joint="v84_z" coef="-1"/>
+      <joint joint="v85_z" coef="1"/>
+    </fixed>
+    <fixed name="d57x" damping="316.228" springlength="0">
+      <joint joint="v120_x" coef="-1"/>
+      <joint joint="v121_x" coef="1"/>
+    </fixed>
+    <fixed name="d57y" damping="316.228" springlength="0">
+      <joint joint="v120_y" coef="-1"/>
+      <joint joint="v121_y" coef="1"/>
+    </fixed>
+    <fixed name="d57z" damping="316.228" springlength="0">
+      <joint joint="v120_z" coef="-1"/>
+      <joint joint="v121_z" coef="1"/>
+    </fixed>
+    <fixed name="d58x" damping="316.228" springlength="0">
+      <joint joint="v19_x" coef="-1"/>
+      <joint joint="v20_x" coef="1"/>
+    </fixed>
+    <fixed name="d58y" damping="316.228" springlength="0">
+      <joint joint="v19_y" coef="-1"/>
+      <joint joint="v20_y" coef="1"/>
+    </fixed>
+    <fixed name="d58z" damping="316.228" springlength="0">
+      <joint joint="v19_z" coef="-1"/>
+      <joint joint="v20_z" coef="1"/>
+    </fixed>
+    <fixed name="d59x" damping="316.228" springlength="0">
+      <joint joint="v55_x" coef="-1"/>
+      <joint joint="v56_x" coef="1"/>
+    </fixed>
+    <fixed name="d59y" damping="316.228" springlength="0">
+      <joint joint="v55_y" coef="-1"/>
+      <joint joint="v56_y" coef="1"/>
+    </fixed>
+    <fixed name="d59z" damping="316.228" springlength="0">
+      <joint joint="v55_z" coef="-1"/>
+      <joint joint="v56_z" coef="1"/>
+    </fixed>
+    <fixed name="d60x" damping="316.228" springlength="0">
+      <joint joint="v91_x" coef="-1"/>
+      <joint joint="v92_x" coef="1"/>
+    </fixed>
+    <fixed name="d60y" damping="316.228" springlength="0">
+      <joint joint="v91_y" coef="-1"/>
+      <joint joint="v92_y" coef="1"/>
+    </fixed>
+    <fixed name="d60z" damping="316.228" springlength="0">
+      <joint joint="v91_z" coef="-1"/>
+      <joint joint="v92_z" coef="1"/>
+    </fixed>
+    <fixed name="d61x" damping="316.228" springlength="0">
+      <joint joint="v25_x" coef="-1"/>
+      <joint joint="v26_x" coef="1"/>
+    </fixed>
+    <fixed name="d61y" damping="316.228" springlength="0">
+      <joint joint="v25_y" coef="-1"/>
+      <joint joint="v26_y" coef="1"/>
+    </fixed>
+    <fixed name="d61z" damping="316.228" springlength="0">
+      <joint joint="v25_z" coef="-1"/>
+      <joint joint="v26_z" coef="1"/>
+    </fixed>
+    <fixed name="d62x" damping="316.228" springlength="0">
+      <joint joint="v61_x" coef="-1"/>
+      <joint joint="v62_x" coef="1"/>
+    </fixed>
+    <fixed name="d62y" damping="316.228" springlength="0">
+      <joint joint="v61_y" coef="-1"/>
+      <joint joint="v62_y" coef="1"/>
+    </fixed>
+    <fixed name="d62z" damping="316.228" springlength="0">
+      <joint joint="v61_z" coef="-1"/>
+      <joint joint="v62_z" coef="1"/>
+    </fixed>
+    <fixed name="d63x" damping="316.228" springlength="0">
+      <joint joint="v97_x" coef="-1"/>
+      <joint joint="v98_x" coef="1"/>
+    </fixed>
+    <fixed name="d63y" damping="316.228" springlength="0">
+      <joint joint="v97_y" coef="-1"/>
+      <joint joint="v98_y" coef="1"/>
+    </fixed>
+    <fixed name="d63z" damping="316.228" springlength="0">
+      <joint joint="v97_z" coef="-1"/>
+      <joint joint="v98_z" coef="1"/>
+    </fixed>
+    <fixed name="d64x" damping="316.228" springlength="0">
+      <joint joint="v31_x" coef="-1"/>
+      <joint joint="v32_x" coef="1"/>
+    </fixed>
+    <fixed name="d64y" damping="316.228" springlength="0">
+      <joint joint="v31_y" coef="-1"/>
+      <joint joint="v32_y" coef="1"/>
+    </fixed>
+    <fixed name="d64z" damping="316.228" springlength="0">
+      <joint joint="v31_z" coef="-1"/>
+      <joint joint="v32_z" coef="1"/>
+    </fixed>
+    <fixed name="d65x" damping="316.228" springlength="0">
+      <joint joint="v67_x" coef="-1"/>
+      <joint joint="v68_x" coef="1"/>
+    </fixed>
+    <fixed name="d65y" damping="316.228" springlength="0">
+      <joint joint="v67_y" coef="-1"/>
+      <joint joint="v68_y" coef="1"/>
+    </fixed>
+    <fixed name="d65z" damping="316.228" springlength="0">
+      <joint joint="v67_z" coef="-1"/>
+      <joint joint="v68_z" coef="1"/>
+    </fixed>
+    <fixed name="d66x" damping="316.228" springlength="0">
+      <joint joint="v103_x" coef="-1"/>
+      <joint joint="v104_x" coef="1"/>
+    </fixed>
+    <fixed name="d66y" damping="316.228" springlength="0">
+      <joint joint="v103_y" coef="-1"/>
+      <joint joint="v104_y" coef="1"/>
+    </fixed>
+    <fixed name="d66z" damping="316.228" springlength="0">
+      <joint joint="v103_z" coef="-1"/>
+      <joint joint="v104_z" coef="1"/>
+    </fixed>
+    <fixed name="d67x" damping="316.228" springlength="0">
+      <joint joint="v37_x" coef="-1"/>
+      <joint joint="v38_x" coef="1"/>
+    </fixed>
+    <fixed name="d67y" damping="316.228" springlength="0">
+      <joint joint="v37_y" coef="-1"/>
+      <joint joint="v38_y" coef="1"/>
+    </fixed>
+    <fixed name="d67z" damping="316.228" springlength="0">
+      <joint joint="v37_z" coef="-1"/>
+      <joint joint="v38_z" coef="1"/>
+    </fixed>
+    <fixed name="d68x" damping="316.228" springlength="0">
+      <joint joint="v73_x" coef="-1"/>
+      <joint joint="v74_x" coef="1"/>
+    </fixed>
+    <fixed name="d68y" damping="316.228" springlength="0">
+      <joint joint="v73_y" coef="-1"/>
+      <joint joint="v74_y" coef="1"/>
+    </fixed>
+    <fixed name="d68z" damping="316.228" springlength="0">
+      <joint joint="v73_z" coef="-1"/>
+      <joint joint="v74_z" coef="1"/>
+    </fixed>
+    <fixed name="d69x" damping="316.228" springlength="0">
+      <joint joint="v109_x" coef="-1"/>
+      <joint joint="v110_x" coef="1"/>
+    </fixed>
+    <fixed name="d69y" damping="316.228" springlength="0">
+      <joint joint="v109_y" coef="-1"/>
+      <joint joint="v110_y" coef="1"/>
+    </fixed>
+    <fixed name="d69z" damping="316.228" springlength="0">
+      <joint joint="v109_z" coef="-1"/>
+      <joint joint="v110_z" coef="1"/>
+    </fixed>
+    <fixed name="d70x" damping="316.228" springlength="0">
+      <joint joint="v43_x" coef="-1"/>
+      <joint joint="v44_x" coef="1"/>
+    </fixed>
+    <fixed name="d70y" damping="316.228" springlength="0">
+      <joint joint="v43_y" coef="-1"/>
+      <joint joint="v44_y" coef="1"/>
+    </fixed>
+    <fixed name="d70z" damping="316.228" springlength="0">
+      <joint joint="v43_z" coef="-1"/>
+      <joint joint="v44_z" coef="1"/>
+    </fixed>
+    <fixed name="d71x" damping="316.228" springlength="0">
+      <joint joint="v79_x" coef="-1"/>
+      <joint joint="v80_x" coef="1"/>
+    </fixed>
+    <fixed name="d71y" damping="316.228" springlength="0">
+      <joint joint="v79_y" coef="-1"/>
+      <joint joint="v80_y" coef="1"/>
+    </fixed>
+    <fixed name="d71z" damping="316.228" springlength="0">
+      <joint joint="v79_z" coef="-1"/>
+      <joint joint="v80_z" coef="1"/>
+    </fixed>
+    <fixed name="d72x" damping="316.228" springlength="0">
+      <joint joint="v115_x" coef="-1"/>
+      <joint joint="v116_x" coef="1"/>
+    </fixed>
+    <fixed name="d72y" damping="316.228" springlength="0">
+      <joint joint="v115_y" coef="-1"/>
+      <joint joint="v116_y" coef="1"/>
+    </fixed>
+    <fixed name="d72z" damping="316.228" springlength="0">
+      <joint joint="v115_z" coef="-1"/>
+      <joint joint="v116_z" coef="1"/>
+    </fixed>
+    <fixed name="d73x" damping="316.228" springlength="0">
+      <joint joint="v49_x" coef="-1"/>
+      <joint joint="v50_x" coef="1"/>
+    </fixed>
+    <fixed name="d73y" damping="316.228" springlength="0">
+      <joint joint="v49_y" coef="-1"/>
+      <joint joint="v50_y" coef="1"/>
+    </fixed>
+    <fixed name="d73z" damping="316.228" springlength="0">
+      <joint joint="v49_z" coef="-1"/>
+      <joint joint="v50_z" coef="1"/>
+    </fixed>
+    <fixed name="d74x" damping="316.228" springlength="0">
+      <joint joint="v85_x" coef="-1"/>
+      <joint joint="v86_x" coef="1"/>
+    </fixed>
+    <fixed name="d74y" damping="316.228" springlength="0">
+      <joint joint="v85_y" coef="-1"/>
+      <joint joint="v86_y" coef="1"/>
+    </fixed>
+    <fixed name="d74z" damping="316.228" springlength="0">
+      <joint joint="v85_z" coef="-1"/>
+      <joint joint="v86_z" coef="1"/>
+    </fixed>
+    <fixed name="d75x" damping="316.228" springlength="0">
+      <joint joint="v121_x" coef="-1"/>
+      <joint joint="v122_x" coef="1"/>
+    </fixed>
+    <fixed name="d75y" damping="316.228" springlength="0">
+      <joint joint="v121_y" coef="-1"/>
+      <joint joint="v122_y" coef="1"/>
+    </fixed>
+    <fixed name="d75z" damping="316.228" springlength="0">
+      <joint joint="v121_z" coef="-1"/>
+      <joint joint="v122_z" coef="1"/>
+    </fixed>
+    <fixed name="d76x" damping="316.228" springlength="0">
+      <joint joint="v0_x" coef="-1"/>
+      <joint joint="v1_x" coef="1"/>
+    </fixed>
+    <fixed name="d76y" damping="316.228" springlength="0">
+      <joint joint="v0_y" coef="-1"/>
+      <joint joint="v1_y" coef="1"/>
+    </fixed>
+    <fixed name="d76z" damping="316.228" springlength="0">
+      <joint joint="v0_z" coef="-1"/>
+      <joint joint="v1_z" coef="1"/>
+    </fixed>
+    <fixed name="d77x" damping="316.228" springlength="0">
+      <joint joint="v8_x" coef="-1"/>
+      <joint joint="v9_x" coef="1"/>
+    </fixed>
+    <fixed name="d77y" damping="316.228" springlength="0">
+      <joint joint="v8_y" coef="-1"/>
+      <joint joint="v9_y" coef="1"/>
+    </fixed>
+    <fixed name="d77z" damping="316.228" springlength="0">
+      <joint joint="v8_z" coef="-1"/>
+      <joint joint="v9_z" coef="1"/>
+    </fixed>
+    <fixed name="d78x" damping="316.228" springlength="0">
+      <joint joint="v20_x" coef="-1"/>
+      <joint joint="v21_x" coef="1"/>
+    </fixed>
+    <fixed name="d78y" damping="316.228" springlength="0">
+      <joint joint="v20_y" coef="-1"/>
+      <joint joint="v21_y" coef="1"/>
+    </fixed>
+    <fixed name="d78z" damping="316.228" springlength="0">
+      <joint joint="v20_z" coef="-1"/>
+      <joint joint="v21_z" coef="1"/>
+    </fixed>
+    <fixed name="d79x" damping="316.228" springlength="0">
+      <joint joint="v56_x" coef="-1"/>
+      <joint joint="v57_x" coef="1"/>
+    </fixed>
+    <fixed name="d79y" damping="316.228" springlength="0">
+      <joint joint="v56_y" coef="-1"/>
+      <joint joint="v57_y" coef="1"/>
+    </fixed>
+    <fixed name="d79z" damping="316.228" springlength="0">
+      <joint joint="v56_z" coef="-1"/>
+      <joint joint="v57_z" coef="1"/>
+    </fixed>
+    <fixed name="d80x" damping="316.228" springlength="0">
+      <joint joint="v92_x" coef="-1"/>
+      <joint joint="v93_x" coef="1"/>
+    </fixed>
+    <fixed name="d80y" damping="316.228" springlength="0">
+      <joint joint="v92_y" coef="-1"/>
+      <joint joint="v93_y" coef="1"/>
+    </fixed>
+    <fixed name="d80z" damping="316.228" springlength="0">
+      <joint joint="v92_z" coef="-1"/>
+      <joint joint="v93_z" coef="1"/>
+    </fixed>
+    <fixed name="d81x" damping="316.228" springlength="0">
+      <joint joint="v2_x" coef="-1"/>
+      <joint joint="v3_x" coef="1"/>
+    </fixed>
+    <fixed name="d81y" damping="316.228" springlength="0">
+      <joint joint="v2_y" coef="-1"/>
+      <joint joint="v3_y" coef="1"/>
+    </fixed>
+    <fixed name="d81z" damping="316.228" springlength="0">
+      <joint joint="v2_z" coef="-1"/>
+      <joint joint="v3_z" coef="1"/>
+    </fixed>
+    <fixed name="d82x" damping="316.228" springlength="0">
+      <joint joint="v10_x" coef="-1"/>
+      <joint joint="v11_x" coef="1"/>
+    </fixed>
+    <fixed name="d82y" damping="316.228" springlength="0">
+      <joint joint="v10_y" coef="-1"/>
+      <joint joint="v11_y" coef="1"/>
+    </fixed>
+    <fixed name="d82z" damping="316.228" springlength="0">
+      <joint joint="v10_z" coef="-1"/>
+      <joint joint="v11_z" coef="1"/>
+    </fixed>
+    <fixed name="d83x" damping="316.228" springlength="0">
+      <joint joint="v26_x" coef="-1"/>
+      <joint joint="v27_x" coef="1"/>
+    </fixed>
+    <fixed name="d83y" damping="316.228" springlength="0">
+      <joint joint="v26_y" coef="-1"/>
+      <joint joint="v27_y" coef="1"/>
+    </fixed>
+    <fixed name="d83z" damping="316.228" springlength="0">
+      <joint joint="v26_z" coef="-1"/>
+      <joint joint="v27_z" coef="1"/>
+    </fixed>
+    <fixed name="d84x" damping="316.228" springlength="0">
+      <joint joint="v62_x" coef="-1"/>
+      <joint joint="v63_x" coef="1"/>
+    </fixed>
+    <fixed name="d84y" damping="316.228" springlength="0">
+      <joint joint="v62_y" coef="-1"/>
+      <joint joint="v63_y" coef="1"/>
+    </fixed>
+    <fixed name="d84z" damping="316.228" springlength="0">
+      <joint joint="v62_z" coef="-1"/>
+      <joint joint="v63_z" coef="1"/>
+    </fixed>
+    <fixed name="d85x" damping="316.228" springlength="0">
+      <joint joint="v98_x" coef="-1"/>
+      <joint joint="v99_x" coef="1"/>
+    </fixed>
+    <fixed name="d85y" damping="316.228" springlength="0">
+      <joint joint="v98_y" coef="-1"/>
+      <joint joint="v99_y" coef="1"/>
+    </fixed>
+    <fixed name="d85z" damping="316.228" springlength="0">
+      <joint joint="v98_z" coef="-1"/>
+      <joint joint="v99_z" coef="1"/>
+    </fixed>
+    <fixed name="d86x" damping="316.228" springlength="0">
+      <joint joint="v32_x" coef="-1"/>
+      <joint joint="v33_x" coef="1"/>
+    </fixed>
+    <fixed name="d86y" damping="316.228" springlength="0">
+      <joint joint="v32_y" coef="-1"/>
+      <joint joint="v33_y" coef="1"/>
+    </fixed>
+    <fixed name="d86z" damping="316.228" springlength="0">
+      <joint joint="v32_z" coef="-1"/>
+      <joint joint="v33_z" coef="1"/>
+    </fixed>
+    <fixed name="d87x" damping="316.228" springlength="0">
+      <joint joint="v68_x" coef="-1"/>
+      <joint joint="v69_x" coef="1"/>
+    </fixed>
+    <fixed name="d87y" damping="316.228" springlength="0">
+      <joint joint="v68_y" coef="-1"/>
+      <joint joint="v69_y" coef="1"/>
+    </fixed>
+    <fixed name="d87z" damping="316.228" springlength="0">
+      <joint joint="v68_z" coef="-1"/>
+      <joint joint="v69_z" coef="1"/>
+    </fixed>
+    <fixed name="d88x" damping="316.228" springlength="0">
+      <joint joint="v104_x" coef="-1"/>
+      <joint joint="v105_x" coef="1"/>
+    </fixed>
+    <fixed name="d88y" damping="316.228" springlength="0">
+      <joint joint="v104_y" coef="-1"/>
+      <joint joint="v105_y" coef="1"/>
+    </fixed>
+    <fixed name="d88z" damping="316.228" springlength="0">
+      <joint joint="v104_z" coef="-1"/>
+      <joint joint="v105_z" coef="1"/>
+    </fixed>
+    <fixed name="d89x" damping="316.228" springlength="0">
+      <joint joint="v38_x" coef="-1"/>
+      <joint joint="v39_x" coef="1"/>
+    </fixed>
+    <fixed name="d89y" damping="316.228" springlength="0">
+      <joint joint="v38_y" coef="-1"/>
+      <joint joint="v39_y" coef="1"/>
+    </fixed>
+    <fixed name="d89z" damping="316.228" springlength="0">
+      <joint joint="v38_z" coef="-1"/>
+      <joint joint="v39_z" coef="1"/>
+    </fixed>
+    <fixed name="d90x" damping="316.228" springlength="0">
+      <joint joint="v74_x" coef="-1"/>
+      <joint joint="v75_x" coef="1"/>
+    </fixed>
+    <fixed name="d90y" damping="316.228" springlength="0">
+      <joint joint="v74_y" coef="-1"/>
+      <joint joint="v75_y" coef="1"/>
+    </fixed>
+    <fixed name="d90z" damping="316.228" springlength="0">
+      <joint joint="v74_z" coef="-1"/>
+      <joint joint="v75_z" coef="1"/>
+    </fixed>
+    <fixed name="d91x" damping="316.228" springlength="0">
+      <joint joint="v110_x" coef="-1"/>
+      <joint joint="v111_x" coef="1"/>
+    </fixed>
+    <fixed name="d91y" damping="316.228" springlength="0">
+      <joint joint="v110_y" coef="-1"/>
+      <joint joint="v111_y" coef="1"/>
+    </fixed>
+    <fixed name="d91z" damping="316.228" springlength="0">
+      <joint joint="v110_z" coef="-1"/>
+      <joint joint="v111_z" coef="1"/>
+    </fixed>
+    <fixed name="d92x" damping="316.228" springlength="0">
+      <joint joint="v44_x" coef="-1"/>
+      <joint joint="v45_x" coef="1"/>
+    </fixed>
+    <fixed name="d92y" damping="316.228" springlength="0">
+      <joint joint="v44_y" coef="-1"/>
+      <joint joint="v45_y" coef="1"/>
+    </fixed>
+    <fixed name="d92z" damping="316.228" springlength="0">
+      <joint joint="v44_z" coef="-1"/>
+      <joint joint="v45_z" coef="1"/>
+    </fixed>
+    <fixed name="d93x" damping="316.228" springlength="0">
+      <joint joint="v80_x" coef="-1"/>
+      <joint joint="v81_x" coef="1"/>
+    </fixed>
+    <fixed name="d93y" damping="316.228" springlength="0">
+      <joint joint="v80_y" coef="-1"/>
+      <joint joint="v81_y" coef="1"/>
+    </fixed>
+    <fixed name="d93z" damping="316.228" springlength="0">
+      <joint joint="v80_z" coef="-1"/>
+      <joint joint="v81_z" coef="1"/>
+    </fixed>
+    <fixed name="d94x" damping="316.228" springlength="0">
+      <joint joint="v116_x" coef="-1"/>
+      <joint joint="v117_x" coef="1"/>
+    </fixed>
+    <fixed name="d94y" damping="316.228" springlength="0">
+      <joint joint="v116_y" coef="-1"/>
+      <joint joint="v117_y" coef="1"/>
+    </fixed>
+    <fixed name="d94z" damping="316.228" springlength="0">
+      <joint joint="v116_z" coef="-1"/>
+      <joint joint="v117_z" coef="1"/>
+    </fixed>
+    <fixed name="d95x" damping="316.228" springlength="0">
+      <joint joint="v50_x" coef="-1"/>
+      <joint joint="v51_x" coef="1"/>
+    </fixed>
+    <fixed name="d95y" damping="316.228" springlength="0">
+      <joint joint="v50_y" coef="-1"/>
+      <joint joint="v51_y" coef="1"/>
+    </fixed>
+    <fixed name="d95z" damping="316.228" springlength="0">
+      <joint joint="v50_z" coef="-1"/>
+      <joint joint="v51_z" coef="1"/>
+    </fixed>
+    <fixed name="d96x" damping="316.228" springlength="0">
+      <joint joint="v86_x" coef="-1"/>
+      <joint joint="v87_x" coef="1"/>
+    </fixed>
+    <fixed name="d96y" damping="316.228" springlength="0">
+      <joint joint="v86_y" coef="-1"/>
+      <joint joint="v87_y" coef="1"/>
+    </fixed>
+    <fixed name="d96z" damping="316.228" springlength="0">
+      <joint joint="v86_z" coef="-1"/>
+      <joint joint="v87_z" coef="1"/>
+    </fixed>
+    <fixed name="d97x" damping="316.228" springlength="0">
+      <joint joint="v122_x" coef="-1"/>
+      <joint joint="v123_x" coef="1"/>
+    </fixed>
+    <fixed name="d97y" damping="316.228" springlength="0">
+      <joint joint="v122_y" coef="-1"/>
+      <joint joint="v123_y" coef="1"/>
+    </fixed>
+    <fixed name="d97z" damping="316.228" springlength="0">
+      <joint joint="v122_z" coef="-1"/>
+      <joint joint="v123_z" coef="1"/>
+    </fixed>
+    <fixed name="d98x" damping="316.228" springlength="0">
+      <joint joint="v16_x" coef="-1"/>
+      <joint joint="v22_x" coef="1"/>
+    </fixed>
+    <fixed name="d98y" damping="316.228" springlength="0">
+      <joint joint="v16_y" coef="-1"/>
+      <joint joint="v22_y" coef="1"/>
+    </fixed>
+    <fixed name="d98z" damping="316.228" springlength="0">
+      <joint joint="v16_z" coef="-1"/>
+      <joint joint="v22_z" coef="1"/>
+    </fixed>
+    <fixed name="d99x" damping="316.228" springlength="0">
+      <joint joint="v52_x" coef="-1"/>
+      <joint joint="v58_x" coef="1"/>
+    </fixed>
+    <fixed name="d99y" damping="316.228" springlength="0">
+      <joint joint="v52_y" coef="-1"/>
+      <joint joint="v58_y" coef="1"/>
+    </fixed>
+    <fixed name="d99z" damping="316.228" springlength="0">
+      <joint joint="v52_z" coef="-1"/>
+      <joint joint="v58_z" coef="1"/>
+    </fixed>
+    <fixed name="d100x" damping="316.228" springlength="0">
+      <joint joint="v88_x" coef="-1"/>
+      <joint joint="v94_x" coef="1"/>
+    </fixed>
+    <fixed name="d100y" damping="316.228" springlength="0">
+      <joint joint="v88_y" coef="-1"/>
+      <joint joint="v94_y" coef="1"/>
+    </fixed>
+    <fixed name="d100z" damping="316.228" springlength="0">
+      <joint joint="v88_z" coef="-1"/>
+      <joint joint="v94_z" coef="1"/>
+    </fixed>
+    <fixed name="d101x" damping="316.228" springlength="0">
+      <joint joint="v22_x" coef="-1"/>
+      <joint joint="v28_x" coef="1"/>
+    </fixed>
+    <fixed name="d101y" damping="316.228" springlength="0">
+      <joint joint="v22_y" coef="-1"/>
+      <joint joint="v28_y" coef="1"/>
+    </fixed>
+    <fixed name="d101z" damping="316.228" springlength="0">
+      <joint joint="v22_z" coef="-1"/>
+      <joint joint="v28_z" coef="1"/>
+    </fixed>
+    <fixed name="d102x" damping="316.228" springlength="0">
+      <joint joint="v58_x" coef="-1"/>
+      <joint joint="v64_x" coef="1"/>
+    </fixed>
+    <fixed name="d102y" damping="316.228" springlength="0">
+      <joint joint="v58_y" coef="-1"/>
+      <joint joint="v64_y" coef="1"/>
+    </fixed>
+    <fixed name="d102z" damping="316.228" springlength="0">
+      <joint joint="v58_z" coef="-1"/>
+      <joint joint="v64_z" coef="1"/>
+    </fixed>
+    <fixed name="d103x" damping="316.228" springlength="0">
+      <joint joint="v94_x" coef="-1"/>
+      <joint joint="v100_x" coef="1"/>
+    </fixed>
+    <fixed name="d103y" damping="316.228" springlength="0">
+      <joint joint="v94_y" coef="-1"/>
+      <joint joint="v100_y" coef="1"/>
+    </fixed>
+    <fixed name="d103z" damping="316.228" springlength="0">
+      <joint joint="v94_z" coef="-1"/>
+      <joint joint="v100_z" coef="1"/>
+    </fixed>
+    <fixed name="d104x" damping="316.228" springlength="0">
+      <joint joint="v28_x" coef="-1"/>
+      <joint joint="v34_x" coef="1"/>
+    </fixed>
+    <fixed name="d104y" damping="316.228" springlength="0">
+      <joint joint="v28_y" coef="-1"/>
+      <joint joint="v34_y" coef="1"/>
+    </fixed>
+    <fixed name="d104z" damping="316.228" springlength="0">
+      <joint joint="v28_z" coef="-1"/>
+      <joint joint="v34_z" coef="1"/>
+    </fixed>
+    <fixed name="d105x" damping="316.228" springlength="0">
+      <joint joint="v64_x" coef="-1"/>
+      <joint joint="v70_x" coef="1"/>
+    </fixed>
+    <fixed name="d105y" damping="316.228" springlength="0">
+      <joint joint="v64_y" coef="-1"/>
+      <joint joint="v70_y" coef="1"/>
+    </fixed>
+    <fixed name="d105z" damping="316.228" springlength="0">
+      <joint joint="v64_z" coef="-1"/>
+      <joint joint="v70_z" coef="1"/>
+    </fixed>
+    <fixed name="d106x" damping="316.228" springlength="0">
+      <joint joint="v100_x" coef="-1"/>
+      <joint joint="v106_x" coef="1"/>
+    </fixed>
+    <fixed name="d106y" damping="316.228" springlength="0">
+      <joint joint="v100_y" coef="-1"/>
+      <joint joint="v106_y" coef="1"/>
+    </fixed>
+    <fixed name="d106z" damping="316.228" springlength="0">
+      <joint joint="v100_z" coef="-1"/>
+      <joint joint="v106_z" coef="1"/>
+    </fixed>
+    <fixed name="d107x" damping="316.228" springlength="0">
+      <joint joint="v34_x" coef="-1"/>
+      <joint joint="v40_x" coef="1"/>
+    </fixed>
+    <fixed name="d107y" damping="316.228" springlength="0">
+      <joint joint="v34_y" coef="-1"/>
+      <joint joint="v40_y" coef="1"/>
+    </fixed>
+    <fixed name="d107z" damping="316.228" springlength="0">
+      <joint joint="v34_z" coef="-1"/>
+      <joint joint="v40_z" coef="1"/>
+    </fixed>
+    <fixed name="d108x" damping="316.228" springlength="0">
+      <joint joint="v70_x" coef="-1"/>
+      <joint joint="v76_x" coef="1"/>
+    </fixed>
+    <fixed name="d108y" damping="316.228" springlength="0">
+      <joint joint="v70_y" coef="-1"/>
+      <joint joint="v76_y" coef="1"/>
+    </fixed>
+    <fixed name="d108z" damping="316.228" springlength="0">
+      <joint joint="v70_z" coef="-1"/>
+      <joint joint="v76_z" coef="1"/>
+    </fixed>
+    <fixed name="d109x" damping="316.228" springlength="0">
+      <joint joint="v106_x" coef="-1"/>
+      <joint joint="v112_x" coef="1"/>
+    </fixed>
+    <fixed name="d109y" damping="316.228" springlength="0">
+      <joint joint="v106_y" coef="-1"/>
+      <joint joint="v112_y" coef="1"/>
+    </fixed>
+    <fixed name="d109z" damping="316.228" springlength="0">
+      <joint joint="v106_z" coef="-1"/>
+      <joint joint="v112_z" coef="1"/>
+    </fixed>
+    <fixed name="d110x" damping="316.228" springlength="0">
+      <joint joint="v4_x" coef="-1"/>
+      <joint joint="v6_x" coef="1"/>
+    </fixed>
+    <fixed name="d110y" damping="316.228" springlength="0">
+      <joint joint="v4_y" coef="-1"/>
+      <joint joint="v6_y" coef="1"/>
+    </fixed>
+    <fixed name="d110z" damping="316.228" springlength="0">
+      <joint joint="v4_z" coef="-1"/>
+      <joint joint="v6_z" coef="1"/>
+    </fixed>
+    <fixed name="d111x" damping="316.228" springlength="0">
+      <joint joint="v12_x" coef="-1"/>
+      <joint joint="v14_x" coef="1"/>
+    </fixed>
+    <fixed name="d111y" damping="316.228" springlength="0">
+      <joint joint="v12_y" coef="-1"/>
+      <joint joint="v14_y" coef="1"/>
+    </fixed>
+    <fixed name="d111z" damping="316.228" springlength="0">
+      <joint joint="v12_z" coef="-1"/>
+      <joint joint="v14_z" coef="1"/>
+    </fixed>
+    <fixed name="d112x" damping="316.228" springlength="0">
+      <joint joint="v40_x" coef="-1"/>
+      <joint joint="v46_x" coef="1"/>
+    </fixed>
+    <fixed name="d112y" damping="316.228" springlength="0">
+      <joint joint="v40_y" coef="-1"/>
+      <joint joint="v46_y" coef="1"/>
+    </fixed>
+    <fixed name="d112z" damping="316.228" springlength="0">
+      <joint joint="v40_z" coef="-1"/>
+      <joint joint="v46_z" coef="1"/>
+    </fixed>
+    <fixed name="d113x" damping="316.228" springlength="0">
+      <joint joint="v76_x" coef="-1"/>
+      <joint joint="v82_x" coef="1"/>
+    </fixed>
+    <fixed name="d113y" damping="316.228" springlength="0">
+      <joint joint="v76_y" coef="-1"/>
+      <joint joint="v82_y" coef="1"/>
+    </fixed>
+    <fixed name="d113z" damping="316.228" springlength="0">
+      <joint joint="v76_z" coef="-1"/>
+      <joint joint="v82_z" coef="1"/>
+    </fixed>
+    <fixed name="d114x" damping="316.228" springlength="0">
+      <joint joint="v112_x" coef="-1"/>
+      <joint joint="v118_x" coef="1"/>
+    </fixed>
+    <fixed name="d114y" damping="316.228" springlength="0">
+      <joint joint="v112_y" coef="-1"/>
+      <joint joint="v118_y" coef="1"/>
+    </fixed>
+    <fixed name="d114z" damping="316.228" springlength="0">
+      <joint joint="v112_z" coef="-1"/>
+      <joint joint="v118_z" coef="1"/>
+    </fixed>
+    <fixed name="d115x" damping="316.228" springlength="0">
+      <joint joint="v17_x" coef="-1"/>
+      <joint joint="v23_x" coef="1"/>
+    </fixed>
+    <fixed name="d115y" damping="316.228" springlength="0">
+      <joint joint="v17_y" coef="-1"/>
+      <joint joint="v23_y" coef="1"/>
+    </fixed>
+    <fixed name="d115z" damping="316.228" springlength="0">
+      <joint joint="v17_z" coef="-1"/>
+      <joint joint="v23_z" coef="1"/>
+    </fixed>
+    <fixed name="d116x" damping="316.228" springlength="0">
+      <joint joint="v53_x" coef="-1"/>
+      <joint joint="v59_x" coef="1"/>
+    </fixed>
+    <fixed name="d116y" damping="316.228" springlength="0">
+      <joint joint="v53_y" coef="-1"/>
+      <joint joint="v59_y" coef="1"/>
+    </fixed>
+    <fixed name="d116z" damping="316.228" springlength="0">
+      <joint joint="v53_z" coef="-1"/>
+      <joint joint="v59_z" coef="1"/>
+    </fixed>
+    <fixed name="d117x" damping="316.228" springlength="0">
+      <joint joint="v89_x" coef="-1"/>
+      <joint joint="v95_x" coef="1"/>
+    </fixed>
+    <fixed name="d117y" damping="316.228" springlength="0">
+      <joint joint="v89_y" coef="-1"/>
+      <joint joint="v95_y" coef="1"/>
+    </fixed>
+    <fixed name="d117z" damping="316.228" springlength="0">
+      <joint joint="v89_z" coef="-1"/>
+      <joint joint="v95_z" coef="1"/>
+    </fixed>
+    <fixed name="d118x" damping="316.228" springlength="0">
+      <joint joint="v23_x" coef="-1"/>
+      <joint joint="v29_x" coef="1"/>
+    </fixed>
+    <fixed name="d118y" damping="316.228" springlength="0">
+      <joint joint="v23_y" coef="-1"/>
+      <joint joint="v29_y" coef="1"/>
+    </fixed>
+    <fixed name="d118z" damping="316.228" springlength="0">
+      <joint joint="v23_z" coef="-1"/>
+      <joint joint="v29_z" coef="1"/>
+    </fixed>
+    <fixed name="d119x" damping="316.228" springlength="0">
+      <joint joint="v59_x" coef="-1"/>
+      <joint joint="v65_x" coef="1"/>
+    </fixed>
+    <fixed name="d119y" damping="316.228" springlength="0">
+      <joint joint="v59_y" coef="-1"/>
+      <joint joint="v65_y" coef="1"/>
+    </fixed>
+    <fixed name="d119z" damping="316.228" springlength="0">
+      <joint joint="v59_z" coef="-1"/>
+      <joint joint="v65_z" coef="1"/>
+    </fixed>
+    <fixed name="d120x" damping="316.228" springlength="0">
+      <joint joint="v95_x" coef="-1"/>
+      <joint joint="v101_x" coef="1"/>
+    </fixed>
+    <fixed name="d120y" damping="316.228" springlength="0">
+      <joint joint="v95_y" coef="-1"/>
+      <joint joint="v101_y" coef="1"/>
+    </fixed>
+    <fixed name="d120z" damping="316.228" springlength="0">
+      <joint joint="v95_z" coef="-1"/>
+      <joint joint="v101_z" coef="1"/>
+    </fixed>
+    <fixed name="d121x" damping="316.228" springlength="0">
+      <joint joint="v29_x" coef="-1"/>
+      <joint joint="v35_x" coef="1"/>
+    </fixed>
+    <fixed name="d121y" damping="316.228" springlength="0">
+      <joint joint="v29_y" coef="-1"/>
+      <joint joint="v35_y" coef="1"/>
+    </fixed>
+    <fixed name="d121z" damping="316.228" springlength="0">
+      <joint joint="v29_z" coef="-1"/>
+      <joint joint="v35_z" coef="1"/>
+    </fixed>
+    <fixed name="d122x" damping="316.228" springlength="0">
+      <joint joint="v65_x" coef="-1"/>
+      <joint joint="v71_x" coef="1"/>
+    </fixed>
+    <fixed name="d122y" damping="316.228" springlength="0">
+      <joint joint="v65_y" coef="-1"/>
+      <joint joint="v71_y" coef="1"/>
+    </fixed>
+    <fixed name="d122z" damping="316.228" springlength="0">
+      <joint joint="v65_z" coef="-1"/>
+      <joint joint="v71_z" coef="1"/>
+    </fixed>
+    <fixed name="d123x" damping="316.228" springlength="0">
+      <joint joint="v101_x" coef="-1"/>
+      <joint joint="v107_x" coef="1"/>
+    </fixed>
+    <fixed name="d123y" damping="316.228" springlength="0">
+      <joint joint="v101_y" coef="-1"/>
+      <joint joint="v107_y" coef="1"/>
+    </fixed>
+    <fixed name="d123z" damping="316.228" springlength="0">
+      <joint joint="v101_z" coef="-1"/>
+      <joint joint="v107_z" coef="1"/>
+    </fixed>
+    <fixed name="d124x" damping="316.228" springlength="0">
+      <joint joint="v35_x" coef="-1"/>
+      <joint joint="v41_x" coef="1"/>
+    </fixed>
+    <fixed name="d124y" damping="316.228" springlength="0">
+      <joint joint="v35_y" coef="-1"/>
+      <joint joint="v41_y" coef="1"/>
+    </fixed>
+    <fixed name="d124z" damping="316.228" springlength="0">
+      <joint joint="v35_z" coef="-1"/>
+      <joint joint="v41_z" coef="1"/>
+    </fixed>
+    <fixed name="d125x" damping="316.228" springlength="0">
+      <joint joint="v71_x" coef="-1"/>
+      <joint joint="v77_x" coef="1"/>
+    </fixed>
+    <fixed name="d125y" damping="316.228" springlength="0">
+      <joint joint="v71_y" coef="-1"/>
+      <joint joint="v77_y" coef="1"/>
+    </fixed>
+    <fixed name="d125z" damping="316.228" springlength="0">
+      <joint joint="v71_z" coef="-1"/>
+      <joint joint="v77_z" coef="1"/>
+    </fixed>
+    <fixed name="d126x" damping="316.228" springlength="0">
+      <joint joint="v107_x" coef="-1"/>
+      <joint joint="v113_x" coef="1"/>
+    </fixed>
+    <fixed name="d126y" damping="316.228" springlength="0">
+      <joint joint="v107_y" coef="-1"/>
+      <joint joint="v113_y" coef="1"/>
+    </fixed>
+    <fixed name="d126z" damping="316.228" springlength="0">
+      <joint joint="v107_z" coef="-1"/>
+      <joint joint="v113_z" coef="1"/>
+    </fixed>
+    <fixed name="d127x" damping="316.228" springlength="0">
+      <joint joint="v5_x" coef="-1"/>
+      <joint joint="v7_x" coef="1"/>
+    </fixed>
+    <fixed name="d127y" damping="316.228" springlength="0">
+      <joint joint="v5_y" coef="-1"/>
+      <joint joint="v7_y" coef="1"/>
+    </fixed>
+    <fixed name="d127z" damping="316.228" springlength="0">
+      <joint joint="v5_z" coef="-1"/>
+      <joint joint="v7_z" coef="1"/>
+    </fixed>
+    <fixed name="d128x" damping="316.228" springlength="0">
+      <joint joint="v13_x" coef="-1"/>
+      <joint joint="v15_x" coef="1"/>
+    </fixed>
+    <fixed name="d128y" damping="316.228" springlength="0">
+      <joint joint="v13_y" coef="-1"/>
+      <joint joint="v15_y" coef="1"/>
+    </fixed>
+    <fixed name="d128z" damping="316.228" springlength="0">
+      <joint joint="v13_z" coef="-1"/>
+      <joint joint="v15_z" coef="1"/>
+    </fixed>
+    <fixed name="d129x" damping="316.228" springlength="0">
+      <joint joint="v41_x" coef="-1"/>
+      <joint joint="v47_x" coef="1"/>
+    </fixed>
+    <fixed name="d129y" damping="316.228" springlength="0">
+      <joint joint="v41_y" coef="-1"/>
+      <joint joint="v47_y" coef="1"/>
+    </fixed>
+    <fixed name="d129z" damping="316.228" springlength="0">
+      <joint joint="v41_z" coef="-1"/>
+      <joint joint="v47_z" coef="1"/>
+    </fixed>
+    <fixed name="d130x" damping="316.228" springlength="0">
+      <joint joint="v77_x" coef="-1"/>
+      <joint joint="v83_x" coef="1"/>
+    </fixed>
+    <fixed name="d130y" damping="316.228" springlength="0">
+      <joint joint="v77_y" coef="-1"/>
+      <joint joint="v83_y" coef="1"/>
+    </fixed>
+    <fixed name="d130z" damping="316.228" springlength="0">
+      <joint joint="v77_z" coef="-1"/>
+      <joint joint="v83_z" coef="1"/>
+    </fixed>
+    <fixed name="d131x" damping="316.228" springlength="0">
+      <joint joint="v113_x" coef="-1"/>
+      <joint joint="v119_x" coef="1"/>
+    </fixed>
+    <fixed name="d131y" damping="316.228" springlength="0">
+      <joint joint="v113_y" coef="-1"/>
+      <joint joint="v119_y" coef="1"/>
+    </fixed>
+    <fixed name="d131z" damping="316.228" springlength="0">
+      <joint joint="v113_z" coef="-1"/>
+      <joint joint="v119_z" coef="1"/>
+    </fixed>
+    <fixed name="d132x" damping="316.228" springlength="0">
+      <joint joint="v18_x" coef="-1"/>
+      <joint joint="v24_x" coef="1"/>
+    </fixed>
+    <fixed name="d132y" damping="316.228" springlength="0">
+      <joint joint="v18_y" coef="-1"/>
+      <joint joint="v24_y" coef="1"/>
+    </fixed>
+    <fixed name="d132z" damping="316.228" springlength="0">
+      <joint joint="v18_z" coef="-1"/>
+      <joint joint="v24_z" coef="1"/>
+    </fixed>
+    <fixed name="d133x" damping="316.228" springlength="0">
+      <joint joint="v54_x" coef="-1"/>
+      <joint joint="v60_x" coef="1"/>
+    </fixed>
+    <fixed name="d133y" damping="316.228" springlength="0">
+      <joint joint="v54_y" coef="-1"/>
+      <joint joint="v60_y" coef="1"/>
+    </fixed>
+    <fixed name="d133z" damping="316.228" springlength="0">
+      <joint joint="v54_z" coef="-1"/>
+      <joint joint="v60_z" coef="1"/>
+    </fixed>
+    <fixed name="d134x" damping="316.228" springlength="0">
+      <joint joint="v90_x" coef="-1"/>
+      <joint joint="v96_x" coef="1"/>
+    </fixed>
+    <fixed name="d134y" damping="316.228" springlength="0">
+      <joint joint="v90_y" coef="-1"/>
+      <joint joint="v96_y" coef="1"/>
+    </fixed>
+    <fixed name="d134z" damping="316.228" springlength="0">
+      <joint joint="v90_z" coef="-1"/>
+      <joint joint="v96_z" coef="1"/>
+    </fixed>
+    <fixed name="d135x" damping="316.228" springlength="0">
+      <joint joint="v24_x" coef="-1"/>
+      <joint joint="v30_x" coef="1"/>
+    </fixed>
+    <fixed name="d135y" damping="316.228" springlength="0">
+      <joint joint="v24_y" coef="-1"/>
+      <joint joint="v30_y" coef="1"/>
+    </fixed>
+    <fixed name="d135z" damping="316.228" springlength="0">
+      <joint joint="v24_z" coef="-1"/>
+      <joint joint="v30_z" coef="1"/>
+    </fixed>
+    <fixed name="d136x" damping="316.228" springlength="0">
+      <joint joint="v60_x" coef="-1"/>
+      <joint joint="v66_x" coef="1"/>
+    </fixed>
+    <fixed name="d136y" damping="316.228" springlength="0">
+      <joint joint="v60_y" coef="-1"/>
+      <joint joint="v66_y" coef="1"/>
+    </fixed>
+    <fixed name="d136z" damping="316.228" springlength="0">
+      <joint joint="v60_z" coef="-1"/>
+      <joint joint="v66_z" coef="1"/>
+    </fixed>
+    <fixed name="d137x" damping="316.228" springlength="0">
+      <joint joint="v96_x" coef="-1"/>
+      <joint joint="v102_x" coef="1"/>
+    </fixed>
+    <fixed name="d137y" damping="316.228" springlength="0">
+      <joint joint="v96_y" coef="-1"/>
+      <joint joint="v102_y" coef="1"/>
+    </fixed>
+    <fixed name="d137z" damping="316.228" springlength="0">
+      <joint joint="v96_z" coef="-1"/>
+      <joint joint="v102_z" coef="1"/>
+    </fixed>
+    <fixed name="d138x" damping="316.228" springlength="0">
+      <joint joint="v30_x" coef="-1"/>
+      <joint joint="v36_x" coef="1"/>
+    </fixed>
+    <fixed name="d138y" damping="316.228" springlength="0">
+      <joint joint="v30_y" coef="-1"/>
+      <joint joint="v36_y" coef="1"/>
+    </fixed>
+    <fixed name="d138z" damping="316.228" springlength="0">
+      <joint joint="v30_z" coef="-1"/>
+      <joint joint="v36_z" coef="1"/>
+    </fixed>
+    <fixed name="d139x" damping="316.228" springlength="0">
+      <joint joint="v66_x" coef="-1"/>
+      <joint joint="v72_x" coef="1"/>
+    </fixed>
+    <fixed name="d139y" damping="316.228" springlength="0">
+      <joint joint="v66_y" coef="-1"/>
+      <joint joint="v72_y" coef="1"/>
+    </fixed>
+    <fixed name="d139z" damping="316.228" springlength="0">
+      <joint joint="v66_z" coef="-1"/>
+      <joint joint="v72_z" coef="1"/>
+    </fixed>
+    <fixed name="d140x" damping="316.228" springlength="0">
+      <joint joint="v102_x" coef="-1"/>
+      <joint joint="v108_x" coef="1"/>
+    </fixed>
+    <fixed name="d140y" damping="316.228" springlength="0">
+      <joint joint="v102_y" coef="-1"/>
+      <joint joint="v108_y" coef="1"/>
+    </fixed>
+    <fixed name="d140z" damping="316.228" springlength="0">
+      <joint joint="v102_z" coef="-1"/>
+      <joint joint="v108_z" coef="1"/>
+    </fixed>
+    <fixed name="d141x" damping="316.228" springlength="0">
+      <joint joint="v36_x" coef="-1"/>
+      <joint joint="v42_x" coef="1"/>
+    </fixed>
+    <fixed name="d141y" damping="316.228" springlength="0">
+      <joint joint="v36_y" coef="-1"/>
+      <joint joint="v42_y" coef="1"/>
+    </fixed>
+    <fixed name="d141z" damping="316.228" springlength="0">
+      <joint joint="v36_z" coef="-1"/>
+      <joint joint="v42_z" coef="1"/>
+    </fixed>
+    <fixed name="d142x" damping="316.228" springlength="0">
+      <joint joint="v72_x" coef="-1"/>
+      <joint joint="v78_x" coef="1"/>
+    </fixed>
+    <fixed name="d142y" damping="316.228" springlength="0">
+      <joint joint="v72_y" coef="-1"/>
+      <joint joint="v78_y" coef="1"/>
+    </fixed>
+    <fixed name="d142z" damping="316.228" springlength="0">
+      <joint joint="v72_z" coef="-1"/>
+      <joint joint="v78_z" coef="1"/>
+    </fixed>
+    <fixed name="d143x" damping="316.228" springlength="0">
+      <joint joint="v108_x" coef="-1"/>
+      <joint joint="v114_x" coef="1"/>
+    </fixed>
+    <fixed name="d143y" damping="316.228" springlength="0">
+      <joint joint="v108_y" coef="-1"/>
+      <joint joint="v114_y" coef="1"/>
+    </fixed>
+    <fixed name="d143z" damping="316.228" springlength="0">
+      <joint joint="v108_z" coef="-1"/>
+      <joint joint="v114_z" coef="1"/>
+    </fixed>
+    <fixed name="d144x" damping="316.228" springlength="0">
+      <joint joint="v42_x" coef="-1"/>
+      <joint joint="v48_x" coef="1"/>
+    </fixed>
+    <fixed name="d144y" damping="316.228" springlength="0">
+      <joint joint="v42_y" coef="-1"/>
+      <joint joint="v48_y" coef="1"/>
+    </fixed>
+    <fixed name="d144z" damping="316.228" springlength="0">
+      <joint joint="v42_z" coef="-1"/>
+      <joint joint="v48_z" coef="1"/>
+    </fixed>
+    <fixed name="d145x" damping="316.228" springlength="0">
+      <joint joint="v78_x" coef="-1"/>
+      <joint joint="v84_x" coef="1"/>
+    </fixed>
+    <fixed name="d145y" damping="316.228" springlength="0">
+      <joint joint="v78_y" coef="-1"/>
+      <joint joint="v84_y" coef="1"/>
+    </fixed>
+    <fixed name="d145z" damping="316.228" springlength="0">
+      <joint joint="v78_z" coef="-1"/>
+      <joint joint="v84_z" coef="1"/>
+    </fixed>
+    <fixed name="d146x" damping="316.228" springlength="0">
+      <joint joint="v114_x" coef="-1"/>
+      <joint joint="v120_x" coef="1"/>
+    </fixed>
+    <fixed name="d146y" damping="316.228" springlength="0">
+      <joint joint="v114_y" coef="-1"/>
+      <joint joint="v120_y" coef="1"/>
+    </fixed>
+    <fixed name="d146z" damping="316.228" springlength="0">
+      <joint joint="v114_z" coef="-1"/>
+      <joint joint="v120_z" coef="1"/>
+    </fixed>
+    <fixed name="d147x" damping="316.228" springlength="0">
+      <joint joint="v19_x" coef="-1"/>
+      <joint joint="v25_x" coef="1"/>
+    </fixed>
+    <fixed name="d147y" damping="316.228" springlength="0">
+      <joint joint="v19_y" coef="-1"/>
+      <joint joint="v25_y" coef="1"/>
+    </fixed>
+    <fixed name="d147z" damping="316.228" springlength="0">
+      <joint joint="v19_z" coef="-1"/>
+      <joint joint="v25_z" coef="1"/>
+    </fixed>
+    <fixed name="d148x" damping="316.228" springlength="0">
+      <joint joint="v55_x" coef="-1"/>
+      <joint joint="v61_x" coef="1"/>
+    </fixed>
+    <fixed name="d148y" damping="316.228" springlength="0">
+      <joint joint="v55_y" coef="-1"/>
+      <joint joint="v61_y" coef="1"/>
+    </fixed>
+    <fixed name="d148z" damping="316.228" springlength="0">
+      <joint joint="v55_z" coef="-1"/>
+      <joint joint="v61_z" coef="1"/>
+    </fixed>
+    <fixed name="d149x" damping="316.228" springlength="0">
+      <joint joint="v91_x" coef="-1"/>
+      <joint joint="v97_x" coef="1"/>
+    </fixed>
+    <fixed name="d149y" damping="316.228" springlength="0">
+      <joint joint="v91_y" coef="-1"/>
+      <joint joint="v97_y" coef="1"/>
+    </fixed>
+    <fixed name="d149z" damping="316.228" springlength="0">
+      <joint joint="v91_z" coef="-1"/>
+      <joint joint="v97_z" coef="1"/>
+    </fixed>
+    <fixed name="d150x" damping="316.228" springlength="0">
+      <joint joint="v25_x" coef="-1"/>
+      <joint joint="v31_x" coef="1"/>
+    </fixed>
+    <fixed name="d150y" damping="316.228" springlength="0">
+      <joint joint="v25_y" coef="-1"/>
+      <joint joint="v31_y" coef="1"/>
+    </fixed>
+    <fixed name="d150z" damping="316.228" springlength="0">
+      <joint joint="v25_z" coef="-1"/>
+      <joint joint="v31_z" coef="1"/>
+    </fixed>
+    <fixed name="d151x" damping="316.228" springlength="0">
+      <joint joint="v61_x" coef="-1"/>
+      <joint joint="v67_x" coef="1"/>
+    </fixed>
+    <fixed name="d151y" damping="316.228" springlength="0">
+      <joint joint="v61_y" coef="-1"/>
+      <joint joint="v67_y" coef="1"/>
+    </fixed>
+    <fixed name="d151z" damping="316.228" springlength="0">
+      <joint joint="v61_z" coef="-1"/>
+      <joint joint="v67_z" coef="1"/>
+    </fixed>
+    <fixed name="d152x" damping="316.228" springlength="0">
+      <joint joint="v97_x" coef="-1"/>
+      <joint joint="v103_x" coef="1"/>
+    </fixed>
+    <fixed name="d152y" damping="316.228" springlength="0">
+      <joint joint="v97_y" coef="-1"/>
+      <joint joint="v103_y" coef="1"/>
+    </fixed>
+    <fixed name="d152z" damping="316.228" springlength="0">
+      <joint joint="v97_z" coef="-1"/>
+      <joint joint="v103_z" coef="1"/>
+    </fixed>
+    <fixed name="d153x" damping="316.228" springlength="0">
+      <joint joint="v31_x" coef="-1"/>
+      <joint joint="v37_x" coef="1"/>
+    </fixed>
+    <fixed name="d153y" damping="316.228" springlength="0">
+      <joint joint="v31_y" coef="-1"/>
+      <joint joint="v37_y" coef="1"/>
+    </fixed>
+    <fixed name="d153z" damping="316.228" springlength="0">
+      <joint joint="v31_z" coef="-1"/>
+      <joint joint="v37_z" coef="1"/>
+    </fixed>
+    <fixed name="d154x" damping="316.228" springlength="0">
+      <joint joint="v67_x" coef="-1"/>
+      <joint joint="v73_x" coef="1"/>
+    </fixed>
+    <fixed name="d154y" damping="316.228" springlength="0">
+      <joint joint="v67_y" coef="-1"/>
+      <joint joint="v73_y" coef="1"/>
+    </fixed>
+    <fixed name="d154z" damping="316.228" springlength="0">
+      <joint joint="v67_z" coef="-1"/>
+      <joint joint="v73_z" coef="1"/>
+    </fixed>
+    <fixed name="d155x" damping="316.228" springlength="0">
+      <joint joint="v103_x" coef="-1"/>
+      <joint joint="v109_x" coef="1"/>
+    </fixed>
+    <fixed name="d155y" damping="316.228" springlength="0">
+      <joint joint="v103_y" coef="-1"/>
+      <joint joint="v109_y" coef="1"/>
+    </fixed>
+    <fixed name="d155z" damping="316.228" springlength="0">
+      <joint joint="v103_z" coef="-1"/>
+      <joint joint="v109_z" coef="1"/>
+    </fixed>
+    <fixed name="d156x" damping="316.228" springlength="0">
+      <joint joint="v37_x" coef="-1"/>
+      <joint joint="v43_x" coef="1"/>
+    </fixed>
+    <fixed name="d156y" damping="316.228" springlength="0">
+      <joint joint="v37_y" coef="-1"/>
+      <joint joint="v43_y" coef="1"/>
+    </fixed>
+    <fixed name="d156z" damping="316.228" springlength="0">
+      <joint joint="v37_z" coef="-1"/>
+      <joint joint="v43_z" coef="1"/>
+    </fixed>
+    <fixed name="d157x" damping="316.228" springlength="0">
+      <joint joint="v73_x" coef="-1"/>
+      <joint joint="v79_x" coef="1"/>
+    </fixed>
+    <fixed name="d157y" damping="316.228" springlength="0">
+      <joint joint="v73_y" coef="-1"/>
+      <joint joint="v79_y" coef="1"/>
+    </fixed>
+    <fixed name="d157z" damping="316.228" springlength="0">
+      <joint joint="v73_z" coef="-1"/>
+      <joint joint="v79_z" coef="1"/>
+    </fixed>
+    <fixed name="d158x" damping="316.228" springlength="0">
+      <joint joint="v109_x" coef="-1"/>
+      <joint joint="v115_x" coef="1"/>
+    </fixed>
+    <fixed name="d158y" damping="316.228" springlength="0">
+      <joint joint="v109_y" coef="-1"/>
+      <joint joint="v115_y" coef="1"/>
+    </fixed>
+    <fixed name="d158z" damping="316.228" springlength="0">
+      <joint joint="v109_z" coef="-1"/>
+      <joint joint="v115_z" coef="1"/>
+    </fixed>
+    <fixed name="d159x" damping="316.228" springlength="0">
+      <joint joint="v43_x" coef="-1"/>
+      <joint joint="v49_x" coef="1"/>
+    </fixed>
+    <fixed name="d159y" damping="316.228" springlength="0">
+      <joint joint="v43_y" coef="-1"/>
+      <joint joint="v49_y" coef="1"/>
+    </fixed>
+    <fixed name="d159z" damping="316.228" springlength="0">
+      <joint joint="v43_z" coef="-1"/>
+      <joint joint="v49_z" coef="1"/>
+    </fixed>
+    <fixed name="d160x" damping="316.228" springlength="0">
+      <joint joint="v79_x" coef="-1"/>
+      <joint joint="v85_x" coef="1"/>
+    </fixed>
+    <fixed name="d160y" damping="316.228" springlength="0">
+      <joint joint="v79_y" coef="-1"/>
+      <joint joint="v85_y" coef="1"/>
+    </fixed>
+    <fixed name="d160z" damping="316.228" springlength="0">
+      <joint joint="v79_z" coef="-1"/>
+      <joint joint="v85_z" coef="1"/>
+    </fixed>
+    <fixed name="d161x" damping="316.228" springlength="0">
+      <joint joint="v115_x" coef="-1"/>
+      <joint joint="v121_x" coef="1"/>
+    </fixed>
+    <fixed name="d161y" damping="316.228" springlength="0">
+      <joint joint="v115_y" coef="-1"/>
+      <joint joint="v121_y" coef="1"/>
+    </fixed>
+    <fixed name="d161z" damping="316.228" springlength="0">
+      <joint joint="v115_z" coef="-1"/>
+      <joint joint="v121_z" coef="1"/>
+    </fixed>
+    <fixed name="d162x" damping="316.228" springlength="0">
+      <joint joint="v0_x" coef="-1"/>
+      <joint joint="v2_x" coef="1"/>
+    </fixed>
+    <fixed name="d162y" damping="316.228" springlength="0">
+      <joint joint="v0_y" coef="-1"/>
+      <joint joint="v2_y" coef="1"/>
+    </fixed>
+    <fixed name="d162z" damping="316.228" springlength="0">
+      <joint joint="v0_z" coef="-1"/>
+      <joint joint="v2_z" coef="1"/>
+    </fixed>
+    <fixed name="d163x" damping="316.228" springlength="0">
+      <joint joint="v8_x" coef="-1"/>
+      <joint joint="v10_x" coef="1"/>
+    </fixed>
+    <fixed name="d163y" damping="316.228" springlength="0">
+      <joint joint="v8_y" coef="-1"/>
+      <joint joint="v10_y" coef="1"/>
+    </fixed>
+    <fixed name="d163z" damping="316.228" springlength="0">
+      <joint joint="v8_z" coef="-1"/>
+      <joint joint="v10_z" coef="1"/>
+    </fixed>
+    <fixed name="d164x" damping="316.228" springlength="0">
+      <joint joint="v20_x" coef="-1"/>
+      <joint joint="v26_x" coef="1"/>
+    </fixed>
+    <fixed name="d164y" damping="316.228" springlength="0">
+      <joint joint="v20_y" coef="-1"/>
+      <joint joint="v26_y" coef="1"/>
+    </fixed>
+    <fixed name="d164z" damping="316.228" springlength="0">
+      <joint joint="v20_z" coef="-1"/>
+      <joint joint="v26_z" coef="1"/>
+    </fixed>
+    <fixed name="d165x" damping="316.228" springlength="0">
+      <joint joint="v56_x" coef="-1"/>
+      <joint joint="v62_x" coef="1"/>
+    </fixed>
+    <fixed name="d165y" damping="316.228" springlength="0">
+      <joint joint="v56_y" coef="-1"/>
+      <joint joint="v62_y" coef="1"/>
+    </fixed>
+    <fixed name="d165z" damping="316.228" springlength="0">
+      <joint joint="v56_z" coef="-1"/>
+      <joint joint="v62_z" coef="1"/>
+    </fixed>
+    <fixed name="d166x" damping="316.228" springlength="0">
+      <joint joint="v92_x" coef="-1"/>
+      <joint joint="v98_x" coef="1"/>
+    </fixed>
+    <fixed name="d166y" damping="316.228" springlength="0">
+      <joint joint="v92_y" coef="-1"/>
+      <joint joint="v98_y" coef="1"/>
+    </fixed>
+    <fixed name="d166z" damping="316.228" springlength="0">
+      <joint joint="v92_z" coef="-1"/>
+      <joint joint="v98_z" coef="1"/>
+    </fixed>
+    <fixed name="d167x" damping="316.228" springlength="0">
+      <joint joint="v26_x" coef="-1"/>
+      <joint joint="v32_x" coef="1"/>
+    </fixed>
+    <fixed name="d167y" damping="316.228" springlength="0">
+      <joint joint="v26_y" coef="-1"/>
+      <joint joint="v32_y" coef="1"/>
+    </fixed>
+    <fixed name="d167z" damping="316.228" springlength="0">
+      <joint joint="v26_z" coef="-1"/>
+      <joint joint="v32_z" coef="1"/>
+    </fixed>
+    <fixed name="d168x" damping="316.228" springlength="0">
+      <joint joint="v62_x" coef="-1"/>
+      <joint joint="v68_x" coef="1"/>
+    </fixed>
+    <fixed name="d168y" damping="316.228" springlength="0">
+      <joint joint="v62_y" coef="-1"/>
+      <joint joint="v68_y" coef="1"/>
+    </fixed>
+    <fixed name="d168z" damping="316.228" springlength="0">
+      <joint joint="v62_z" coef="-1"/>
+      <joint joint="v68_z" coef="1"/>
+    </fixed>
+    <fixed name="d169x" damping="316.228" springlength="0">
+      <joint joint="v98_x" coef="-1"/>
+      <joint joint="v104_x" coef="1"/>
+    </fixed>
+    <fixed name="d169y" damping="316.228" springlength="0">
+      <joint joint="v98_y" coef="-1"/>
+      <joint joint="v104_y" coef="1"/>
+    </fixed>
+    <fixed name="d169z" damping="316.228" springlength="0">
+      <joint joint="v98_z" coef="-1"/>
+      <joint joint="v104_z" coef="1"/>
+    </fixed>
+    <fixed name="d170x" damping="316.228" springlength="0">
+      <joint joint="v32_x" coef="-1"/>
+      <joint joint="v38_x" coef="1"/>
+    </fixed>
+    <fixed name="d170y" damping="316.228" springlength="0">
+      <joint joint="v32_y" coef="-1"/>
+      <joint joint="v38_y" coef="1"/>
+    </fixed>
+    <fixed name="d170z" damping="316.228" springlength="0">
+      <joint joint="v32_z" coef="-1"/>
+      <joint joint="v38_z" coef="1"/>
+    </fixed>
+    <fixed name="d171x" damping="316.228" springlength="0">
+      <joint joint="v68_x" coef="-1"/>
+      <joint joint="v74_x" coef="1"/>
+    </fixed>
+    <fixed name="d171y" damping="316.228" springlength="0">
+      <joint joint="v68_y" coef="-1"/>
+      <joint joint="v74_y" coef="1"/>
+    </fixed>
+    <fixed name="d171z" damping="316.228" springlength="0">
+      <joint joint="v68_z" coef="-1"/>
+      <joint joint="v74_z" coef="1"/>
+    </fixed>
+    <fixed name="d172x" damping="316.228" springlength="0">
+      <joint joint="v104_x" coef="-1"/>
+      <joint joint="v110_x" coef="1"/>
+    </fixed>
+    <fixed name="d172y" damping="316.228" springlength="0">
+      <joint joint="v104_y" coef="-1"/>
+      <joint joint="v110_y" coef="1"/>
+    </fixed>
+    <fixed name="d172z" damping="316.228" springlength="0">
+      <joint joint="v104_z" coef="-1"/>
+      <joint joint="v110_z" coef="1"/>
+    </fixed>
+    <fixed name="d173x" damping="316.228" springlength="0">
+      <joint joint="v38_x" coef="-1"/>
+      <joint joint="v44_x" coef="1"/>
+    </fixed>
+    <fixed name="d173y" damping="316.228" springlength="0">
+      <joint joint="v38_y" coef="-1"/>
+      <joint joint="v44_y" coef="1"/>
+    </fixed>
+    <fixed name="d173z" damping="316.228" springlength="0">
+      <joint joint="v38_z" coef="-1"/>
+      <joint joint="v44_z" coef="1"/>
+    </fixed>
+    <fixed name="d174x" damping="316.228" springlength="0">
+      <joint joint="v74_x" coef="-1"/>
+      <joint joint="v80_x" coef="1"/>
+    </fixed>
+    <fixed name="d174y" damping="316.228" springlength="0">
+      <joint joint="v74_y" coef="-1"/>
+      <joint joint="v80_y" coef="1"/>
+    </fixed>
+    <fixed name="d174z" damping="316.228" springlength="0">
+      <joint joint="v74_z" coef="-1"/>
+      <joint joint="v80_z" coef="1"/>
+    </fixed>
+    <fixed name="d175x" damping="316.228" springlength="0">
+      <joint joint="v110_x" coef="-1"/>
+      <joint joint="v116_x" coef="1"/>
+    </fixed>
+    <fixed name="d175y" damping="316.228" springlength="0">
+      <joint joint="v110_y" coef="-1"/>
+      <joint joint="v116_y" coef="1"/>
+    </fixed>
+    <fixed name="d175z" damping="316.228" springlength="0">
+      <joint joint="v110_z" coef="-1"/>
+      <joint joint="v116_z" coef="1"/>
+    </fixed>
+    <fixed name="d176x" damping="316.228" springlength="0">
+      <joint joint="v44_x" coef="-1"/>
+      <joint joint="v50_x" coef="1"/>
+    </fixed>
+    <fixed name="d176y" damping="316.228" springlength="0">
+      <joint joint="v44_y" coef="-1"/>
+      <joint joint="v50_y" coef="1"/>
+    </fixed>
+    <fixed name="d176z" damping="316.228" springlength="0">
+      <joint joint="v44_z" coef="-1"/>
+      <joint joint="v50_z" coef="1"/>
+    </fixed>
+    <fixed name="d177x" damping="316.228" springlength="0">
+      <joint joint="v80_x" coef="-1"/>
+      <joint joint="v86_x" coef="1"/>
+    </fixed>
+    <fixed name="d177y" damping="316.228" springlength="0">
+      <joint joint="v80_y" coef="-1"/>
+      <joint joint="v86_y" coef="1"/>
+    </fixed>
+    <fixed name="d177z" damping="316.228" springlength="0">
+      <joint joint="v80_z" coef="-1"/>
+      <joint joint="v86_z" coef="1"/>
+    </fixed>
+    <fixed name="d178x" damping="316.228" springlength="0">
+      <joint joint="v116_x" coef="-1"/>
+      <joint joint="v122_x" coef="1"/>
+    </fixed>
+    <fixed name="d178y" damping="316.228" springlength="0">
+      <joint joint="v116_y" coef="-1"/>
+      <joint joint="v122_y" coef="1"/>
+    </fixed>
+    <fixed name="d178z" damping="316.228" springlength="0">
+      <joint joint="v116_z" coef="-1"/>
+      <joint joint="v122_z" coef="1"/>
+    </fixed>
+    <fixed name="d179x" damping="316.228" springlength="0">
+      <joint joint="v1_x" coef="-1"/>
+      <joint joint="v3_x" coef="1"/>
+    </fixed>
+    <fixed name="d179y" damping="316.228" springlength="0">
+      <joint joint="v1_y" coef="-1"/>
+      <joint joint="v3_y" coef="1"/>
+    </fixed>
+    <fixed name="d179z" damping="316.228" springlength="0">
+      <joint joint="v1_z" coef="-1"/>
+      <joint joint="v3_z" coef="1"/>
+    </fixed>
+    <fixed name="d180x" damping="316.228" springlength="0">
+      <joint joint="v9_x" coef="-1"/>
+      <joint joint="v11_x" coef="1"/>
+    </fixed>
+    <fixed name="d180y" damping="316.228" springlength="0">
+      <joint joint="v9_y" coef="-1"/>
+      <joint joint="v11_y" coef="1"/>
+    </fixed>
+    <fixed name="d180z" damping="316.228" springlength="0">
+      <joint joint="v9_z" coef="-1"/>
+      <joint joint="v11_z" coef="1"/>
+    </fixed>
+    <fixed name="d181x" damping="316.228" springlength="0">
+      <joint joint="v21_x" coef="-1"/>
+      <joint joint="v27_x" coef="1"/>
+    </fixed>
+    <fixed name="d181y" damping="316.228" springlength="0">
+      <joint joint="v21_y" coef="-1"/>
+      <joint joint="v27_y" coef="1"/>
+    </fixed>
+    <fixed name="d181z" damping="316.228" springlength="0">
+      <joint joint="v21_z" coef="-1"/>
+      <joint joint="v27_z" coef="1"/>
+    </fixed>
+    <fixed name="d182x" damping="316.228" springlength="0">
+      <joint joint="v57_x" coef="-1"/>
+      <joint joint="v63_x" coef="1"/>
+    </fixed>
+    <fixed name="d182y" damping="316.228" springlength="0">
+      <joint joint="v57_y" coef="-1"/>
+      <joint joint="v63_y" coef="1"/>
+    </fixed>
+    <fixed name="d182z" damping="316.228" springlength="0">
+      <joint joint="v57_z" coef="-1"/>
+      <joint joint="v63_z" coef="1"/>
+    </fixed>
+    <fixed name="d183x" damping="316.228" springlength="0">
+      <joint joint="v93_x" coef="-1"/>
+      <joint joint="v99_x" coef="1"/>
+    </fixed>
+    <fixed name="d183y" damping="316.228" springlength="0">
+      <joint joint="v93_y" coef="-1"/>
+      <joint joint="v99_y" coef="1"/>
+    </fixed>
+    <fixed name="d183z" damping="316.228" springlength="0">
+      <joint joint="v93_z" coef="-1"/>
+      <joint joint="v99_z" coef="1"/>
+    </fixed>
+    <fixed name="d184x" damping="316.228" springlength="0">
+      <joint joint="v27_x" coef="-1"/>
+      <joint joint="v33_x" coef="1"/>
+    </fixed>
+    <fixed name="d184y" damping="316.228" springlength="0">
+      <joint joint="v27_y" coef="-1"/>
+      <joint joint="v33_y" coef="1"/>
+    </fixed>
+    <fixed name="d184z" damping="316.228" springlength="0">
+      <joint joint="v27_z" coef="-1"/>
+      <joint joint="v33_z" coef="1"/>
+    </fixed>
+    <fixed name="d185x" damping="316.228" springlength="0">
+      <joint joint="v63_x" coef="-1"/>
+      <joint joint="v69_x" coef="1"/>
+    </fixed>
+    <fixed name="d185y" damping="316.228" springlength="0">
+      <joint joint="v63_y" coef="-1"/>
+      <joint joint="v69_y" coef="1"/>
+    </fixed>
+    <fixed name="d185z" damping="316.228" springlength="0">
+      <joint joint="v63_z" coef="-1"/>
+      <joint joint="v69_z" coef="1"/>
+    </fixed>
+    <fixed name="d186x" damping="316.228" springlength="0">
+      <joint joint="v99_x" coef="-1"/>
+      <joint joint="v105_x" coef="1"/>
+    </fixed>
+    <fixed name="d186y" damping="316.228" springlength="0">
+      <joint joint="v99_y" coef="-1"/>
+      <joint joint="v105_y" coef="1"/>
+    </fixed>
+    <fixed name="d186z" damping="316.228" springlength="0">
+      <joint joint="v99_z" coef="-1"/>
+      <joint joint="v105_z" coef="1"/>
+    </fixed>
+    <fixed name="d187x" damping="316.228" springlength="0">
+      <joint joint="v33_x" coef="-1"/>
+      <joint joint="v39_x" coef="1"/>
+    </fixed>
+    <fixed name="d187y" damping="316.228" springlength="0">
+      <joint joint="v33_y" coef="-1"/>
+      <joint joint="v39_y" coef="1"/>
+    </fixed>
+    <fixed name="d187z" damping="316.228" springlength="0">
+      <joint joint="v33_z" coef="-1"/>
+      <joint joint="v39_z" coef="1"/>
+    </fixed>
+    <fixed name="d188x" damping="316.228" springlength="0">
+      <joint joint="v69_x" coef="-1"/>
+      <joint joint="v75_x" coef="1"/>
+    </fixed>
+    <fixed name="d188y" damping="316.228" springlength="0">
+      <joint joint="v69_y" coef="-1"/>
+      <joint joint="v75_y" coef="1"/>
+    </fixed>
+    <fixed name="d188z" damping="316.228" springlength="0">
+      <joint joint="v69_z" coef="-1"/>
+      <joint joint="v75_z" coef="1"/>
+    </fixed>
+    <fixed name="d189x" damping="316.228" springlength="0">
+      <joint joint="v105_x" coef="-1"/>
+      <joint joint="v111_x" coef="1"/>
+    </fixed>
+    <fixed name="d189y" damping="316.228" springlength="0">
+      <joint joint="v105_y" coef="-1"/>
+      <joint joint="v111_y" coef="1"/>
+    </fixed>
+    <fixed name="d189z" damping="316.228" springlength="0">
+      <joint joint="v105_z" coef="-1"/>
+      <joint joint="v111_z" coef="1"/>
+    </fixed>
+    <fixed name="d190x" damping="316.228" springlength="0">
+      <joint joint="v39_x" coef="-1"/>
+      <joint joint="v45_x" coef="1"/>
+    </fixed>
+    <fixed name="d190y" damping="316.228" springlength="0">
+      <joint joint="v39_y" coef="-1"/>
+      <joint joint="v45_y" coef="1"/>
+    </fixed>
+    <fixed name="d190z" damping="316.228" springlength="0">
+      <joint joint="v39_z" coef="-1"/>
+      <joint joint="v45_z" coef="1"/>
+    </fixed>
+    <fixed name="d191x" damping="316.228" springlength="0">
+      <joint joint="v75_x" coef="-1"/>
+      <joint joint="v81_x" coef="1"/>
+    </fixed>
+    <fixed name="d191y" damping="316.228" springlength="0">
+      <joint joint="v75_y" coef="-1"/>
+      <joint joint="v81_y" coef="1"/>
+    </fixed>
+    <fixed name="d191z" damping="316.228" springlength="0">
+      <joint joint="v75_z" coef="-1"/>
+      <joint joint="v81_z" coef="1"/>
+    </fixed>
+    <fixed name="d192x" damping="316.228" springlength="0">
+      <joint joint="v111_x" coef="-1"/>
+      <joint joint="v117_x" coef="1"/>
+    </fixed>
+    <fixed name="d192y" damping="316.228" springlength="0">
+      <joint joint="v111_y" coef="-1"/>
+      <joint joint="v117_y" coef="1"/>
+    </fixed>
+    <fixed name="d192z" damping="316.228" springlength="0">
+      <joint joint="v111_z" coef="-1"/>
+      <joint joint="v117_z" coef="1"/>
+    </fixed>
+    <fixed name="d193x" damping="316.228" springlength="0">
+      <joint joint="v45_x" coef="-1"/>
+      <joint joint="v51_x" coef="1"/>
+    </fixed>
+    <fixed name="d193y" damping="316.228" springlength="0">
+      <joint joint="v45_y" coef="-1"/>
+      <joint joint="v51_y" coef="1"/>
+    </fixed>
+    <fixed name="d193z" damping="316.228" springlength="0">
+      <joint joint="v45_z" coef="-1"/>
+      <joint joint="v51_z" coef="1"/>
+    </fixed>
+    <fixed name="d194x" damping="316.228" springlength="0">
+      <joint joint="v81_x" coef="-1"/>
+      <joint joint="v87_x" coef="1"/>
+    </fixed>
+    <fixed name="d194y" damping="316.228" springlength="0">
+      <joint joint="v81_y" coef="-1"/>
+      <joint joint="v87_y" coef="1"/>
+    </fixed>
+    <fixed name="d194z" damping="316.228" springlength="0">
+      <joint joint="v81_z" coef="-1"/>
+      <joint joint="v87_z" coef="1"/>
+    </fixed>
+    <fixed name="d195x" damping="316.228" springlength="0">
+      <joint joint="v117_x" coef="-1"/>
+      <joint joint="v123_x" coef="1"/>
+    </fixed>
+    <fixed name="d195y" damping="316.228" springlength="0">
+      <joint joint="v117_y" coef="-1"/>
+      <joint joint="v123_y" coef="1"/>
+    </fixed>
+    <fixed name="d195z" damping="316.228" springlength="0">
+      <joint joint="v117_z" coef="-1"/>
+      <joint joint="v123_z" coef="1"/>
+    </fixed>
+    <fixed name="d196x" damping="316.228" springlength="0">
+      <joint joint="v16_x" coef="-1"/>
+      <joint joint="v52_x" coef="1"/>
+    </fixed>
+    <fixed name="d196y" damping="316.228" springlength="0">
+      <joint joint="v16_y" coef="-1"/>
+      <joint joint="v52_y" coef="1"/>
+    </fixed>
+    <fixed name="d196z" damping="316.228" springlength="0">
+      <joint joint="v16_z" coef="-1"/>
+      <joint joint="v52_z" coef="1"/>
+    </fixed>
+    <fixed name="d197x" damping="316.228" springlength="0">
+      <joint joint="v52_x" coef="-1"/>
+      <joint joint="v88_x" coef="1"/>
+    </fixed>
+    <fixed name="d197y" damping="316.228" springlength="0">
+      <joint joint="v52_y" coef="-1"/>
+      <joint joint="v88_y" coef="1"/>
+    </fixed>
+    <fixed name="d197z" damping="316.228" springlength="0">
+      <joint joint="v52_z" coef="-1"/>
+      <joint joint="v88_z" coef="1"/>
+    </fixed>
+    <fixed name="d198x" damping="316.228" springlength="0">
+      <joint joint="v22_x" coef="-1"/>
+      <joint joint="v58_x" coef="1"/>
+    </fixed>
+    <fixed name="d198y" damping="316.228" springlength="0">
+      <joint joint="v22_y" coef="-1"/>
+      <joint joint="v58_y" coef="1"/>
+    </fixed>
+    <fixed name="d198z" damping="316.228" springlength="0">
+      <joint joint="v22_z" coef="-1"/>
+      <joint joint="v58_z" coef="1"/>
+    </fixed>
+    <fixed name="d199x" damping="316.228" springlength="0">
+      <joint joint="v58_x" coef="-1"/>
+      <joint joint="v94_x" coef="1"/>
+    </fixed>
+    <fixed name="d199y" damping="316.228" springlength="0">
+      <joint joint="v58_y" coef="-1"/>
+      <joint joint="v94_y" coef="1"/>
+    </fixed>
+    <fixed name="d199z" damping="316.228" springlength="0">
+      <joint joint="v58_z" coef="-1"/>
+      <joint joint="v94_z" coef="1"/>
+    </fixed>
+    <fixed name="d200x" damping="316.228" springlength="0">
+      <joint joint="v28_x" coef="-1"/>
+      <joint joint="v64_x" coef="1"/>
+    </fixed>
+    <fixed name="d200y" damping="316.228" springlength="0">
+      <joint joint="v28_y" coef="-1"/>
+      <joint joint="v64_y" coef="1"/>
+    </fixed>
+    <fixed name="d200z" damping="316.228" springlength="0">
+      <joint joint="v28_z" coef="-1"/>
+      <joint joint="v64_z" coef="1"/>
+    </fixed>
+    <fixed name="d201x" damping="316.228" springlength="0">
+      <joint joint="v64_x" coef="-1"/>
+      <joint joint="v100_x" coef="1"/>
+    </fixed>
+    <fixed name="d201y" damping="316.228" springlength="0">
+      <joint joint="v64_y" coef="-1"/>
+      <joint joint="v100_y" coef="1"/>
+    </fixed>
+    <fixed name="d201z" damping="316.228" springlength="0">
+      <joint joint="v64_z" coef="-1"/>
+      <joint joint="v100_z" coef="1"/>
+    </fixed>
+    <fixed name="d202x" damping="316.228" springlength="0">
+      <joint joint="v34_x" coef="-1"/>
+      <joint joint="v70_x" coef="1"/>
+    </fixed>
+    <fixed name="d202y" damping="316.228" springlength="0">
+      <joint joint="v34_y" coef="-1"/>
+      <joint joint="v70_y" coef="1"/>
+    </fixed>
+    <fixed name="d202z" damping="316.228" springlength="0">
+      <joint joint="v34_z" coef="-1"/>
+      <joint joint="v70_z" coef="1"/>
+    </fixed>
+    <fixed name="d203x" damping="316.228" springlength="0">
+      <joint joint="v70_x" coef="-1"/>
+      <joint joint="v106_x" coef="1"/>
+    </fixed>
+    <fixed name="d203y" damping="316.228" springlength="0">
+      <joint joint="v70_y" coef="-1"/>
+      <joint joint="v106_y" coef="1"/>
+    </fixed>
+    <fixed name="d203z" damping="316.228" springlength="0">
+      <joint joint="v70_z" coef="-1"/>
+      <joint joint="v106_z" coef="1"/>
+    </fixed>
+    <fixed name="d204x" damping="316.228" springlength="0">
+      <joint joint="v4_x" coef="-1"/>
+      <joint joint="v12_x" coef="1"/>
+    </fixed>
+    <fixed name="d204y" damping="316.228" springlength="0">
+      <joint joint="v4_y" coef="-1"/>
+      <joint joint="v12_y" coef="1"/>
+    </fixed>
+    <fixed name="d204z" damping="316.228" springlength="0">
+      <joint joint="v4_z" coef="-1"/>
+      <joint joint="v12_z" coef="1"/>
+    </fixed>
+    <fixed name="d205x" damping="316.228" springlength="0">
+      <joint joint="v12_x" coef="-1"/>
+      <joint joint="v40_x" coef="1"/>
+    </fixed>
+    <fixed name="d205y" damping="316.228" springlength="0">
+      <joint joint="v12_y" coef="-1"/>
+      <joint joint="v40_y" coef="1"/>
+    </fixed>
+    <fixed name="d205z" damping="316.228" springlength="0">
+      <joint joint="v12_z" coef="-1"/>
+      <joint joint="v40_z" coef="1"/>
+    </fixed>
+    <fixed name="d206x" damping="316.228" springlength="0">
+      <joint joint="v40_x" coef="-1"/>
+      <joint joint="v76_x" coef="1"/>
+    </fixed>
+    <fixed name="d206y" damping="316.228" springlength="0">
+      <joint joint="v40_y" coef="-1"/>
+      <joint joint="v76_y" coef="1"/>
+    </fixed>
+    <fixed name="d206z" damping="316.228" springlength="0">
+      <joint joint="v40_z" coef="-1"/>
+      <joint joint="v76_z" coef="1"/>
+    </fixed>
+    <fixed name="d207x" damping="316.228" springlength="0">
+      <joint joint="v76_x" coef="-1"/>
+      <joint joint="v112_x" coef="1"/>
+    </fixed>
+    <fixed name="d207y" damping="316.228" springlength="0">
+      <joint joint="v76_y" coef="-1"/>
+      <joint joint="v112_y" coef="1"/>
+    </fixed>
+    <fixed name="d207z" damping="316.228" springlength="0">
+      <joint joint="v76_z" coef="-1"/>
+      <joint joint="v112_z" coef="1"/>
+    </fixed>
+    <fixed name="d208x" damping="316.228" springlength="0">
+      <joint joint="v6_x" coef="-1"/>
+      <joint joint="v14_x" coef="1"/>
+    </fixed>
+    <fixed name="d208y" damping="316.228" springlength="0">
+      <joint joint="v6_y" coef="-1"/>
+      <joint joint="v14_y" coef="1"/>
+    </fixed>
+    <fixed name="d208z" damping="316.228" springlength="0">
+      <joint joint="v6_z" coef="-1"/>
+      <joint joint="v14_z" coef="1"/>
+    </fixed>
+    <fixed name="d209x" damping="316.228" springlength="0">
+      <joint joint="v14_x" coef="-1"/>
+      <joint joint="v46_x" coef="1"/>
+    </fixed>
+    <fixed name="d209y" damping="316.228" springlength="0">
+      <joint joint="v14_y" coef="-1"/>
+      <joint joint="v46_y" coef="1"/>
+    </fixed>
+    <fixed name="d209z" damping="316.228" springlength="0">
+      <joint joint="v14_z" coef="-1"/>
+      <joint joint="v46_z" coef="1"/>
+    </fixed>
+    <fixed name="d210x" damping="316.228" springlength="0">
+      <joint joint="v46_x" coef="-1"/>
+      <joint joint="v82_x" coef="1"/>
+    </fixed>
+    <fixed name="d210y" damping="316.228" springlength="0">
+      <joint joint="v46_y" coef="-1"/>
+      <joint joint="v82_y" coef="1"/>
+    </fixed>
+    <fixed name="d210z" damping="316.228" springlength="0">
+      <joint joint="v46_z" coef="-1"/>
+      <joint joint="v82_z" coef="1"/>
+    </fixed>
+    <fixed name="d211x" damping="316.228" springlength="0">
+      <joint joint="v82_x" coef="-1"/>
+      <joint joint="v118_x" coef="1"/>
+    </fixed>
+    <fixed name="d211y" damping="316.228" springlength="0">
+      <joint joint="v82_y" coef="-1"/>
+      <joint joint="v118_y" coef="1"/>
+    </fixed>
+    <fixed name="d211z" damping="316.228" springlength="0">
+      <joint joint="v82_z" coef="-1"/>
+      <joint joint="v118_z" coef="1"/>
+    </fixed>
+    <fixed name="d212x" damping="316.228" springlength="0">
+      <joint joint="v17_x" coef="-1"/>
+      <joint joint="v53_x" coef="1"/>
+    </fixed>
+    <fixed name="d212y" damping="316.228" springlength="0">
+      <joint joint="v17_y" coef="-1"/>
+      <joint joint="v53_y" coef="1"/>
+    </fixed>
+    <fixed name="d212z" damping="316.228" springlength="0">
+      <joint joint="v17_z" coef="-1"/>
+      <joint joint="v53_z" coef="1"/>
+    </fixed>
+    <fixed name="d213x" damping="316.228" springlength="0">
+      <joint joint="v53_x" coef="-1"/>
+      <joint joint="v89_x" coef="1"/>
+    </fixed>
+    <fixed name="d213y" damping="316.228" springlength="0">
+      <joint joint="v53_y" coef="-1"/>
+      <joint joint="v89_y" coef="1"/>
+    </fixed>
+    <fixed name="d213z" damping="316.228" springlength="0">
+      <joint joint="v53_z" coef="-1"/>
+      <joint joint="v89_z" coef="1"/>
+    </fixed>
+    <fixed name="d214x" damping="316.228" springlength="0">
+      <joint joint="v23_x" coef="-1"/>
+      <joint joint="v59_x" coef="1"/>
+    </fixed>
+    <fixed name="d214y" damping="316.228" springlength="0">
+      <joint joint="v23_y" coef="-1"/>
+      <joint joint="v59_y" coef="1"/>
+    </fixed>
+    <fixed name="d214z" damping="316.228" springlength="0">
+      <joint joint="v23_z" coef="-1"/>
+      <joint joint="v59_z" coef="1"/>
+    </fixed>
+    <fixed name="d215x" damping="316.228" springlength="0">
+      <joint joint="v59_x" coef="-1"/>
+      <joint joint="v95_x" coef="1"/>
+    </fixed>
+    <fixed name="d215y" damping="316.228" springlength="0">
+      <joint joint="v59_y" coef="-1"/>
+      <joint joint="v95_y" coef="1"/>
+    </fixed>
+    <fixed name="d215z" damping="316.228" springlength="0">
+      <joint joint="v59_z" coef="-1"/>
+      <joint joint="v95_z" coef="1"/>
+    </fixed>
+    <fixed name="d216x" damping="316.228" springlength="0">
+      <joint joint="v29_x" coef="-1"/>
+      <joint joint="v65_x" coef="1"/>
+    </fixed>
+    <fixed name="d216y" damping="316.228" springlength="0">
+      <joint joint="v29_y" coef="-1"/>
+      <joint joint="v65_y" coef="1"/>
+    </fixed>
+    <fixed name="d216z" damping="316.228" springlength="0">
+      <joint joint="v29_z" coef="-1"/>
+      <joint joint="v65_z" coef="1"/>
+    </fixed>
+    <fixed name="d217x" damping="316.228" springlength="0">
+      <joint joint="v65_x" coef="-1"/>
+      <joint joint="v101_x" coef="1"/>
+    </fixed>
+    <fixed name="d217y" damping="316.228" springlength="0">
+      <joint joint="v65_y" coef="-1"/>
+      <joint joint="v101_y" coef="1"/>
+    </fixed>
+    <fixed name="d217z" damping="316.228" springlength="0">
+      <joint joint="v65_z" coef="-1"/>
+      <joint joint="v101_z" coef="1"/>
+    </fixed>
+    <fixed name="d218x" damping="316.228" springlength="0">
+      <joint joint="v35_x" coef="-1"/>
+      <joint joint="v71_x" coef="1"/>
+    </fixed>
+    <fixed name="d218y" damping="316.228" springlength="0">
+      <joint joint="v35_y" coef="-1"/>
+      <joint joint="v71_y" coef="1"/>
+    </fixed>
+    <fixed name="d218z" damping="316.228" springlength="0">
+      <joint joint="v35_z" coef="-1"/>
+      <joint joint="v71_z" coef="1"/>
+    </fixed>
+    <fixed name="d219x" damping="316.228" springlength="0">
+      <joint joint="v71_x" coef="-1"/>
+      <joint joint="v107_x" coef="1"/>
+    </fixed>
+    <fixed name="d219y" damping="316.228" springlength="0">
+      <joint joint="v71_y" coef="-1"/>
+      <joint joint="v107_y" coef="1"/>
+    </fixed>
+    <fixed name="d219z" damping="316.228" springlength="0">
+      <joint joint="v71_z" coef="-1"/>
+      <joint joint="v107_z" coef="1"/>
+    </fixed>
+    <fixed name="d220x" damping="316.228" springlength="0">
+      <joint joint="v5_x" coef="-1"/>
+      <joint joint="v13_x" coef="1"/>
+    </fixed>
+    <fixed name="d220y" damping="316.228" springlength="0">
+      <joint joint="v5_y" coef="-1"/>
+      <joint joint="v13_y" coef="1"/>
+    </fixed>
+    <fixed name="d220z" damping="316.228" springlength="0">
+      <joint joint="v5_z" coef="-1"/>
+      <joint joint="v13_z" coef="1"/>
+    </fixed>
+    <fixed name="d221x" damping="316.228" springlength="0">
+      <joint joint="v13_x" coef="-1"/>
+      <joint joint="v41_x" coef="1"/>
+    </fixed>
+    <fixed name="d221y" damping="316.228" springlength="0">
+      <joint joint="v13_y" coef="-1"/>
+      <joint joint="v41_y" coef="1"/>
+    </fixed>
+    <fixed name="d221z" damping="316.228" springlength="0">
+      <joint joint="v13_z" coef="-1"/>
+      <joint joint="v41_z" coef="1"/>
+    </fixed>
+    <fixed name="d222x" damping="316.228" springlength="0">
+      <joint joint="v41_x" coef="-1"/>
+      <joint joint="v77_x" coef="1"/>
+    </fixed>
+    <fixed name="d222y" damping="316.228" springlength="0">
+      <joint joint="v41_y" coef="-1"/>
+      <joint joint="v77_y" coef="1"/>
+    </fixed>
+    <fixed name="d222z" damping="316.228" springlength="0">
+      <joint joint="v41_z" coef="-1"/>
+      <joint joint="v77_z" coef="1"/>
+    </fixed>
+    <fixed name="d223x" damping="316.228" springlength="0">
+      <joint joint="v77_x" coef="-1"/>
+      <joint joint="v113_x" coef="1"/>
+    </fixed>
+    <fixed name="d223y" damping="316.228" springlength="0">
+      <joint joint="v77_y" coef="-1"/>
+      <joint joint="v113_y" coef="1"/>
+    </fixed>
+    <fixed name="d223z" damping="316.228" springlength="0">
+      <joint joint="v77_z" coef="-1"/>
+      <joint joint="v113_z" coef="1"/>
+    </fixed>
+    <fixed name="d224x" damping="316.228" springlength="0">
+      <joint joint="v7_x" coef="-1"/>
+      <joint joint="v15_x" coef="1"/>
+    </fixed>
+    <fixed name="d224y" damping="316.228" springlength="0">
+      <joint joint="v7_y" coef="-1"/>
+      <joint joint="v15_y" coef="1"/>
+    </fixed>
+    <fixed name="d224z" damping="316.228" springlength="0">
+      <joint joint="v7_z" coef="-1"/>
+      <joint joint="v15_z" coef="1"/>
+    </fixed>
+    <fixed name="d225x" damping="316.228" springlength="0">
+      <joint joint="v15_x" coef="-1"/>
+      <joint joint="v47_x" coef="1"/>
+    </fixed>
+    <fixed name="d225y" damping="316.228" springlength="0">
+      <joint joint="v15_y" coef="-1"/>
+      <joint joint="v47_y" coef="1"/>
+    </fixed>
+    <fixed name="d225z" damping="316.228" springlength="0">
+      <joint joint="v15_z" coef="-1"/>
+      <joint joint="v47_z" coef="1"/>
+    </fixed>
+    <fixed name="d226x" damping="316.228" springlength="0">
+      <joint joint="v47_x" coef="-1"/>
+      <joint joint="v83_x" coef="1"/>
+    </fixed>
+    <fixed name="d226y" damping="316.228" springlength="0">
+      <joint joint="v47_y" coef="-1"/>
+      <joint joint="v83_y" coef="1"/>
+    </fixed>
+    <fixed name="d226z" damping="316.228" springlength="0">
+      <joint joint="v47_z" coef="-1"/>
+      <joint joint="v83_z" coef="1"/>
+    </fixed>
+    <fixed name="d227x" damping="316.228" springlength="0">
+      <joint joint="v83_x" coef="-1"/>
+      <joint joint="v119_x" coef="1"/>
+    </fixed>
+    <fixed name="d227y" damping="316.228" springlength="0">
+      <joint joint="v83_y" coef="-1"/>
+      <joint joint="v119_y" coef="1"/>
+    </fixed>
+    <fixed name="d227z" damping="316.228" springlength="0">
+      <joint joint="v83_z" coef="-1"/>
+      <joint joint="v119_z" coef="1"/>
+    </fixed>
+    <fixed name="d228x" damping="316.228" springlength="0">
+      <joint joint="v18_x" coef="-1"/>
+      <joint joint="v54_x" coef="1"/>
+    </fixed>
+    <fixed name="d228y" damping="316.228" springlength="0">
+      <joint joint="v18_y" coef="-1"/>
+      <joint joint="v54_y" coef="1"/>
+    </fixed>
+    <fixed name="d228z" damping="316.228" springlength="0">
+      <joint joint="v18_z" coef="-1"/>
+      <joint joint="v54_z" coef="1"/>
+    </fixed>
+    <fixed name="d229x" damping="316.228" springlength="0">
+      <joint joint="v54_x" coef="-1"/>
+      <joint joint="v90_x" coef="1"/>
+    </fixed>
+    <fixed name="d229y" damping="316.228" springlength="0">
+      <joint joint="v54_y" coef="-1"/>
+      <joint joint="v90_y" coef="1"/>
+    </fixed>
+    <fixed name="d229z" damping="316.228" springlength="0">
+      <joint joint="v54_z" coef="-1"/>
+      <joint joint="v90_z" coef="1"/>
+    </fixed>
+    <fixed name="d230x" damping="316.228" springlength="0">
+      <joint joint="v24_x" coef="-1"/>
+      <joint joint="v60_x" coef="1"/>
+    </fixed>
+    <fixed name="d230y" damping="316.228" springlength="0">
+      <joint joint="v24_y" coef="-1"/>
+      <joint joint="v60_y" coef="1"/>
+    </fixed>
+    <fixed name="d230z" damping="316.228" springlength="0">
+      <joint joint="v24_z" coef="-1"/>
+      <joint joint="v60_z" coef="1"/>
+    </fixed>
+    <fixed name="d231x" damping="316.228" springlength="0">
+      <joint joint="v60_x" coef="-1"/>
+      <joint joint="v96_x" coef="1"/>
+    </fixed>
+    <fixed name="d231y" damping="316.228" springlength="0">
+      <joint joint="v60_y" coef="-1"/>
+      <joint joint="v96_y" coef="1"/>
+    </fixed>
+    <fixed name="d231z" damping="316.228" springlength="0">
+      <joint joint="v60_z" coef="-1"/>
+      <joint joint="v96_z" coef="1"/>
+    </fixed>
+    <fixed name="d232x" damping="316.228" springlength="0">
+      <joint joint="v30_x" coef="-1"/>
+      <joint joint="v66_x" coef="1"/>
+    </fixed>
+    <fixed name="d232y" damping="316.228" springlength="0">
+      <joint joint="v30_y" coef="-1"/>
+      <joint joint="v66_y" coef="1"/>
+    </fixed>
+    <fixed name="d232z" damping="316.228" springlength="0">
+      <joint joint="v30_z" coef="-1"/>
+      <joint joint="v66_z" coef="1"/>
+    </fixed>
+    <fixed name="d233x" damping="316.228" springlength="0">
+      <joint joint="v66_x" coef="-1"/>
+      <joint joint="v102_x" coef="1"/>
+    </fixed>
+    <fixed name="d233y" damping="316.228" springlength="0">
+      <joint joint="v66_y" coef="-1"/>
+      <joint joint="v102_y" coef="1"/>
+    </fixed>
+    <fixed name="d233z" damping="316.228" springlength="0">
+      <joint joint="v66_z" coef="-1"/>
+      <joint joint="v102_z" coef="1"/>
+    </fixed>
+    <fixed name="d234x" damping="316.228" springlength="0">
+      <joint joint="v36_x" coef="-1"/>
+      <joint joint="v72_x" coef="1"/>
+    </fixed>
+    <fixed name="d234y" damping="316.228" springlength="0">
+      <joint joint="v36_y" coef="-1"/>
+      <joint joint="v72_y" coef="1"/>
+    </fixed>
+    <fixed name="d234z" damping="316.228" springlength="0">
+      <joint joint="v36_z" coef="-1"/>
+      <joint joint="v72_z" coef="1"/>
+    </fixed>
+    <fixed name="d235x" damping="316.228" springlength="0">
+      <joint joint="v72_x" coef="-1"/>
+      <joint joint="v108_x" coef="1"/>
+    </fixed>
+    <fixed name="d235y" damping="316.228" springlength="0">
+      <joint joint="v72_y" coef="-1"/>
+      <joint joint="v108_y" coef="1"/>
+    </fixed>
+    <fixed name="d235z" damping="316.228" springlength="0">
+      <joint joint="v72_z" coef="-1"/>
+      <joint joint="v108_z" coef="1"/>
+    </fixed>
+    <fixed name="d236x" damping="316.228" springlength="0">
+      <joint joint="v42_x" coef="-1"/>
+      <joint joint="v78_x" coef="1"/>
+    </fixed>
+    <fixed name="d236y" damping="316.228" springlength="0">
+      <joint joint="v42_y" coef="-1"/>
+      <joint joint="v78_y" coef="1"/>
+    </fixed>
+    <fixed name="d236z" damping="316.228" springlength="0">
+      <joint joint="v42_z" coef="-1"/>
+      <joint joint="v78_z" coef="1"/>
+    </fixed>
+    <fixed name="d237x" damping="316.228" springlength="0">
+      <joint joint="v78_x" coef="-1"/>
+      <joint joint="v114_x" coef="1"/>
+    </fixed>
+    <fixed name="d237y" damping="316.228" springlength="0">
+      <joint joint="v78_y" coef="-1"/>
+      <joint joint="v114_y" coef="1"/>
+    </fixed>
+    <fixed name="d237z" damping="316.228" springlength="0">
+      <joint joint="v78_z" coef="-1"/>
+      <joint joint="v114_z" coef="1"/>
+    </fixed>
+    <fixed name="d238x" damping="316.228" springlength="0">
+      <joint joint="v48_x" coef="-1"/>
+      <joint joint="v84_x" coef="1"/>
+    </fixed>
+    <fixed name="d238y" damping="316.228" springlength="0">
+      <joint joint="v48_y" coef="-1"/>
+      <joint joint="v84_y" coef="1"/>
+    </fixed>
+    <fixed name="d238z" damping="316.228" springlength="0">
+      <joint joint="v48_z" coef="-1"/>
+      <joint joint="v84_z" coef="1"/>
+    </fixed>
+    <fixed name="d239x" damping="316.228" springlength="0">
+      <joint joint="v84_x" coef="-1"/>
+      <joint joint="v120_x" coef="1"/>
+    </fixed>
+    <fixed name="d239y" damping="316.228" springlength="0">
+      <joint joint="v84_y" coef="-1"/>
+      <joint joint="v120_y" coef="1"/>
+    </fixed>
+    <fixed name="d239z" damping="316.228" springlength="0">
+      <joint joint="v84_z" coef="-1"/>
+      <joint joint="v120_z" coef="1"/>
+    </fixed>
+    <fixed name="d240x" damping="316.228" springlength="0">
+      <joint joint="v19_x" coef="-1"/>
+      <joint joint="v55_x" coef="1"/>
+    </fixed>
+    <fixed name="d240y" damping="316.228" springlength="0">
+      <joint joint="v19_y" coef="-1"/>
+      <joint joint="v55_y" coef="1"/>
+    </fixed>
+    <fixed name="d240z" damping="316.228" springlength="0">
+      <joint joint="v19_z" coef="-1"/>
+      <joint joint="v55_z" coef="1"/>
+    </fixed>
+    <fixed name="d241x" damping="316.228" springlength="0">
+      <joint joint="v55_x" coef="-1"/>
+      <joint joint="v91_x" coef="1"/>
+    </fixed>
+    <fixed name="d241y" damping="316.228" springlength="0">
+      <joint joint="v55_y" coef="-1"/>
+      <joint joint="v91_y" coef="1"/>
+    </fixed>
+    <fixed name="d241z" damping="316.228" springlength="0">
+      <joint joint="v55_z" coef="-1"/>
+      <joint joint="v91_z" coef="1"/>
+    </fixed>
+    <fixed name="d242x" damping="316.228" springlength="0">
+      <joint joint="v25_x" coef="-1"/>
+      <joint joint="v61_x" coef="1"/>
+    </fixed>
+    <fixed name="d242y" damping="316.228" springlength="0">
+      <joint joint="v25_y" coef="-1"/>
+      <joint joint="v61_y" coef="1"/>
+    </fixed>
+    <fixed name="d242z" damping="316.228" springlength="0">
+      <joint joint="v25_z" coef="-1"/>
+      <joint joint="v61_z" coef="1"/>
+    </fixed>
+    <fixed name="d243x" damping="316.228" springlength="0">
+      <joint joint="v61_x" coef="-1"/>
+      <joint joint="v97_x" coef="1"/>
+    </fixed>
+    <fixed name="d243y" damping="316.228" springlength="0">
+      <joint joint="v61_y" coef="-1"/>
+      <joint joint="v97_y" coef="1"/>
+    </fixed>
+    <fixed name="d243z" damping="316.228" springlength="0">
+      <joint joint="v61_z" coef="-1"/>
+      <joint joint="v97_z" coef="1"/>
+    </fixed>
+    <fixed name="d244x" damping="316.228" springlength="0">
+      <joint joint="v31_x" coef="-1"/>
+      <joint joint="v67_x" coef="1"/>
+    </fixed>
+    <fixed name="d244y" damping="316.228" springlength="0">
+      <joint joint="v31_y" coef="-1"/>
+      <joint joint="v67_y" coef="1"/>
+    </fixed>
+    <fixed name="d244z" damping="316.228" springlength="0">
+      <joint joint="v31_z" coef="-1"/>
+      <joint joint="v67_z" coef="1"/>
+    </fixed>
+    <fixed name="d245x" damping="316.228" springlength="0">
+      <joint joint="v67_x" coef="-1"/>
+      <joint joint="v103_x" coef="1"/>
+    </fixed>
+    <fixed name="d245y" damping="316.228" springlength="0">
+      <joint joint="v67_y" coef="-1"/>
+      <joint joint="v103_y" coef="1"/>
+    </fixed>
+    <fixed name="d245z" damping="316.228" springlength="0">
+      <joint joint="v67_z" coef="-1"/>
+      <joint joint="v103_z" coef="1"/>
+    </fixed>
+    <fixed name="d246x" damping="316.228" springlength="0">
+      <joint joint="v37_x" coef="-1"/>
+      <joint joint="v73_x" coef="1"/>
+    </fixed>
+    <fixed name="d246y" damping="316.228" springlength="0">
+      <joint joint="v37_y" coef="-1"/>
+      <joint joint="v73_y" coef="1"/>
+    </fixed>
+    <fixed name="d246z" damping="316.228" springlength="0">
+      <joint joint="v37_z" coef="-1"/>
+      <joint joint="v73_z" coef="1"/>
+    </fixed>
+    <fixed name="d247x" damping="316.228" springlength="0">
+      <joint joint="v73_x" coef="-1"/>
+      <joint joint="v109_x" coef="1"/>
+    </fixed>
+    <fixed name="d247y" damping="316.228" springlength="0">
+      <joint joint="v73_y" coef="-1"/>
+      <joint joint="v109_y" coef="1"/>
+    </fixed>
+    <fixed name="d247z" damping="316.228" springlength="0">
+      <joint joint="v73_z" coef="-1"/>
+      <joint joint="v109_z" coef="1"/>
+    </fixed>
+    <fixed name="d248x" damping="316.228" springlength="0">
+      <joint joint="v43_x" coef="-1"/>
+      <joint joint="v79_x" coef="1"/>
+    </fixed>
+    <fixed name="d248y" damping="316.228" springlength="0">
+      <joint joint="v43_y" coef="-1"/>
+      <joint joint="v79_y" coef="1"/>
+    </fixed>
+    <fixed name="d248z" damping="316.228" springlength="0">
+      <joint joint="v43_z" coef="-1"/>
+      <joint joint="v79_z" coef="1"/>
+    </fixed>
+    <fixed name="d249x" damping="316.228" springlength="0">
+      <joint joint="v79_x" coef="-1"/>
+      <joint joint="v115_x" coef="1"/>
+    </fixed>
+    <fixed name="d249y" damping="316.228" springlength="0">
+      <joint joint="v79_y" coef="-1"/>
+      <joint joint="v115_y" coef="1"/>
+    </fixed>
+    <fixed name="d249z" damping="316.228" springlength="0">
+      <joint joint="v79_z" coef="-1"/>
+      <joint joint="v115_z" coef="1"/>
+    </fixed>
+    <fixed name="d250x" damping="316.228" springlength="0">
+      <joint joint="v49_x" coef="-1"/>
+      <joint joint="v85_x" coef="1"/>
+    </fixed>
+    <fixed name="d250y" damping="316.228" springlength="0">
+      <joint joint="v49_y" coef="-1"/>
+      <joint joint="v85_y" coef="1"/>
+    </fixed>
+    <fixed name="d250z" damping="316.228" springlength="0">
+      <joint joint="v49_z" coef="-1"/>
+      <joint joint="v85_z" coef="1"/>
+    </fixed>
+    <fixed name="d251x" damping="316.228" springlength="0">
+      <joint joint="v85_x" coef="-1"/>
+      <joint joint="v121_x" coef="1"/>
+    </fixed>
+    <fixed name="d251y" damping="316.228" springlength="0">
+      <joint joint="v85_y" coef="-1"/>
+      <joint joint="v121_y" coef="1"/>
+    </fixed>
+    <fixed name="d251z" damping="316.228" springlength="0">
+      <joint joint="v85_z" coef="-1"/>
+      <joint joint="v121_z" coef="1"/>
+    </fixed>
+    <fixed name="d252x" damping="316.228" springlength="0">
+      <joint joint="v0_x" coef="-1"/>
+      <joint joint="v8_x" coef="1"/>
+    </fixed>
+    <fixed name="d252y" damping="316.228" springlength="0">
+      <joint joint="v0_y" coef="-1"/>
+      <joint joint="v8_y" coef="1"/>
+    </fixed>
+    <fixed name="d252z" damping="316.228" springlength="0">
+      <joint joint="v0_z" coef="-1"/>
+      <joint joint="v8_z" coef="1"/>
+    </fixed>
+    <fixed name="d253x" damping="316.228" springlength="0">
+      <joint joint="v8_x" coef="-1"/>
+      <joint joint="v20_x" coef="1"/>
+    </fixed>
+    <fixed name="d253y" damping="316.228" springlength="0">
+      <joint joint="v8_y" coef="-1"/>
+      <joint joint="v20_y" coef="1"/>
+    </fixed>
+    <fixed name="d253z" damping="316.228" springlength="0">
+      <joint joint="v8_z" coef="-1"/>
+      <joint joint="v20_z" coef="1"/>
+    </fixed>
+    <fixed name="d254x" damping="316.228" springlength="0">
+      <joint joint="v20_x" coef="-1"/>
+      <joint joint="v56_x" coef="1"/>
+    </fixed>
+    <fixed name="d254y" damping="316.228" springlength="0">
+      <joint joint="v20_y" coef="-1"/>
+      <joint joint="v56_y" coef="1"/>
+    </fixed>
+    <fixed name="d254z" damping="316.228" springlength="0">
+      <joint joint="v20_z" coef="-1"/>
+      <joint joint="v56_z" coef="1"/>
+    </fixed>
+    <fixed name="d255x" damping="316.228" springlength="0">
+      <joint joint="v56_x" coef="-1"/>
+      <joint joint="v92_x" coef="1"/>
+    </fixed>
+    <fixed name="d255y" damping="316.228" springlength="0">
+      <joint joint="v56_y" coef="-1"/>
+      <joint joint="v92_y" coef="1"/>
+    </fixed>
+    <fixed name="d255z" damping="316.228" springlength="0">
+      <joint joint="v56_z" coef="-1"/>
+      <joint joint="v92_z" coef="1"/>
+    </fixed>
+    <fixed name="d256x" damping="316.228" springlength="0">
+      <joint joint="v2_x" coef="-1"/>
+      <joint joint="v10_x" coef="1"/>
+    </fixed>
+    <fixed name="d256y" damping="316.228" springlength="0">
+      <joint joint="v2_y" coef="-1"/>
+      <joint joint="v10_y" coef="1"/>
+    </fixed>
+    <fixed name="d256z" damping="316.228" springlength="0">
+      <joint joint="v2_z" coef="-1"/>
+      <joint joint="v10_z" coef="1"/>
+    </fixed>
+    <fixed name="d257x" damping="316.228" springlength="0">
+      <joint joint="v10_x" coef="-1"/>
+      <joint joint="v26_x" coef="1"/>
+    </fixed>
+    <fixed name="d257y" damping="316.228" springlength="0">
+      <joint joint="v10_y" coef="-1"/>
+      <joint joint="v26_y" coef="1"/>
+    </fixed>
+    <fixed name="d257z" damping="316.228" springlength="0">
+      <joint joint="v10_z" coef="-1"/>
+      <joint joint="v26_z" coef="1"/>
+    </fixed>
+    <fixed name="d258x" damping="316.228" springlength="0">
+      <joint joint="v26_x" coef="-1"/>
+      <joint joint="v62_x" coef="1"/>
+    </fixed>
+    <fixed name="d258y" damping="316.228" springlength="0">
+      <joint joint="v26_y" coef="-1"/>
+      <joint joint="v62_y" coef="1"/>
+    </fixed>
+    <fixed name="d258z" damping="316.228" springlength="0">
+      <joint joint="v26_z" coef="-1"/>
+      <joint joint="v62_z" coef="1"/>
+    </fixed>
+    <fixed name="d259x" damping="316.228" springlength="0">
+      <joint joint="v62_x" coef="-1"/>
+      <joint joint="v98_x" coef="1"/>
+    </fixed>
+    <fixed name="d259y" damping="316.228" springlength="0">
+      <joint joint="v62_y" coef="-1"/>
+      <joint joint="v98_y" coef="1"/>
+    </fixed>
+    <fixed name="d259z" damping="316.228" springlength="0">
+      <joint joint="v62_z" coef="-1"/>
+      <joint joint="v98_z" coef="1"/>
+    </fixed>
+    <fixed name="d260x" damping="316.228" springlength="0">
+      <joint joint="v32_x" coef="-1"/>
+      <joint joint="v68_x" coef="1"/>
+    </fixed>
+    <fixed name="d260y" damping="316.228" springlength="0">
+      <joint joint="v32_y" coef="-1"/>
+      <joint joint="v68_y" coef="1"/>
+    </fixed>
+    <fixed name="d260z" damping="316.228" springlength="0">
+      <joint joint="v32_z" coef="-1"/>
+      <joint joint="v68_z" coef="1"/>
+    </fixed>
+    <fixed name="d261x" damping="316.228" springlength="0">
+      <joint joint="v68_x" coef="-1"/>
+      <joint joint="v104_x" coef="1"/>
+    </fixed>
+    <fixed name="d261y" damping="316.228" springlength="0">
+      <joint joint="v68_y" coef="-1"/>
+      <joint joint="v104_y" coef="1"/>
+    </fixed>
+    <fixed name="d261z" damping="316.228" springlength="0">
+      <joint joint="v68_z" coef="-1"/>
+      <joint joint="v104_z" coef="1"/>
+    </fixed>
+    <fixed name="d262x" damping="316.228" springlength="0">
+      <joint joint="v38_x" coef="-1"/>
+      <joint joint="v74_x" coef="1"/>
+    </fixed>
+    <fixed name="d262y" damping="316.228" springlength="0">
+      <joint joint="v38_y" coef="-1"/>
+      <joint joint="v74_y" coef="1"/>
+    </fixed>
+    <fixed name="d262z" damping="316.228" springlength="0">
+      <joint joint="v38_z" coef="-1"/>
+      <joint joint="v74_z" coef="1"/>
+    </fixed>
+    <fixed name="d263x" damping="316.228" springlength="0">
+      <joint joint="v74_x" coef="-1"/>
+      <joint joint="v110_x" coef="1"/>
+    </fixed>
+    <fixed name="d263y" damping="316.228" springlength="0">
+      <joint joint="v74_y" coef="-1"/>
+      <joint joint="v110_y" coef="1"/>
+    </fixed>
+    <fixed name="d263z" damping="316.228" springlength="0">
+      <joint joint="v74_z" coef="-1"/>
+      <joint joint="v110_z" coef="1"/>
+    </fixed>
+    <fixed name="d264x" damping="316.228" springlength="0">
+      <joint joint="v44_x" coef="-1"/>
+      <joint joint="v80_x" coef="1"/>
+    </fixed>
+    <fixed name="d264y" damping="316.228" springlength="0">
+      <joint joint="v44_y" coef="-1"/>
+      <joint joint="v80_y" coef="1"/>
+    </fixed>
+    <fixed name="d264z" damping="316.228" springlength="0">
+      <joint joint="v44_z" coef="-1"/>
+      <joint joint="v80_z" coef="1"/>
+    </fixed>
+    <fixed name="d265x" damping="316.228" springlength="0">
+      <joint joint="v80_x" coef="-1"/>
+      <joint joint="v116_x" coef="1"/>
+    </fixed>
+    <fixed name="d265y" damping="316.228" springlength="0">
+      <joint joint="v80_y" coef="-1"/>
+      <joint joint="v116_y" coef="1"/>
+    </fixed>
+    <fixed name="d265z" damping="316.228" springlength="0">
+      <joint joint="v80_z" coef="-1"/>
+      <joint joint="v116_z" coef="1"/>
+    </fixed>
+    <fixed name="d266x" damping="316.228" springlength="0">
+      <joint joint="v50_x" coef="-1"/>
+      <joint joint="v86_x" coef="1"/>
+    </fixed>
+    <fixed name="d266y" damping="316.228" springlength="0">
+      <joint joint="v50_y" coef="-1"/>
+      <joint joint="v86_y" coef="1"/>
+    </fixed>
+    <fixed name="d266z" damping="316.228" springlength="0">
+      <joint joint="v50_z" coef="-1"/>
+      <joint joint="v86_z" coef="1"/>
+    </fixed>
+    <fixed name="d267x" damping="316.228" springlength="0">
+      <joint joint="v86_x" coef="-1"/>
+      <joint joint="v122_x" coef="1"/>
+    </fixed>
+    <fixed name="d267y" damping="316.228" springlength="0">
+      <joint joint="v86_y" coef="-1"/>
+      <joint joint="v122_y" coef="1"/>
+    </fixed>
+    <fixed name="d267z" damping="316.228" springlength="0">
+      <joint joint="v86_z" coef="-1"/>
+      <joint joint="v122_z" coef="1"/>
+    </fixed>
+    <fixed name="d268x" damping="316.228" springlength="0">
+      <joint joint="v1_x" coef="-1"/>
+      <joint joint="v9_x" coef="1"/>
+    </fixed>
+    <fixed name="d268y" damping="316.228" springlength="0">
+      <joint joint="v1_y" coef="-1"/>
+      <joint joint="v9_y" coef="1"/>
+    </fixed>
+    <fixed name="d268z" damping="316.228" springlength="0">
+      <joint joint="v1_z" coef="-1"/>
+      <joint joint="v9_z" coef="1"/>
+    </fixed>
+    <fixed name="d269x" damping="316.228" springlength="0">
+      <joint joint="v9_x" coef="-1"/>
+      <joint joint="v21_x" coef="1"/>
+    </fixed>
+    <fixed name="d269y" damping="316.228" springlength="0">
+      <joint joint="v9_y" coef="-1"/>
+      <joint joint="v21_y" coef="1"/>
+    </fixed>
+    <fixed name="d269z" damping="316.228" springlength="0">
+      <joint joint="v9_z" coef="-1"/>
+      <joint joint="v21_z" coef="1"/>
+    </fixed>
+    <fixed name="d270x" damping="316.228" springlength="0">
+      <joint joint="v21_x" coef="-1"/>
+      <joint joint="v57_x" coef="1"/>
+    </fixed>
+    <fixed name="d270y" damping="316.228" springlength="0">
+      <joint joint="v21_y" coef="-1"/>
+      <joint joint="v57_y" coef="1"/>
+    </fixed>
+    <fixed name="d270z" damping="316.228" springlength="0">
+      <joint joint="v21_z" coef="-1"/>
+      <joint joint="v57_z" coef="1"/>
+    </fixed>
+    <fixed name="d271x" damping="316.228" springlength="0">
+      <joint joint="v57_x" coef="-1"/>
+      <joint joint="v93_x" coef="1"/>
+    </fixed>
+    <fixed name="d271y" damping="316.228" springlength="0">
+      <joint joint="v57_y" coef="-1"/>
+      <joint joint="v93_y" coef="1"/>
+    </fixed>
+    <fixed name="d271z" damping="316.228" springlength="0">
+      <joint joint="v57_z" coef="-1"/>
+      <joint joint="v93_z" coef="1"/>
+    </fixed>
+    <fixed name="d272x" damping="316.228" springlength="0">
+      <joint joint="v3_x" coef="-1"/>
+      <joint joint="v11_x" coef="1"/>
+    </fixed>
+    <fixed name="d272y" damping="316.228" springlength="0">
+      <joint joint="v3_y" coef="-1"/>
+      <joint joint="v11_y" coef="1"/>
+    </fixed>
+    <fixed name="d272z" damping="316.228" springlength="0">
+      <joint joint="v3_z" coef="-1"/>
+      <joint joint="v11_z" coef="1"/>
+    </fixed>
+    <fixed name="d273x" damping="316.228" springlength="0">
+      <joint joint="v11_x" coef="-1"/>
+      <joint joint="v27_x" coef="1"/>
+    </fixed>
+    <fixed name="d273y" damping="316.228" springlength="0">
+      <joint joint="v11_y" coef="-1"/>
+      <joint joint="v27_y" coef="1"/>
+    </fixed>
+    <fixed name="d273z" damping="316.228" springlength="0">
+      <joint joint="v11_z" coef="-1"/>
+      <joint joint="v27_z" coef="1"/>
+    </fixed>
+    <fixed name="d274x" damping="316.228" springlength="0">
+      <joint joint="v27_x" coef="-1"/>
+      <joint joint="v63_x" coef="1"/>
+    </fixed>
+    <fixed name="d274y" damping="316.228" springlength="0">
+      <joint joint="v27_y" coef="-1"/>
+      <joint joint="v63_y" coef="1"/>
+    </fixed>
+    <fixed name="d274z" damping="316.228" springlength="0">
+      <joint joint="v27_z" coef="-1"/>
+      <joint joint="v63_z" coef="1"/>
+    </fixed>
+    <fixed name="d275x" damping="316.228" springlength="0">
+      <joint joint="v63_x" coef="-1"/>
+      <joint joint="v99_x" coef="1"/>
+    </fixed>
+    <fixed name="d275y" damping="316.228" springlength="0">
+      <joint joint="v63_y" coef="-1"/>
+      <joint joint="v99_y" coef="1"/>
+    </fixed>
+    <fixed name="d275z" damping="316.228" springlength="0">
+      <joint joint="v63_z" coef="-1"/>
+      <joint joint="v99_z" coef="1"/>
+    </fixed>
+    <fixed name="d276x" damping="316.228" springlength="0">
+      <joint joint="v33_x" coef="-1"/>
+      <joint joint="v69_x" coef="1"/>
+    </fixed>
+    <fixed name="d276y" damping="316.228" springlength="0">
+      <joint joint="v33_y" coef="-1"/>
+      <joint joint="v69_y" coef="1"/>
+    </fixed>
+    <fixed name="d276z" damping="316.228" springlength="0">
+      <joint joint="v33_z" coef="-1"/>
+      <joint joint="v69_z" coef="1"/>
+    </fixed>
+    <fixed name="d277x" damping="316.228" springlength="0">
+      <joint joint="v69_x" coef="-1"/>
+      <joint joint="v105_x" coef="1"/>
+    </fixed>
+    <fixed name="d277y" damping="316.228" springlength="0">
+      <joint joint="v69_y" coef="-1"/>
+      <joint joint="v105_y" coef="1"/>
+    </fixed>
+    <fixed name="d277z" damping="316.228" springlength="0">
+      <joint joint="v69_z" coef="-1"/>
+      <joint joint="v105_z" coef="1"/>
+    </fixed>
+    <fixed name="d278x" damping="316.228" springlength="0">
+      <joint joint="v39_x" coef="-1"/>
+      <joint joint="v75_x" coef="1"/>
+    </fixed>
+    <fixed name="d278y" damping="316.228" springlength="0">
+      <joint joint="v39_y" coef="-1"/>
+      <joint joint="v75_y" coef="1"/>
+    </fixed>
+    <fixed name="d278z" damping="316.228" springlength="0">
+      <joint joint="v39_z" coef="-1"/>
+      <joint joint="v75_z" coef="1"/>
+    </fixed>
+    <fixed name="d279x" damping="316.228" springlength="0">
+      <joint joint="v75_x" coef="-1"/>
+      <joint joint="v111_x" coef="1"/>
+    </fixed>
+    <fixed name="d279y" damping="316.228" springlength="0">
+      <joint joint="v75_y" coef="-1"/>
+      <joint joint="v111_y" coef="1"/>
+    </fixed>
+    <fixed name="d279z" damping="316.228" springlength="0">
+      <joint joint="v75_z" coef="-1"/>
+      <joint joint="v111_z" coef="1"/>
+    </fixed>
+    <fixed name="d280x" damping="316.228" springlength="0">
+      <joint joint="v45_x" coef="-1"/>
+      <joint joint="v81_x" coef="1"/>
+    </fixed>
+    <fixed name="d280y" damping="316.228" springlength="0">
+      <joint joint="v45_y" coef="-1"/>
+      <joint joint="v81_y" coef="1"/>
+    </fixed>
+    <fixed name="d280z" damping="316.228" springlength="0">
+      <joint joint="v45_z" coef="-1"/>
+      <joint joint="v81_z" coef="1"/>
+    </fixed>
+    <fixed name="d281x" damping="316.228" springlength="0">
+      <joint joint="v81_x" coef="-1"/>
+      <joint joint="v117_x" coef="1"/>
+    </fixed>
+    <fixed name="d281y" damping="316.228" springlength="0">
+      <joint joint="v81_y" coef="-1"/>
+      <joint joint="v117_y" coef="1"/>
+    </fixed>
+    <fixed name="d281z" damping="316.228" springlength="0">
+      <joint joint="v81_z" coef="-1"/>
+      <joint joint="v117_z" coef="1"/>
+    </fixed>
+    <fixed name="d282x" damping="316.228" springlength="0">
+      <joint joint="v51_x" coef="-1"/>
+      <joint joint="v87_x" coef="1"/>
+    </fixed>
+    <fixed name="d282y" damping="316.228" springlength="0">
+      <joint joint="v51_y" coef="-1"/>
+      <joint joint="v87_y" coef="1"/>
+    </fixed>
+    <fixed name="d282z" damping="316.228" springlength="0">
+      <joint joint="v51_z" coef="-1"/>
+      <joint joint="v87_z" coef="1"/>
+    </fixed>
+    <fixed name="d283x" damping="316.228" springlength="0">
+      <joint joint="v87_x" coef="-1"/>
+      <joint joint="v123_x" coef="1"/>
+    </fixed>
+    <fixed name="d283y" damping="316.228" springlength="0">
+      <joint joint="v87_y" coef="-1"/>
+      <joint joint="v123_y" coef="1"/>
+    </fixed>
+    <fixed name="d283z" damping="316.228" springlength="0">
+      <joint joint="v87_z" coef="-1"/>
+      <joint joint="v123_z" coef="1"/>
+    </fixed>
   </tendon>
 </mujoco>

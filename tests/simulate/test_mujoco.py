@@ -32,9 +32,9 @@ def com_trajectory(robot, physics, duration, every=25):
 
 
 def test_quadruped_stands_without_drive_and_does_not_drift():
-    time, com = com_trajectory(Robot(QUADRUPED), STILL, duration=2.0)
+    time, com = com_trajectory(Robot(QUADRUPED), STILL, duration=3.0)
     nominal = (QUADRUPED.coords[:, 2].mean() + 0.5) * CM
-    settled = com[time >= 1.0]
+    settled = com[time >= 2.0]
     assert abs(settled[-1, 2] - nominal) < 0.1 * nominal
     assert np.ptp(settled, axis=0).max() < 0.001 * CM  # no drift over the last second
     assert np.abs(settled[-1, :2] - com[0, :2]).max() < 0.01 * CM
@@ -82,7 +82,7 @@ def test_evaluate_keeps_input_order_across_structures():
 
 def test_a_diverging_robot_fails_alone_in_its_batch():
     """Too large a timestep blows up a body of mixed voxel sizes before it blows up a uniform one."""
-    rough = replace(SHORT, mujoco=replace(SHORT.mujoco, timestep=7e-4))
+    rough = replace(SHORT, mujoco=replace(SHORT.mujoco, timestep=4.3e-4))
     rng = np.random.default_rng(0)
     uniform = Robot(QUADRUPED, phase=np.zeros(140))
     mixed = Robot(QUADRUPED, rest_size=rng.choice([0.25 * CM, 2 * CM], 140), phase=rng.uniform(-1, 1, 140))
@@ -121,7 +121,7 @@ def test_relative_dampers_damp_lateral_motion_of_bonded_voxels():
     from mjshift.structure import Structure
 
     pair = Structure(np.ones((2, 1, 1), bool), name="pair")
-    plain = replace(STILL, gravity=0.0, mujoco=replace(STILL.mujoco, spring_damping_ratio=0.0))
+    plain = replace(STILL, gravity=0.0, mujoco=replace(STILL.mujoco, spring_damping_ratio=0.0, relative_damping=False))
     damped = replace(plain, mujoco=replace(plain.mujoco, relative_damping=True))
     n_axial = int((springs(pair).kind == AXIAL).sum())
     speeds = {}
