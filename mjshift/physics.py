@@ -55,10 +55,12 @@ class MujocoLattice:
 
     integrator: str = "euler"  # "euler" (semi-implicit: springs and tendon damping explicit) or "implicitfast"
     #                            (damping implicit too)
-    timestep: float = 4e-4  # s. experiments/stability_scan.py: uniform bodies diverge at 8e-4 s, bodies of
-    #                         random voxel sizes misbehave from 5e-4 s
-    spring_damping_ratio: float = 0.5  # zeta of each spring on 2 sqrt(k m / 2), along the spring; explicit in
-    #                                    Euler: zeta 1 diverges at 4e-4 s
+    timestep: float = 4e-4  # s. Stable to 5.5e-4 s for uniform bodies and bodies alternating 0.25 / 2 cm voxels,
+    #                         all diverge at 6e-4 s (experiments/stability_scan.py)
+    spring_damping_ratio: float = 0.0  # zeta of each spring on 2 sqrt(k m / 2), along the spring, on top of the
+    #                                    relative damping (Voxelyze has none). Explicit in Euler: with 0.5 bodies of
+    #                                    mixed voxel sizes diverge at 4e-4 s, with 0 only from 6e-4 s; agreement with
+    #                                    the beam model is the same (Spearman 0.72 / 0.73 either way)
     relative_damping: bool = True  # damp the whole relative velocity of face neighbours (axial and lateral),
     #                                c = Damping.bond x 0.5 x 2 sqrt(E L m) = 316 N s/m, as Voxelyze's bonds do.
     #                                Calibration: without it feet flail (3x the beam model's foot motion) and the

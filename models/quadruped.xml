@@ -1141,3211 +1141,3211 @@
   </contact>
 
   <tendon>
-    <spatial name="s0" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s0" stiffness="100000" springlength="0.01">
       <site site="v0_centre"/>
       <site site="v1_centre"/>
     </spatial>
-    <spatial name="s1" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s1" stiffness="100000" springlength="0.01">
       <site site="v16_centre"/>
       <site site="v17_centre"/>
     </spatial>
-    <spatial name="s2" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s2" stiffness="100000" springlength="0.01">
       <site site="v32_centre"/>
       <site site="v33_centre"/>
     </spatial>
-    <spatial name="s3" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s3" stiffness="100000" springlength="0.01">
       <site site="v68_centre"/>
       <site site="v69_centre"/>
     </spatial>
-    <spatial name="s4" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s4" stiffness="100000" springlength="0.01">
       <site site="v104_centre"/>
       <site site="v105_centre"/>
     </spatial>
-    <spatial name="s5" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s5" stiffness="100000" springlength="0.01">
       <site site="v4_centre"/>
       <site site="v5_centre"/>
     </spatial>
-    <spatial name="s6" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s6" stiffness="100000" springlength="0.01">
       <site site="v20_centre"/>
       <site site="v21_centre"/>
     </spatial>
-    <spatial name="s7" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s7" stiffness="100000" springlength="0.01">
       <site site="v38_centre"/>
       <site site="v39_centre"/>
     </spatial>
-    <spatial name="s8" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s8" stiffness="100000" springlength="0.01">
       <site site="v74_centre"/>
       <site site="v75_centre"/>
     </spatial>
-    <spatial name="s9" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s9" stiffness="100000" springlength="0.01">
       <site site="v110_centre"/>
       <site site="v111_centre"/>
     </spatial>
-    <spatial name="s10" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s10" stiffness="100000" springlength="0.01">
       <site site="v44_centre"/>
       <site site="v45_centre"/>
     </spatial>
-    <spatial name="s11" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s11" stiffness="100000" springlength="0.01">
       <site site="v80_centre"/>
       <site site="v81_centre"/>
     </spatial>
-    <spatial name="s12" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s12" stiffness="100000" springlength="0.01">
       <site site="v116_centre"/>
       <site site="v117_centre"/>
     </spatial>
-    <spatial name="s13" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s13" stiffness="100000" springlength="0.01">
       <site site="v50_centre"/>
       <site site="v51_centre"/>
     </spatial>
-    <spatial name="s14" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s14" stiffness="100000" springlength="0.01">
       <site site="v86_centre"/>
       <site site="v87_centre"/>
     </spatial>
-    <spatial name="s15" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s15" stiffness="100000" springlength="0.01">
       <site site="v122_centre"/>
       <site site="v123_centre"/>
     </spatial>
-    <spatial name="s16" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s16" stiffness="100000" springlength="0.01">
       <site site="v8_centre"/>
       <site site="v9_centre"/>
     </spatial>
-    <spatial name="s17" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s17" stiffness="100000" springlength="0.01">
       <site site="v24_centre"/>
       <site site="v25_centre"/>
     </spatial>
-    <spatial name="s18" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s18" stiffness="100000" springlength="0.01">
       <site site="v56_centre"/>
       <site site="v57_centre"/>
     </spatial>
-    <spatial name="s19" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s19" stiffness="100000" springlength="0.01">
       <site site="v92_centre"/>
       <site site="v93_centre"/>
     </spatial>
-    <spatial name="s20" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s20" stiffness="100000" springlength="0.01">
       <site site="v128_centre"/>
       <site site="v129_centre"/>
     </spatial>
-    <spatial name="s21" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s21" stiffness="100000" springlength="0.01">
       <site site="v12_centre"/>
       <site site="v13_centre"/>
     </spatial>
-    <spatial name="s22" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s22" stiffness="100000" springlength="0.01">
       <site site="v28_centre"/>
       <site site="v29_centre"/>
     </spatial>
-    <spatial name="s23" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s23" stiffness="100000" springlength="0.01">
       <site site="v62_centre"/>
       <site site="v63_centre"/>
     </spatial>
-    <spatial name="s24" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s24" stiffness="100000" springlength="0.01">
       <site site="v98_centre"/>
       <site site="v99_centre"/>
     </spatial>
-    <spatial name="s25" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s25" stiffness="100000" springlength="0.01">
       <site site="v134_centre"/>
       <site site="v135_centre"/>
     </spatial>
-    <spatial name="s26" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s26" stiffness="100000" springlength="0.01">
       <site site="v33_centre"/>
       <site site="v34_centre"/>
     </spatial>
-    <spatial name="s27" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s27" stiffness="100000" springlength="0.01">
       <site site="v69_centre"/>
       <site site="v70_centre"/>
     </spatial>
-    <spatial name="s28" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s28" stiffness="100000" springlength="0.01">
       <site site="v105_centre"/>
       <site site="v106_centre"/>
     </spatial>
-    <spatial name="s29" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s29" stiffness="100000" springlength="0.01">
       <site site="v39_centre"/>
       <site site="v40_centre"/>
     </spatial>
-    <spatial name="s30" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s30" stiffness="100000" springlength="0.01">
       <site site="v75_centre"/>
       <site site="v76_centre"/>
     </spatial>
-    <spatial name="s31" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s31" stiffness="100000" springlength="0.01">
       <site site="v111_centre"/>
       <site site="v112_centre"/>
     </spatial>
-    <spatial name="s32" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s32" stiffness="100000" springlength="0.01">
       <site site="v45_centre"/>
       <site site="v46_centre"/>
     </spatial>
-    <spatial name="s33" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s33" stiffness="100000" springlength="0.01">
       <site site="v81_centre"/>
       <site site="v82_centre"/>
     </spatial>
-    <spatial name="s34" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s34" stiffness="100000" springlength="0.01">
       <site site="v117_centre"/>
       <site site="v118_centre"/>
     </spatial>
-    <spatial name="s35" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s35" stiffness="100000" springlength="0.01">
       <site site="v51_centre"/>
       <site site="v52_centre"/>
     </spatial>
-    <spatial name="s36" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s36" stiffness="100000" springlength="0.01">
       <site site="v87_centre"/>
       <site site="v88_centre"/>
     </spatial>
-    <spatial name="s37" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s37" stiffness="100000" springlength="0.01">
       <site site="v123_centre"/>
       <site site="v124_centre"/>
     </spatial>
-    <spatial name="s38" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s38" stiffness="100000" springlength="0.01">
       <site site="v57_centre"/>
       <site site="v58_centre"/>
     </spatial>
-    <spatial name="s39" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s39" stiffness="100000" springlength="0.01">
       <site site="v93_centre"/>
       <site site="v94_centre"/>
     </spatial>
-    <spatial name="s40" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s40" stiffness="100000" springlength="0.01">
       <site site="v129_centre"/>
       <site site="v130_centre"/>
     </spatial>
-    <spatial name="s41" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s41" stiffness="100000" springlength="0.01">
       <site site="v63_centre"/>
       <site site="v64_centre"/>
     </spatial>
-    <spatial name="s42" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s42" stiffness="100000" springlength="0.01">
       <site site="v99_centre"/>
       <site site="v100_centre"/>
     </spatial>
-    <spatial name="s43" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s43" stiffness="100000" springlength="0.01">
       <site site="v135_centre"/>
       <site site="v136_centre"/>
     </spatial>
-    <spatial name="s44" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s44" stiffness="100000" springlength="0.01">
       <site site="v34_centre"/>
       <site site="v35_centre"/>
     </spatial>
-    <spatial name="s45" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s45" stiffness="100000" springlength="0.01">
       <site site="v70_centre"/>
       <site site="v71_centre"/>
     </spatial>
-    <spatial name="s46" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s46" stiffness="100000" springlength="0.01">
       <site site="v106_centre"/>
       <site site="v107_centre"/>
     </spatial>
-    <spatial name="s47" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s47" stiffness="100000" springlength="0.01">
       <site site="v40_centre"/>
       <site site="v41_centre"/>
     </spatial>
-    <spatial name="s48" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s48" stiffness="100000" springlength="0.01">
       <site site="v76_centre"/>
       <site site="v77_centre"/>
     </spatial>
-    <spatial name="s49" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s49" stiffness="100000" springlength="0.01">
       <site site="v112_centre"/>
       <site site="v113_centre"/>
     </spatial>
-    <spatial name="s50" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s50" stiffness="100000" springlength="0.01">
       <site site="v46_centre"/>
       <site site="v47_centre"/>
     </spatial>
-    <spatial name="s51" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s51" stiffness="100000" springlength="0.01">
       <site site="v82_centre"/>
       <site site="v83_centre"/>
     </spatial>
-    <spatial name="s52" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s52" stiffness="100000" springlength="0.01">
       <site site="v118_centre"/>
       <site site="v119_centre"/>
     </spatial>
-    <spatial name="s53" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s53" stiffness="100000" springlength="0.01">
       <site site="v52_centre"/>
       <site site="v53_centre"/>
     </spatial>
-    <spatial name="s54" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s54" stiffness="100000" springlength="0.01">
       <site site="v88_centre"/>
       <site site="v89_centre"/>
     </spatial>
-    <spatial name="s55" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s55" stiffness="100000" springlength="0.01">
       <site site="v124_centre"/>
       <site site="v125_centre"/>
     </spatial>
-    <spatial name="s56" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s56" stiffness="100000" springlength="0.01">
       <site site="v58_centre"/>
       <site site="v59_centre"/>
     </spatial>
-    <spatial name="s57" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s57" stiffness="100000" springlength="0.01">
       <site site="v94_centre"/>
       <site site="v95_centre"/>
     </spatial>
-    <spatial name="s58" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s58" stiffness="100000" springlength="0.01">
       <site site="v130_centre"/>
       <site site="v131_centre"/>
     </spatial>
-    <spatial name="s59" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s59" stiffness="100000" springlength="0.01">
       <site site="v64_centre"/>
       <site site="v65_centre"/>
     </spatial>
-    <spatial name="s60" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s60" stiffness="100000" springlength="0.01">
       <site site="v100_centre"/>
       <site site="v101_centre"/>
     </spatial>
-    <spatial name="s61" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s61" stiffness="100000" springlength="0.01">
       <site site="v136_centre"/>
       <site site="v137_centre"/>
     </spatial>
-    <spatial name="s62" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s62" stiffness="100000" springlength="0.01">
       <site site="v35_centre"/>
       <site site="v36_centre"/>
     </spatial>
-    <spatial name="s63" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s63" stiffness="100000" springlength="0.01">
       <site site="v71_centre"/>
       <site site="v72_centre"/>
     </spatial>
-    <spatial name="s64" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s64" stiffness="100000" springlength="0.01">
       <site site="v107_centre"/>
       <site site="v108_centre"/>
     </spatial>
-    <spatial name="s65" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s65" stiffness="100000" springlength="0.01">
       <site site="v41_centre"/>
       <site site="v42_centre"/>
     </spatial>
-    <spatial name="s66" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s66" stiffness="100000" springlength="0.01">
       <site site="v77_centre"/>
       <site site="v78_centre"/>
     </spatial>
-    <spatial name="s67" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s67" stiffness="100000" springlength="0.01">
       <site site="v113_centre"/>
       <site site="v114_centre"/>
     </spatial>
-    <spatial name="s68" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s68" stiffness="100000" springlength="0.01">
       <site site="v47_centre"/>
       <site site="v48_centre"/>
     </spatial>
-    <spatial name="s69" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s69" stiffness="100000" springlength="0.01">
       <site site="v83_centre"/>
       <site site="v84_centre"/>
     </spatial>
-    <spatial name="s70" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s70" stiffness="100000" springlength="0.01">
       <site site="v119_centre"/>
       <site site="v120_centre"/>
     </spatial>
-    <spatial name="s71" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s71" stiffness="100000" springlength="0.01">
       <site site="v53_centre"/>
       <site site="v54_centre"/>
     </spatial>
-    <spatial name="s72" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s72" stiffness="100000" springlength="0.01">
       <site site="v89_centre"/>
       <site site="v90_centre"/>
     </spatial>
-    <spatial name="s73" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s73" stiffness="100000" springlength="0.01">
       <site site="v125_centre"/>
       <site site="v126_centre"/>
     </spatial>
-    <spatial name="s74" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s74" stiffness="100000" springlength="0.01">
       <site site="v59_centre"/>
       <site site="v60_centre"/>
     </spatial>
-    <spatial name="s75" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s75" stiffness="100000" springlength="0.01">
       <site site="v95_centre"/>
       <site site="v96_centre"/>
     </spatial>
-    <spatial name="s76" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s76" stiffness="100000" springlength="0.01">
       <site site="v131_centre"/>
       <site site="v132_centre"/>
     </spatial>
-    <spatial name="s77" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s77" stiffness="100000" springlength="0.01">
       <site site="v65_centre"/>
       <site site="v66_centre"/>
     </spatial>
-    <spatial name="s78" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s78" stiffness="100000" springlength="0.01">
       <site site="v101_centre"/>
       <site site="v102_centre"/>
     </spatial>
-    <spatial name="s79" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s79" stiffness="100000" springlength="0.01">
       <site site="v137_centre"/>
       <site site="v138_centre"/>
     </spatial>
-    <spatial name="s80" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s80" stiffness="100000" springlength="0.01">
       <site site="v2_centre"/>
       <site site="v3_centre"/>
     </spatial>
-    <spatial name="s81" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s81" stiffness="100000" springlength="0.01">
       <site site="v18_centre"/>
       <site site="v19_centre"/>
     </spatial>
-    <spatial name="s82" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s82" stiffness="100000" springlength="0.01">
       <site site="v36_centre"/>
       <site site="v37_centre"/>
     </spatial>
-    <spatial name="s83" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s83" stiffness="100000" springlength="0.01">
       <site site="v72_centre"/>
       <site site="v73_centre"/>
     </spatial>
-    <spatial name="s84" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s84" stiffness="100000" springlength="0.01">
       <site site="v108_centre"/>
       <site site="v109_centre"/>
     </spatial>
-    <spatial name="s85" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s85" stiffness="100000" springlength="0.01">
       <site site="v6_centre"/>
       <site site="v7_centre"/>
     </spatial>
-    <spatial name="s86" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s86" stiffness="100000" springlength="0.01">
       <site site="v22_centre"/>
       <site site="v23_centre"/>
     </spatial>
-    <spatial name="s87" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s87" stiffness="100000" springlength="0.01">
       <site site="v42_centre"/>
       <site site="v43_centre"/>
     </spatial>
-    <spatial name="s88" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s88" stiffness="100000" springlength="0.01">
       <site site="v78_centre"/>
       <site site="v79_centre"/>
     </spatial>
-    <spatial name="s89" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s89" stiffness="100000" springlength="0.01">
       <site site="v114_centre"/>
       <site site="v115_centre"/>
     </spatial>
-    <spatial name="s90" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s90" stiffness="100000" springlength="0.01">
       <site site="v48_centre"/>
       <site site="v49_centre"/>
     </spatial>
-    <spatial name="s91" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s91" stiffness="100000" springlength="0.01">
       <site site="v84_centre"/>
       <site site="v85_centre"/>
     </spatial>
-    <spatial name="s92" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s92" stiffness="100000" springlength="0.01">
       <site site="v120_centre"/>
       <site site="v121_centre"/>
     </spatial>
-    <spatial name="s93" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s93" stiffness="100000" springlength="0.01">
       <site site="v54_centre"/>
       <site site="v55_centre"/>
     </spatial>
-    <spatial name="s94" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s94" stiffness="100000" springlength="0.01">
       <site site="v90_centre"/>
       <site site="v91_centre"/>
     </spatial>
-    <spatial name="s95" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s95" stiffness="100000" springlength="0.01">
       <site site="v126_centre"/>
       <site site="v127_centre"/>
     </spatial>
-    <spatial name="s96" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s96" stiffness="100000" springlength="0.01">
       <site site="v10_centre"/>
       <site site="v11_centre"/>
     </spatial>
-    <spatial name="s97" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s97" stiffness="100000" springlength="0.01">
       <site site="v26_centre"/>
       <site site="v27_centre"/>
     </spatial>
-    <spatial name="s98" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s98" stiffness="100000" springlength="0.01">
       <site site="v60_centre"/>
       <site site="v61_centre"/>
     </spatial>
-    <spatial name="s99" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s99" stiffness="100000" springlength="0.01">
       <site site="v96_centre"/>
       <site site="v97_centre"/>
     </spatial>
-    <spatial name="s100" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s100" stiffness="100000" springlength="0.01">
       <site site="v132_centre"/>
       <site site="v133_centre"/>
     </spatial>
-    <spatial name="s101" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s101" stiffness="100000" springlength="0.01">
       <site site="v14_centre"/>
       <site site="v15_centre"/>
     </spatial>
-    <spatial name="s102" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s102" stiffness="100000" springlength="0.01">
       <site site="v30_centre"/>
       <site site="v31_centre"/>
     </spatial>
-    <spatial name="s103" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s103" stiffness="100000" springlength="0.01">
       <site site="v66_centre"/>
       <site site="v67_centre"/>
     </spatial>
-    <spatial name="s104" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s104" stiffness="100000" springlength="0.01">
       <site site="v102_centre"/>
       <site site="v103_centre"/>
     </spatial>
-    <spatial name="s105" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s105" stiffness="100000" springlength="0.01">
       <site site="v138_centre"/>
       <site site="v139_centre"/>
     </spatial>
-    <spatial name="s106" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s106" stiffness="100000" springlength="0.01">
       <site site="v0_centre"/>
       <site site="v4_centre"/>
     </spatial>
-    <spatial name="s107" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s107" stiffness="100000" springlength="0.01">
       <site site="v16_centre"/>
       <site site="v20_centre"/>
     </spatial>
-    <spatial name="s108" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s108" stiffness="100000" springlength="0.01">
       <site site="v32_centre"/>
       <site site="v38_centre"/>
     </spatial>
-    <spatial name="s109" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s109" stiffness="100000" springlength="0.01">
       <site site="v68_centre"/>
       <site site="v74_centre"/>
     </spatial>
-    <spatial name="s110" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s110" stiffness="100000" springlength="0.01">
       <site site="v104_centre"/>
       <site site="v110_centre"/>
     </spatial>
-    <spatial name="s111" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s111" stiffness="100000" springlength="0.01">
       <site site="v38_centre"/>
       <site site="v44_centre"/>
     </spatial>
-    <spatial name="s112" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s112" stiffness="100000" springlength="0.01">
       <site site="v74_centre"/>
       <site site="v80_centre"/>
     </spatial>
-    <spatial name="s113" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s113" stiffness="100000" springlength="0.01">
       <site site="v110_centre"/>
       <site site="v116_centre"/>
     </spatial>
-    <spatial name="s114" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s114" stiffness="100000" springlength="0.01">
       <site site="v44_centre"/>
       <site site="v50_centre"/>
     </spatial>
-    <spatial name="s115" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s115" stiffness="100000" springlength="0.01">
       <site site="v80_centre"/>
       <site site="v86_centre"/>
     </spatial>
-    <spatial name="s116" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s116" stiffness="100000" springlength="0.01">
       <site site="v116_centre"/>
       <site site="v122_centre"/>
     </spatial>
-    <spatial name="s117" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s117" stiffness="100000" springlength="0.01">
       <site site="v50_centre"/>
       <site site="v56_centre"/>
     </spatial>
-    <spatial name="s118" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s118" stiffness="100000" springlength="0.01">
       <site site="v86_centre"/>
       <site site="v92_centre"/>
     </spatial>
-    <spatial name="s119" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s119" stiffness="100000" springlength="0.01">
       <site site="v122_centre"/>
       <site site="v128_centre"/>
     </spatial>
-    <spatial name="s120" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s120" stiffness="100000" springlength="0.01">
       <site site="v8_centre"/>
       <site site="v12_centre"/>
     </spatial>
-    <spatial name="s121" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s121" stiffness="100000" springlength="0.01">
       <site site="v24_centre"/>
       <site site="v28_centre"/>
     </spatial>
-    <spatial name="s122" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s122" stiffness="100000" springlength="0.01">
       <site site="v56_centre"/>
       <site site="v62_centre"/>
     </spatial>
-    <spatial name="s123" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s123" stiffness="100000" springlength="0.01">
       <site site="v92_centre"/>
       <site site="v98_centre"/>
     </spatial>
-    <spatial name="s124" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s124" stiffness="100000" springlength="0.01">
       <site site="v128_centre"/>
       <site site="v134_centre"/>
     </spatial>
-    <spatial name="s125" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s125" stiffness="100000" springlength="0.01">
       <site site="v1_centre"/>
       <site site="v5_centre"/>
     </spatial>
-    <spatial name="s126" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s126" stiffness="100000" springlength="0.01">
       <site site="v17_centre"/>
       <site site="v21_centre"/>
     </spatial>
-    <spatial name="s127" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s127" stiffness="100000" springlength="0.01">
       <site site="v33_centre"/>
       <site site="v39_centre"/>
     </spatial>
-    <spatial name="s128" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s128" stiffness="100000" springlength="0.01">
       <site site="v69_centre"/>
       <site site="v75_centre"/>
     </spatial>
-    <spatial name="s129" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s129" stiffness="100000" springlength="0.01">
       <site site="v105_centre"/>
       <site site="v111_centre"/>
     </spatial>
-    <spatial name="s130" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s130" stiffness="100000" springlength="0.01">
       <site site="v39_centre"/>
       <site site="v45_centre"/>
     </spatial>
-    <spatial name="s131" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s131" stiffness="100000" springlength="0.01">
       <site site="v75_centre"/>
       <site site="v81_centre"/>
     </spatial>
-    <spatial name="s132" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s132" stiffness="100000" springlength="0.01">
       <site site="v111_centre"/>
       <site site="v117_centre"/>
     </spatial>
-    <spatial name="s133" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s133" stiffness="100000" springlength="0.01">
       <site site="v45_centre"/>
       <site site="v51_centre"/>
     </spatial>
-    <spatial name="s134" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s134" stiffness="100000" springlength="0.01">
       <site site="v81_centre"/>
       <site site="v87_centre"/>
     </spatial>
-    <spatial name="s135" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s135" stiffness="100000" springlength="0.01">
       <site site="v117_centre"/>
       <site site="v123_centre"/>
     </spatial>
-    <spatial name="s136" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s136" stiffness="100000" springlength="0.01">
       <site site="v51_centre"/>
       <site site="v57_centre"/>
     </spatial>
-    <spatial name="s137" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s137" stiffness="100000" springlength="0.01">
       <site site="v87_centre"/>
       <site site="v93_centre"/>
     </spatial>
-    <spatial name="s138" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s138" stiffness="100000" springlength="0.01">
       <site site="v123_centre"/>
       <site site="v129_centre"/>
     </spatial>
-    <spatial name="s139" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s139" stiffness="100000" springlength="0.01">
       <site site="v9_centre"/>
       <site site="v13_centre"/>
     </spatial>
-    <spatial name="s140" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s140" stiffness="100000" springlength="0.01">
       <site site="v25_centre"/>
       <site site="v29_centre"/>
     </spatial>
-    <spatial name="s141" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s141" stiffness="100000" springlength="0.01">
       <site site="v57_centre"/>
       <site site="v63_centre"/>
     </spatial>
-    <spatial name="s142" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s142" stiffness="100000" springlength="0.01">
       <site site="v93_centre"/>
       <site site="v99_centre"/>
     </spatial>
-    <spatial name="s143" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s143" stiffness="100000" springlength="0.01">
       <site site="v129_centre"/>
       <site site="v135_centre"/>
     </spatial>
-    <spatial name="s144" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s144" stiffness="100000" springlength="0.01">
       <site site="v34_centre"/>
       <site site="v40_centre"/>
     </spatial>
-    <spatial name="s145" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s145" stiffness="100000" springlength="0.01">
       <site site="v70_centre"/>
       <site site="v76_centre"/>
     </spatial>
-    <spatial name="s146" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s146" stiffness="100000" springlength="0.01">
       <site site="v106_centre"/>
       <site site="v112_centre"/>
     </spatial>
-    <spatial name="s147" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s147" stiffness="100000" springlength="0.01">
       <site site="v40_centre"/>
       <site site="v46_centre"/>
     </spatial>
-    <spatial name="s148" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s148" stiffness="100000" springlength="0.01">
       <site site="v76_centre"/>
       <site site="v82_centre"/>
     </spatial>
-    <spatial name="s149" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s149" stiffness="100000" springlength="0.01">
       <site site="v112_centre"/>
       <site site="v118_centre"/>
     </spatial>
-    <spatial name="s150" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s150" stiffness="100000" springlength="0.01">
       <site site="v46_centre"/>
       <site site="v52_centre"/>
     </spatial>
-    <spatial name="s151" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s151" stiffness="100000" springlength="0.01">
       <site site="v82_centre"/>
       <site site="v88_centre"/>
     </spatial>
-    <spatial name="s152" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s152" stiffness="100000" springlength="0.01">
       <site site="v118_centre"/>
       <site site="v124_centre"/>
     </spatial>
-    <spatial name="s153" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s153" stiffness="100000" springlength="0.01">
       <site site="v52_centre"/>
       <site site="v58_centre"/>
     </spatial>
-    <spatial name="s154" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s154" stiffness="100000" springlength="0.01">
       <site site="v88_centre"/>
       <site site="v94_centre"/>
     </spatial>
-    <spatial name="s155" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s155" stiffness="100000" springlength="0.01">
       <site site="v124_centre"/>
       <site site="v130_centre"/>
     </spatial>
-    <spatial name="s156" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s156" stiffness="100000" springlength="0.01">
       <site site="v58_centre"/>
       <site site="v64_centre"/>
     </spatial>
-    <spatial name="s157" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s157" stiffness="100000" springlength="0.01">
       <site site="v94_centre"/>
       <site site="v100_centre"/>
     </spatial>
-    <spatial name="s158" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s158" stiffness="100000" springlength="0.01">
       <site site="v130_centre"/>
       <site site="v136_centre"/>
     </spatial>
-    <spatial name="s159" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s159" stiffness="100000" springlength="0.01">
       <site site="v35_centre"/>
       <site site="v41_centre"/>
     </spatial>
-    <spatial name="s160" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s160" stiffness="100000" springlength="0.01">
       <site site="v71_centre"/>
       <site site="v77_centre"/>
     </spatial>
-    <spatial name="s161" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s161" stiffness="100000" springlength="0.01">
       <site site="v107_centre"/>
       <site site="v113_centre"/>
     </spatial>
-    <spatial name="s162" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s162" stiffness="100000" springlength="0.01">
       <site site="v41_centre"/>
       <site site="v47_centre"/>
     </spatial>
-    <spatial name="s163" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s163" stiffness="100000" springlength="0.01">
       <site site="v77_centre"/>
       <site site="v83_centre"/>
     </spatial>
-    <spatial name="s164" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s164" stiffness="100000" springlength="0.01">
       <site site="v113_centre"/>
       <site site="v119_centre"/>
     </spatial>
-    <spatial name="s165" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s165" stiffness="100000" springlength="0.01">
       <site site="v47_centre"/>
       <site site="v53_centre"/>
     </spatial>
-    <spatial name="s166" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s166" stiffness="100000" springlength="0.01">
       <site site="v83_centre"/>
       <site site="v89_centre"/>
     </spatial>
-    <spatial name="s167" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s167" stiffness="100000" springlength="0.01">
       <site site="v119_centre"/>
       <site site="v125_centre"/>
     </spatial>
-    <spatial name="s168" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s168" stiffness="100000" springlength="0.01">
       <site site="v53_centre"/>
       <site site="v59_centre"/>
     </spatial>
-    <spatial name="s169" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s169" stiffness="100000" springlength="0.01">
       <site site="v89_centre"/>
       <site site="v95_centre"/>
     </spatial>
-    <spatial name="s170" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s170" stiffness="100000" springlength="0.01">
       <site site="v125_centre"/>
       <site site="v131_centre"/>
     </spatial>
-    <spatial name="s171" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s171" stiffness="100000" springlength="0.01">
       <site site="v59_centre"/>
       <site site="v65_centre"/>
     </spatial>
-    <spatial name="s172" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s172" stiffness="100000" springlength="0.01">
       <site site="v95_centre"/>
       <site site="v101_centre"/>
     </spatial>
-    <spatial name="s173" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s173" stiffness="100000" springlength="0.01">
       <site site="v131_centre"/>
       <site site="v137_centre"/>
     </spatial>
-    <spatial name="s174" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s174" stiffness="100000" springlength="0.01">
       <site site="v2_centre"/>
       <site site="v6_centre"/>
     </spatial>
-    <spatial name="s175" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s175" stiffness="100000" springlength="0.01">
       <site site="v18_centre"/>
       <site site="v22_centre"/>
     </spatial>
-    <spatial name="s176" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s176" stiffness="100000" springlength="0.01">
       <site site="v36_centre"/>
       <site site="v42_centre"/>
     </spatial>
-    <spatial name="s177" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s177" stiffness="100000" springlength="0.01">
       <site site="v72_centre"/>
       <site site="v78_centre"/>
     </spatial>
-    <spatial name="s178" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s178" stiffness="100000" springlength="0.01">
       <site site="v108_centre"/>
       <site site="v114_centre"/>
     </spatial>
-    <spatial name="s179" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s179" stiffness="100000" springlength="0.01">
       <site site="v42_centre"/>
       <site site="v48_centre"/>
     </spatial>
-    <spatial name="s180" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s180" stiffness="100000" springlength="0.01">
       <site site="v78_centre"/>
       <site site="v84_centre"/>
     </spatial>
-    <spatial name="s181" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s181" stiffness="100000" springlength="0.01">
       <site site="v114_centre"/>
       <site site="v120_centre"/>
     </spatial>
-    <spatial name="s182" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s182" stiffness="100000" springlength="0.01">
       <site site="v48_centre"/>
       <site site="v54_centre"/>
     </spatial>
-    <spatial name="s183" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s183" stiffness="100000" springlength="0.01">
       <site site="v84_centre"/>
       <site site="v90_centre"/>
     </spatial>
-    <spatial name="s184" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s184" stiffness="100000" springlength="0.01">
       <site site="v120_centre"/>
       <site site="v126_centre"/>
     </spatial>
-    <spatial name="s185" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s185" stiffness="100000" springlength="0.01">
       <site site="v54_centre"/>
       <site site="v60_centre"/>
     </spatial>
-    <spatial name="s186" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s186" stiffness="100000" springlength="0.01">
       <site site="v90_centre"/>
       <site site="v96_centre"/>
     </spatial>
-    <spatial name="s187" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s187" stiffness="100000" springlength="0.01">
       <site site="v126_centre"/>
       <site site="v132_centre"/>
     </spatial>
-    <spatial name="s188" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s188" stiffness="100000" springlength="0.01">
       <site site="v10_centre"/>
       <site site="v14_centre"/>
     </spatial>
-    <spatial name="s189" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s189" stiffness="100000" springlength="0.01">
       <site site="v26_centre"/>
       <site site="v30_centre"/>
     </spatial>
-    <spatial name="s190" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s190" stiffness="100000" springlength="0.01">
       <site site="v60_centre"/>
       <site site="v66_centre"/>
     </spatial>
-    <spatial name="s191" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s191" stiffness="100000" springlength="0.01">
       <site site="v96_centre"/>
       <site site="v102_centre"/>
     </spatial>
-    <spatial name="s192" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s192" stiffness="100000" springlength="0.01">
       <site site="v132_centre"/>
       <site site="v138_centre"/>
     </spatial>
-    <spatial name="s193" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s193" stiffness="100000" springlength="0.01">
       <site site="v3_centre"/>
       <site site="v7_centre"/>
     </spatial>
-    <spatial name="s194" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s194" stiffness="100000" springlength="0.01">
       <site site="v19_centre"/>
       <site site="v23_centre"/>
     </spatial>
-    <spatial name="s195" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s195" stiffness="100000" springlength="0.01">
       <site site="v37_centre"/>
       <site site="v43_centre"/>
     </spatial>
-    <spatial name="s196" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s196" stiffness="100000" springlength="0.01">
       <site site="v73_centre"/>
       <site site="v79_centre"/>
     </spatial>
-    <spatial name="s197" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s197" stiffness="100000" springlength="0.01">
       <site site="v109_centre"/>
       <site site="v115_centre"/>
     </spatial>
-    <spatial name="s198" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s198" stiffness="100000" springlength="0.01">
       <site site="v43_centre"/>
       <site site="v49_centre"/>
     </spatial>
-    <spatial name="s199" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s199" stiffness="100000" springlength="0.01">
       <site site="v79_centre"/>
       <site site="v85_centre"/>
     </spatial>
-    <spatial name="s200" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s200" stiffness="100000" springlength="0.01">
       <site site="v115_centre"/>
       <site site="v121_centre"/>
     </spatial>
-    <spatial name="s201" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s201" stiffness="100000" springlength="0.01">
       <site site="v49_centre"/>
       <site site="v55_centre"/>
     </spatial>
-    <spatial name="s202" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s202" stiffness="100000" springlength="0.01">
       <site site="v85_centre"/>
       <site site="v91_centre"/>
     </spatial>
-    <spatial name="s203" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s203" stiffness="100000" springlength="0.01">
       <site site="v121_centre"/>
       <site site="v127_centre"/>
     </spatial>
-    <spatial name="s204" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s204" stiffness="100000" springlength="0.01">
       <site site="v55_centre"/>
       <site site="v61_centre"/>
     </spatial>
-    <spatial name="s205" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s205" stiffness="100000" springlength="0.01">
       <site site="v91_centre"/>
       <site site="v97_centre"/>
     </spatial>
-    <spatial name="s206" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s206" stiffness="100000" springlength="0.01">
       <site site="v127_centre"/>
       <site site="v133_centre"/>
     </spatial>
-    <spatial name="s207" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s207" stiffness="100000" springlength="0.01">
       <site site="v11_centre"/>
       <site site="v15_centre"/>
     </spatial>
-    <spatial name="s208" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s208" stiffness="100000" springlength="0.01">
       <site site="v27_centre"/>
       <site site="v31_centre"/>
     </spatial>
-    <spatial name="s209" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s209" stiffness="100000" springlength="0.01">
       <site site="v61_centre"/>
       <site site="v67_centre"/>
     </spatial>
-    <spatial name="s210" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s210" stiffness="100000" springlength="0.01">
       <site site="v97_centre"/>
       <site site="v103_centre"/>
     </spatial>
-    <spatial name="s211" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s211" stiffness="100000" springlength="0.01">
       <site site="v133_centre"/>
       <site site="v139_centre"/>
     </spatial>
-    <spatial name="s212" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s212" stiffness="100000" springlength="0.01">
       <site site="v0_centre"/>
       <site site="v16_centre"/>
     </spatial>
-    <spatial name="s213" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s213" stiffness="100000" springlength="0.01">
       <site site="v16_centre"/>
       <site site="v32_centre"/>
     </spatial>
-    <spatial name="s214" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s214" stiffness="100000" springlength="0.01">
       <site site="v32_centre"/>
       <site site="v68_centre"/>
     </spatial>
-    <spatial name="s215" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s215" stiffness="100000" springlength="0.01">
       <site site="v68_centre"/>
       <site site="v104_centre"/>
     </spatial>
-    <spatial name="s216" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s216" stiffness="100000" springlength="0.01">
       <site site="v4_centre"/>
       <site site="v20_centre"/>
     </spatial>
-    <spatial name="s217" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s217" stiffness="100000" springlength="0.01">
       <site site="v20_centre"/>
       <site site="v38_centre"/>
     </spatial>
-    <spatial name="s218" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s218" stiffness="100000" springlength="0.01">
       <site site="v38_centre"/>
       <site site="v74_centre"/>
     </spatial>
-    <spatial name="s219" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s219" stiffness="100000" springlength="0.01">
       <site site="v74_centre"/>
       <site site="v110_centre"/>
     </spatial>
-    <spatial name="s220" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s220" stiffness="100000" springlength="0.01">
       <site site="v44_centre"/>
       <site site="v80_centre"/>
     </spatial>
-    <spatial name="s221" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s221" stiffness="100000" springlength="0.01">
       <site site="v80_centre"/>
       <site site="v116_centre"/>
     </spatial>
-    <spatial name="s222" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s222" stiffness="100000" springlength="0.01">
       <site site="v50_centre"/>
       <site site="v86_centre"/>
     </spatial>
-    <spatial name="s223" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s223" stiffness="100000" springlength="0.01">
       <site site="v86_centre"/>
       <site site="v122_centre"/>
     </spatial>
-    <spatial name="s224" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s224" stiffness="100000" springlength="0.01">
       <site site="v8_centre"/>
       <site site="v24_centre"/>
     </spatial>
-    <spatial name="s225" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s225" stiffness="100000" springlength="0.01">
       <site site="v24_centre"/>
       <site site="v56_centre"/>
     </spatial>
-    <spatial name="s226" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s226" stiffness="100000" springlength="0.01">
       <site site="v56_centre"/>
       <site site="v92_centre"/>
     </spatial>
-    <spatial name="s227" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s227" stiffness="100000" springlength="0.01">
       <site site="v92_centre"/>
       <site site="v128_centre"/>
     </spatial>
-    <spatial name="s228" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s228" stiffness="100000" springlength="0.01">
       <site site="v12_centre"/>
       <site site="v28_centre"/>
     </spatial>
-    <spatial name="s229" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s229" stiffness="100000" springlength="0.01">
       <site site="v28_centre"/>
       <site site="v62_centre"/>
     </spatial>
-    <spatial name="s230" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s230" stiffness="100000" springlength="0.01">
       <site site="v62_centre"/>
       <site site="v98_centre"/>
     </spatial>
-    <spatial name="s231" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s231" stiffness="100000" springlength="0.01">
       <site site="v98_centre"/>
       <site site="v134_centre"/>
     </spatial>
-    <spatial name="s232" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s232" stiffness="100000" springlength="0.01">
       <site site="v1_centre"/>
       <site site="v17_centre"/>
     </spatial>
-    <spatial name="s233" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s233" stiffness="100000" springlength="0.01">
       <site site="v17_centre"/>
       <site site="v33_centre"/>
     </spatial>
-    <spatial name="s234" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s234" stiffness="100000" springlength="0.01">
       <site site="v33_centre"/>
       <site site="v69_centre"/>
     </spatial>
-    <spatial name="s235" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s235" stiffness="100000" springlength="0.01">
       <site site="v69_centre"/>
       <site site="v105_centre"/>
     </spatial>
-    <spatial name="s236" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s236" stiffness="100000" springlength="0.01">
       <site site="v5_centre"/>
       <site site="v21_centre"/>
     </spatial>
-    <spatial name="s237" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s237" stiffness="100000" springlength="0.01">
       <site site="v21_centre"/>
       <site site="v39_centre"/>
     </spatial>
-    <spatial name="s238" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s238" stiffness="100000" springlength="0.01">
       <site site="v39_centre"/>
       <site site="v75_centre"/>
     </spatial>
-    <spatial name="s239" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s239" stiffness="100000" springlength="0.01">
       <site site="v75_centre"/>
       <site site="v111_centre"/>
     </spatial>
-    <spatial name="s240" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s240" stiffness="100000" springlength="0.01">
       <site site="v45_centre"/>
       <site site="v81_centre"/>
     </spatial>
-    <spatial name="s241" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s241" stiffness="100000" springlength="0.01">
       <site site="v81_centre"/>
       <site site="v117_centre"/>
     </spatial>
-    <spatial name="s242" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s242" stiffness="100000" springlength="0.01">
       <site site="v51_centre"/>
       <site site="v87_centre"/>
     </spatial>
-    <spatial name="s243" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s243" stiffness="100000" springlength="0.01">
       <site site="v87_centre"/>
       <site site="v123_centre"/>
     </spatial>
-    <spatial name="s244" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s244" stiffness="100000" springlength="0.01">
       <site site="v9_centre"/>
       <site site="v25_centre"/>
     </spatial>
-    <spatial name="s245" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s245" stiffness="100000" springlength="0.01">
       <site site="v25_centre"/>
       <site site="v57_centre"/>
     </spatial>
-    <spatial name="s246" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s246" stiffness="100000" springlength="0.01">
       <site site="v57_centre"/>
       <site site="v93_centre"/>
     </spatial>
-    <spatial name="s247" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s247" stiffness="100000" springlength="0.01">
       <site site="v93_centre"/>
       <site site="v129_centre"/>
     </spatial>
-    <spatial name="s248" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s248" stiffness="100000" springlength="0.01">
       <site site="v13_centre"/>
       <site site="v29_centre"/>
     </spatial>
-    <spatial name="s249" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s249" stiffness="100000" springlength="0.01">
       <site site="v29_centre"/>
       <site site="v63_centre"/>
     </spatial>
-    <spatial name="s250" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s250" stiffness="100000" springlength="0.01">
       <site site="v63_centre"/>
       <site site="v99_centre"/>
     </spatial>
-    <spatial name="s251" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s251" stiffness="100000" springlength="0.01">
       <site site="v99_centre"/>
       <site site="v135_centre"/>
     </spatial>
-    <spatial name="s252" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s252" stiffness="100000" springlength="0.01">
       <site site="v34_centre"/>
       <site site="v70_centre"/>
     </spatial>
-    <spatial name="s253" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s253" stiffness="100000" springlength="0.01">
       <site site="v70_centre"/>
       <site site="v106_centre"/>
     </spatial>
-    <spatial name="s254" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s254" stiffness="100000" springlength="0.01">
       <site site="v40_centre"/>
       <site site="v76_centre"/>
     </spatial>
-    <spatial name="s255" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s255" stiffness="100000" springlength="0.01">
       <site site="v76_centre"/>
       <site site="v112_centre"/>
     </spatial>
-    <spatial name="s256" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s256" stiffness="100000" springlength="0.01">
       <site site="v46_centre"/>
       <site site="v82_centre"/>
     </spatial>
-    <spatial name="s257" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s257" stiffness="100000" springlength="0.01">
       <site site="v82_centre"/>
       <site site="v118_centre"/>
     </spatial>
-    <spatial name="s258" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s258" stiffness="100000" springlength="0.01">
       <site site="v52_centre"/>
       <site site="v88_centre"/>
     </spatial>
-    <spatial name="s259" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s259" stiffness="100000" springlength="0.01">
       <site site="v88_centre"/>
       <site site="v124_centre"/>
     </spatial>
-    <spatial name="s260" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s260" stiffness="100000" springlength="0.01">
       <site site="v58_centre"/>
       <site site="v94_centre"/>
     </spatial>
-    <spatial name="s261" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s261" stiffness="100000" springlength="0.01">
       <site site="v94_centre"/>
       <site site="v130_centre"/>
     </spatial>
-    <spatial name="s262" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s262" stiffness="100000" springlength="0.01">
       <site site="v64_centre"/>
       <site site="v100_centre"/>
     </spatial>
-    <spatial name="s263" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s263" stiffness="100000" springlength="0.01">
       <site site="v100_centre"/>
       <site site="v136_centre"/>
     </spatial>
-    <spatial name="s264" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s264" stiffness="100000" springlength="0.01">
       <site site="v35_centre"/>
       <site site="v71_centre"/>
     </spatial>
-    <spatial name="s265" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s265" stiffness="100000" springlength="0.01">
       <site site="v71_centre"/>
       <site site="v107_centre"/>
     </spatial>
-    <spatial name="s266" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s266" stiffness="100000" springlength="0.01">
       <site site="v41_centre"/>
       <site site="v77_centre"/>
     </spatial>
-    <spatial name="s267" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s267" stiffness="100000" springlength="0.01">
       <site site="v77_centre"/>
       <site site="v113_centre"/>
     </spatial>
-    <spatial name="s268" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s268" stiffness="100000" springlength="0.01">
       <site site="v47_centre"/>
       <site site="v83_centre"/>
     </spatial>
-    <spatial name="s269" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s269" stiffness="100000" springlength="0.01">
       <site site="v83_centre"/>
       <site site="v119_centre"/>
     </spatial>
-    <spatial name="s270" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s270" stiffness="100000" springlength="0.01">
       <site site="v53_centre"/>
       <site site="v89_centre"/>
     </spatial>
-    <spatial name="s271" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s271" stiffness="100000" springlength="0.01">
       <site site="v89_centre"/>
       <site site="v125_centre"/>
     </spatial>
-    <spatial name="s272" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s272" stiffness="100000" springlength="0.01">
       <site site="v59_centre"/>
       <site site="v95_centre"/>
     </spatial>
-    <spatial name="s273" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s273" stiffness="100000" springlength="0.01">
       <site site="v95_centre"/>
       <site site="v131_centre"/>
     </spatial>
-    <spatial name="s274" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s274" stiffness="100000" springlength="0.01">
       <site site="v65_centre"/>
       <site site="v101_centre"/>
     </spatial>
-    <spatial name="s275" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s275" stiffness="100000" springlength="0.01">
       <site site="v101_centre"/>
       <site site="v137_centre"/>
     </spatial>
-    <spatial name="s276" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s276" stiffness="100000" springlength="0.01">
       <site site="v2_centre"/>
       <site site="v18_centre"/>
     </spatial>
-    <spatial name="s277" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s277" stiffness="100000" springlength="0.01">
       <site site="v18_centre"/>
       <site site="v36_centre"/>
     </spatial>
-    <spatial name="s278" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s278" stiffness="100000" springlength="0.01">
       <site site="v36_centre"/>
       <site site="v72_centre"/>
     </spatial>
-    <spatial name="s279" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s279" stiffness="100000" springlength="0.01">
       <site site="v72_centre"/>
       <site site="v108_centre"/>
     </spatial>
-    <spatial name="s280" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s280" stiffness="100000" springlength="0.01">
       <site site="v6_centre"/>
       <site site="v22_centre"/>
     </spatial>
-    <spatial name="s281" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s281" stiffness="100000" springlength="0.01">
       <site site="v22_centre"/>
       <site site="v42_centre"/>
     </spatial>
-    <spatial name="s282" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s282" stiffness="100000" springlength="0.01">
       <site site="v42_centre"/>
       <site site="v78_centre"/>
     </spatial>
-    <spatial name="s283" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s283" stiffness="100000" springlength="0.01">
       <site site="v78_centre"/>
       <site site="v114_centre"/>
     </spatial>
-    <spatial name="s284" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s284" stiffness="100000" springlength="0.01">
       <site site="v48_centre"/>
       <site site="v84_centre"/>
     </spatial>
-    <spatial name="s285" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s285" stiffness="100000" springlength="0.01">
       <site site="v84_centre"/>
       <site site="v120_centre"/>
     </spatial>
-    <spatial name="s286" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s286" stiffness="100000" springlength="0.01">
       <site site="v54_centre"/>
       <site site="v90_centre"/>
     </spatial>
-    <spatial name="s287" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s287" stiffness="100000" springlength="0.01">
       <site site="v90_centre"/>
       <site site="v126_centre"/>
     </spatial>
-    <spatial name="s288" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s288" stiffness="100000" springlength="0.01">
       <site site="v10_centre"/>
       <site site="v26_centre"/>
     </spatial>
-    <spatial name="s289" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s289" stiffness="100000" springlength="0.01">
       <site site="v26_centre"/>
       <site site="v60_centre"/>
     </spatial>
-    <spatial name="s290" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s290" stiffness="100000" springlength="0.01">
       <site site="v60_centre"/>
       <site site="v96_centre"/>
     </spatial>
-    <spatial name="s291" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s291" stiffness="100000" springlength="0.01">
       <site site="v96_centre"/>
       <site site="v132_centre"/>
     </spatial>
-    <spatial name="s292" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s292" stiffness="100000" springlength="0.01">
       <site site="v14_centre"/>
       <site site="v30_centre"/>
     </spatial>
-    <spatial name="s293" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s293" stiffness="100000" springlength="0.01">
       <site site="v30_centre"/>
       <site site="v66_centre"/>
     </spatial>
-    <spatial name="s294" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s294" stiffness="100000" springlength="0.01">
       <site site="v66_centre"/>
       <site site="v102_centre"/>
     </spatial>
-    <spatial name="s295" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s295" stiffness="100000" springlength="0.01">
       <site site="v102_centre"/>
       <site site="v138_centre"/>
     </spatial>
-    <spatial name="s296" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s296" stiffness="100000" springlength="0.01">
       <site site="v3_centre"/>
       <site site="v19_centre"/>
     </spatial>
-    <spatial name="s297" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s297" stiffness="100000" springlength="0.01">
       <site site="v19_centre"/>
       <site site="v37_centre"/>
     </spatial>
-    <spatial name="s298" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s298" stiffness="100000" springlength="0.01">
       <site site="v37_centre"/>
       <site site="v73_centre"/>
     </spatial>
-    <spatial name="s299" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s299" stiffness="100000" springlength="0.01">
       <site site="v73_centre"/>
       <site site="v109_centre"/>
     </spatial>
-    <spatial name="s300" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s300" stiffness="100000" springlength="0.01">
       <site site="v7_centre"/>
       <site site="v23_centre"/>
     </spatial>
-    <spatial name="s301" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s301" stiffness="100000" springlength="0.01">
       <site site="v23_centre"/>
       <site site="v43_centre"/>
     </spatial>
-    <spatial name="s302" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s302" stiffness="100000" springlength="0.01">
       <site site="v43_centre"/>
       <site site="v79_centre"/>
     </spatial>
-    <spatial name="s303" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s303" stiffness="100000" springlength="0.01">
       <site site="v79_centre"/>
       <site site="v115_centre"/>
     </spatial>
-    <spatial name="s304" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s304" stiffness="100000" springlength="0.01">
       <site site="v49_centre"/>
       <site site="v85_centre"/>
     </spatial>
-    <spatial name="s305" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s305" stiffness="100000" springlength="0.01">
       <site site="v85_centre"/>
       <site site="v121_centre"/>
     </spatial>
-    <spatial name="s306" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s306" stiffness="100000" springlength="0.01">
       <site site="v55_centre"/>
       <site site="v91_centre"/>
     </spatial>
-    <spatial name="s307" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s307" stiffness="100000" springlength="0.01">
       <site site="v91_centre"/>
       <site site="v127_centre"/>
     </spatial>
-    <spatial name="s308" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s308" stiffness="100000" springlength="0.01">
       <site site="v11_centre"/>
       <site site="v27_centre"/>
     </spatial>
-    <spatial name="s309" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s309" stiffness="100000" springlength="0.01">
       <site site="v27_centre"/>
       <site site="v61_centre"/>
     </spatial>
-    <spatial name="s310" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s310" stiffness="100000" springlength="0.01">
       <site site="v61_centre"/>
       <site site="v97_centre"/>
     </spatial>
-    <spatial name="s311" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s311" stiffness="100000" springlength="0.01">
       <site site="v97_centre"/>
       <site site="v133_centre"/>
     </spatial>
-    <spatial name="s312" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s312" stiffness="100000" springlength="0.01">
       <site site="v15_centre"/>
       <site site="v31_centre"/>
     </spatial>
-    <spatial name="s313" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s313" stiffness="100000" springlength="0.01">
       <site site="v31_centre"/>
       <site site="v67_centre"/>
     </spatial>
-    <spatial name="s314" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s314" stiffness="100000" springlength="0.01">
       <site site="v67_centre"/>
       <site site="v103_centre"/>
     </spatial>
-    <spatial name="s315" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s315" stiffness="100000" springlength="0.01">
       <site site="v103_centre"/>
       <site site="v139_centre"/>
     </spatial>
-    <spatial name="s316" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s316" stiffness="50000" springlength="0.0141421">
       <site site="v0_centre"/>
       <site site="v5_centre"/>
     </spatial>
-    <spatial name="s317" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s317" stiffness="50000" springlength="0.0141421">
       <site site="v16_centre"/>
       <site site="v21_centre"/>
     </spatial>
-    <spatial name="s318" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s318" stiffness="50000" springlength="0.0141421">
       <site site="v32_centre"/>
       <site site="v39_centre"/>
     </spatial>
-    <spatial name="s319" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s319" stiffness="50000" springlength="0.0141421">
       <site site="v68_centre"/>
       <site site="v75_centre"/>
     </spatial>
-    <spatial name="s320" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s320" stiffness="50000" springlength="0.0141421">
       <site site="v104_centre"/>
       <site site="v111_centre"/>
     </spatial>
-    <spatial name="s321" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s321" stiffness="50000" springlength="0.0141421">
       <site site="v38_centre"/>
       <site site="v45_centre"/>
     </spatial>
-    <spatial name="s322" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s322" stiffness="50000" springlength="0.0141421">
       <site site="v74_centre"/>
       <site site="v81_centre"/>
     </spatial>
-    <spatial name="s323" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s323" stiffness="50000" springlength="0.0141421">
       <site site="v110_centre"/>
       <site site="v117_centre"/>
     </spatial>
-    <spatial name="s324" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s324" stiffness="50000" springlength="0.0141421">
       <site site="v44_centre"/>
       <site site="v51_centre"/>
     </spatial>
-    <spatial name="s325" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s325" stiffness="50000" springlength="0.0141421">
       <site site="v80_centre"/>
       <site site="v87_centre"/>
     </spatial>
-    <spatial name="s326" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s326" stiffness="50000" springlength="0.0141421">
       <site site="v116_centre"/>
       <site site="v123_centre"/>
     </spatial>
-    <spatial name="s327" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s327" stiffness="50000" springlength="0.0141421">
       <site site="v50_centre"/>
       <site site="v57_centre"/>
     </spatial>
-    <spatial name="s328" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s328" stiffness="50000" springlength="0.0141421">
       <site site="v86_centre"/>
       <site site="v93_centre"/>
     </spatial>
-    <spatial name="s329" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s329" stiffness="50000" springlength="0.0141421">
       <site site="v122_centre"/>
       <site site="v129_centre"/>
     </spatial>
-    <spatial name="s330" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s330" stiffness="50000" springlength="0.0141421">
       <site site="v8_centre"/>
       <site site="v13_centre"/>
     </spatial>
-    <spatial name="s331" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s331" stiffness="50000" springlength="0.0141421">
       <site site="v24_centre"/>
       <site site="v29_centre"/>
     </spatial>
-    <spatial name="s332" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s332" stiffness="50000" springlength="0.0141421">
       <site site="v56_centre"/>
       <site site="v63_centre"/>
     </spatial>
-    <spatial name="s333" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s333" stiffness="50000" springlength="0.0141421">
       <site site="v92_centre"/>
       <site site="v99_centre"/>
     </spatial>
-    <spatial name="s334" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s334" stiffness="50000" springlength="0.0141421">
       <site site="v128_centre"/>
       <site site="v135_centre"/>
     </spatial>
-    <spatial name="s335" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s335" stiffness="50000" springlength="0.0141421">
       <site site="v33_centre"/>
       <site site="v40_centre"/>
     </spatial>
-    <spatial name="s336" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s336" stiffness="50000" springlength="0.0141421">
       <site site="v69_centre"/>
       <site site="v76_centre"/>
     </spatial>
-    <spatial name="s337" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s337" stiffness="50000" springlength="0.0141421">
       <site site="v105_centre"/>
       <site site="v112_centre"/>
     </spatial>
-    <spatial name="s338" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s338" stiffness="50000" springlength="0.0141421">
       <site site="v39_centre"/>
       <site site="v46_centre"/>
     </spatial>
-    <spatial name="s339" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s339" stiffness="50000" springlength="0.0141421">
       <site site="v75_centre"/>
       <site site="v82_centre"/>
     </spatial>
-    <spatial name="s340" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s340" stiffness="50000" springlength="0.0141421">
       <site site="v111_centre"/>
       <site site="v118_centre"/>
     </spatial>
-    <spatial name="s341" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s341" stiffness="50000" springlength="0.0141421">
       <site site="v45_centre"/>
       <site site="v52_centre"/>
     </spatial>
-    <spatial name="s342" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s342" stiffness="50000" springlength="0.0141421">
       <site site="v81_centre"/>
       <site site="v88_centre"/>
     </spatial>
-    <spatial name="s343" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s343" stiffness="50000" springlength="0.0141421">
       <site site="v117_centre"/>
       <site site="v124_centre"/>
     </spatial>
-    <spatial name="s344" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s344" stiffness="50000" springlength="0.0141421">
       <site site="v51_centre"/>
       <site site="v58_centre"/>
     </spatial>
-    <spatial name="s345" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s345" stiffness="50000" springlength="0.0141421">
       <site site="v87_centre"/>
       <site site="v94_centre"/>
     </spatial>
-    <spatial name="s346" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s346" stiffness="50000" springlength="0.0141421">
       <site site="v123_centre"/>
       <site site="v130_centre"/>
     </spatial>
-    <spatial name="s347" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s347" stiffness="50000" springlength="0.0141421">
       <site site="v57_centre"/>
       <site site="v64_centre"/>
     </spatial>
-    <spatial name="s348" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s348" stiffness="50000" springlength="0.0141421">
       <site site="v93_centre"/>
       <site site="v100_centre"/>
     </spatial>
-    <spatial name="s349" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s349" stiffness="50000" springlength="0.0141421">
       <site site="v129_centre"/>
       <site site="v136_centre"/>
     </spatial>
-    <spatial name="s350" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s350" stiffness="50000" springlength="0.0141421">
       <site site="v34_centre"/>
       <site site="v41_centre"/>
     </spatial>
-    <spatial name="s351" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s351" stiffness="50000" springlength="0.0141421">
       <site site="v70_centre"/>
       <site site="v77_centre"/>
     </spatial>
-    <spatial name="s352" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s352" stiffness="50000" springlength="0.0141421">
       <site site="v106_centre"/>
       <site site="v113_centre"/>
     </spatial>
-    <spatial name="s353" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s353" stiffness="50000" springlength="0.0141421">
       <site site="v40_centre"/>
       <site site="v47_centre"/>
     </spatial>
-    <spatial name="s354" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s354" stiffness="50000" springlength="0.0141421">
       <site site="v76_centre"/>
       <site site="v83_centre"/>
     </spatial>
-    <spatial name="s355" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s355" stiffness="50000" springlength="0.0141421">
       <site site="v112_centre"/>
       <site site="v119_centre"/>
     </spatial>
-    <spatial name="s356" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s356" stiffness="50000" springlength="0.0141421">
       <site site="v46_centre"/>
       <site site="v53_centre"/>
     </spatial>
-    <spatial name="s357" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s357" stiffness="50000" springlength="0.0141421">
       <site site="v82_centre"/>
       <site site="v89_centre"/>
     </spatial>
-    <spatial name="s358" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s358" stiffness="50000" springlength="0.0141421">
       <site site="v118_centre"/>
       <site site="v125_centre"/>
     </spatial>
-    <spatial name="s359" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s359" stiffness="50000" springlength="0.0141421">
       <site site="v52_centre"/>
       <site site="v59_centre"/>
     </spatial>
-    <spatial name="s360" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s360" stiffness="50000" springlength="0.0141421">
       <site site="v88_centre"/>
       <site site="v95_centre"/>
     </spatial>
-    <spatial name="s361" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s361" stiffness="50000" springlength="0.0141421">
       <site site="v124_centre"/>
       <site site="v131_centre"/>
     </spatial>
-    <spatial name="s362" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s362" stiffness="50000" springlength="0.0141421">
       <site site="v58_centre"/>
       <site site="v65_centre"/>
     </spatial>
-    <spatial name="s363" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s363" stiffness="50000" springlength="0.0141421">
       <site site="v94_centre"/>
       <site site="v101_centre"/>
     </spatial>
-    <spatial name="s364" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s364" stiffness="50000" springlength="0.0141421">
       <site site="v130_centre"/>
       <site site="v137_centre"/>
     </spatial>
-    <spatial name="s365" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s365" stiffness="50000" springlength="0.0141421">
       <site site="v35_centre"/>
       <site site="v42_centre"/>
     </spatial>
-    <spatial name="s366" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s366" stiffness="50000" springlength="0.0141421">
       <site site="v71_centre"/>
       <site site="v78_centre"/>
     </spatial>
-    <spatial name="s367" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s367" stiffness="50000" springlength="0.0141421">
       <site site="v107_centre"/>
       <site site="v114_centre"/>
     </spatial>
-    <spatial name="s368" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s368" stiffness="50000" springlength="0.0141421">
       <site site="v41_centre"/>
       <site site="v48_centre"/>
     </spatial>
-    <spatial name="s369" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s369" stiffness="50000" springlength="0.0141421">
       <site site="v77_centre"/>
       <site site="v84_centre"/>
     </spatial>
-    <spatial name="s370" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s370" stiffness="50000" springlength="0.0141421">
       <site site="v113_centre"/>
       <site site="v120_centre"/>
     </spatial>
-    <spatial name="s371" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s371" stiffness="50000" springlength="0.0141421">
       <site site="v47_centre"/>
       <site site="v54_centre"/>
     </spatial>
-    <spatial name="s372" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s372" stiffness="50000" springlength="0.0141421">
       <site site="v83_centre"/>
       <site site="v90_centre"/>
     </spatial>
-    <spatial name="s373" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s373" stiffness="50000" springlength="0.0141421">
       <site site="v119_centre"/>
       <site site="v126_centre"/>
     </spatial>
-    <spatial name="s374" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s374" stiffness="50000" springlength="0.0141421">
       <site site="v53_centre"/>
       <site site="v60_centre"/>
     </spatial>
-    <spatial name="s375" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s375" stiffness="50000" springlength="0.0141421">
       <site site="v89_centre"/>
       <site site="v96_centre"/>
     </spatial>
-    <spatial name="s376" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s376" stiffness="50000" springlength="0.0141421">
       <site site="v125_centre"/>
       <site site="v132_centre"/>
     </spatial>
-    <spatial name="s377" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s377" stiffness="50000" springlength="0.0141421">
       <site site="v59_centre"/>
       <site site="v66_centre"/>
     </spatial>
-    <spatial name="s378" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s378" stiffness="50000" springlength="0.0141421">
       <site site="v95_centre"/>
       <site site="v102_centre"/>
     </spatial>
-    <spatial name="s379" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s379" stiffness="50000" springlength="0.0141421">
       <site site="v131_centre"/>
       <site site="v138_centre"/>
     </spatial>
-    <spatial name="s380" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s380" stiffness="50000" springlength="0.0141421">
       <site site="v2_centre"/>
       <site site="v7_centre"/>
     </spatial>
-    <spatial name="s381" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s381" stiffness="50000" springlength="0.0141421">
       <site site="v18_centre"/>
       <site site="v23_centre"/>
     </spatial>
-    <spatial name="s382" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s382" stiffness="50000" springlength="0.0141421">
       <site site="v36_centre"/>
       <site site="v43_centre"/>
     </spatial>
-    <spatial name="s383" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s383" stiffness="50000" springlength="0.0141421">
       <site site="v72_centre"/>
       <site site="v79_centre"/>
     </spatial>
-    <spatial name="s384" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s384" stiffness="50000" springlength="0.0141421">
       <site site="v108_centre"/>
       <site site="v115_centre"/>
     </spatial>
-    <spatial name="s385" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s385" stiffness="50000" springlength="0.0141421">
       <site site="v42_centre"/>
       <site site="v49_centre"/>
     </spatial>
-    <spatial name="s386" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s386" stiffness="50000" springlength="0.0141421">
       <site site="v78_centre"/>
       <site site="v85_centre"/>
     </spatial>
-    <spatial name="s387" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s387" stiffness="50000" springlength="0.0141421">
       <site site="v114_centre"/>
       <site site="v121_centre"/>
     </spatial>
-    <spatial name="s388" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s388" stiffness="50000" springlength="0.0141421">
       <site site="v48_centre"/>
       <site site="v55_centre"/>
     </spatial>
-    <spatial name="s389" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s389" stiffness="50000" springlength="0.0141421">
       <site site="v84_centre"/>
       <site site="v91_centre"/>
     </spatial>
-    <spatial name="s390" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s390" stiffness="50000" springlength="0.0141421">
       <site site="v120_centre"/>
       <site site="v127_centre"/>
     </spatial>
-    <spatial name="s391" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s391" stiffness="50000" springlength="0.0141421">
       <site site="v54_centre"/>
       <site site="v61_centre"/>
     </spatial>
-    <spatial name="s392" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s392" stiffness="50000" springlength="0.0141421">
       <site site="v90_centre"/>
       <site site="v97_centre"/>
     </spatial>
-    <spatial name="s393" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s393" stiffness="50000" springlength="0.0141421">
       <site site="v126_centre"/>
       <site site="v133_centre"/>
     </spatial>
-    <spatial name="s394" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s394" stiffness="50000" springlength="0.0141421">
       <site site="v10_centre"/>
       <site site="v15_centre"/>
     </spatial>
-    <spatial name="s395" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s395" stiffness="50000" springlength="0.0141421">
       <site site="v26_centre"/>
       <site site="v31_centre"/>
     </spatial>
-    <spatial name="s396" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s396" stiffness="50000" springlength="0.0141421">
       <site site="v60_centre"/>
       <site site="v67_centre"/>
     </spatial>
-    <spatial name="s397" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s397" stiffness="50000" springlength="0.0141421">
       <site site="v96_centre"/>
       <site site="v103_centre"/>
     </spatial>
-    <spatial name="s398" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s398" stiffness="50000" springlength="0.0141421">
       <site site="v132_centre"/>
       <site site="v139_centre"/>
     </spatial>
-    <spatial name="s399" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s399" stiffness="50000" springlength="0.0141421">
       <site site="v1_centre"/>
       <site site="v4_centre"/>
     </spatial>
-    <spatial name="s400" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s400" stiffness="50000" springlength="0.0141421">
       <site site="v17_centre"/>
       <site site="v20_centre"/>
     </spatial>
-    <spatial name="s401" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s401" stiffness="50000" springlength="0.0141421">
       <site site="v33_centre"/>
       <site site="v38_centre"/>
     </spatial>
-    <spatial name="s402" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s402" stiffness="50000" springlength="0.0141421">
       <site site="v69_centre"/>
       <site site="v74_centre"/>
     </spatial>
-    <spatial name="s403" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s403" stiffness="50000" springlength="0.0141421">
       <site site="v105_centre"/>
       <site site="v110_centre"/>
     </spatial>
-    <spatial name="s404" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s404" stiffness="50000" springlength="0.0141421">
       <site site="v39_centre"/>
       <site site="v44_centre"/>
     </spatial>
-    <spatial name="s405" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s405" stiffness="50000" springlength="0.0141421">
       <site site="v75_centre"/>
       <site site="v80_centre"/>
     </spatial>
-    <spatial name="s406" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s406" stiffness="50000" springlength="0.0141421">
       <site site="v111_centre"/>
       <site site="v116_centre"/>
     </spatial>
-    <spatial name="s407" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s407" stiffness="50000" springlength="0.0141421">
       <site site="v45_centre"/>
       <site site="v50_centre"/>
     </spatial>
-    <spatial name="s408" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s408" stiffness="50000" springlength="0.0141421">
       <site site="v81_centre"/>
       <site site="v86_centre"/>
     </spatial>
-    <spatial name="s409" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s409" stiffness="50000" springlength="0.0141421">
       <site site="v117_centre"/>
       <site site="v122_centre"/>
     </spatial>
-    <spatial name="s410" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s410" stiffness="50000" springlength="0.0141421">
       <site site="v51_centre"/>
       <site site="v56_centre"/>
     </spatial>
-    <spatial name="s411" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s411" stiffness="50000" springlength="0.0141421">
       <site site="v87_centre"/>
       <site site="v92_centre"/>
     </spatial>
-    <spatial name="s412" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s412" stiffness="50000" springlength="0.0141421">
       <site site="v123_centre"/>
       <site site="v128_centre"/>
     </spatial>
-    <spatial name="s413" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s413" stiffness="50000" springlength="0.0141421">
       <site site="v9_centre"/>
       <site site="v12_centre"/>
     </spatial>
-    <spatial name="s414" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s414" stiffness="50000" springlength="0.0141421">
       <site site="v25_centre"/>
       <site site="v28_centre"/>
     </spatial>
-    <spatial name="s415" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s415" stiffness="50000" springlength="0.0141421">
       <site site="v57_centre"/>
       <site site="v62_centre"/>
     </spatial>
-    <spatial name="s416" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s416" stiffness="50000" springlength="0.0141421">
       <site site="v93_centre"/>
       <site site="v98_centre"/>
     </spatial>
-    <spatial name="s417" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s417" stiffness="50000" springlength="0.0141421">
       <site site="v129_centre"/>
       <site site="v134_centre"/>
     </spatial>
-    <spatial name="s418" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s418" stiffness="50000" springlength="0.0141421">
       <site site="v34_centre"/>
       <site site="v39_centre"/>
     </spatial>
-    <spatial name="s419" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s419" stiffness="50000" springlength="0.0141421">
       <site site="v70_centre"/>
       <site site="v75_centre"/>
     </spatial>
-    <spatial name="s420" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s420" stiffness="50000" springlength="0.0141421">
       <site site="v106_centre"/>
       <site site="v111_centre"/>
     </spatial>
-    <spatial name="s421" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s421" stiffness="50000" springlength="0.0141421">
       <site site="v40_centre"/>
       <site site="v45_centre"/>
     </spatial>
-    <spatial name="s422" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s422" stiffness="50000" springlength="0.0141421">
       <site site="v76_centre"/>
       <site site="v81_centre"/>
     </spatial>
-    <spatial name="s423" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s423" stiffness="50000" springlength="0.0141421">
       <site site="v112_centre"/>
       <site site="v117_centre"/>
     </spatial>
-    <spatial name="s424" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s424" stiffness="50000" springlength="0.0141421">
       <site site="v46_centre"/>
       <site site="v51_centre"/>
     </spatial>
-    <spatial name="s425" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s425" stiffness="50000" springlength="0.0141421">
       <site site="v82_centre"/>
       <site site="v87_centre"/>
     </spatial>
-    <spatial name="s426" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s426" stiffness="50000" springlength="0.0141421">
       <site site="v118_centre"/>
       <site site="v123_centre"/>
     </spatial>
-    <spatial name="s427" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s427" stiffness="50000" springlength="0.0141421">
       <site site="v52_centre"/>
       <site site="v57_centre"/>
     </spatial>
-    <spatial name="s428" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s428" stiffness="50000" springlength="0.0141421">
       <site site="v88_centre"/>
       <site site="v93_centre"/>
     </spatial>
-    <spatial name="s429" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s429" stiffness="50000" springlength="0.0141421">
       <site site="v124_centre"/>
       <site site="v129_centre"/>
     </spatial>
-    <spatial name="s430" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s430" stiffness="50000" springlength="0.0141421">
       <site site="v58_centre"/>
       <site site="v63_centre"/>
     </spatial>
-    <spatial name="s431" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s431" stiffness="50000" springlength="0.0141421">
       <site site="v94_centre"/>
       <site site="v99_centre"/>
     </spatial>
-    <spatial name="s432" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s432" stiffness="50000" springlength="0.0141421">
       <site site="v130_centre"/>
       <site site="v135_centre"/>
     </spatial>
-    <spatial name="s433" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s433" stiffness="50000" springlength="0.0141421">
       <site site="v35_centre"/>
       <site site="v40_centre"/>
     </spatial>
-    <spatial name="s434" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s434" stiffness="50000" springlength="0.0141421">
       <site site="v71_centre"/>
       <site site="v76_centre"/>
     </spatial>
-    <spatial name="s435" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s435" stiffness="50000" springlength="0.0141421">
       <site site="v107_centre"/>
       <site site="v112_centre"/>
     </spatial>
-    <spatial name="s436" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s436" stiffness="50000" springlength="0.0141421">
       <site site="v41_centre"/>
       <site site="v46_centre"/>
     </spatial>
-    <spatial name="s437" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s437" stiffness="50000" springlength="0.0141421">
       <site site="v77_centre"/>
       <site site="v82_centre"/>
     </spatial>
-    <spatial name="s438" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s438" stiffness="50000" springlength="0.0141421">
       <site site="v113_centre"/>
       <site site="v118_centre"/>
     </spatial>
-    <spatial name="s439" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s439" stiffness="50000" springlength="0.0141421">
       <site site="v47_centre"/>
       <site site="v52_centre"/>
     </spatial>
-    <spatial name="s440" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s440" stiffness="50000" springlength="0.0141421">
       <site site="v83_centre"/>
       <site site="v88_centre"/>
     </spatial>
-    <spatial name="s441" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s441" stiffness="50000" springlength="0.0141421">
       <site site="v119_centre"/>
       <site site="v124_centre"/>
     </spatial>
-    <spatial name="s442" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s442" stiffness="50000" springlength="0.0141421">
       <site site="v53_centre"/>
       <site site="v58_centre"/>
     </spatial>
-    <spatial name="s443" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s443" stiffness="50000" springlength="0.0141421">
       <site site="v89_centre"/>
       <site site="v94_centre"/>
     </spatial>
-    <spatial name="s444" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s444" stiffness="50000" springlength="0.0141421">
       <site site="v125_centre"/>
       <site site="v130_centre"/>
     </spatial>
-    <spatial name="s445" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s445" stiffness="50000" springlength="0.0141421">
       <site site="v59_centre"/>
       <site site="v64_centre"/>
     </spatial>
-    <spatial name="s446" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s446" stiffness="50000" springlength="0.0141421">
       <site site="v95_centre"/>
       <site site="v100_centre"/>
     </spatial>
-    <spatial name="s447" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s447" stiffness="50000" springlength="0.0141421">
       <site site="v131_centre"/>
       <site site="v136_centre"/>
     </spatial>
-    <spatial name="s448" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s448" stiffness="50000" springlength="0.0141421">
       <site site="v36_centre"/>
       <site site="v41_centre"/>
     </spatial>
-    <spatial name="s449" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s449" stiffness="50000" springlength="0.0141421">
       <site site="v72_centre"/>
       <site site="v77_centre"/>
     </spatial>
-    <spatial name="s450" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s450" stiffness="50000" springlength="0.0141421">
       <site site="v108_centre"/>
       <site site="v113_centre"/>
     </spatial>
-    <spatial name="s451" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s451" stiffness="50000" springlength="0.0141421">
       <site site="v42_centre"/>
       <site site="v47_centre"/>
     </spatial>
-    <spatial name="s452" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s452" stiffness="50000" springlength="0.0141421">
       <site site="v78_centre"/>
       <site site="v83_centre"/>
     </spatial>
-    <spatial name="s453" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s453" stiffness="50000" springlength="0.0141421">
       <site site="v114_centre"/>
       <site site="v119_centre"/>
     </spatial>
-    <spatial name="s454" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s454" stiffness="50000" springlength="0.0141421">
       <site site="v48_centre"/>
       <site site="v53_centre"/>
     </spatial>
-    <spatial name="s455" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s455" stiffness="50000" springlength="0.0141421">
       <site site="v84_centre"/>
       <site site="v89_centre"/>
     </spatial>
-    <spatial name="s456" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s456" stiffness="50000" springlength="0.0141421">
       <site site="v120_centre"/>
       <site site="v125_centre"/>
     </spatial>
-    <spatial name="s457" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s457" stiffness="50000" springlength="0.0141421">
       <site site="v54_centre"/>
       <site site="v59_centre"/>
     </spatial>
-    <spatial name="s458" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s458" stiffness="50000" springlength="0.0141421">
       <site site="v90_centre"/>
       <site site="v95_centre"/>
     </spatial>
-    <spatial name="s459" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s459" stiffness="50000" springlength="0.0141421">
       <site site="v126_centre"/>
       <site site="v131_centre"/>
     </spatial>
-    <spatial name="s460" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s460" stiffness="50000" springlength="0.0141421">
       <site site="v60_centre"/>
       <site site="v65_centre"/>
     </spatial>
-    <spatial name="s461" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s461" stiffness="50000" springlength="0.0141421">
       <site site="v96_centre"/>
       <site site="v101_centre"/>
     </spatial>
-    <spatial name="s462" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s462" stiffness="50000" springlength="0.0141421">
       <site site="v132_centre"/>
       <site site="v137_centre"/>
     </spatial>
-    <spatial name="s463" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s463" stiffness="50000" springlength="0.0141421">
       <site site="v3_centre"/>
       <site site="v6_centre"/>
     </spatial>
-    <spatial name="s464" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s464" stiffness="50000" springlength="0.0141421">
       <site site="v19_centre"/>
       <site site="v22_centre"/>
     </spatial>
-    <spatial name="s465" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s465" stiffness="50000" springlength="0.0141421">
       <site site="v37_centre"/>
       <site site="v42_centre"/>
     </spatial>
-    <spatial name="s466" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s466" stiffness="50000" springlength="0.0141421">
       <site site="v73_centre"/>
       <site site="v78_centre"/>
     </spatial>
-    <spatial name="s467" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s467" stiffness="50000" springlength="0.0141421">
       <site site="v109_centre"/>
       <site site="v114_centre"/>
     </spatial>
-    <spatial name="s468" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s468" stiffness="50000" springlength="0.0141421">
       <site site="v43_centre"/>
       <site site="v48_centre"/>
     </spatial>
-    <spatial name="s469" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s469" stiffness="50000" springlength="0.0141421">
       <site site="v79_centre"/>
       <site site="v84_centre"/>
     </spatial>
-    <spatial name="s470" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s470" stiffness="50000" springlength="0.0141421">
       <site site="v115_centre"/>
       <site site="v120_centre"/>
     </spatial>
-    <spatial name="s471" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s471" stiffness="50000" springlength="0.0141421">
       <site site="v49_centre"/>
       <site site="v54_centre"/>
     </spatial>
-    <spatial name="s472" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s472" stiffness="50000" springlength="0.0141421">
       <site site="v85_centre"/>
       <site site="v90_centre"/>
     </spatial>
-    <spatial name="s473" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s473" stiffness="50000" springlength="0.0141421">
       <site site="v121_centre"/>
       <site site="v126_centre"/>
     </spatial>
-    <spatial name="s474" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s474" stiffness="50000" springlength="0.0141421">
       <site site="v55_centre"/>
       <site site="v60_centre"/>
     </spatial>
-    <spatial name="s475" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s475" stiffness="50000" springlength="0.0141421">
       <site site="v91_centre"/>
       <site site="v96_centre"/>
     </spatial>
-    <spatial name="s476" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s476" stiffness="50000" springlength="0.0141421">
       <site site="v127_centre"/>
       <site site="v132_centre"/>
     </spatial>
-    <spatial name="s477" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s477" stiffness="50000" springlength="0.0141421">
       <site site="v11_centre"/>
       <site site="v14_centre"/>
     </spatial>
-    <spatial name="s478" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s478" stiffness="50000" springlength="0.0141421">
       <site site="v27_centre"/>
       <site site="v30_centre"/>
     </spatial>
-    <spatial name="s479" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s479" stiffness="50000" springlength="0.0141421">
       <site site="v61_centre"/>
       <site site="v66_centre"/>
     </spatial>
-    <spatial name="s480" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s480" stiffness="50000" springlength="0.0141421">
       <site site="v97_centre"/>
       <site site="v102_centre"/>
     </spatial>
-    <spatial name="s481" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s481" stiffness="50000" springlength="0.0141421">
       <site site="v133_centre"/>
       <site site="v138_centre"/>
     </spatial>
-    <spatial name="s482" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s482" stiffness="50000" springlength="0.0141421">
       <site site="v0_centre"/>
       <site site="v17_centre"/>
     </spatial>
-    <spatial name="s483" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s483" stiffness="50000" springlength="0.0141421">
       <site site="v16_centre"/>
       <site site="v33_centre"/>
     </spatial>
-    <spatial name="s484" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s484" stiffness="50000" springlength="0.0141421">
       <site site="v32_centre"/>
       <site site="v69_centre"/>
     </spatial>
-    <spatial name="s485" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s485" stiffness="50000" springlength="0.0141421">
       <site site="v68_centre"/>
       <site site="v105_centre"/>
     </spatial>
-    <spatial name="s486" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s486" stiffness="50000" springlength="0.0141421">
       <site site="v4_centre"/>
       <site site="v21_centre"/>
     </spatial>
-    <spatial name="s487" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s487" stiffness="50000" springlength="0.0141421">
       <site site="v20_centre"/>
       <site site="v39_centre"/>
     </spatial>
-    <spatial name="s488" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s488" stiffness="50000" springlength="0.0141421">
       <site site="v38_centre"/>
       <site site="v75_centre"/>
     </spatial>
-    <spatial name="s489" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s489" stiffness="50000" springlength="0.0141421">
       <site site="v74_centre"/>
       <site site="v111_centre"/>
     </spatial>
-    <spatial name="s490" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s490" stiffness="50000" springlength="0.0141421">
       <site site="v44_centre"/>
       <site site="v81_centre"/>
     </spatial>
-    <spatial name="s491" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s491" stiffness="50000" springlength="0.0141421">
       <site site="v80_centre"/>
       <site site="v117_centre"/>
     </spatial>
-    <spatial name="s492" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s492" stiffness="50000" springlength="0.0141421">
       <site site="v50_centre"/>
       <site site="v87_centre"/>
     </spatial>
-    <spatial name="s493" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s493" stiffness="50000" springlength="0.0141421">
       <site site="v86_centre"/>
       <site site="v123_centre"/>
     </spatial>
-    <spatial name="s494" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s494" stiffness="50000" springlength="0.0141421">
       <site site="v8_centre"/>
       <site site="v25_centre"/>
     </spatial>
-    <spatial name="s495" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s495" stiffness="50000" springlength="0.0141421">
       <site site="v24_centre"/>
       <site site="v57_centre"/>
     </spatial>
-    <spatial name="s496" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s496" stiffness="50000" springlength="0.0141421">
       <site site="v56_centre"/>
       <site site="v93_centre"/>
     </spatial>
-    <spatial name="s497" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s497" stiffness="50000" springlength="0.0141421">
       <site site="v92_centre"/>
       <site site="v129_centre"/>
     </spatial>
-    <spatial name="s498" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s498" stiffness="50000" springlength="0.0141421">
       <site site="v12_centre"/>
       <site site="v29_centre"/>
     </spatial>
-    <spatial name="s499" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s499" stiffness="50000" springlength="0.0141421">
       <site site="v28_centre"/>
       <site site="v63_centre"/>
     </spatial>
-    <spatial name="s500" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s500" stiffness="50000" springlength="0.0141421">
       <site site="v62_centre"/>
       <site site="v99_centre"/>
     </spatial>
-    <spatial name="s501" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s501" stiffness="50000" springlength="0.0141421">
       <site site="v98_centre"/>
       <site site="v135_centre"/>
     </spatial>
-    <spatial name="s502" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s502" stiffness="50000" springlength="0.0141421">
       <site site="v17_centre"/>
       <site site="v34_centre"/>
     </spatial>
-    <spatial name="s503" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s503" stiffness="50000" springlength="0.0141421">
       <site site="v33_centre"/>
       <site site="v70_centre"/>
     </spatial>
-    <spatial name="s504" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s504" stiffness="50000" springlength="0.0141421">
       <site site="v69_centre"/>
       <site site="v106_centre"/>
     </spatial>
-    <spatial name="s505" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s505" stiffness="50000" springlength="0.0141421">
       <site site="v21_centre"/>
       <site site="v40_centre"/>
     </spatial>
-    <spatial name="s506" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s506" stiffness="50000" springlength="0.0141421">
       <site site="v39_centre"/>
       <site site="v76_centre"/>
     </spatial>
-    <spatial name="s507" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s507" stiffness="50000" springlength="0.0141421">
       <site site="v75_centre"/>
       <site site="v112_centre"/>
     </spatial>
-    <spatial name="s508" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s508" stiffness="50000" springlength="0.0141421">
       <site site="v45_centre"/>
       <site site="v82_centre"/>
     </spatial>
-    <spatial name="s509" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s509" stiffness="50000" springlength="0.0141421">
       <site site="v81_centre"/>
       <site site="v118_centre"/>
     </spatial>
-    <spatial name="s510" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s510" stiffness="50000" springlength="0.0141421">
       <site site="v51_centre"/>
       <site site="v88_centre"/>
     </spatial>
-    <spatial name="s511" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s511" stiffness="50000" springlength="0.0141421">
       <site site="v87_centre"/>
       <site site="v124_centre"/>
     </spatial>
-    <spatial name="s512" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s512" stiffness="50000" springlength="0.0141421">
       <site site="v25_centre"/>
       <site site="v58_centre"/>
     </spatial>
-    <spatial name="s513" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s513" stiffness="50000" springlength="0.0141421">
       <site site="v57_centre"/>
       <site site="v94_centre"/>
     </spatial>
-    <spatial name="s514" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s514" stiffness="50000" springlength="0.0141421">
       <site site="v93_centre"/>
       <site site="v130_centre"/>
     </spatial>
-    <spatial name="s515" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s515" stiffness="50000" springlength="0.0141421">
       <site site="v29_centre"/>
       <site site="v64_centre"/>
     </spatial>
-    <spatial name="s516" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s516" stiffness="50000" springlength="0.0141421">
       <site site="v63_centre"/>
       <site site="v100_centre"/>
     </spatial>
-    <spatial name="s517" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s517" stiffness="50000" springlength="0.0141421">
       <site site="v99_centre"/>
       <site site="v136_centre"/>
     </spatial>
-    <spatial name="s518" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s518" stiffness="50000" springlength="0.0141421">
       <site site="v34_centre"/>
       <site site="v71_centre"/>
     </spatial>
-    <spatial name="s519" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s519" stiffness="50000" springlength="0.0141421">
       <site site="v70_centre"/>
       <site site="v107_centre"/>
     </spatial>
-    <spatial name="s520" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s520" stiffness="50000" springlength="0.0141421">
       <site site="v40_centre"/>
       <site site="v77_centre"/>
     </spatial>
-    <spatial name="s521" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s521" stiffness="50000" springlength="0.0141421">
       <site site="v76_centre"/>
       <site site="v113_centre"/>
     </spatial>
-    <spatial name="s522" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s522" stiffness="50000" springlength="0.0141421">
       <site site="v46_centre"/>
       <site site="v83_centre"/>
     </spatial>
-    <spatial name="s523" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s523" stiffness="50000" springlength="0.0141421">
       <site site="v82_centre"/>
       <site site="v119_centre"/>
     </spatial>
-    <spatial name="s524" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s524" stiffness="50000" springlength="0.0141421">
       <site site="v52_centre"/>
       <site site="v89_centre"/>
     </spatial>
-    <spatial name="s525" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s525" stiffness="50000" springlength="0.0141421">
       <site site="v88_centre"/>
       <site site="v125_centre"/>
     </spatial>
-    <spatial name="s526" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s526" stiffness="50000" springlength="0.0141421">
       <site site="v58_centre"/>
       <site site="v95_centre"/>
     </spatial>
-    <spatial name="s527" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s527" stiffness="50000" springlength="0.0141421">
       <site site="v94_centre"/>
       <site site="v131_centre"/>
     </spatial>
-    <spatial name="s528" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s528" stiffness="50000" springlength="0.0141421">
       <site site="v64_centre"/>
       <site site="v101_centre"/>
     </spatial>
-    <spatial name="s529" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s529" stiffness="50000" springlength="0.0141421">
       <site site="v100_centre"/>
       <site site="v137_centre"/>
     </spatial>
-    <spatial name="s530" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s530" stiffness="50000" springlength="0.0141421">
       <site site="v35_centre"/>
       <site site="v72_centre"/>
     </spatial>
-    <spatial name="s531" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s531" stiffness="50000" springlength="0.0141421">
       <site site="v71_centre"/>
       <site site="v108_centre"/>
     </spatial>
-    <spatial name="s532" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s532" stiffness="50000" springlength="0.0141421">
       <site site="v41_centre"/>
       <site site="v78_centre"/>
     </spatial>
-    <spatial name="s533" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s533" stiffness="50000" springlength="0.0141421">
       <site site="v77_centre"/>
       <site site="v114_centre"/>
     </spatial>
-    <spatial name="s534" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s534" stiffness="50000" springlength="0.0141421">
       <site site="v47_centre"/>
       <site site="v84_centre"/>
     </spatial>
-    <spatial name="s535" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s535" stiffness="50000" springlength="0.0141421">
       <site site="v83_centre"/>
       <site site="v120_centre"/>
     </spatial>
-    <spatial name="s536" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s536" stiffness="50000" springlength="0.0141421">
       <site site="v53_centre"/>
       <site site="v90_centre"/>
     </spatial>
-    <spatial name="s537" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s537" stiffness="50000" springlength="0.0141421">
       <site site="v89_centre"/>
       <site site="v126_centre"/>
     </spatial>
-    <spatial name="s538" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s538" stiffness="50000" springlength="0.0141421">
       <site site="v59_centre"/>
       <site site="v96_centre"/>
     </spatial>
-    <spatial name="s539" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s539" stiffness="50000" springlength="0.0141421">
       <site site="v95_centre"/>
       <site site="v132_centre"/>
     </spatial>
-    <spatial name="s540" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s540" stiffness="50000" springlength="0.0141421">
       <site site="v65_centre"/>
       <site site="v102_centre"/>
     </spatial>
-    <spatial name="s541" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s541" stiffness="50000" springlength="0.0141421">
       <site site="v101_centre"/>
       <site site="v138_centre"/>
     </spatial>
-    <spatial name="s542" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s542" stiffness="50000" springlength="0.0141421">
       <site site="v2_centre"/>
       <site site="v19_centre"/>
     </spatial>
-    <spatial name="s543" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s543" stiffness="50000" springlength="0.0141421">
       <site site="v18_centre"/>
       <site site="v37_centre"/>
     </spatial>
-    <spatial name="s544" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s544" stiffness="50000" springlength="0.0141421">
       <site site="v36_centre"/>
       <site site="v73_centre"/>
     </spatial>
-    <spatial name="s545" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s545" stiffness="50000" springlength="0.0141421">
       <site site="v72_centre"/>
       <site site="v109_centre"/>
     </spatial>
-    <spatial name="s546" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s546" stiffness="50000" springlength="0.0141421">
       <site site="v6_centre"/>
       <site site="v23_centre"/>
     </spatial>
-    <spatial name="s547" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s547" stiffness="50000" springlength="0.0141421">
       <site site="v22_centre"/>
       <site site="v43_centre"/>
     </spatial>
-    <spatial name="s548" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s548" stiffness="50000" springlength="0.0141421">
       <site site="v42_centre"/>
       <site site="v79_centre"/>
     </spatial>
-    <spatial name="s549" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s549" stiffness="50000" springlength="0.0141421">
       <site site="v78_centre"/>
       <site site="v115_centre"/>
     </spatial>
-    <spatial name="s550" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s550" stiffness="50000" springlength="0.0141421">
       <site site="v48_centre"/>
       <site site="v85_centre"/>
     </spatial>
-    <spatial name="s551" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s551" stiffness="50000" springlength="0.0141421">
       <site site="v84_centre"/>
       <site site="v121_centre"/>
     </spatial>
-    <spatial name="s552" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s552" stiffness="50000" springlength="0.0141421">
       <site site="v54_centre"/>
       <site site="v91_centre"/>
     </spatial>
-    <spatial name="s553" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s553" stiffness="50000" springlength="0.0141421">
       <site site="v90_centre"/>
       <site site="v127_centre"/>
     </spatial>
-    <spatial name="s554" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s554" stiffness="50000" springlength="0.0141421">
       <site site="v10_centre"/>
       <site site="v27_centre"/>
     </spatial>
-    <spatial name="s555" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s555" stiffness="50000" springlength="0.0141421">
       <site site="v26_centre"/>
       <site site="v61_centre"/>
     </spatial>
-    <spatial name="s556" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s556" stiffness="50000" springlength="0.0141421">
       <site site="v60_centre"/>
       <site site="v97_centre"/>
     </spatial>
-    <spatial name="s557" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s557" stiffness="50000" springlength="0.0141421">
       <site site="v96_centre"/>
       <site site="v133_centre"/>
     </spatial>
-    <spatial name="s558" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s558" stiffness="50000" springlength="0.0141421">
       <site site="v14_centre"/>
       <site site="v31_centre"/>
     </spatial>
-    <spatial name="s559" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s559" stiffness="50000" springlength="0.0141421">
       <site site="v30_centre"/>
       <site site="v67_centre"/>
     </spatial>
-    <spatial name="s560" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s560" stiffness="50000" springlength="0.0141421">
       <site site="v66_centre"/>
       <site site="v103_centre"/>
     </spatial>
-    <spatial name="s561" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s561" stiffness="50000" springlength="0.0141421">
       <site site="v102_centre"/>
       <site site="v139_centre"/>
     </spatial>
-    <spatial name="s562" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s562" stiffness="50000" springlength="0.0141421">
       <site site="v1_centre"/>
       <site site="v16_centre"/>
     </spatial>
-    <spatial name="s563" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s563" stiffness="50000" springlength="0.0141421">
       <site site="v17_centre"/>
       <site site="v32_centre"/>
     </spatial>
-    <spatial name="s564" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s564" stiffness="50000" springlength="0.0141421">
       <site site="v33_centre"/>
       <site site="v68_centre"/>
     </spatial>
-    <spatial name="s565" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s565" stiffness="50000" springlength="0.0141421">
       <site site="v69_centre"/>
       <site site="v104_centre"/>
     </spatial>
-    <spatial name="s566" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s566" stiffness="50000" springlength="0.0141421">
       <site site="v5_centre"/>
       <site site="v20_centre"/>
     </spatial>
-    <spatial name="s567" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s567" stiffness="50000" springlength="0.0141421">
       <site site="v21_centre"/>
       <site site="v38_centre"/>
     </spatial>
-    <spatial name="s568" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s568" stiffness="50000" springlength="0.0141421">
       <site site="v39_centre"/>
       <site site="v74_centre"/>
     </spatial>
-    <spatial name="s569" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s569" stiffness="50000" springlength="0.0141421">
       <site site="v75_centre"/>
       <site site="v110_centre"/>
     </spatial>
-    <spatial name="s570" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s570" stiffness="50000" springlength="0.0141421">
       <site site="v45_centre"/>
       <site site="v80_centre"/>
     </spatial>
-    <spatial name="s571" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s571" stiffness="50000" springlength="0.0141421">
       <site site="v81_centre"/>
       <site site="v116_centre"/>
     </spatial>
-    <spatial name="s572" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s572" stiffness="50000" springlength="0.0141421">
       <site site="v51_centre"/>
       <site site="v86_centre"/>
     </spatial>
-    <spatial name="s573" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s573" stiffness="50000" springlength="0.0141421">
       <site site="v87_centre"/>
       <site site="v122_centre"/>
     </spatial>
-    <spatial name="s574" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s574" stiffness="50000" springlength="0.0141421">
       <site site="v9_centre"/>
       <site site="v24_centre"/>
     </spatial>
-    <spatial name="s575" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s575" stiffness="50000" springlength="0.0141421">
       <site site="v25_centre"/>
       <site site="v56_centre"/>
     </spatial>
-    <spatial name="s576" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s576" stiffness="50000" springlength="0.0141421">
       <site site="v57_centre"/>
       <site site="v92_centre"/>
     </spatial>
-    <spatial name="s577" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s577" stiffness="50000" springlength="0.0141421">
       <site site="v93_centre"/>
       <site site="v128_centre"/>
     </spatial>
-    <spatial name="s578" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s578" stiffness="50000" springlength="0.0141421">
       <site site="v13_centre"/>
       <site site="v28_centre"/>
     </spatial>
-    <spatial name="s579" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s579" stiffness="50000" springlength="0.0141421">
       <site site="v29_centre"/>
       <site site="v62_centre"/>
     </spatial>
-    <spatial name="s580" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s580" stiffness="50000" springlength="0.0141421">
       <site site="v63_centre"/>
       <site site="v98_centre"/>
     </spatial>
-    <spatial name="s581" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s581" stiffness="50000" springlength="0.0141421">
       <site site="v99_centre"/>
       <site site="v134_centre"/>
     </spatial>
-    <spatial name="s582" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s582" stiffness="50000" springlength="0.0141421">
       <site site="v34_centre"/>
       <site site="v69_centre"/>
     </spatial>
-    <spatial name="s583" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s583" stiffness="50000" springlength="0.0141421">
       <site site="v70_centre"/>
       <site site="v105_centre"/>
     </spatial>
-    <spatial name="s584" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s584" stiffness="50000" springlength="0.0141421">
       <site site="v40_centre"/>
       <site site="v75_centre"/>
     </spatial>
-    <spatial name="s585" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s585" stiffness="50000" springlength="0.0141421">
       <site site="v76_centre"/>
       <site site="v111_centre"/>
     </spatial>
-    <spatial name="s586" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s586" stiffness="50000" springlength="0.0141421">
       <site site="v46_centre"/>
       <site site="v81_centre"/>
     </spatial>
-    <spatial name="s587" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s587" stiffness="50000" springlength="0.0141421">
       <site site="v82_centre"/>
       <site site="v117_centre"/>
     </spatial>
-    <spatial name="s588" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s588" stiffness="50000" springlength="0.0141421">
       <site site="v52_centre"/>
       <site site="v87_centre"/>
     </spatial>
-    <spatial name="s589" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s589" stiffness="50000" springlength="0.0141421">
       <site site="v88_centre"/>
       <site site="v123_centre"/>
     </spatial>
-    <spatial name="s590" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s590" stiffness="50000" springlength="0.0141421">
       <site site="v58_centre"/>
       <site site="v93_centre"/>
     </spatial>
-    <spatial name="s591" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s591" stiffness="50000" springlength="0.0141421">
       <site site="v94_centre"/>
       <site site="v129_centre"/>
     </spatial>
-    <spatial name="s592" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s592" stiffness="50000" springlength="0.0141421">
       <site site="v64_centre"/>
       <site site="v99_centre"/>
     </spatial>
-    <spatial name="s593" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s593" stiffness="50000" springlength="0.0141421">
       <site site="v100_centre"/>
       <site site="v135_centre"/>
     </spatial>
-    <spatial name="s594" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s594" stiffness="50000" springlength="0.0141421">
       <site site="v35_centre"/>
       <site site="v70_centre"/>
     </spatial>
-    <spatial name="s595" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s595" stiffness="50000" springlength="0.0141421">
       <site site="v71_centre"/>
       <site site="v106_centre"/>
     </spatial>
-    <spatial name="s596" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s596" stiffness="50000" springlength="0.0141421">
       <site site="v41_centre"/>
       <site site="v76_centre"/>
     </spatial>
-    <spatial name="s597" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s597" stiffness="50000" springlength="0.0141421">
       <site site="v77_centre"/>
       <site site="v112_centre"/>
     </spatial>
-    <spatial name="s598" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s598" stiffness="50000" springlength="0.0141421">
       <site site="v47_centre"/>
       <site site="v82_centre"/>
     </spatial>
-    <spatial name="s599" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s599" stiffness="50000" springlength="0.0141421">
       <site site="v83_centre"/>
       <site site="v118_centre"/>
     </spatial>
-    <spatial name="s600" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s600" stiffness="50000" springlength="0.0141421">
       <site site="v53_centre"/>
       <site site="v88_centre"/>
     </spatial>
-    <spatial name="s601" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s601" stiffness="50000" springlength="0.0141421">
       <site site="v89_centre"/>
       <site site="v124_centre"/>
     </spatial>
-    <spatial name="s602" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s602" stiffness="50000" springlength="0.0141421">
       <site site="v59_centre"/>
       <site site="v94_centre"/>
     </spatial>
-    <spatial name="s603" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s603" stiffness="50000" springlength="0.0141421">
       <site site="v95_centre"/>
       <site site="v130_centre"/>
     </spatial>
-    <spatial name="s604" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s604" stiffness="50000" springlength="0.0141421">
       <site site="v65_centre"/>
       <site site="v100_centre"/>
     </spatial>
-    <spatial name="s605" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s605" stiffness="50000" springlength="0.0141421">
       <site site="v101_centre"/>
       <site site="v136_centre"/>
     </spatial>
-    <spatial name="s606" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s606" stiffness="50000" springlength="0.0141421">
       <site site="v18_centre"/>
       <site site="v35_centre"/>
     </spatial>
-    <spatial name="s607" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s607" stiffness="50000" springlength="0.0141421">
       <site site="v36_centre"/>
       <site site="v71_centre"/>
     </spatial>
-    <spatial name="s608" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s608" stiffness="50000" springlength="0.0141421">
       <site site="v72_centre"/>
       <site site="v107_centre"/>
     </spatial>
-    <spatial name="s609" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s609" stiffness="50000" springlength="0.0141421">
       <site site="v22_centre"/>
       <site site="v41_centre"/>
     </spatial>
-    <spatial name="s610" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s610" stiffness="50000" springlength="0.0141421">
       <site site="v42_centre"/>
       <site site="v77_centre"/>
     </spatial>
-    <spatial name="s611" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s611" stiffness="50000" springlength="0.0141421">
       <site site="v78_centre"/>
       <site site="v113_centre"/>
     </spatial>
-    <spatial name="s612" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s612" stiffness="50000" springlength="0.0141421">
       <site site="v48_centre"/>
       <site site="v83_centre"/>
     </spatial>
-    <spatial name="s613" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s613" stiffness="50000" springlength="0.0141421">
       <site site="v84_centre"/>
       <site site="v119_centre"/>
     </spatial>
-    <spatial name="s614" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s614" stiffness="50000" springlength="0.0141421">
       <site site="v54_centre"/>
       <site site="v89_centre"/>
     </spatial>
-    <spatial name="s615" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s615" stiffness="50000" springlength="0.0141421">
       <site site="v90_centre"/>
       <site site="v125_centre"/>
     </spatial>
-    <spatial name="s616" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s616" stiffness="50000" springlength="0.0141421">
       <site site="v26_centre"/>
       <site site="v59_centre"/>
     </spatial>
-    <spatial name="s617" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s617" stiffness="50000" springlength="0.0141421">
       <site site="v60_centre"/>
       <site site="v95_centre"/>
     </spatial>
-    <spatial name="s618" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s618" stiffness="50000" springlength="0.0141421">
       <site site="v96_centre"/>
       <site site="v131_centre"/>
     </spatial>
-    <spatial name="s619" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s619" stiffness="50000" springlength="0.0141421">
       <site site="v30_centre"/>
       <site site="v65_centre"/>
     </spatial>
-    <spatial name="s620" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s620" stiffness="50000" springlength="0.0141421">
       <site site="v66_centre"/>
       <site site="v101_centre"/>
     </spatial>
-    <spatial name="s621" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s621" stiffness="50000" springlength="0.0141421">
       <site site="v102_centre"/>
       <site site="v137_centre"/>
     </spatial>
-    <spatial name="s622" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s622" stiffness="50000" springlength="0.0141421">
       <site site="v3_centre"/>
       <site site="v18_centre"/>
     </spatial>
-    <spatial name="s623" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s623" stiffness="50000" springlength="0.0141421">
       <site site="v19_centre"/>
       <site site="v36_centre"/>
     </spatial>
-    <spatial name="s624" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s624" stiffness="50000" springlength="0.0141421">
       <site site="v37_centre"/>
       <site site="v72_centre"/>
     </spatial>
-    <spatial name="s625" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s625" stiffness="50000" springlength="0.0141421">
       <site site="v73_centre"/>
       <site site="v108_centre"/>
     </spatial>
-    <spatial name="s626" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s626" stiffness="50000" springlength="0.0141421">
       <site site="v7_centre"/>
       <site site="v22_centre"/>
     </spatial>
-    <spatial name="s627" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s627" stiffness="50000" springlength="0.0141421">
       <site site="v23_centre"/>
       <site site="v42_centre"/>
     </spatial>
-    <spatial name="s628" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s628" stiffness="50000" springlength="0.0141421">
       <site site="v43_centre"/>
       <site site="v78_centre"/>
     </spatial>
-    <spatial name="s629" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s629" stiffness="50000" springlength="0.0141421">
       <site site="v79_centre"/>
       <site site="v114_centre"/>
     </spatial>
-    <spatial name="s630" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s630" stiffness="50000" springlength="0.0141421">
       <site site="v49_centre"/>
       <site site="v84_centre"/>
     </spatial>
-    <spatial name="s631" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s631" stiffness="50000" springlength="0.0141421">
       <site site="v85_centre"/>
       <site site="v120_centre"/>
     </spatial>
-    <spatial name="s632" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s632" stiffness="50000" springlength="0.0141421">
       <site site="v55_centre"/>
       <site site="v90_centre"/>
     </spatial>
-    <spatial name="s633" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s633" stiffness="50000" springlength="0.0141421">
       <site site="v91_centre"/>
       <site site="v126_centre"/>
     </spatial>
-    <spatial name="s634" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s634" stiffness="50000" springlength="0.0141421">
       <site site="v11_centre"/>
       <site site="v26_centre"/>
     </spatial>
-    <spatial name="s635" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s635" stiffness="50000" springlength="0.0141421">
       <site site="v27_centre"/>
       <site site="v60_centre"/>
     </spatial>
-    <spatial name="s636" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s636" stiffness="50000" springlength="0.0141421">
       <site site="v61_centre"/>
       <site site="v96_centre"/>
     </spatial>
-    <spatial name="s637" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s637" stiffness="50000" springlength="0.0141421">
       <site site="v97_centre"/>
       <site site="v132_centre"/>
     </spatial>
-    <spatial name="s638" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s638" stiffness="50000" springlength="0.0141421">
       <site site="v15_centre"/>
       <site site="v30_centre"/>
     </spatial>
-    <spatial name="s639" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s639" stiffness="50000" springlength="0.0141421">
       <site site="v31_centre"/>
       <site site="v66_centre"/>
     </spatial>
-    <spatial name="s640" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s640" stiffness="50000" springlength="0.0141421">
       <site site="v67_centre"/>
       <site site="v102_centre"/>
     </spatial>
-    <spatial name="s641" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s641" stiffness="50000" springlength="0.0141421">
       <site site="v103_centre"/>
       <site site="v138_centre"/>
     </spatial>
-    <spatial name="s642" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s642" stiffness="50000" springlength="0.0141421">
       <site site="v0_centre"/>
       <site site="v20_centre"/>
     </spatial>
-    <spatial name="s643" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s643" stiffness="50000" springlength="0.0141421">
       <site site="v16_centre"/>
       <site site="v38_centre"/>
     </spatial>
-    <spatial name="s644" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s644" stiffness="50000" springlength="0.0141421">
       <site site="v32_centre"/>
       <site site="v74_centre"/>
     </spatial>
-    <spatial name="s645" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s645" stiffness="50000" springlength="0.0141421">
       <site site="v68_centre"/>
       <site site="v110_centre"/>
     </spatial>
-    <spatial name="s646" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s646" stiffness="50000" springlength="0.0141421">
       <site site="v20_centre"/>
       <site site="v44_centre"/>
     </spatial>
-    <spatial name="s647" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s647" stiffness="50000" springlength="0.0141421">
       <site site="v38_centre"/>
       <site site="v80_centre"/>
     </spatial>
-    <spatial name="s648" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s648" stiffness="50000" springlength="0.0141421">
       <site site="v74_centre"/>
       <site site="v116_centre"/>
     </spatial>
-    <spatial name="s649" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s649" stiffness="50000" springlength="0.0141421">
       <site site="v44_centre"/>
       <site site="v86_centre"/>
     </spatial>
-    <spatial name="s650" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s650" stiffness="50000" springlength="0.0141421">
       <site site="v80_centre"/>
       <site site="v122_centre"/>
     </spatial>
-    <spatial name="s651" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s651" stiffness="50000" springlength="0.0141421">
       <site site="v50_centre"/>
       <site site="v92_centre"/>
     </spatial>
-    <spatial name="s652" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s652" stiffness="50000" springlength="0.0141421">
       <site site="v86_centre"/>
       <site site="v128_centre"/>
     </spatial>
-    <spatial name="s653" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s653" stiffness="50000" springlength="0.0141421">
       <site site="v8_centre"/>
       <site site="v28_centre"/>
     </spatial>
-    <spatial name="s654" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s654" stiffness="50000" springlength="0.0141421">
       <site site="v24_centre"/>
       <site site="v62_centre"/>
     </spatial>
-    <spatial name="s655" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s655" stiffness="50000" springlength="0.0141421">
       <site site="v56_centre"/>
       <site site="v98_centre"/>
     </spatial>
-    <spatial name="s656" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s656" stiffness="50000" springlength="0.0141421">
       <site site="v92_centre"/>
       <site site="v134_centre"/>
     </spatial>
-    <spatial name="s657" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s657" stiffness="50000" springlength="0.0141421">
       <site site="v1_centre"/>
       <site site="v21_centre"/>
     </spatial>
-    <spatial name="s658" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s658" stiffness="50000" springlength="0.0141421">
       <site site="v17_centre"/>
       <site site="v39_centre"/>
     </spatial>
-    <spatial name="s659" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s659" stiffness="50000" springlength="0.0141421">
       <site site="v33_centre"/>
       <site site="v75_centre"/>
     </spatial>
-    <spatial name="s660" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s660" stiffness="50000" springlength="0.0141421">
       <site site="v69_centre"/>
       <site site="v111_centre"/>
     </spatial>
-    <spatial name="s661" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s661" stiffness="50000" springlength="0.0141421">
       <site site="v21_centre"/>
       <site site="v45_centre"/>
     </spatial>
-    <spatial name="s662" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s662" stiffness="50000" springlength="0.0141421">
       <site site="v39_centre"/>
       <site site="v81_centre"/>
     </spatial>
-    <spatial name="s663" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s663" stiffness="50000" springlength="0.0141421">
       <site site="v75_centre"/>
       <site site="v117_centre"/>
     </spatial>
-    <spatial name="s664" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s664" stiffness="50000" springlength="0.0141421">
       <site site="v45_centre"/>
       <site site="v87_centre"/>
     </spatial>
-    <spatial name="s665" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s665" stiffness="50000" springlength="0.0141421">
       <site site="v81_centre"/>
       <site site="v123_centre"/>
     </spatial>
-    <spatial name="s666" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s666" stiffness="50000" springlength="0.0141421">
       <site site="v51_centre"/>
       <site site="v93_centre"/>
     </spatial>
-    <spatial name="s667" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s667" stiffness="50000" springlength="0.0141421">
       <site site="v87_centre"/>
       <site site="v129_centre"/>
     </spatial>
-    <spatial name="s668" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s668" stiffness="50000" springlength="0.0141421">
       <site site="v9_centre"/>
       <site site="v29_centre"/>
     </spatial>
-    <spatial name="s669" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s669" stiffness="50000" springlength="0.0141421">
       <site site="v25_centre"/>
       <site site="v63_centre"/>
     </spatial>
-    <spatial name="s670" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s670" stiffness="50000" springlength="0.0141421">
       <site site="v57_centre"/>
       <site site="v99_centre"/>
     </spatial>
-    <spatial name="s671" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s671" stiffness="50000" springlength="0.0141421">
       <site site="v93_centre"/>
       <site site="v135_centre"/>
     </spatial>
-    <spatial name="s672" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s672" stiffness="50000" springlength="0.0141421">
       <site site="v34_centre"/>
       <site site="v76_centre"/>
     </spatial>
-    <spatial name="s673" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s673" stiffness="50000" springlength="0.0141421">
       <site site="v70_centre"/>
       <site site="v112_centre"/>
     </spatial>
-    <spatial name="s674" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s674" stiffness="50000" springlength="0.0141421">
       <site site="v40_centre"/>
       <site site="v82_centre"/>
     </spatial>
-    <spatial name="s675" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s675" stiffness="50000" springlength="0.0141421">
       <site site="v76_centre"/>
       <site site="v118_centre"/>
     </spatial>
-    <spatial name="s676" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s676" stiffness="50000" springlength="0.0141421">
       <site site="v46_centre"/>
       <site site="v88_centre"/>
     </spatial>
-    <spatial name="s677" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s677" stiffness="50000" springlength="0.0141421">
       <site site="v82_centre"/>
       <site site="v124_centre"/>
     </spatial>
-    <spatial name="s678" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s678" stiffness="50000" springlength="0.0141421">
       <site site="v52_centre"/>
       <site site="v94_centre"/>
     </spatial>
-    <spatial name="s679" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s679" stiffness="50000" springlength="0.0141421">
       <site site="v88_centre"/>
       <site site="v130_centre"/>
     </spatial>
-    <spatial name="s680" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s680" stiffness="50000" springlength="0.0141421">
       <site site="v58_centre"/>
       <site site="v100_centre"/>
     </spatial>
-    <spatial name="s681" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s681" stiffness="50000" springlength="0.0141421">
       <site site="v94_centre"/>
       <site site="v136_centre"/>
     </spatial>
-    <spatial name="s682" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s682" stiffness="50000" springlength="0.0141421">
       <site site="v35_centre"/>
       <site site="v77_centre"/>
     </spatial>
-    <spatial name="s683" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s683" stiffness="50000" springlength="0.0141421">
       <site site="v71_centre"/>
       <site site="v113_centre"/>
     </spatial>
-    <spatial name="s684" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s684" stiffness="50000" springlength="0.0141421">
       <site site="v41_centre"/>
       <site site="v83_centre"/>
     </spatial>
-    <spatial name="s685" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s685" stiffness="50000" springlength="0.0141421">
       <site site="v77_centre"/>
       <site site="v119_centre"/>
     </spatial>
-    <spatial name="s686" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s686" stiffness="50000" springlength="0.0141421">
       <site site="v47_centre"/>
       <site site="v89_centre"/>
     </spatial>
-    <spatial name="s687" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s687" stiffness="50000" springlength="0.0141421">
       <site site="v83_centre"/>
       <site site="v125_centre"/>
     </spatial>
-    <spatial name="s688" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s688" stiffness="50000" springlength="0.0141421">
       <site site="v53_centre"/>
       <site site="v95_centre"/>
     </spatial>
-    <spatial name="s689" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s689" stiffness="50000" springlength="0.0141421">
       <site site="v89_centre"/>
       <site site="v131_centre"/>
     </spatial>
-    <spatial name="s690" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s690" stiffness="50000" springlength="0.0141421">
       <site site="v59_centre"/>
       <site site="v101_centre"/>
     </spatial>
-    <spatial name="s691" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s691" stiffness="50000" springlength="0.0141421">
       <site site="v95_centre"/>
       <site site="v137_centre"/>
     </spatial>
-    <spatial name="s692" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s692" stiffness="50000" springlength="0.0141421">
       <site site="v2_centre"/>
       <site site="v22_centre"/>
     </spatial>
-    <spatial name="s693" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s693" stiffness="50000" springlength="0.0141421">
       <site site="v18_centre"/>
       <site site="v42_centre"/>
     </spatial>
-    <spatial name="s694" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s694" stiffness="50000" springlength="0.0141421">
       <site site="v36_centre"/>
       <site site="v78_centre"/>
     </spatial>
-    <spatial name="s695" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s695" stiffness="50000" springlength="0.0141421">
       <site site="v72_centre"/>
       <site site="v114_centre"/>
     </spatial>
-    <spatial name="s696" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s696" stiffness="50000" springlength="0.0141421">
       <site site="v22_centre"/>
       <site site="v48_centre"/>
     </spatial>
-    <spatial name="s697" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s697" stiffness="50000" springlength="0.0141421">
       <site site="v42_centre"/>
       <site site="v84_centre"/>
     </spatial>
-    <spatial name="s698" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s698" stiffness="50000" springlength="0.0141421">
       <site site="v78_centre"/>
       <site site="v120_centre"/>
     </spatial>
-    <spatial name="s699" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s699" stiffness="50000" springlength="0.0141421">
       <site site="v48_centre"/>
       <site site="v90_centre"/>
     </spatial>
-    <spatial name="s700" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s700" stiffness="50000" springlength="0.0141421">
       <site site="v84_centre"/>
       <site site="v126_centre"/>
     </spatial>
-    <spatial name="s701" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s701" stiffness="50000" springlength="0.0141421">
       <site site="v54_centre"/>
       <site site="v96_centre"/>
     </spatial>
-    <spatial name="s702" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s702" stiffness="50000" springlength="0.0141421">
       <site site="v90_centre"/>
       <site site="v132_centre"/>
     </spatial>
-    <spatial name="s703" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s703" stiffness="50000" springlength="0.0141421">
       <site site="v10_centre"/>
       <site site="v30_centre"/>
     </spatial>
-    <spatial name="s704" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s704" stiffness="50000" springlength="0.0141421">
       <site site="v26_centre"/>
       <site site="v66_centre"/>
     </spatial>
-    <spatial name="s705" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s705" stiffness="50000" springlength="0.0141421">
       <site site="v60_centre"/>
       <site site="v102_centre"/>
     </spatial>
-    <spatial name="s706" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s706" stiffness="50000" springlength="0.0141421">
       <site site="v96_centre"/>
       <site site="v138_centre"/>
     </spatial>
-    <spatial name="s707" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s707" stiffness="50000" springlength="0.0141421">
       <site site="v3_centre"/>
       <site site="v23_centre"/>
     </spatial>
-    <spatial name="s708" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s708" stiffness="50000" springlength="0.0141421">
       <site site="v19_centre"/>
       <site site="v43_centre"/>
     </spatial>
-    <spatial name="s709" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s709" stiffness="50000" springlength="0.0141421">
       <site site="v37_centre"/>
       <site site="v79_centre"/>
     </spatial>
-    <spatial name="s710" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s710" stiffness="50000" springlength="0.0141421">
       <site site="v73_centre"/>
       <site site="v115_centre"/>
     </spatial>
-    <spatial name="s711" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s711" stiffness="50000" springlength="0.0141421">
       <site site="v23_centre"/>
       <site site="v49_centre"/>
     </spatial>
-    <spatial name="s712" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s712" stiffness="50000" springlength="0.0141421">
       <site site="v43_centre"/>
       <site site="v85_centre"/>
     </spatial>
-    <spatial name="s713" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s713" stiffness="50000" springlength="0.0141421">
       <site site="v79_centre"/>
       <site site="v121_centre"/>
     </spatial>
-    <spatial name="s714" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s714" stiffness="50000" springlength="0.0141421">
       <site site="v49_centre"/>
       <site site="v91_centre"/>
     </spatial>
-    <spatial name="s715" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s715" stiffness="50000" springlength="0.0141421">
       <site site="v85_centre"/>
       <site site="v127_centre"/>
     </spatial>
-    <spatial name="s716" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s716" stiffness="50000" springlength="0.0141421">
       <site site="v55_centre"/>
       <site site="v97_centre"/>
     </spatial>
-    <spatial name="s717" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s717" stiffness="50000" springlength="0.0141421">
       <site site="v91_centre"/>
       <site site="v133_centre"/>
     </spatial>
-    <spatial name="s718" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s718" stiffness="50000" springlength="0.0141421">
       <site site="v11_centre"/>
       <site site="v31_centre"/>
     </spatial>
-    <spatial name="s719" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s719" stiffness="50000" springlength="0.0141421">
       <site site="v27_centre"/>
       <site site="v67_centre"/>
     </spatial>
-    <spatial name="s720" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s720" stiffness="50000" springlength="0.0141421">
       <site site="v61_centre"/>
       <site site="v103_centre"/>
     </spatial>
-    <spatial name="s721" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s721" stiffness="50000" springlength="0.0141421">
       <site site="v97_centre"/>
       <site site="v139_centre"/>
     </spatial>
-    <spatial name="s722" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s722" stiffness="50000" springlength="0.0141421">
       <site site="v4_centre"/>
       <site site="v16_centre"/>
     </spatial>
-    <spatial name="s723" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s723" stiffness="50000" springlength="0.0141421">
       <site site="v20_centre"/>
       <site site="v32_centre"/>
     </spatial>
-    <spatial name="s724" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s724" stiffness="50000" springlength="0.0141421">
       <site site="v38_centre"/>
       <site site="v68_centre"/>
     </spatial>
-    <spatial name="s725" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s725" stiffness="50000" springlength="0.0141421">
       <site site="v74_centre"/>
       <site site="v104_centre"/>
     </spatial>
-    <spatial name="s726" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s726" stiffness="50000" springlength="0.0141421">
       <site site="v44_centre"/>
       <site site="v74_centre"/>
     </spatial>
-    <spatial name="s727" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s727" stiffness="50000" springlength="0.0141421">
       <site site="v80_centre"/>
       <site site="v110_centre"/>
     </spatial>
-    <spatial name="s728" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s728" stiffness="50000" springlength="0.0141421">
       <site site="v50_centre"/>
       <site site="v80_centre"/>
     </spatial>
-    <spatial name="s729" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s729" stiffness="50000" springlength="0.0141421">
       <site site="v86_centre"/>
       <site site="v116_centre"/>
     </spatial>
-    <spatial name="s730" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s730" stiffness="50000" springlength="0.0141421">
       <site site="v24_centre"/>
       <site site="v50_centre"/>
     </spatial>
-    <spatial name="s731" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s731" stiffness="50000" springlength="0.0141421">
       <site site="v56_centre"/>
       <site site="v86_centre"/>
     </spatial>
-    <spatial name="s732" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s732" stiffness="50000" springlength="0.0141421">
       <site site="v92_centre"/>
       <site site="v122_centre"/>
     </spatial>
-    <spatial name="s733" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s733" stiffness="50000" springlength="0.0141421">
       <site site="v12_centre"/>
       <site site="v24_centre"/>
     </spatial>
-    <spatial name="s734" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s734" stiffness="50000" springlength="0.0141421">
       <site site="v28_centre"/>
       <site site="v56_centre"/>
     </spatial>
-    <spatial name="s735" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s735" stiffness="50000" springlength="0.0141421">
       <site site="v62_centre"/>
       <site site="v92_centre"/>
     </spatial>
-    <spatial name="s736" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s736" stiffness="50000" springlength="0.0141421">
       <site site="v98_centre"/>
       <site site="v128_centre"/>
     </spatial>
-    <spatial name="s737" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s737" stiffness="50000" springlength="0.0141421">
       <site site="v5_centre"/>
       <site site="v17_centre"/>
     </spatial>
-    <spatial name="s738" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s738" stiffness="50000" springlength="0.0141421">
       <site site="v21_centre"/>
       <site site="v33_centre"/>
     </spatial>
-    <spatial name="s739" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s739" stiffness="50000" springlength="0.0141421">
       <site site="v39_centre"/>
       <site site="v69_centre"/>
     </spatial>
-    <spatial name="s740" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s740" stiffness="50000" springlength="0.0141421">
       <site site="v75_centre"/>
       <site site="v105_centre"/>
     </spatial>
-    <spatial name="s741" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s741" stiffness="50000" springlength="0.0141421">
       <site site="v45_centre"/>
       <site site="v75_centre"/>
     </spatial>
-    <spatial name="s742" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s742" stiffness="50000" springlength="0.0141421">
       <site site="v81_centre"/>
       <site site="v111_centre"/>
     </spatial>
-    <spatial name="s743" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s743" stiffness="50000" springlength="0.0141421">
       <site site="v51_centre"/>
       <site site="v81_centre"/>
     </spatial>
-    <spatial name="s744" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s744" stiffness="50000" springlength="0.0141421">
       <site site="v87_centre"/>
       <site site="v117_centre"/>
     </spatial>
-    <spatial name="s745" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s745" stiffness="50000" springlength="0.0141421">
       <site site="v25_centre"/>
       <site site="v51_centre"/>
     </spatial>
-    <spatial name="s746" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s746" stiffness="50000" springlength="0.0141421">
       <site site="v57_centre"/>
       <site site="v87_centre"/>
     </spatial>
-    <spatial name="s747" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s747" stiffness="50000" springlength="0.0141421">
       <site site="v93_centre"/>
       <site site="v123_centre"/>
     </spatial>
-    <spatial name="s748" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s748" stiffness="50000" springlength="0.0141421">
       <site site="v13_centre"/>
       <site site="v25_centre"/>
     </spatial>
-    <spatial name="s749" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s749" stiffness="50000" springlength="0.0141421">
       <site site="v29_centre"/>
       <site site="v57_centre"/>
     </spatial>
-    <spatial name="s750" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s750" stiffness="50000" springlength="0.0141421">
       <site site="v63_centre"/>
       <site site="v93_centre"/>
     </spatial>
-    <spatial name="s751" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s751" stiffness="50000" springlength="0.0141421">
       <site site="v99_centre"/>
       <site site="v129_centre"/>
     </spatial>
-    <spatial name="s752" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s752" stiffness="50000" springlength="0.0141421">
       <site site="v40_centre"/>
       <site site="v70_centre"/>
     </spatial>
-    <spatial name="s753" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s753" stiffness="50000" springlength="0.0141421">
       <site site="v76_centre"/>
       <site site="v106_centre"/>
     </spatial>
-    <spatial name="s754" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s754" stiffness="50000" springlength="0.0141421">
       <site site="v46_centre"/>
       <site site="v76_centre"/>
     </spatial>
-    <spatial name="s755" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s755" stiffness="50000" springlength="0.0141421">
       <site site="v82_centre"/>
       <site site="v112_centre"/>
     </spatial>
-    <spatial name="s756" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s756" stiffness="50000" springlength="0.0141421">
       <site site="v52_centre"/>
       <site site="v82_centre"/>
     </spatial>
-    <spatial name="s757" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s757" stiffness="50000" springlength="0.0141421">
       <site site="v88_centre"/>
       <site site="v118_centre"/>
     </spatial>
-    <spatial name="s758" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s758" stiffness="50000" springlength="0.0141421">
       <site site="v58_centre"/>
       <site site="v88_centre"/>
     </spatial>
-    <spatial name="s759" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s759" stiffness="50000" springlength="0.0141421">
       <site site="v94_centre"/>
       <site site="v124_centre"/>
     </spatial>
-    <spatial name="s760" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s760" stiffness="50000" springlength="0.0141421">
       <site site="v64_centre"/>
       <site site="v94_centre"/>
     </spatial>
-    <spatial name="s761" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s761" stiffness="50000" springlength="0.0141421">
       <site site="v100_centre"/>
       <site site="v130_centre"/>
     </spatial>
-    <spatial name="s762" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s762" stiffness="50000" springlength="0.0141421">
       <site site="v41_centre"/>
       <site site="v71_centre"/>
     </spatial>
-    <spatial name="s763" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s763" stiffness="50000" springlength="0.0141421">
       <site site="v77_centre"/>
       <site site="v107_centre"/>
     </spatial>
-    <spatial name="s764" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s764" stiffness="50000" springlength="0.0141421">
       <site site="v47_centre"/>
       <site site="v77_centre"/>
     </spatial>
-    <spatial name="s765" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s765" stiffness="50000" springlength="0.0141421">
       <site site="v83_centre"/>
       <site site="v113_centre"/>
     </spatial>
-    <spatial name="s766" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s766" stiffness="50000" springlength="0.0141421">
       <site site="v53_centre"/>
       <site site="v83_centre"/>
     </spatial>
-    <spatial name="s767" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s767" stiffness="50000" springlength="0.0141421">
       <site site="v89_centre"/>
       <site site="v119_centre"/>
     </spatial>
-    <spatial name="s768" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s768" stiffness="50000" springlength="0.0141421">
       <site site="v59_centre"/>
       <site site="v89_centre"/>
     </spatial>
-    <spatial name="s769" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s769" stiffness="50000" springlength="0.0141421">
       <site site="v95_centre"/>
       <site site="v125_centre"/>
     </spatial>
-    <spatial name="s770" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s770" stiffness="50000" springlength="0.0141421">
       <site site="v65_centre"/>
       <site site="v95_centre"/>
     </spatial>
-    <spatial name="s771" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s771" stiffness="50000" springlength="0.0141421">
       <site site="v101_centre"/>
       <site site="v131_centre"/>
     </spatial>
-    <spatial name="s772" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s772" stiffness="50000" springlength="0.0141421">
       <site site="v6_centre"/>
       <site site="v18_centre"/>
     </spatial>
-    <spatial name="s773" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s773" stiffness="50000" springlength="0.0141421">
       <site site="v22_centre"/>
       <site site="v36_centre"/>
     </spatial>
-    <spatial name="s774" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s774" stiffness="50000" springlength="0.0141421">
       <site site="v42_centre"/>
       <site site="v72_centre"/>
     </spatial>
-    <spatial name="s775" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s775" stiffness="50000" springlength="0.0141421">
       <site site="v78_centre"/>
       <site site="v108_centre"/>
     </spatial>
-    <spatial name="s776" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s776" stiffness="50000" springlength="0.0141421">
       <site site="v48_centre"/>
       <site site="v78_centre"/>
     </spatial>
-    <spatial name="s777" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s777" stiffness="50000" springlength="0.0141421">
       <site site="v84_centre"/>
       <site site="v114_centre"/>
     </spatial>
-    <spatial name="s778" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s778" stiffness="50000" springlength="0.0141421">
       <site site="v54_centre"/>
       <site site="v84_centre"/>
     </spatial>
-    <spatial name="s779" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s779" stiffness="50000" springlength="0.0141421">
       <site site="v90_centre"/>
       <site site="v120_centre"/>
     </spatial>
-    <spatial name="s780" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s780" stiffness="50000" springlength="0.0141421">
       <site site="v26_centre"/>
       <site site="v54_centre"/>
     </spatial>
-    <spatial name="s781" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s781" stiffness="50000" springlength="0.0141421">
       <site site="v60_centre"/>
       <site site="v90_centre"/>
     </spatial>
-    <spatial name="s782" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s782" stiffness="50000" springlength="0.0141421">
       <site site="v96_centre"/>
       <site site="v126_centre"/>
     </spatial>
-    <spatial name="s783" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s783" stiffness="50000" springlength="0.0141421">
       <site site="v14_centre"/>
       <site site="v26_centre"/>
     </spatial>
-    <spatial name="s784" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s784" stiffness="50000" springlength="0.0141421">
       <site site="v30_centre"/>
       <site site="v60_centre"/>
     </spatial>
-    <spatial name="s785" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s785" stiffness="50000" springlength="0.0141421">
       <site site="v66_centre"/>
       <site site="v96_centre"/>
     </spatial>
-    <spatial name="s786" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s786" stiffness="50000" springlength="0.0141421">
       <site site="v102_centre"/>
       <site site="v132_centre"/>
     </spatial>
-    <spatial name="s787" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s787" stiffness="50000" springlength="0.0141421">
       <site site="v7_centre"/>
       <site site="v19_centre"/>
     </spatial>
-    <spatial name="s788" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s788" stiffness="50000" springlength="0.0141421">
       <site site="v23_centre"/>
       <site site="v37_centre"/>
     </spatial>
-    <spatial name="s789" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s789" stiffness="50000" springlength="0.0141421">
       <site site="v43_centre"/>
       <site site="v73_centre"/>
     </spatial>
-    <spatial name="s790" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s790" stiffness="50000" springlength="0.0141421">
       <site site="v79_centre"/>
       <site site="v109_centre"/>
     </spatial>
-    <spatial name="s791" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s791" stiffness="50000" springlength="0.0141421">
       <site site="v49_centre"/>
       <site site="v79_centre"/>
     </spatial>
-    <spatial name="s792" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s792" stiffness="50000" springlength="0.0141421">
       <site site="v85_centre"/>
       <site site="v115_centre"/>
     </spatial>
-    <spatial name="s793" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s793" stiffness="50000" springlength="0.0141421">
       <site site="v55_centre"/>
       <site site="v85_centre"/>
     </spatial>
-    <spatial name="s794" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s794" stiffness="50000" springlength="0.0141421">
       <site site="v91_centre"/>
       <site site="v121_centre"/>
     </spatial>
-    <spatial name="s795" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s795" stiffness="50000" springlength="0.0141421">
       <site site="v27_centre"/>
       <site site="v55_centre"/>
     </spatial>
-    <spatial name="s796" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s796" stiffness="50000" springlength="0.0141421">
       <site site="v61_centre"/>
       <site site="v91_centre"/>
     </spatial>
-    <spatial name="s797" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s797" stiffness="50000" springlength="0.0141421">
       <site site="v97_centre"/>
       <site site="v127_centre"/>
     </spatial>
-    <spatial name="s798" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s798" stiffness="50000" springlength="0.0141421">
       <site site="v15_centre"/>
       <site site="v27_centre"/>
     </spatial>
-    <spatial name="s799" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s799" stiffness="50000" springlength="0.0141421">
       <site site="v31_centre"/>
       <site site="v61_centre"/>
     </spatial>
-    <spatial name="s800" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s800" stiffness="50000" springlength="0.0141421">
       <site site="v67_centre"/>
       <site site="v97_centre"/>
     </spatial>
-    <spatial name="s801" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s801" stiffness="50000" springlength="0.0141421">
       <site site="v103_centre"/>
       <site site="v133_centre"/>
     </spatial>

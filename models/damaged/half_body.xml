@@ -581,1463 +581,1463 @@
   </contact>
 
   <tendon>
-    <spatial name="s0" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s0" stiffness="100000" springlength="0.01">
       <site site="v16_centre"/>
       <site site="v17_centre"/>
     </spatial>
-    <spatial name="s1" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s1" stiffness="100000" springlength="0.01">
       <site site="v34_centre"/>
       <site site="v35_centre"/>
     </spatial>
-    <spatial name="s2" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s2" stiffness="100000" springlength="0.01">
       <site site="v52_centre"/>
       <site site="v53_centre"/>
     </spatial>
-    <spatial name="s3" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s3" stiffness="100000" springlength="0.01">
       <site site="v0_centre"/>
       <site site="v1_centre"/>
     </spatial>
-    <spatial name="s4" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s4" stiffness="100000" springlength="0.01">
       <site site="v8_centre"/>
       <site site="v9_centre"/>
     </spatial>
-    <spatial name="s5" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s5" stiffness="100000" springlength="0.01">
       <site site="v22_centre"/>
       <site site="v23_centre"/>
     </spatial>
-    <spatial name="s6" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s6" stiffness="100000" springlength="0.01">
       <site site="v40_centre"/>
       <site site="v41_centre"/>
     </spatial>
-    <spatial name="s7" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s7" stiffness="100000" springlength="0.01">
       <site site="v58_centre"/>
       <site site="v59_centre"/>
     </spatial>
-    <spatial name="s8" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s8" stiffness="100000" springlength="0.01">
       <site site="v4_centre"/>
       <site site="v5_centre"/>
     </spatial>
-    <spatial name="s9" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s9" stiffness="100000" springlength="0.01">
       <site site="v12_centre"/>
       <site site="v13_centre"/>
     </spatial>
-    <spatial name="s10" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s10" stiffness="100000" springlength="0.01">
       <site site="v28_centre"/>
       <site site="v29_centre"/>
     </spatial>
-    <spatial name="s11" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s11" stiffness="100000" springlength="0.01">
       <site site="v46_centre"/>
       <site site="v47_centre"/>
     </spatial>
-    <spatial name="s12" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s12" stiffness="100000" springlength="0.01">
       <site site="v64_centre"/>
       <site site="v65_centre"/>
     </spatial>
-    <spatial name="s13" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s13" stiffness="100000" springlength="0.01">
       <site site="v17_centre"/>
       <site site="v18_centre"/>
     </spatial>
-    <spatial name="s14" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s14" stiffness="100000" springlength="0.01">
       <site site="v35_centre"/>
       <site site="v36_centre"/>
     </spatial>
-    <spatial name="s15" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s15" stiffness="100000" springlength="0.01">
       <site site="v53_centre"/>
       <site site="v54_centre"/>
     </spatial>
-    <spatial name="s16" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s16" stiffness="100000" springlength="0.01">
       <site site="v23_centre"/>
       <site site="v24_centre"/>
     </spatial>
-    <spatial name="s17" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s17" stiffness="100000" springlength="0.01">
       <site site="v41_centre"/>
       <site site="v42_centre"/>
     </spatial>
-    <spatial name="s18" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s18" stiffness="100000" springlength="0.01">
       <site site="v59_centre"/>
       <site site="v60_centre"/>
     </spatial>
-    <spatial name="s19" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s19" stiffness="100000" springlength="0.01">
       <site site="v29_centre"/>
       <site site="v30_centre"/>
     </spatial>
-    <spatial name="s20" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s20" stiffness="100000" springlength="0.01">
       <site site="v47_centre"/>
       <site site="v48_centre"/>
     </spatial>
-    <spatial name="s21" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s21" stiffness="100000" springlength="0.01">
       <site site="v65_centre"/>
       <site site="v66_centre"/>
     </spatial>
-    <spatial name="s22" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s22" stiffness="100000" springlength="0.01">
       <site site="v18_centre"/>
       <site site="v19_centre"/>
     </spatial>
-    <spatial name="s23" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s23" stiffness="100000" springlength="0.01">
       <site site="v36_centre"/>
       <site site="v37_centre"/>
     </spatial>
-    <spatial name="s24" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s24" stiffness="100000" springlength="0.01">
       <site site="v54_centre"/>
       <site site="v55_centre"/>
     </spatial>
-    <spatial name="s25" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s25" stiffness="100000" springlength="0.01">
       <site site="v24_centre"/>
       <site site="v25_centre"/>
     </spatial>
-    <spatial name="s26" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s26" stiffness="100000" springlength="0.01">
       <site site="v42_centre"/>
       <site site="v43_centre"/>
     </spatial>
-    <spatial name="s27" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s27" stiffness="100000" springlength="0.01">
       <site site="v60_centre"/>
       <site site="v61_centre"/>
     </spatial>
-    <spatial name="s28" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s28" stiffness="100000" springlength="0.01">
       <site site="v30_centre"/>
       <site site="v31_centre"/>
     </spatial>
-    <spatial name="s29" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s29" stiffness="100000" springlength="0.01">
       <site site="v48_centre"/>
       <site site="v49_centre"/>
     </spatial>
-    <spatial name="s30" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s30" stiffness="100000" springlength="0.01">
       <site site="v66_centre"/>
       <site site="v67_centre"/>
     </spatial>
-    <spatial name="s31" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s31" stiffness="100000" springlength="0.01">
       <site site="v19_centre"/>
       <site site="v20_centre"/>
     </spatial>
-    <spatial name="s32" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s32" stiffness="100000" springlength="0.01">
       <site site="v37_centre"/>
       <site site="v38_centre"/>
     </spatial>
-    <spatial name="s33" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s33" stiffness="100000" springlength="0.01">
       <site site="v55_centre"/>
       <site site="v56_centre"/>
     </spatial>
-    <spatial name="s34" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s34" stiffness="100000" springlength="0.01">
       <site site="v25_centre"/>
       <site site="v26_centre"/>
     </spatial>
-    <spatial name="s35" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s35" stiffness="100000" springlength="0.01">
       <site site="v43_centre"/>
       <site site="v44_centre"/>
     </spatial>
-    <spatial name="s36" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s36" stiffness="100000" springlength="0.01">
       <site site="v61_centre"/>
       <site site="v62_centre"/>
     </spatial>
-    <spatial name="s37" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s37" stiffness="100000" springlength="0.01">
       <site site="v31_centre"/>
       <site site="v32_centre"/>
     </spatial>
-    <spatial name="s38" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s38" stiffness="100000" springlength="0.01">
       <site site="v49_centre"/>
       <site site="v50_centre"/>
     </spatial>
-    <spatial name="s39" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s39" stiffness="100000" springlength="0.01">
       <site site="v67_centre"/>
       <site site="v68_centre"/>
     </spatial>
-    <spatial name="s40" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s40" stiffness="100000" springlength="0.01">
       <site site="v20_centre"/>
       <site site="v21_centre"/>
     </spatial>
-    <spatial name="s41" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s41" stiffness="100000" springlength="0.01">
       <site site="v38_centre"/>
       <site site="v39_centre"/>
     </spatial>
-    <spatial name="s42" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s42" stiffness="100000" springlength="0.01">
       <site site="v56_centre"/>
       <site site="v57_centre"/>
     </spatial>
-    <spatial name="s43" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s43" stiffness="100000" springlength="0.01">
       <site site="v2_centre"/>
       <site site="v3_centre"/>
     </spatial>
-    <spatial name="s44" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s44" stiffness="100000" springlength="0.01">
       <site site="v10_centre"/>
       <site site="v11_centre"/>
     </spatial>
-    <spatial name="s45" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s45" stiffness="100000" springlength="0.01">
       <site site="v26_centre"/>
       <site site="v27_centre"/>
     </spatial>
-    <spatial name="s46" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s46" stiffness="100000" springlength="0.01">
       <site site="v44_centre"/>
       <site site="v45_centre"/>
     </spatial>
-    <spatial name="s47" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s47" stiffness="100000" springlength="0.01">
       <site site="v62_centre"/>
       <site site="v63_centre"/>
     </spatial>
-    <spatial name="s48" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s48" stiffness="100000" springlength="0.01">
       <site site="v6_centre"/>
       <site site="v7_centre"/>
     </spatial>
-    <spatial name="s49" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s49" stiffness="100000" springlength="0.01">
       <site site="v14_centre"/>
       <site site="v15_centre"/>
     </spatial>
-    <spatial name="s50" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s50" stiffness="100000" springlength="0.01">
       <site site="v32_centre"/>
       <site site="v33_centre"/>
     </spatial>
-    <spatial name="s51" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s51" stiffness="100000" springlength="0.01">
       <site site="v50_centre"/>
       <site site="v51_centre"/>
     </spatial>
-    <spatial name="s52" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s52" stiffness="100000" springlength="0.01">
       <site site="v68_centre"/>
       <site site="v69_centre"/>
     </spatial>
-    <spatial name="s53" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s53" stiffness="100000" springlength="0.01">
       <site site="v16_centre"/>
       <site site="v22_centre"/>
     </spatial>
-    <spatial name="s54" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s54" stiffness="100000" springlength="0.01">
       <site site="v34_centre"/>
       <site site="v40_centre"/>
     </spatial>
-    <spatial name="s55" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s55" stiffness="100000" springlength="0.01">
       <site site="v52_centre"/>
       <site site="v58_centre"/>
     </spatial>
-    <spatial name="s56" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s56" stiffness="100000" springlength="0.01">
       <site site="v0_centre"/>
       <site site="v4_centre"/>
     </spatial>
-    <spatial name="s57" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s57" stiffness="100000" springlength="0.01">
       <site site="v8_centre"/>
       <site site="v12_centre"/>
     </spatial>
-    <spatial name="s58" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s58" stiffness="100000" springlength="0.01">
       <site site="v22_centre"/>
       <site site="v28_centre"/>
     </spatial>
-    <spatial name="s59" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s59" stiffness="100000" springlength="0.01">
       <site site="v40_centre"/>
       <site site="v46_centre"/>
     </spatial>
-    <spatial name="s60" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s60" stiffness="100000" springlength="0.01">
       <site site="v58_centre"/>
       <site site="v64_centre"/>
     </spatial>
-    <spatial name="s61" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s61" stiffness="100000" springlength="0.01">
       <site site="v17_centre"/>
       <site site="v23_centre"/>
     </spatial>
-    <spatial name="s62" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s62" stiffness="100000" springlength="0.01">
       <site site="v35_centre"/>
       <site site="v41_centre"/>
     </spatial>
-    <spatial name="s63" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s63" stiffness="100000" springlength="0.01">
       <site site="v53_centre"/>
       <site site="v59_centre"/>
     </spatial>
-    <spatial name="s64" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s64" stiffness="100000" springlength="0.01">
       <site site="v1_centre"/>
       <site site="v5_centre"/>
     </spatial>
-    <spatial name="s65" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s65" stiffness="100000" springlength="0.01">
       <site site="v9_centre"/>
       <site site="v13_centre"/>
     </spatial>
-    <spatial name="s66" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s66" stiffness="100000" springlength="0.01">
       <site site="v23_centre"/>
       <site site="v29_centre"/>
     </spatial>
-    <spatial name="s67" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s67" stiffness="100000" springlength="0.01">
       <site site="v41_centre"/>
       <site site="v47_centre"/>
     </spatial>
-    <spatial name="s68" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s68" stiffness="100000" springlength="0.01">
       <site site="v59_centre"/>
       <site site="v65_centre"/>
     </spatial>
-    <spatial name="s69" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s69" stiffness="100000" springlength="0.01">
       <site site="v18_centre"/>
       <site site="v24_centre"/>
     </spatial>
-    <spatial name="s70" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s70" stiffness="100000" springlength="0.01">
       <site site="v36_centre"/>
       <site site="v42_centre"/>
     </spatial>
-    <spatial name="s71" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s71" stiffness="100000" springlength="0.01">
       <site site="v54_centre"/>
       <site site="v60_centre"/>
     </spatial>
-    <spatial name="s72" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s72" stiffness="100000" springlength="0.01">
       <site site="v24_centre"/>
       <site site="v30_centre"/>
     </spatial>
-    <spatial name="s73" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s73" stiffness="100000" springlength="0.01">
       <site site="v42_centre"/>
       <site site="v48_centre"/>
     </spatial>
-    <spatial name="s74" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s74" stiffness="100000" springlength="0.01">
       <site site="v60_centre"/>
       <site site="v66_centre"/>
     </spatial>
-    <spatial name="s75" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s75" stiffness="100000" springlength="0.01">
       <site site="v19_centre"/>
       <site site="v25_centre"/>
     </spatial>
-    <spatial name="s76" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s76" stiffness="100000" springlength="0.01">
       <site site="v37_centre"/>
       <site site="v43_centre"/>
     </spatial>
-    <spatial name="s77" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s77" stiffness="100000" springlength="0.01">
       <site site="v55_centre"/>
       <site site="v61_centre"/>
     </spatial>
-    <spatial name="s78" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s78" stiffness="100000" springlength="0.01">
       <site site="v25_centre"/>
       <site site="v31_centre"/>
     </spatial>
-    <spatial name="s79" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s79" stiffness="100000" springlength="0.01">
       <site site="v43_centre"/>
       <site site="v49_centre"/>
     </spatial>
-    <spatial name="s80" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s80" stiffness="100000" springlength="0.01">
       <site site="v61_centre"/>
       <site site="v67_centre"/>
     </spatial>
-    <spatial name="s81" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s81" stiffness="100000" springlength="0.01">
       <site site="v20_centre"/>
       <site site="v26_centre"/>
     </spatial>
-    <spatial name="s82" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s82" stiffness="100000" springlength="0.01">
       <site site="v38_centre"/>
       <site site="v44_centre"/>
     </spatial>
-    <spatial name="s83" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s83" stiffness="100000" springlength="0.01">
       <site site="v56_centre"/>
       <site site="v62_centre"/>
     </spatial>
-    <spatial name="s84" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s84" stiffness="100000" springlength="0.01">
       <site site="v2_centre"/>
       <site site="v6_centre"/>
     </spatial>
-    <spatial name="s85" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s85" stiffness="100000" springlength="0.01">
       <site site="v10_centre"/>
       <site site="v14_centre"/>
     </spatial>
-    <spatial name="s86" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s86" stiffness="100000" springlength="0.01">
       <site site="v26_centre"/>
       <site site="v32_centre"/>
     </spatial>
-    <spatial name="s87" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s87" stiffness="100000" springlength="0.01">
       <site site="v44_centre"/>
       <site site="v50_centre"/>
     </spatial>
-    <spatial name="s88" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s88" stiffness="100000" springlength="0.01">
       <site site="v62_centre"/>
       <site site="v68_centre"/>
     </spatial>
-    <spatial name="s89" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s89" stiffness="100000" springlength="0.01">
       <site site="v21_centre"/>
       <site site="v27_centre"/>
     </spatial>
-    <spatial name="s90" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s90" stiffness="100000" springlength="0.01">
       <site site="v39_centre"/>
       <site site="v45_centre"/>
     </spatial>
-    <spatial name="s91" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s91" stiffness="100000" springlength="0.01">
       <site site="v57_centre"/>
       <site site="v63_centre"/>
     </spatial>
-    <spatial name="s92" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s92" stiffness="100000" springlength="0.01">
       <site site="v3_centre"/>
       <site site="v7_centre"/>
     </spatial>
-    <spatial name="s93" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s93" stiffness="100000" springlength="0.01">
       <site site="v11_centre"/>
       <site site="v15_centre"/>
     </spatial>
-    <spatial name="s94" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s94" stiffness="100000" springlength="0.01">
       <site site="v27_centre"/>
       <site site="v33_centre"/>
     </spatial>
-    <spatial name="s95" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s95" stiffness="100000" springlength="0.01">
       <site site="v45_centre"/>
       <site site="v51_centre"/>
     </spatial>
-    <spatial name="s96" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s96" stiffness="100000" springlength="0.01">
       <site site="v63_centre"/>
       <site site="v69_centre"/>
     </spatial>
-    <spatial name="s97" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s97" stiffness="100000" springlength="0.01">
       <site site="v16_centre"/>
       <site site="v34_centre"/>
     </spatial>
-    <spatial name="s98" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s98" stiffness="100000" springlength="0.01">
       <site site="v34_centre"/>
       <site site="v52_centre"/>
     </spatial>
-    <spatial name="s99" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s99" stiffness="100000" springlength="0.01">
       <site site="v0_centre"/>
       <site site="v8_centre"/>
     </spatial>
-    <spatial name="s100" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s100" stiffness="100000" springlength="0.01">
       <site site="v8_centre"/>
       <site site="v22_centre"/>
     </spatial>
-    <spatial name="s101" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s101" stiffness="100000" springlength="0.01">
       <site site="v22_centre"/>
       <site site="v40_centre"/>
     </spatial>
-    <spatial name="s102" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s102" stiffness="100000" springlength="0.01">
       <site site="v40_centre"/>
       <site site="v58_centre"/>
     </spatial>
-    <spatial name="s103" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s103" stiffness="100000" springlength="0.01">
       <site site="v4_centre"/>
       <site site="v12_centre"/>
     </spatial>
-    <spatial name="s104" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s104" stiffness="100000" springlength="0.01">
       <site site="v12_centre"/>
       <site site="v28_centre"/>
     </spatial>
-    <spatial name="s105" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s105" stiffness="100000" springlength="0.01">
       <site site="v28_centre"/>
       <site site="v46_centre"/>
     </spatial>
-    <spatial name="s106" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s106" stiffness="100000" springlength="0.01">
       <site site="v46_centre"/>
       <site site="v64_centre"/>
     </spatial>
-    <spatial name="s107" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s107" stiffness="100000" springlength="0.01">
       <site site="v17_centre"/>
       <site site="v35_centre"/>
     </spatial>
-    <spatial name="s108" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s108" stiffness="100000" springlength="0.01">
       <site site="v35_centre"/>
       <site site="v53_centre"/>
     </spatial>
-    <spatial name="s109" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s109" stiffness="100000" springlength="0.01">
       <site site="v1_centre"/>
       <site site="v9_centre"/>
     </spatial>
-    <spatial name="s110" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s110" stiffness="100000" springlength="0.01">
       <site site="v9_centre"/>
       <site site="v23_centre"/>
     </spatial>
-    <spatial name="s111" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s111" stiffness="100000" springlength="0.01">
       <site site="v23_centre"/>
       <site site="v41_centre"/>
     </spatial>
-    <spatial name="s112" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s112" stiffness="100000" springlength="0.01">
       <site site="v41_centre"/>
       <site site="v59_centre"/>
     </spatial>
-    <spatial name="s113" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s113" stiffness="100000" springlength="0.01">
       <site site="v5_centre"/>
       <site site="v13_centre"/>
     </spatial>
-    <spatial name="s114" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s114" stiffness="100000" springlength="0.01">
       <site site="v13_centre"/>
       <site site="v29_centre"/>
     </spatial>
-    <spatial name="s115" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s115" stiffness="100000" springlength="0.01">
       <site site="v29_centre"/>
       <site site="v47_centre"/>
     </spatial>
-    <spatial name="s116" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s116" stiffness="100000" springlength="0.01">
       <site site="v47_centre"/>
       <site site="v65_centre"/>
     </spatial>
-    <spatial name="s117" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s117" stiffness="100000" springlength="0.01">
       <site site="v18_centre"/>
       <site site="v36_centre"/>
     </spatial>
-    <spatial name="s118" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s118" stiffness="100000" springlength="0.01">
       <site site="v36_centre"/>
       <site site="v54_centre"/>
     </spatial>
-    <spatial name="s119" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s119" stiffness="100000" springlength="0.01">
       <site site="v24_centre"/>
       <site site="v42_centre"/>
     </spatial>
-    <spatial name="s120" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s120" stiffness="100000" springlength="0.01">
       <site site="v42_centre"/>
       <site site="v60_centre"/>
     </spatial>
-    <spatial name="s121" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s121" stiffness="100000" springlength="0.01">
       <site site="v30_centre"/>
       <site site="v48_centre"/>
     </spatial>
-    <spatial name="s122" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s122" stiffness="100000" springlength="0.01">
       <site site="v48_centre"/>
       <site site="v66_centre"/>
     </spatial>
-    <spatial name="s123" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s123" stiffness="100000" springlength="0.01">
       <site site="v19_centre"/>
       <site site="v37_centre"/>
     </spatial>
-    <spatial name="s124" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s124" stiffness="100000" springlength="0.01">
       <site site="v37_centre"/>
       <site site="v55_centre"/>
     </spatial>
-    <spatial name="s125" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s125" stiffness="100000" springlength="0.01">
       <site site="v25_centre"/>
       <site site="v43_centre"/>
     </spatial>
-    <spatial name="s126" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s126" stiffness="100000" springlength="0.01">
       <site site="v43_centre"/>
       <site site="v61_centre"/>
     </spatial>
-    <spatial name="s127" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s127" stiffness="100000" springlength="0.01">
       <site site="v31_centre"/>
       <site site="v49_centre"/>
     </spatial>
-    <spatial name="s128" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s128" stiffness="100000" springlength="0.01">
       <site site="v49_centre"/>
       <site site="v67_centre"/>
     </spatial>
-    <spatial name="s129" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s129" stiffness="100000" springlength="0.01">
       <site site="v20_centre"/>
       <site site="v38_centre"/>
     </spatial>
-    <spatial name="s130" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s130" stiffness="100000" springlength="0.01">
       <site site="v38_centre"/>
       <site site="v56_centre"/>
     </spatial>
-    <spatial name="s131" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s131" stiffness="100000" springlength="0.01">
       <site site="v2_centre"/>
       <site site="v10_centre"/>
     </spatial>
-    <spatial name="s132" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s132" stiffness="100000" springlength="0.01">
       <site site="v10_centre"/>
       <site site="v26_centre"/>
     </spatial>
-    <spatial name="s133" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s133" stiffness="100000" springlength="0.01">
       <site site="v26_centre"/>
       <site site="v44_centre"/>
     </spatial>
-    <spatial name="s134" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s134" stiffness="100000" springlength="0.01">
       <site site="v44_centre"/>
       <site site="v62_centre"/>
     </spatial>
-    <spatial name="s135" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s135" stiffness="100000" springlength="0.01">
       <site site="v6_centre"/>
       <site site="v14_centre"/>
     </spatial>
-    <spatial name="s136" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s136" stiffness="100000" springlength="0.01">
       <site site="v14_centre"/>
       <site site="v32_centre"/>
     </spatial>
-    <spatial name="s137" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s137" stiffness="100000" springlength="0.01">
       <site site="v32_centre"/>
       <site site="v50_centre"/>
     </spatial>
-    <spatial name="s138" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s138" stiffness="100000" springlength="0.01">
       <site site="v50_centre"/>
       <site site="v68_centre"/>
     </spatial>
-    <spatial name="s139" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s139" stiffness="100000" springlength="0.01">
       <site site="v21_centre"/>
       <site site="v39_centre"/>
     </spatial>
-    <spatial name="s140" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s140" stiffness="100000" springlength="0.01">
       <site site="v39_centre"/>
       <site site="v57_centre"/>
     </spatial>
-    <spatial name="s141" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s141" stiffness="100000" springlength="0.01">
       <site site="v3_centre"/>
       <site site="v11_centre"/>
     </spatial>
-    <spatial name="s142" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s142" stiffness="100000" springlength="0.01">
       <site site="v11_centre"/>
       <site site="v27_centre"/>
     </spatial>
-    <spatial name="s143" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s143" stiffness="100000" springlength="0.01">
       <site site="v27_centre"/>
       <site site="v45_centre"/>
     </spatial>
-    <spatial name="s144" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s144" stiffness="100000" springlength="0.01">
       <site site="v45_centre"/>
       <site site="v63_centre"/>
     </spatial>
-    <spatial name="s145" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s145" stiffness="100000" springlength="0.01">
       <site site="v7_centre"/>
       <site site="v15_centre"/>
     </spatial>
-    <spatial name="s146" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s146" stiffness="100000" springlength="0.01">
       <site site="v15_centre"/>
       <site site="v33_centre"/>
     </spatial>
-    <spatial name="s147" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s147" stiffness="100000" springlength="0.01">
       <site site="v33_centre"/>
       <site site="v51_centre"/>
     </spatial>
-    <spatial name="s148" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s148" stiffness="100000" springlength="0.01">
       <site site="v51_centre"/>
       <site site="v69_centre"/>
     </spatial>
-    <spatial name="s149" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s149" stiffness="50000" springlength="0.0141421">
       <site site="v16_centre"/>
       <site site="v23_centre"/>
     </spatial>
-    <spatial name="s150" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s150" stiffness="50000" springlength="0.0141421">
       <site site="v34_centre"/>
       <site site="v41_centre"/>
     </spatial>
-    <spatial name="s151" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s151" stiffness="50000" springlength="0.0141421">
       <site site="v52_centre"/>
       <site site="v59_centre"/>
     </spatial>
-    <spatial name="s152" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s152" stiffness="50000" springlength="0.0141421">
       <site site="v0_centre"/>
       <site site="v5_centre"/>
     </spatial>
-    <spatial name="s153" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s153" stiffness="50000" springlength="0.0141421">
       <site site="v8_centre"/>
       <site site="v13_centre"/>
     </spatial>
-    <spatial name="s154" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s154" stiffness="50000" springlength="0.0141421">
       <site site="v22_centre"/>
       <site site="v29_centre"/>
     </spatial>
-    <spatial name="s155" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s155" stiffness="50000" springlength="0.0141421">
       <site site="v40_centre"/>
       <site site="v47_centre"/>
     </spatial>
-    <spatial name="s156" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s156" stiffness="50000" springlength="0.0141421">
       <site site="v58_centre"/>
       <site site="v65_centre"/>
     </spatial>
-    <spatial name="s157" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s157" stiffness="50000" springlength="0.0141421">
       <site site="v17_centre"/>
       <site site="v24_centre"/>
     </spatial>
-    <spatial name="s158" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s158" stiffness="50000" springlength="0.0141421">
       <site site="v35_centre"/>
       <site site="v42_centre"/>
     </spatial>
-    <spatial name="s159" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s159" stiffness="50000" springlength="0.0141421">
       <site site="v53_centre"/>
       <site site="v60_centre"/>
     </spatial>
-    <spatial name="s160" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s160" stiffness="50000" springlength="0.0141421">
       <site site="v23_centre"/>
       <site site="v30_centre"/>
     </spatial>
-    <spatial name="s161" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s161" stiffness="50000" springlength="0.0141421">
       <site site="v41_centre"/>
       <site site="v48_centre"/>
     </spatial>
-    <spatial name="s162" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s162" stiffness="50000" springlength="0.0141421">
       <site site="v59_centre"/>
       <site site="v66_centre"/>
     </spatial>
-    <spatial name="s163" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s163" stiffness="50000" springlength="0.0141421">
       <site site="v18_centre"/>
       <site site="v25_centre"/>
     </spatial>
-    <spatial name="s164" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s164" stiffness="50000" springlength="0.0141421">
       <site site="v36_centre"/>
       <site site="v43_centre"/>
     </spatial>
-    <spatial name="s165" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s165" stiffness="50000" springlength="0.0141421">
       <site site="v54_centre"/>
       <site site="v61_centre"/>
     </spatial>
-    <spatial name="s166" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s166" stiffness="50000" springlength="0.0141421">
       <site site="v24_centre"/>
       <site site="v31_centre"/>
     </spatial>
-    <spatial name="s167" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s167" stiffness="50000" springlength="0.0141421">
       <site site="v42_centre"/>
       <site site="v49_centre"/>
     </spatial>
-    <spatial name="s168" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s168" stiffness="50000" springlength="0.0141421">
       <site site="v60_centre"/>
       <site site="v67_centre"/>
     </spatial>
-    <spatial name="s169" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s169" stiffness="50000" springlength="0.0141421">
       <site site="v19_centre"/>
       <site site="v26_centre"/>
     </spatial>
-    <spatial name="s170" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s170" stiffness="50000" springlength="0.0141421">
       <site site="v37_centre"/>
       <site site="v44_centre"/>
     </spatial>
-    <spatial name="s171" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s171" stiffness="50000" springlength="0.0141421">
       <site site="v55_centre"/>
       <site site="v62_centre"/>
     </spatial>
-    <spatial name="s172" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s172" stiffness="50000" springlength="0.0141421">
       <site site="v25_centre"/>
       <site site="v32_centre"/>
     </spatial>
-    <spatial name="s173" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s173" stiffness="50000" springlength="0.0141421">
       <site site="v43_centre"/>
       <site site="v50_centre"/>
     </spatial>
-    <spatial name="s174" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s174" stiffness="50000" springlength="0.0141421">
       <site site="v61_centre"/>
       <site site="v68_centre"/>
     </spatial>
-    <spatial name="s175" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s175" stiffness="50000" springlength="0.0141421">
       <site site="v20_centre"/>
       <site site="v27_centre"/>
     </spatial>
-    <spatial name="s176" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s176" stiffness="50000" springlength="0.0141421">
       <site site="v38_centre"/>
       <site site="v45_centre"/>
     </spatial>
-    <spatial name="s177" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s177" stiffness="50000" springlength="0.0141421">
       <site site="v56_centre"/>
       <site site="v63_centre"/>
     </spatial>
-    <spatial name="s178" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s178" stiffness="50000" springlength="0.0141421">
       <site site="v2_centre"/>
       <site site="v7_centre"/>
     </spatial>
-    <spatial name="s179" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s179" stiffness="50000" springlength="0.0141421">
       <site site="v10_centre"/>
       <site site="v15_centre"/>
     </spatial>
-    <spatial name="s180" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s180" stiffness="50000" springlength="0.0141421">
       <site site="v26_centre"/>
       <site site="v33_centre"/>
     </spatial>
-    <spatial name="s181" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s181" stiffness="50000" springlength="0.0141421">
       <site site="v44_centre"/>
       <site site="v51_centre"/>
     </spatial>
-    <spatial name="s182" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s182" stiffness="50000" springlength="0.0141421">
       <site site="v62_centre"/>
       <site site="v69_centre"/>
     </spatial>
-    <spatial name="s183" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s183" stiffness="50000" springlength="0.0141421">
       <site site="v17_centre"/>
       <site site="v22_centre"/>
     </spatial>
-    <spatial name="s184" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s184" stiffness="50000" springlength="0.0141421">
       <site site="v35_centre"/>
       <site site="v40_centre"/>
     </spatial>
-    <spatial name="s185" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s185" stiffness="50000" springlength="0.0141421">
       <site site="v53_centre"/>
       <site site="v58_centre"/>
     </spatial>
-    <spatial name="s186" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s186" stiffness="50000" springlength="0.0141421">
       <site site="v1_centre"/>
       <site site="v4_centre"/>
     </spatial>
-    <spatial name="s187" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s187" stiffness="50000" springlength="0.0141421">
       <site site="v9_centre"/>
       <site site="v12_centre"/>
     </spatial>
-    <spatial name="s188" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s188" stiffness="50000" springlength="0.0141421">
       <site site="v23_centre"/>
       <site site="v28_centre"/>
     </spatial>
-    <spatial name="s189" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s189" stiffness="50000" springlength="0.0141421">
       <site site="v41_centre"/>
       <site site="v46_centre"/>
     </spatial>
-    <spatial name="s190" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s190" stiffness="50000" springlength="0.0141421">
       <site site="v59_centre"/>
       <site site="v64_centre"/>
     </spatial>
-    <spatial name="s191" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s191" stiffness="50000" springlength="0.0141421">
       <site site="v18_centre"/>
       <site site="v23_centre"/>
     </spatial>
-    <spatial name="s192" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s192" stiffness="50000" springlength="0.0141421">
       <site site="v36_centre"/>
       <site site="v41_centre"/>
     </spatial>
-    <spatial name="s193" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s193" stiffness="50000" springlength="0.0141421">
       <site site="v54_centre"/>
       <site site="v59_centre"/>
     </spatial>
-    <spatial name="s194" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s194" stiffness="50000" springlength="0.0141421">
       <site site="v24_centre"/>
       <site site="v29_centre"/>
     </spatial>
-    <spatial name="s195" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s195" stiffness="50000" springlength="0.0141421">
       <site site="v42_centre"/>
       <site site="v47_centre"/>
     </spatial>
-    <spatial name="s196" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s196" stiffness="50000" springlength="0.0141421">
       <site site="v60_centre"/>
       <site site="v65_centre"/>
     </spatial>
-    <spatial name="s197" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s197" stiffness="50000" springlength="0.0141421">
       <site site="v19_centre"/>
       <site site="v24_centre"/>
     </spatial>
-    <spatial name="s198" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s198" stiffness="50000" springlength="0.0141421">
       <site site="v37_centre"/>
       <site site="v42_centre"/>
     </spatial>
-    <spatial name="s199" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s199" stiffness="50000" springlength="0.0141421">
       <site site="v55_centre"/>
       <site site="v60_centre"/>
     </spatial>
-    <spatial name="s200" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s200" stiffness="50000" springlength="0.0141421">
       <site site="v25_centre"/>
       <site site="v30_centre"/>
     </spatial>
-    <spatial name="s201" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s201" stiffness="50000" springlength="0.0141421">
       <site site="v43_centre"/>
       <site site="v48_centre"/>
     </spatial>
-    <spatial name="s202" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s202" stiffness="50000" springlength="0.0141421">
       <site site="v61_centre"/>
       <site site="v66_centre"/>
     </spatial>
-    <spatial name="s203" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s203" stiffness="50000" springlength="0.0141421">
       <site site="v20_centre"/>
       <site site="v25_centre"/>
     </spatial>
-    <spatial name="s204" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s204" stiffness="50000" springlength="0.0141421">
       <site site="v38_centre"/>
       <site site="v43_centre"/>
     </spatial>
-    <spatial name="s205" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s205" stiffness="50000" springlength="0.0141421">
       <site site="v56_centre"/>
       <site site="v61_centre"/>
     </spatial>
-    <spatial name="s206" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s206" stiffness="50000" springlength="0.0141421">
       <site site="v26_centre"/>
       <site site="v31_centre"/>
     </spatial>
-    <spatial name="s207" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s207" stiffness="50000" springlength="0.0141421">
       <site site="v44_centre"/>
       <site site="v49_centre"/>
     </spatial>
-    <spatial name="s208" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s208" stiffness="50000" springlength="0.0141421">
       <site site="v62_centre"/>
       <site site="v67_centre"/>
     </spatial>
-    <spatial name="s209" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s209" stiffness="50000" springlength="0.0141421">
       <site site="v21_centre"/>
       <site site="v26_centre"/>
     </spatial>
-    <spatial name="s210" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s210" stiffness="50000" springlength="0.0141421">
       <site site="v39_centre"/>
       <site site="v44_centre"/>
     </spatial>
-    <spatial name="s211" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s211" stiffness="50000" springlength="0.0141421">
       <site site="v57_centre"/>
       <site site="v62_centre"/>
     </spatial>
-    <spatial name="s212" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s212" stiffness="50000" springlength="0.0141421">
       <site site="v3_centre"/>
       <site site="v6_centre"/>
     </spatial>
-    <spatial name="s213" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s213" stiffness="50000" springlength="0.0141421">
       <site site="v11_centre"/>
       <site site="v14_centre"/>
     </spatial>
-    <spatial name="s214" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s214" stiffness="50000" springlength="0.0141421">
       <site site="v27_centre"/>
       <site site="v32_centre"/>
     </spatial>
-    <spatial name="s215" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s215" stiffness="50000" springlength="0.0141421">
       <site site="v45_centre"/>
       <site site="v50_centre"/>
     </spatial>
-    <spatial name="s216" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s216" stiffness="50000" springlength="0.0141421">
       <site site="v63_centre"/>
       <site site="v68_centre"/>
     </spatial>
-    <spatial name="s217" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s217" stiffness="50000" springlength="0.0141421">
       <site site="v16_centre"/>
       <site site="v35_centre"/>
     </spatial>
-    <spatial name="s218" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s218" stiffness="50000" springlength="0.0141421">
       <site site="v34_centre"/>
       <site site="v53_centre"/>
     </spatial>
-    <spatial name="s219" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s219" stiffness="50000" springlength="0.0141421">
       <site site="v0_centre"/>
       <site site="v9_centre"/>
     </spatial>
-    <spatial name="s220" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s220" stiffness="50000" springlength="0.0141421">
       <site site="v8_centre"/>
       <site site="v23_centre"/>
     </spatial>
-    <spatial name="s221" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s221" stiffness="50000" springlength="0.0141421">
       <site site="v22_centre"/>
       <site site="v41_centre"/>
     </spatial>
-    <spatial name="s222" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s222" stiffness="50000" springlength="0.0141421">
       <site site="v40_centre"/>
       <site site="v59_centre"/>
     </spatial>
-    <spatial name="s223" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s223" stiffness="50000" springlength="0.0141421">
       <site site="v4_centre"/>
       <site site="v13_centre"/>
     </spatial>
-    <spatial name="s224" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s224" stiffness="50000" springlength="0.0141421">
       <site site="v12_centre"/>
       <site site="v29_centre"/>
     </spatial>
-    <spatial name="s225" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s225" stiffness="50000" springlength="0.0141421">
       <site site="v28_centre"/>
       <site site="v47_centre"/>
     </spatial>
-    <spatial name="s226" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s226" stiffness="50000" springlength="0.0141421">
       <site site="v46_centre"/>
       <site site="v65_centre"/>
     </spatial>
-    <spatial name="s227" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s227" stiffness="50000" springlength="0.0141421">
       <site site="v17_centre"/>
       <site site="v36_centre"/>
     </spatial>
-    <spatial name="s228" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s228" stiffness="50000" springlength="0.0141421">
       <site site="v35_centre"/>
       <site site="v54_centre"/>
     </spatial>
-    <spatial name="s229" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s229" stiffness="50000" springlength="0.0141421">
       <site site="v9_centre"/>
       <site site="v24_centre"/>
     </spatial>
-    <spatial name="s230" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s230" stiffness="50000" springlength="0.0141421">
       <site site="v23_centre"/>
       <site site="v42_centre"/>
     </spatial>
-    <spatial name="s231" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s231" stiffness="50000" springlength="0.0141421">
       <site site="v41_centre"/>
       <site site="v60_centre"/>
     </spatial>
-    <spatial name="s232" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s232" stiffness="50000" springlength="0.0141421">
       <site site="v13_centre"/>
       <site site="v30_centre"/>
     </spatial>
-    <spatial name="s233" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s233" stiffness="50000" springlength="0.0141421">
       <site site="v29_centre"/>
       <site site="v48_centre"/>
     </spatial>
-    <spatial name="s234" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s234" stiffness="50000" springlength="0.0141421">
       <site site="v47_centre"/>
       <site site="v66_centre"/>
     </spatial>
-    <spatial name="s235" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s235" stiffness="50000" springlength="0.0141421">
       <site site="v18_centre"/>
       <site site="v37_centre"/>
     </spatial>
-    <spatial name="s236" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s236" stiffness="50000" springlength="0.0141421">
       <site site="v36_centre"/>
       <site site="v55_centre"/>
     </spatial>
-    <spatial name="s237" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s237" stiffness="50000" springlength="0.0141421">
       <site site="v24_centre"/>
       <site site="v43_centre"/>
     </spatial>
-    <spatial name="s238" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s238" stiffness="50000" springlength="0.0141421">
       <site site="v42_centre"/>
       <site site="v61_centre"/>
     </spatial>
-    <spatial name="s239" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s239" stiffness="50000" springlength="0.0141421">
       <site site="v30_centre"/>
       <site site="v49_centre"/>
     </spatial>
-    <spatial name="s240" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s240" stiffness="50000" springlength="0.0141421">
       <site site="v48_centre"/>
       <site site="v67_centre"/>
     </spatial>
-    <spatial name="s241" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s241" stiffness="50000" springlength="0.0141421">
       <site site="v19_centre"/>
       <site site="v38_centre"/>
     </spatial>
-    <spatial name="s242" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s242" stiffness="50000" springlength="0.0141421">
       <site site="v37_centre"/>
       <site site="v56_centre"/>
     </spatial>
-    <spatial name="s243" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s243" stiffness="50000" springlength="0.0141421">
       <site site="v25_centre"/>
       <site site="v44_centre"/>
     </spatial>
-    <spatial name="s244" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s244" stiffness="50000" springlength="0.0141421">
       <site site="v43_centre"/>
       <site site="v62_centre"/>
     </spatial>
-    <spatial name="s245" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s245" stiffness="50000" springlength="0.0141421">
       <site site="v31_centre"/>
       <site site="v50_centre"/>
     </spatial>
-    <spatial name="s246" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s246" stiffness="50000" springlength="0.0141421">
       <site site="v49_centre"/>
       <site site="v68_centre"/>
     </spatial>
-    <spatial name="s247" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s247" stiffness="50000" springlength="0.0141421">
       <site site="v20_centre"/>
       <site site="v39_centre"/>
     </spatial>
-    <spatial name="s248" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s248" stiffness="50000" springlength="0.0141421">
       <site site="v38_centre"/>
       <site site="v57_centre"/>
     </spatial>
-    <spatial name="s249" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s249" stiffness="50000" springlength="0.0141421">
       <site site="v2_centre"/>
       <site site="v11_centre"/>
     </spatial>
-    <spatial name="s250" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s250" stiffness="50000" springlength="0.0141421">
       <site site="v10_centre"/>
       <site site="v27_centre"/>
     </spatial>
-    <spatial name="s251" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s251" stiffness="50000" springlength="0.0141421">
       <site site="v26_centre"/>
       <site site="v45_centre"/>
     </spatial>
-    <spatial name="s252" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s252" stiffness="50000" springlength="0.0141421">
       <site site="v44_centre"/>
       <site site="v63_centre"/>
     </spatial>
-    <spatial name="s253" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s253" stiffness="50000" springlength="0.0141421">
       <site site="v6_centre"/>
       <site site="v15_centre"/>
     </spatial>
-    <spatial name="s254" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s254" stiffness="50000" springlength="0.0141421">
       <site site="v14_centre"/>
       <site site="v33_centre"/>
     </spatial>
-    <spatial name="s255" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s255" stiffness="50000" springlength="0.0141421">
       <site site="v32_centre"/>
       <site site="v51_centre"/>
     </spatial>
-    <spatial name="s256" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s256" stiffness="50000" springlength="0.0141421">
       <site site="v50_centre"/>
       <site site="v69_centre"/>
     </spatial>
-    <spatial name="s257" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s257" stiffness="50000" springlength="0.0141421">
       <site site="v17_centre"/>
       <site site="v34_centre"/>
     </spatial>
-    <spatial name="s258" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s258" stiffness="50000" springlength="0.0141421">
       <site site="v35_centre"/>
       <site site="v52_centre"/>
     </spatial>
-    <spatial name="s259" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s259" stiffness="50000" springlength="0.0141421">
       <site site="v1_centre"/>
       <site site="v8_centre"/>
     </spatial>
-    <spatial name="s260" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s260" stiffness="50000" springlength="0.0141421">
       <site site="v9_centre"/>
       <site site="v22_centre"/>
     </spatial>
-    <spatial name="s261" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s261" stiffness="50000" springlength="0.0141421">
       <site site="v23_centre"/>
       <site site="v40_centre"/>
     </spatial>
-    <spatial name="s262" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s262" stiffness="50000" springlength="0.0141421">
       <site site="v41_centre"/>
       <site site="v58_centre"/>
     </spatial>
-    <spatial name="s263" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s263" stiffness="50000" springlength="0.0141421">
       <site site="v5_centre"/>
       <site site="v12_centre"/>
     </spatial>
-    <spatial name="s264" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s264" stiffness="50000" springlength="0.0141421">
       <site site="v13_centre"/>
       <site site="v28_centre"/>
     </spatial>
-    <spatial name="s265" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s265" stiffness="50000" springlength="0.0141421">
       <site site="v29_centre"/>
       <site site="v46_centre"/>
     </spatial>
-    <spatial name="s266" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s266" stiffness="50000" springlength="0.0141421">
       <site site="v47_centre"/>
       <site site="v64_centre"/>
     </spatial>
-    <spatial name="s267" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s267" stiffness="50000" springlength="0.0141421">
       <site site="v18_centre"/>
       <site site="v35_centre"/>
     </spatial>
-    <spatial name="s268" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s268" stiffness="50000" springlength="0.0141421">
       <site site="v36_centre"/>
       <site site="v53_centre"/>
     </spatial>
-    <spatial name="s269" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s269" stiffness="50000" springlength="0.0141421">
       <site site="v24_centre"/>
       <site site="v41_centre"/>
     </spatial>
-    <spatial name="s270" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s270" stiffness="50000" springlength="0.0141421">
       <site site="v42_centre"/>
       <site site="v59_centre"/>
     </spatial>
-    <spatial name="s271" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s271" stiffness="50000" springlength="0.0141421">
       <site site="v30_centre"/>
       <site site="v47_centre"/>
     </spatial>
-    <spatial name="s272" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s272" stiffness="50000" springlength="0.0141421">
       <site site="v48_centre"/>
       <site site="v65_centre"/>
     </spatial>
-    <spatial name="s273" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s273" stiffness="50000" springlength="0.0141421">
       <site site="v19_centre"/>
       <site site="v36_centre"/>
     </spatial>
-    <spatial name="s274" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s274" stiffness="50000" springlength="0.0141421">
       <site site="v37_centre"/>
       <site site="v54_centre"/>
     </spatial>
-    <spatial name="s275" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s275" stiffness="50000" springlength="0.0141421">
       <site site="v25_centre"/>
       <site site="v42_centre"/>
     </spatial>
-    <spatial name="s276" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s276" stiffness="50000" springlength="0.0141421">
       <site site="v43_centre"/>
       <site site="v60_centre"/>
     </spatial>
-    <spatial name="s277" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s277" stiffness="50000" springlength="0.0141421">
       <site site="v31_centre"/>
       <site site="v48_centre"/>
     </spatial>
-    <spatial name="s278" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s278" stiffness="50000" springlength="0.0141421">
       <site site="v49_centre"/>
       <site site="v66_centre"/>
     </spatial>
-    <spatial name="s279" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s279" stiffness="50000" springlength="0.0141421">
       <site site="v20_centre"/>
       <site site="v37_centre"/>
     </spatial>
-    <spatial name="s280" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s280" stiffness="50000" springlength="0.0141421">
       <site site="v38_centre"/>
       <site site="v55_centre"/>
     </spatial>
-    <spatial name="s281" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s281" stiffness="50000" springlength="0.0141421">
       <site site="v10_centre"/>
       <site site="v25_centre"/>
     </spatial>
-    <spatial name="s282" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s282" stiffness="50000" springlength="0.0141421">
       <site site="v26_centre"/>
       <site site="v43_centre"/>
     </spatial>
-    <spatial name="s283" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s283" stiffness="50000" springlength="0.0141421">
       <site site="v44_centre"/>
       <site site="v61_centre"/>
     </spatial>
-    <spatial name="s284" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s284" stiffness="50000" springlength="0.0141421">
       <site site="v14_centre"/>
       <site site="v31_centre"/>
     </spatial>
-    <spatial name="s285" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s285" stiffness="50000" springlength="0.0141421">
       <site site="v32_centre"/>
       <site site="v49_centre"/>
     </spatial>
-    <spatial name="s286" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s286" stiffness="50000" springlength="0.0141421">
       <site site="v50_centre"/>
       <site site="v67_centre"/>
     </spatial>
-    <spatial name="s287" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s287" stiffness="50000" springlength="0.0141421">
       <site site="v21_centre"/>
       <site site="v38_centre"/>
     </spatial>
-    <spatial name="s288" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s288" stiffness="50000" springlength="0.0141421">
       <site site="v39_centre"/>
       <site site="v56_centre"/>
     </spatial>
-    <spatial name="s289" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s289" stiffness="50000" springlength="0.0141421">
       <site site="v3_centre"/>
       <site site="v10_centre"/>
     </spatial>
-    <spatial name="s290" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s290" stiffness="50000" springlength="0.0141421">
       <site site="v11_centre"/>
       <site site="v26_centre"/>
     </spatial>
-    <spatial name="s291" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s291" stiffness="50000" springlength="0.0141421">
       <site site="v27_centre"/>
       <site site="v44_centre"/>
     </spatial>
-    <spatial name="s292" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s292" stiffness="50000" springlength="0.0141421">
       <site site="v45_centre"/>
       <site site="v62_centre"/>
     </spatial>
-    <spatial name="s293" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s293" stiffness="50000" springlength="0.0141421">
       <site site="v7_centre"/>
       <site site="v14_centre"/>
     </spatial>
-    <spatial name="s294" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s294" stiffness="50000" springlength="0.0141421">
       <site site="v15_centre"/>
       <site site="v32_centre"/>
     </spatial>
-    <spatial name="s295" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s295" stiffness="50000" springlength="0.0141421">
       <site site="v33_centre"/>
       <site site="v50_centre"/>
     </spatial>
-    <spatial name="s296" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s296" stiffness="50000" springlength="0.0141421">
       <site site="v51_centre"/>
       <site site="v68_centre"/>
     </spatial>
-    <spatial name="s297" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s297" stiffness="50000" springlength="0.0141421">
       <site site="v16_centre"/>
       <site site="v40_centre"/>
     </spatial>
-    <spatial name="s298" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s298" stiffness="50000" springlength="0.0141421">
       <site site="v34_centre"/>
       <site site="v58_centre"/>
     </spatial>
-    <spatial name="s299" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s299" stiffness="50000" springlength="0.0141421">
       <site site="v0_centre"/>
       <site site="v12_centre"/>
     </spatial>
-    <spatial name="s300" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s300" stiffness="50000" springlength="0.0141421">
       <site site="v8_centre"/>
       <site site="v28_centre"/>
     </spatial>
-    <spatial name="s301" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s301" stiffness="50000" springlength="0.0141421">
       <site site="v22_centre"/>
       <site site="v46_centre"/>
     </spatial>
-    <spatial name="s302" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s302" stiffness="50000" springlength="0.0141421">
       <site site="v40_centre"/>
       <site site="v64_centre"/>
     </spatial>
-    <spatial name="s303" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s303" stiffness="50000" springlength="0.0141421">
       <site site="v17_centre"/>
       <site site="v41_centre"/>
     </spatial>
-    <spatial name="s304" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s304" stiffness="50000" springlength="0.0141421">
       <site site="v35_centre"/>
       <site site="v59_centre"/>
     </spatial>
-    <spatial name="s305" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s305" stiffness="50000" springlength="0.0141421">
       <site site="v1_centre"/>
       <site site="v13_centre"/>
     </spatial>
-    <spatial name="s306" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s306" stiffness="50000" springlength="0.0141421">
       <site site="v9_centre"/>
       <site site="v29_centre"/>
     </spatial>
-    <spatial name="s307" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s307" stiffness="50000" springlength="0.0141421">
       <site site="v23_centre"/>
       <site site="v47_centre"/>
     </spatial>
-    <spatial name="s308" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s308" stiffness="50000" springlength="0.0141421">
       <site site="v41_centre"/>
       <site site="v65_centre"/>
     </spatial>
-    <spatial name="s309" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s309" stiffness="50000" springlength="0.0141421">
       <site site="v18_centre"/>
       <site site="v42_centre"/>
     </spatial>
-    <spatial name="s310" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s310" stiffness="50000" springlength="0.0141421">
       <site site="v36_centre"/>
       <site site="v60_centre"/>
     </spatial>
-    <spatial name="s311" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s311" stiffness="50000" springlength="0.0141421">
       <site site="v24_centre"/>
       <site site="v48_centre"/>
     </spatial>
-    <spatial name="s312" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s312" stiffness="50000" springlength="0.0141421">
       <site site="v42_centre"/>
       <site site="v66_centre"/>
     </spatial>
-    <spatial name="s313" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s313" stiffness="50000" springlength="0.0141421">
       <site site="v19_centre"/>
       <site site="v43_centre"/>
     </spatial>
-    <spatial name="s314" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s314" stiffness="50000" springlength="0.0141421">
       <site site="v37_centre"/>
       <site site="v61_centre"/>
     </spatial>
-    <spatial name="s315" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s315" stiffness="50000" springlength="0.0141421">
       <site site="v25_centre"/>
       <site site="v49_centre"/>
     </spatial>
-    <spatial name="s316" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s316" stiffness="50000" springlength="0.0141421">
       <site site="v43_centre"/>
       <site site="v67_centre"/>
     </spatial>
-    <spatial name="s317" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s317" stiffness="50000" springlength="0.0141421">
       <site site="v20_centre"/>
       <site site="v44_centre"/>
     </spatial>
-    <spatial name="s318" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s318" stiffness="50000" springlength="0.0141421">
       <site site="v38_centre"/>
       <site site="v62_centre"/>
     </spatial>
-    <spatial name="s319" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s319" stiffness="50000" springlength="0.0141421">
       <site site="v2_centre"/>
       <site site="v14_centre"/>
     </spatial>
-    <spatial name="s320" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s320" stiffness="50000" springlength="0.0141421">
       <site site="v10_centre"/>
       <site site="v32_centre"/>
     </spatial>
-    <spatial name="s321" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s321" stiffness="50000" springlength="0.0141421">
       <site site="v26_centre"/>
       <site site="v50_centre"/>
     </spatial>
-    <spatial name="s322" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s322" stiffness="50000" springlength="0.0141421">
       <site site="v44_centre"/>
       <site site="v68_centre"/>
     </spatial>
-    <spatial name="s323" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s323" stiffness="50000" springlength="0.0141421">
       <site site="v21_centre"/>
       <site site="v45_centre"/>
     </spatial>
-    <spatial name="s324" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s324" stiffness="50000" springlength="0.0141421">
       <site site="v39_centre"/>
       <site site="v63_centre"/>
     </spatial>
-    <spatial name="s325" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s325" stiffness="50000" springlength="0.0141421">
       <site site="v3_centre"/>
       <site site="v15_centre"/>
     </spatial>
-    <spatial name="s326" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s326" stiffness="50000" springlength="0.0141421">
       <site site="v11_centre"/>
       <site site="v33_centre"/>
     </spatial>
-    <spatial name="s327" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s327" stiffness="50000" springlength="0.0141421">
       <site site="v27_centre"/>
       <site site="v51_centre"/>
     </spatial>
-    <spatial name="s328" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s328" stiffness="50000" springlength="0.0141421">
       <site site="v45_centre"/>
       <site site="v69_centre"/>
     </spatial>
-    <spatial name="s329" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s329" stiffness="50000" springlength="0.0141421">
       <site site="v8_centre"/>
       <site site="v16_centre"/>
     </spatial>
-    <spatial name="s330" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s330" stiffness="50000" springlength="0.0141421">
       <site site="v22_centre"/>
       <site site="v34_centre"/>
     </spatial>
-    <spatial name="s331" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s331" stiffness="50000" springlength="0.0141421">
       <site site="v40_centre"/>
       <site site="v52_centre"/>
     </spatial>
-    <spatial name="s332" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s332" stiffness="50000" springlength="0.0141421">
       <site site="v4_centre"/>
       <site site="v8_centre"/>
     </spatial>
-    <spatial name="s333" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s333" stiffness="50000" springlength="0.0141421">
       <site site="v12_centre"/>
       <site site="v22_centre"/>
     </spatial>
-    <spatial name="s334" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s334" stiffness="50000" springlength="0.0141421">
       <site site="v28_centre"/>
       <site site="v40_centre"/>
     </spatial>
-    <spatial name="s335" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s335" stiffness="50000" springlength="0.0141421">
       <site site="v46_centre"/>
       <site site="v58_centre"/>
     </spatial>
-    <spatial name="s336" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s336" stiffness="50000" springlength="0.0141421">
       <site site="v9_centre"/>
       <site site="v17_centre"/>
     </spatial>
-    <spatial name="s337" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s337" stiffness="50000" springlength="0.0141421">
       <site site="v23_centre"/>
       <site site="v35_centre"/>
     </spatial>
-    <spatial name="s338" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s338" stiffness="50000" springlength="0.0141421">
       <site site="v41_centre"/>
       <site site="v53_centre"/>
     </spatial>
-    <spatial name="s339" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s339" stiffness="50000" springlength="0.0141421">
       <site site="v5_centre"/>
       <site site="v9_centre"/>
     </spatial>
-    <spatial name="s340" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s340" stiffness="50000" springlength="0.0141421">
       <site site="v13_centre"/>
       <site site="v23_centre"/>
     </spatial>
-    <spatial name="s341" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s341" stiffness="50000" springlength="0.0141421">
       <site site="v29_centre"/>
       <site site="v41_centre"/>
     </spatial>
-    <spatial name="s342" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s342" stiffness="50000" springlength="0.0141421">
       <site site="v47_centre"/>
       <site site="v59_centre"/>
     </spatial>
-    <spatial name="s343" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s343" stiffness="50000" springlength="0.0141421">
       <site site="v24_centre"/>
       <site site="v36_centre"/>
     </spatial>
-    <spatial name="s344" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s344" stiffness="50000" springlength="0.0141421">
       <site site="v42_centre"/>
       <site site="v54_centre"/>
     </spatial>
-    <spatial name="s345" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s345" stiffness="50000" springlength="0.0141421">
       <site site="v30_centre"/>
       <site site="v42_centre"/>
     </spatial>
-    <spatial name="s346" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s346" stiffness="50000" springlength="0.0141421">
       <site site="v48_centre"/>
       <site site="v60_centre"/>
     </spatial>
-    <spatial name="s347" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s347" stiffness="50000" springlength="0.0141421">
       <site site="v25_centre"/>
       <site site="v37_centre"/>
     </spatial>
-    <spatial name="s348" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s348" stiffness="50000" springlength="0.0141421">
       <site site="v43_centre"/>
       <site site="v55_centre"/>
     </spatial>
-    <spatial name="s349" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s349" stiffness="50000" springlength="0.0141421">
       <site site="v31_centre"/>
       <site site="v43_centre"/>
     </spatial>
-    <spatial name="s350" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s350" stiffness="50000" springlength="0.0141421">
       <site site="v49_centre"/>
       <site site="v61_centre"/>
     </spatial>
-    <spatial name="s351" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s351" stiffness="50000" springlength="0.0141421">
       <site site="v10_centre"/>
       <site site="v20_centre"/>
     </spatial>
-    <spatial name="s352" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s352" stiffness="50000" springlength="0.0141421">
       <site site="v26_centre"/>
       <site site="v38_centre"/>
     </spatial>
-    <spatial name="s353" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s353" stiffness="50000" springlength="0.0141421">
       <site site="v44_centre"/>
       <site site="v56_centre"/>
     </spatial>
-    <spatial name="s354" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s354" stiffness="50000" springlength="0.0141421">
       <site site="v6_centre"/>
       <site site="v10_centre"/>
     </spatial>
-    <spatial name="s355" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s355" stiffness="50000" springlength="0.0141421">
       <site site="v14_centre"/>
       <site site="v26_centre"/>
     </spatial>
-    <spatial name="s356" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s356" stiffness="50000" springlength="0.0141421">
       <site site="v32_centre"/>
       <site site="v44_centre"/>
     </spatial>
-    <spatial name="s357" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s357" stiffness="50000" springlength="0.0141421">
       <site site="v50_centre"/>
       <site site="v62_centre"/>
     </spatial>
-    <spatial name="s358" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s358" stiffness="50000" springlength="0.0141421">
       <site site="v11_centre"/>
       <site site="v21_centre"/>
     </spatial>
-    <spatial name="s359" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s359" stiffness="50000" springlength="0.0141421">
       <site site="v27_centre"/>
       <site site="v39_centre"/>
     </spatial>
-    <spatial name="s360" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s360" stiffness="50000" springlength="0.0141421">
       <site site="v45_centre"/>
       <site site="v57_centre"/>
     </spatial>
-    <spatial name="s361" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s361" stiffness="50000" springlength="0.0141421">
       <site site="v7_centre"/>
       <site site="v11_centre"/>
     </spatial>
-    <spatial name="s362" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s362" stiffness="50000" springlength="0.0141421">
       <site site="v15_centre"/>
       <site site="v27_centre"/>
     </spatial>
-    <spatial name="s363" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s363" stiffness="50000" springlength="0.0141421">
       <site site="v33_centre"/>
       <site site="v45_centre"/>
     </spatial>
-    <spatial name="s364" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s364" stiffness="50000" springlength="0.0141421">
       <site site="v51_centre"/>
       <site site="v63_centre"/>
     </spatial>

@@ -301,667 +301,667 @@
   </contact>
 
   <tendon>
-    <spatial name="s0" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s0" stiffness="100000" springlength="0.01">
       <site site="v8_centre"/>
       <site site="v9_centre"/>
     </spatial>
-    <spatial name="s1" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s1" stiffness="100000" springlength="0.01">
       <site site="v17_centre"/>
       <site site="v18_centre"/>
     </spatial>
-    <spatial name="s2" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s2" stiffness="100000" springlength="0.01">
       <site site="v26_centre"/>
       <site site="v27_centre"/>
     </spatial>
-    <spatial name="s3" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s3" stiffness="100000" springlength="0.01">
       <site site="v11_centre"/>
       <site site="v12_centre"/>
     </spatial>
-    <spatial name="s4" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s4" stiffness="100000" springlength="0.01">
       <site site="v20_centre"/>
       <site site="v21_centre"/>
     </spatial>
-    <spatial name="s5" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s5" stiffness="100000" springlength="0.01">
       <site site="v29_centre"/>
       <site site="v30_centre"/>
     </spatial>
-    <spatial name="s6" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s6" stiffness="100000" springlength="0.01">
       <site site="v14_centre"/>
       <site site="v15_centre"/>
     </spatial>
-    <spatial name="s7" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s7" stiffness="100000" springlength="0.01">
       <site site="v23_centre"/>
       <site site="v24_centre"/>
     </spatial>
-    <spatial name="s8" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s8" stiffness="100000" springlength="0.01">
       <site site="v32_centre"/>
       <site site="v33_centre"/>
     </spatial>
-    <spatial name="s9" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s9" stiffness="100000" springlength="0.01">
       <site site="v9_centre"/>
       <site site="v10_centre"/>
     </spatial>
-    <spatial name="s10" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s10" stiffness="100000" springlength="0.01">
       <site site="v18_centre"/>
       <site site="v19_centre"/>
     </spatial>
-    <spatial name="s11" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s11" stiffness="100000" springlength="0.01">
       <site site="v27_centre"/>
       <site site="v28_centre"/>
     </spatial>
-    <spatial name="s12" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s12" stiffness="100000" springlength="0.01">
       <site site="v0_centre"/>
       <site site="v1_centre"/>
     </spatial>
-    <spatial name="s13" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s13" stiffness="100000" springlength="0.01">
       <site site="v4_centre"/>
       <site site="v5_centre"/>
     </spatial>
-    <spatial name="s14" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s14" stiffness="100000" springlength="0.01">
       <site site="v12_centre"/>
       <site site="v13_centre"/>
     </spatial>
-    <spatial name="s15" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s15" stiffness="100000" springlength="0.01">
       <site site="v21_centre"/>
       <site site="v22_centre"/>
     </spatial>
-    <spatial name="s16" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s16" stiffness="100000" springlength="0.01">
       <site site="v30_centre"/>
       <site site="v31_centre"/>
     </spatial>
-    <spatial name="s17" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s17" stiffness="100000" springlength="0.01">
       <site site="v2_centre"/>
       <site site="v3_centre"/>
     </spatial>
-    <spatial name="s18" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s18" stiffness="100000" springlength="0.01">
       <site site="v6_centre"/>
       <site site="v7_centre"/>
     </spatial>
-    <spatial name="s19" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s19" stiffness="100000" springlength="0.01">
       <site site="v15_centre"/>
       <site site="v16_centre"/>
     </spatial>
-    <spatial name="s20" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s20" stiffness="100000" springlength="0.01">
       <site site="v24_centre"/>
       <site site="v25_centre"/>
     </spatial>
-    <spatial name="s21" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s21" stiffness="100000" springlength="0.01">
       <site site="v33_centre"/>
       <site site="v34_centre"/>
     </spatial>
-    <spatial name="s22" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s22" stiffness="100000" springlength="0.01">
       <site site="v8_centre"/>
       <site site="v11_centre"/>
     </spatial>
-    <spatial name="s23" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s23" stiffness="100000" springlength="0.01">
       <site site="v17_centre"/>
       <site site="v20_centre"/>
     </spatial>
-    <spatial name="s24" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s24" stiffness="100000" springlength="0.01">
       <site site="v26_centre"/>
       <site site="v29_centre"/>
     </spatial>
-    <spatial name="s25" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s25" stiffness="100000" springlength="0.01">
       <site site="v11_centre"/>
       <site site="v14_centre"/>
     </spatial>
-    <spatial name="s26" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s26" stiffness="100000" springlength="0.01">
       <site site="v20_centre"/>
       <site site="v23_centre"/>
     </spatial>
-    <spatial name="s27" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s27" stiffness="100000" springlength="0.01">
       <site site="v29_centre"/>
       <site site="v32_centre"/>
     </spatial>
-    <spatial name="s28" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s28" stiffness="100000" springlength="0.01">
       <site site="v9_centre"/>
       <site site="v12_centre"/>
     </spatial>
-    <spatial name="s29" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s29" stiffness="100000" springlength="0.01">
       <site site="v18_centre"/>
       <site site="v21_centre"/>
     </spatial>
-    <spatial name="s30" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s30" stiffness="100000" springlength="0.01">
       <site site="v27_centre"/>
       <site site="v30_centre"/>
     </spatial>
-    <spatial name="s31" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s31" stiffness="100000" springlength="0.01">
       <site site="v0_centre"/>
       <site site="v2_centre"/>
     </spatial>
-    <spatial name="s32" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s32" stiffness="100000" springlength="0.01">
       <site site="v4_centre"/>
       <site site="v6_centre"/>
     </spatial>
-    <spatial name="s33" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s33" stiffness="100000" springlength="0.01">
       <site site="v12_centre"/>
       <site site="v15_centre"/>
     </spatial>
-    <spatial name="s34" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s34" stiffness="100000" springlength="0.01">
       <site site="v21_centre"/>
       <site site="v24_centre"/>
     </spatial>
-    <spatial name="s35" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s35" stiffness="100000" springlength="0.01">
       <site site="v30_centre"/>
       <site site="v33_centre"/>
     </spatial>
-    <spatial name="s36" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s36" stiffness="100000" springlength="0.01">
       <site site="v10_centre"/>
       <site site="v13_centre"/>
     </spatial>
-    <spatial name="s37" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s37" stiffness="100000" springlength="0.01">
       <site site="v19_centre"/>
       <site site="v22_centre"/>
     </spatial>
-    <spatial name="s38" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s38" stiffness="100000" springlength="0.01">
       <site site="v28_centre"/>
       <site site="v31_centre"/>
     </spatial>
-    <spatial name="s39" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s39" stiffness="100000" springlength="0.01">
       <site site="v1_centre"/>
       <site site="v3_centre"/>
     </spatial>
-    <spatial name="s40" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s40" stiffness="100000" springlength="0.01">
       <site site="v5_centre"/>
       <site site="v7_centre"/>
     </spatial>
-    <spatial name="s41" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s41" stiffness="100000" springlength="0.01">
       <site site="v13_centre"/>
       <site site="v16_centre"/>
     </spatial>
-    <spatial name="s42" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s42" stiffness="100000" springlength="0.01">
       <site site="v22_centre"/>
       <site site="v25_centre"/>
     </spatial>
-    <spatial name="s43" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s43" stiffness="100000" springlength="0.01">
       <site site="v31_centre"/>
       <site site="v34_centre"/>
     </spatial>
-    <spatial name="s44" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s44" stiffness="100000" springlength="0.01">
       <site site="v8_centre"/>
       <site site="v17_centre"/>
     </spatial>
-    <spatial name="s45" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s45" stiffness="100000" springlength="0.01">
       <site site="v17_centre"/>
       <site site="v26_centre"/>
     </spatial>
-    <spatial name="s46" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s46" stiffness="100000" springlength="0.01">
       <site site="v11_centre"/>
       <site site="v20_centre"/>
     </spatial>
-    <spatial name="s47" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s47" stiffness="100000" springlength="0.01">
       <site site="v20_centre"/>
       <site site="v29_centre"/>
     </spatial>
-    <spatial name="s48" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s48" stiffness="100000" springlength="0.01">
       <site site="v14_centre"/>
       <site site="v23_centre"/>
     </spatial>
-    <spatial name="s49" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s49" stiffness="100000" springlength="0.01">
       <site site="v23_centre"/>
       <site site="v32_centre"/>
     </spatial>
-    <spatial name="s50" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s50" stiffness="100000" springlength="0.01">
       <site site="v9_centre"/>
       <site site="v18_centre"/>
     </spatial>
-    <spatial name="s51" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s51" stiffness="100000" springlength="0.01">
       <site site="v18_centre"/>
       <site site="v27_centre"/>
     </spatial>
-    <spatial name="s52" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s52" stiffness="100000" springlength="0.01">
       <site site="v0_centre"/>
       <site site="v4_centre"/>
     </spatial>
-    <spatial name="s53" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s53" stiffness="100000" springlength="0.01">
       <site site="v4_centre"/>
       <site site="v12_centre"/>
     </spatial>
-    <spatial name="s54" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s54" stiffness="100000" springlength="0.01">
       <site site="v12_centre"/>
       <site site="v21_centre"/>
     </spatial>
-    <spatial name="s55" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s55" stiffness="100000" springlength="0.01">
       <site site="v21_centre"/>
       <site site="v30_centre"/>
     </spatial>
-    <spatial name="s56" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s56" stiffness="100000" springlength="0.01">
       <site site="v2_centre"/>
       <site site="v6_centre"/>
     </spatial>
-    <spatial name="s57" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s57" stiffness="100000" springlength="0.01">
       <site site="v6_centre"/>
       <site site="v15_centre"/>
     </spatial>
-    <spatial name="s58" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s58" stiffness="100000" springlength="0.01">
       <site site="v15_centre"/>
       <site site="v24_centre"/>
     </spatial>
-    <spatial name="s59" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s59" stiffness="100000" springlength="0.01">
       <site site="v24_centre"/>
       <site site="v33_centre"/>
     </spatial>
-    <spatial name="s60" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s60" stiffness="100000" springlength="0.01">
       <site site="v10_centre"/>
       <site site="v19_centre"/>
     </spatial>
-    <spatial name="s61" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s61" stiffness="100000" springlength="0.01">
       <site site="v19_centre"/>
       <site site="v28_centre"/>
     </spatial>
-    <spatial name="s62" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s62" stiffness="100000" springlength="0.01">
       <site site="v1_centre"/>
       <site site="v5_centre"/>
     </spatial>
-    <spatial name="s63" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s63" stiffness="100000" springlength="0.01">
       <site site="v5_centre"/>
       <site site="v13_centre"/>
     </spatial>
-    <spatial name="s64" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s64" stiffness="100000" springlength="0.01">
       <site site="v13_centre"/>
       <site site="v22_centre"/>
     </spatial>
-    <spatial name="s65" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s65" stiffness="100000" springlength="0.01">
       <site site="v22_centre"/>
       <site site="v31_centre"/>
     </spatial>
-    <spatial name="s66" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s66" stiffness="100000" springlength="0.01">
       <site site="v3_centre"/>
       <site site="v7_centre"/>
     </spatial>
-    <spatial name="s67" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s67" stiffness="100000" springlength="0.01">
       <site site="v7_centre"/>
       <site site="v16_centre"/>
     </spatial>
-    <spatial name="s68" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s68" stiffness="100000" springlength="0.01">
       <site site="v16_centre"/>
       <site site="v25_centre"/>
     </spatial>
-    <spatial name="s69" stiffness="100000" damping="223.607" springlength="0.01">
+    <spatial name="s69" stiffness="100000" springlength="0.01">
       <site site="v25_centre"/>
       <site site="v34_centre"/>
     </spatial>
-    <spatial name="s70" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s70" stiffness="50000" springlength="0.0141421">
       <site site="v8_centre"/>
       <site site="v12_centre"/>
     </spatial>
-    <spatial name="s71" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s71" stiffness="50000" springlength="0.0141421">
       <site site="v17_centre"/>
       <site site="v21_centre"/>
     </spatial>
-    <spatial name="s72" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s72" stiffness="50000" springlength="0.0141421">
       <site site="v26_centre"/>
       <site site="v30_centre"/>
     </spatial>
-    <spatial name="s73" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s73" stiffness="50000" springlength="0.0141421">
       <site site="v11_centre"/>
       <site site="v15_centre"/>
     </spatial>
-    <spatial name="s74" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s74" stiffness="50000" springlength="0.0141421">
       <site site="v20_centre"/>
       <site site="v24_centre"/>
     </spatial>
-    <spatial name="s75" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s75" stiffness="50000" springlength="0.0141421">
       <site site="v29_centre"/>
       <site site="v33_centre"/>
     </spatial>
-    <spatial name="s76" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s76" stiffness="50000" springlength="0.0141421">
       <site site="v9_centre"/>
       <site site="v13_centre"/>
     </spatial>
-    <spatial name="s77" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s77" stiffness="50000" springlength="0.0141421">
       <site site="v18_centre"/>
       <site site="v22_centre"/>
     </spatial>
-    <spatial name="s78" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s78" stiffness="50000" springlength="0.0141421">
       <site site="v27_centre"/>
       <site site="v31_centre"/>
     </spatial>
-    <spatial name="s79" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s79" stiffness="50000" springlength="0.0141421">
       <site site="v0_centre"/>
       <site site="v3_centre"/>
     </spatial>
-    <spatial name="s80" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s80" stiffness="50000" springlength="0.0141421">
       <site site="v4_centre"/>
       <site site="v7_centre"/>
     </spatial>
-    <spatial name="s81" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s81" stiffness="50000" springlength="0.0141421">
       <site site="v12_centre"/>
       <site site="v16_centre"/>
     </spatial>
-    <spatial name="s82" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s82" stiffness="50000" springlength="0.0141421">
       <site site="v21_centre"/>
       <site site="v25_centre"/>
     </spatial>
-    <spatial name="s83" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s83" stiffness="50000" springlength="0.0141421">
       <site site="v30_centre"/>
       <site site="v34_centre"/>
     </spatial>
-    <spatial name="s84" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s84" stiffness="50000" springlength="0.0141421">
       <site site="v9_centre"/>
       <site site="v11_centre"/>
     </spatial>
-    <spatial name="s85" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s85" stiffness="50000" springlength="0.0141421">
       <site site="v18_centre"/>
       <site site="v20_centre"/>
     </spatial>
-    <spatial name="s86" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s86" stiffness="50000" springlength="0.0141421">
       <site site="v27_centre"/>
       <site site="v29_centre"/>
     </spatial>
-    <spatial name="s87" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s87" stiffness="50000" springlength="0.0141421">
       <site site="v12_centre"/>
       <site site="v14_centre"/>
     </spatial>
-    <spatial name="s88" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s88" stiffness="50000" springlength="0.0141421">
       <site site="v21_centre"/>
       <site site="v23_centre"/>
     </spatial>
-    <spatial name="s89" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s89" stiffness="50000" springlength="0.0141421">
       <site site="v30_centre"/>
       <site site="v32_centre"/>
     </spatial>
-    <spatial name="s90" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s90" stiffness="50000" springlength="0.0141421">
       <site site="v10_centre"/>
       <site site="v12_centre"/>
     </spatial>
-    <spatial name="s91" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s91" stiffness="50000" springlength="0.0141421">
       <site site="v19_centre"/>
       <site site="v21_centre"/>
     </spatial>
-    <spatial name="s92" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s92" stiffness="50000" springlength="0.0141421">
       <site site="v28_centre"/>
       <site site="v30_centre"/>
     </spatial>
-    <spatial name="s93" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s93" stiffness="50000" springlength="0.0141421">
       <site site="v1_centre"/>
       <site site="v2_centre"/>
     </spatial>
-    <spatial name="s94" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s94" stiffness="50000" springlength="0.0141421">
       <site site="v5_centre"/>
       <site site="v6_centre"/>
     </spatial>
-    <spatial name="s95" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s95" stiffness="50000" springlength="0.0141421">
       <site site="v13_centre"/>
       <site site="v15_centre"/>
     </spatial>
-    <spatial name="s96" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s96" stiffness="50000" springlength="0.0141421">
       <site site="v22_centre"/>
       <site site="v24_centre"/>
     </spatial>
-    <spatial name="s97" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s97" stiffness="50000" springlength="0.0141421">
       <site site="v31_centre"/>
       <site site="v33_centre"/>
     </spatial>
-    <spatial name="s98" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s98" stiffness="50000" springlength="0.0141421">
       <site site="v8_centre"/>
       <site site="v18_centre"/>
     </spatial>
-    <spatial name="s99" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s99" stiffness="50000" springlength="0.0141421">
       <site site="v17_centre"/>
       <site site="v27_centre"/>
     </spatial>
-    <spatial name="s100" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s100" stiffness="50000" springlength="0.0141421">
       <site site="v11_centre"/>
       <site site="v21_centre"/>
     </spatial>
-    <spatial name="s101" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s101" stiffness="50000" springlength="0.0141421">
       <site site="v20_centre"/>
       <site site="v30_centre"/>
     </spatial>
-    <spatial name="s102" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s102" stiffness="50000" springlength="0.0141421">
       <site site="v14_centre"/>
       <site site="v24_centre"/>
     </spatial>
-    <spatial name="s103" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s103" stiffness="50000" springlength="0.0141421">
       <site site="v23_centre"/>
       <site site="v33_centre"/>
     </spatial>
-    <spatial name="s104" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s104" stiffness="50000" springlength="0.0141421">
       <site site="v9_centre"/>
       <site site="v19_centre"/>
     </spatial>
-    <spatial name="s105" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s105" stiffness="50000" springlength="0.0141421">
       <site site="v18_centre"/>
       <site site="v28_centre"/>
     </spatial>
-    <spatial name="s106" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s106" stiffness="50000" springlength="0.0141421">
       <site site="v0_centre"/>
       <site site="v5_centre"/>
     </spatial>
-    <spatial name="s107" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s107" stiffness="50000" springlength="0.0141421">
       <site site="v4_centre"/>
       <site site="v13_centre"/>
     </spatial>
-    <spatial name="s108" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s108" stiffness="50000" springlength="0.0141421">
       <site site="v12_centre"/>
       <site site="v22_centre"/>
     </spatial>
-    <spatial name="s109" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s109" stiffness="50000" springlength="0.0141421">
       <site site="v21_centre"/>
       <site site="v31_centre"/>
     </spatial>
-    <spatial name="s110" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s110" stiffness="50000" springlength="0.0141421">
       <site site="v2_centre"/>
       <site site="v7_centre"/>
     </spatial>
-    <spatial name="s111" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s111" stiffness="50000" springlength="0.0141421">
       <site site="v6_centre"/>
       <site site="v16_centre"/>
     </spatial>
-    <spatial name="s112" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s112" stiffness="50000" springlength="0.0141421">
       <site site="v15_centre"/>
       <site site="v25_centre"/>
     </spatial>
-    <spatial name="s113" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s113" stiffness="50000" springlength="0.0141421">
       <site site="v24_centre"/>
       <site site="v34_centre"/>
     </spatial>
-    <spatial name="s114" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s114" stiffness="50000" springlength="0.0141421">
       <site site="v9_centre"/>
       <site site="v17_centre"/>
     </spatial>
-    <spatial name="s115" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s115" stiffness="50000" springlength="0.0141421">
       <site site="v18_centre"/>
       <site site="v26_centre"/>
     </spatial>
-    <spatial name="s116" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s116" stiffness="50000" springlength="0.0141421">
       <site site="v4_centre"/>
       <site site="v11_centre"/>
     </spatial>
-    <spatial name="s117" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s117" stiffness="50000" springlength="0.0141421">
       <site site="v12_centre"/>
       <site site="v20_centre"/>
     </spatial>
-    <spatial name="s118" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s118" stiffness="50000" springlength="0.0141421">
       <site site="v21_centre"/>
       <site site="v29_centre"/>
     </spatial>
-    <spatial name="s119" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s119" stiffness="50000" springlength="0.0141421">
       <site site="v6_centre"/>
       <site site="v14_centre"/>
     </spatial>
-    <spatial name="s120" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s120" stiffness="50000" springlength="0.0141421">
       <site site="v15_centre"/>
       <site site="v23_centre"/>
     </spatial>
-    <spatial name="s121" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s121" stiffness="50000" springlength="0.0141421">
       <site site="v24_centre"/>
       <site site="v32_centre"/>
     </spatial>
-    <spatial name="s122" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s122" stiffness="50000" springlength="0.0141421">
       <site site="v10_centre"/>
       <site site="v18_centre"/>
     </spatial>
-    <spatial name="s123" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s123" stiffness="50000" springlength="0.0141421">
       <site site="v19_centre"/>
       <site site="v27_centre"/>
     </spatial>
-    <spatial name="s124" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s124" stiffness="50000" springlength="0.0141421">
       <site site="v1_centre"/>
       <site site="v4_centre"/>
     </spatial>
-    <spatial name="s125" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s125" stiffness="50000" springlength="0.0141421">
       <site site="v5_centre"/>
       <site site="v12_centre"/>
     </spatial>
-    <spatial name="s126" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s126" stiffness="50000" springlength="0.0141421">
       <site site="v13_centre"/>
       <site site="v21_centre"/>
     </spatial>
-    <spatial name="s127" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s127" stiffness="50000" springlength="0.0141421">
       <site site="v22_centre"/>
       <site site="v30_centre"/>
     </spatial>
-    <spatial name="s128" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s128" stiffness="50000" springlength="0.0141421">
       <site site="v3_centre"/>
       <site site="v6_centre"/>
     </spatial>
-    <spatial name="s129" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s129" stiffness="50000" springlength="0.0141421">
       <site site="v7_centre"/>
       <site site="v15_centre"/>
     </spatial>
-    <spatial name="s130" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s130" stiffness="50000" springlength="0.0141421">
       <site site="v16_centre"/>
       <site site="v24_centre"/>
     </spatial>
-    <spatial name="s131" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s131" stiffness="50000" springlength="0.0141421">
       <site site="v25_centre"/>
       <site site="v33_centre"/>
     </spatial>
-    <spatial name="s132" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s132" stiffness="50000" springlength="0.0141421">
       <site site="v8_centre"/>
       <site site="v20_centre"/>
     </spatial>
-    <spatial name="s133" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s133" stiffness="50000" springlength="0.0141421">
       <site site="v17_centre"/>
       <site site="v29_centre"/>
     </spatial>
-    <spatial name="s134" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s134" stiffness="50000" springlength="0.0141421">
       <site site="v11_centre"/>
       <site site="v23_centre"/>
     </spatial>
-    <spatial name="s135" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s135" stiffness="50000" springlength="0.0141421">
       <site site="v20_centre"/>
       <site site="v32_centre"/>
     </spatial>
-    <spatial name="s136" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s136" stiffness="50000" springlength="0.0141421">
       <site site="v9_centre"/>
       <site site="v21_centre"/>
     </spatial>
-    <spatial name="s137" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s137" stiffness="50000" springlength="0.0141421">
       <site site="v18_centre"/>
       <site site="v30_centre"/>
     </spatial>
-    <spatial name="s138" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s138" stiffness="50000" springlength="0.0141421">
       <site site="v0_centre"/>
       <site site="v6_centre"/>
     </spatial>
-    <spatial name="s139" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s139" stiffness="50000" springlength="0.0141421">
       <site site="v4_centre"/>
       <site site="v15_centre"/>
     </spatial>
-    <spatial name="s140" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s140" stiffness="50000" springlength="0.0141421">
       <site site="v12_centre"/>
       <site site="v24_centre"/>
     </spatial>
-    <spatial name="s141" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s141" stiffness="50000" springlength="0.0141421">
       <site site="v21_centre"/>
       <site site="v33_centre"/>
     </spatial>
-    <spatial name="s142" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s142" stiffness="50000" springlength="0.0141421">
       <site site="v10_centre"/>
       <site site="v22_centre"/>
     </spatial>
-    <spatial name="s143" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s143" stiffness="50000" springlength="0.0141421">
       <site site="v19_centre"/>
       <site site="v31_centre"/>
     </spatial>
-    <spatial name="s144" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s144" stiffness="50000" springlength="0.0141421">
       <site site="v1_centre"/>
       <site site="v7_centre"/>
     </spatial>
-    <spatial name="s145" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s145" stiffness="50000" springlength="0.0141421">
       <site site="v5_centre"/>
       <site site="v16_centre"/>
     </spatial>
-    <spatial name="s146" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s146" stiffness="50000" springlength="0.0141421">
       <site site="v13_centre"/>
       <site site="v25_centre"/>
     </spatial>
-    <spatial name="s147" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s147" stiffness="50000" springlength="0.0141421">
       <site site="v22_centre"/>
       <site site="v34_centre"/>
     </spatial>
-    <spatial name="s148" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s148" stiffness="50000" springlength="0.0141421">
       <site site="v11_centre"/>
       <site site="v17_centre"/>
     </spatial>
-    <spatial name="s149" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s149" stiffness="50000" springlength="0.0141421">
       <site site="v20_centre"/>
       <site site="v26_centre"/>
     </spatial>
-    <spatial name="s150" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s150" stiffness="50000" springlength="0.0141421">
       <site site="v14_centre"/>
       <site site="v20_centre"/>
     </spatial>
-    <spatial name="s151" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s151" stiffness="50000" springlength="0.0141421">
       <site site="v23_centre"/>
       <site site="v29_centre"/>
     </spatial>
-    <spatial name="s152" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s152" stiffness="50000" springlength="0.0141421">
       <site site="v4_centre"/>
       <site site="v9_centre"/>
     </spatial>
-    <spatial name="s153" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s153" stiffness="50000" springlength="0.0141421">
       <site site="v12_centre"/>
       <site site="v18_centre"/>
     </spatial>
-    <spatial name="s154" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s154" stiffness="50000" springlength="0.0141421">
       <site site="v21_centre"/>
       <site site="v27_centre"/>
     </spatial>
-    <spatial name="s155" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s155" stiffness="50000" springlength="0.0141421">
       <site site="v2_centre"/>
       <site site="v4_centre"/>
     </spatial>
-    <spatial name="s156" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s156" stiffness="50000" springlength="0.0141421">
       <site site="v6_centre"/>
       <site site="v12_centre"/>
     </spatial>
-    <spatial name="s157" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s157" stiffness="50000" springlength="0.0141421">
       <site site="v15_centre"/>
       <site site="v21_centre"/>
     </spatial>
-    <spatial name="s158" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s158" stiffness="50000" springlength="0.0141421">
       <site site="v24_centre"/>
       <site site="v30_centre"/>
     </spatial>
-    <spatial name="s159" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s159" stiffness="50000" springlength="0.0141421">
       <site site="v5_centre"/>
       <site site="v10_centre"/>
     </spatial>
-    <spatial name="s160" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s160" stiffness="50000" springlength="0.0141421">
       <site site="v13_centre"/>
       <site site="v19_centre"/>
     </spatial>
-    <spatial name="s161" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s161" stiffness="50000" springlength="0.0141421">
       <site site="v22_centre"/>
       <site site="v28_centre"/>
     </spatial>
-    <spatial name="s162" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s162" stiffness="50000" springlength="0.0141421">
       <site site="v3_centre"/>
       <site site="v5_centre"/>
     </spatial>
-    <spatial name="s163" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s163" stiffness="50000" springlength="0.0141421">
       <site site="v7_centre"/>
       <site site="v13_centre"/>
     </spatial>
-    <spatial name="s164" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s164" stiffness="50000" springlength="0.0141421">
       <site site="v16_centre"/>
       <site site="v22_centre"/>
     </spatial>
-    <spatial name="s165" stiffness="50000" damping="158.114" springlength="0.0141421">
+    <spatial name="s165" stiffness="50000" springlength="0.0141421">
       <site site="v25_centre"/>
       <site site="v31_centre"/>
     </spatial>

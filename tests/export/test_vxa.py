@@ -80,8 +80,8 @@ def test_tags_and_values_are_those_of_the_original(shape_text):
     }
     for path, text in expected.items():
         assert value(root, path) == text, path
-    # the original writes 39.4714242553; PRETRAIN's amplitude is rounded to 1.44714e-3 m, hence 39.4714
-    assert value(root, "Environment/Thermal/TempAmp") == "39.4714"
+    # the original writes 39.4714242553, and so does PRETRAIN's exact amplitude
+    assert value(root, "Environment/Thermal/TempAmp") == "39.4714242553"  # the original writes this
     assert root.find("VXC").get("Version") == "0.93"
     assert root.find("VXC/Structure").get("Compression") == "ASCII_READABLE"
     palette = root.find("VXC/Palette").findall("Material")

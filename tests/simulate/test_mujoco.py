@@ -80,17 +80,29 @@ def test_evaluate_keeps_input_order_across_structures():
     assert a == b[::-1]
 
 
-def test_a_diverging_robot_fails_alone_in_its_batch():
-    """Too large a timestep blows up a body of mixed voxel sizes before it blows up a uniform one."""
-    rough = replace(SHORT, mujoco=replace(SHORT.mujoco, timestep=4.3e-4))
+def test_an_unstable_robot_fails_alone_in_its_batch():
+    """Just past the stability limit a body of 1 cm voxels blows up (MuJoCo's bad-acceleration warning) while one
+    of 0.25 cm voxels does not; the survivor's outcome is the one it has alone."""
+    rough = replace(SHORT, mujoco=replace(SHORT.mujoco, timestep=5.9e-4))
+    unstable = Robot(QUADRUPED)
+    small = Robot(QUADRUPED, rest_size=np.full(140, 0.25 * CM))
+    together = evaluate([unstable, small], rough)
+    assert together[0].diverged and together[0].fitness == WORST_FITNESS
+    assert together[0].reason
+    assert not together[1].diverged
+    assert together[1] == evaluate([small], rough)[0]
+
+
+def test_an_overstretched_robot_is_caught_by_the_strain_rule():
+    """A body alternating 0.25 and 2 cm voxels cannot meet its springs' rest lengths; with a strict strain limit
+    it is reported as diverged, and a uniform body beside it is not (no drive, so no lagging rest lengths)."""
+    strict = replace(STILL, duration=1.0, mujoco=replace(STILL.mujoco, divergence_strain=0.5))
     rng = np.random.default_rng(0)
-    uniform = Robot(QUADRUPED, phase=np.zeros(140))
-    mixed = Robot(QUADRUPED, rest_size=rng.choice([0.25 * CM, 2 * CM], 140), phase=rng.uniform(-1, 1, 140))
-    together = evaluate([uniform, mixed], rough)
-    assert together[1].diverged and together[1].fitness == WORST_FITNESS
-    assert together[1].reason
-    assert not together[0].diverged
-    assert together[0] == evaluate([uniform], rough)[0]
+    uniform = Robot(QUADRUPED)
+    mixed = Robot(QUADRUPED, rest_size=rng.choice([0.25 * CM, 2 * CM], 140))
+    together = evaluate([uniform, mixed], strict)
+    assert together[1].diverged and "strain" in together[1].reason
+    assert together[0] == evaluate([uniform], strict)[0] and not together[0].diverged
 
 
 def test_exported_model_loads_and_runs_in_plain_mujoco(tmp_path):
