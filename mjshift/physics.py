@@ -55,8 +55,10 @@ class MujocoLattice:
 
     integrator: str = "euler"  # "euler" (semi-implicit: springs and tendon damping explicit) or "implicitfast"
     #                            (damping implicit too)
-    timestep: float = 4e-4  # s. Stable to 5.5e-4 s for uniform bodies and bodies alternating 0.25 / 2 cm voxels,
-    #                         all diverge at 6e-4 s (experiments/stability_scan.py)
+    timestep: float = 5e-4  # s, 8801 steps per 4.4 s. All bodies tried (uniform, i.i.d. random sizes, alternating
+    #                         0.25 / 2 cm) run to 5.5e-4 s and diverge at 6e-4 s; uniform bodies' displacements agree
+    #                         within 0.2 % from 1e-4 to 5.5e-4 s, and the calibration statistics are the same at
+    #                         4e-4 and 5e-4 s (experiments/stability_scan.py, experiments/calibrate_mujoco.py)
     spring_damping_ratio: float = 0.0  # zeta of each spring on 2 sqrt(k m / 2), along the spring, on top of the
     #                                    relative damping (Voxelyze has none). Explicit in Euler: with 0.5 bodies of
     #                                    mixed voxel sizes diverge at 4e-4 s, with 0 only from 6e-4 s; agreement with

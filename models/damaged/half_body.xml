@@ -1,7 +1,7 @@
 <mujoco model="half_body">
   <compiler angle="radian"/>
 
-  <option timestep="0.0004" iterations="4"/>
+  <option timestep="0.0005" iterations="4"/>
 
   <size memory="4M"/>
 

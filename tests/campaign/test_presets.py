@@ -2,6 +2,9 @@
 
 import pytest
 
+from mjshift.fitness import steps_after
+from mjshift.physics import PRETRAIN
+
 from mjshift.campaign import DEMO, OPTIONS, PAPER, PRESETS, QUICK, SMOKE, design, estimate, preset
 from mjshift.campaign.design import SECONDS_PER_VOXEL_STEP, max_evaluations
 from mjshift.cli import parser
@@ -40,7 +43,8 @@ def test_the_estimate_counts_evaluations_and_voxel_steps():
     pretrain, recovery, size_effect, total = estimate(PAPER)
     assert recovery.evaluations == 360 * (50 + 500 * 51)
     assert pretrain.evaluations == size_effect.evaluations == 5 * (50 + 1500 * 51)
-    steps = 11001  # 4.4 s / 4e-4 s, plus the state after the last step
+    steps = steps_after(PRETRAIN.duration, PRETRAIN.mujoco.timestep)  # 4.4 s / dt, plus the state after the last
+    assert steps == 8801  # at the default 5e-4 s
     quadruped_hours = 5 * (50 + 1500 * 51) * 140 * steps * SECONDS_PER_VOXEL_STEP / 3600
     assert pretrain.hours == pytest.approx(quadruped_hours, rel=0.01)
     assert total.evaluations == pretrain.evaluations + recovery.evaluations + size_effect.evaluations
