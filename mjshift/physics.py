@@ -62,22 +62,23 @@ class MujocoLattice:
     spring_damping_ratio: float = 0.0  # zeta of each spring on 2 sqrt(k m / 2), along the spring, on top of the
     #                                    relative damping (Voxelyze has none). Explicit in Euler: with 0.5 bodies of
     #                                    mixed voxel sizes diverge at 4e-4 s, with 0 only from 6e-4 s; agreement with
-    #                                    the beam model is the same (Spearman 0.72 / 0.73 either way)
+    #                                    the beam model is the same (Spearman 0.72 / 0.74 either way)
     relative_damping: bool = True  # damp the whole relative velocity of face neighbours (axial and lateral),
     #                                c = Damping.bond x 0.5 x 2 sqrt(E L m) = 316 N s/m, as Voxelyze's bonds do.
     #                                Calibration: without it feet flail (3x the beam model's foot motion) and the
-    #                                quadruped set's Spearman is 0.53 (median ratio 2.7); with it 0.72 (0.97)
+    #                                quadruped set's Spearman is 0.53 (median ratio 2.7); with it 0.72 (1.05)
     bracing: str = "both"  # face diagonals: "both" per complete square, or "alternate" (one, checkerboard);
     #                        alternate is 20 % faster but chiral: an x-wave walks diagonally
     diagonal_stiffness: float = 0.5  # face-diagonal spring stiffness as a multiple of E L. Calibration: 0.5 gives
-    #                                  median MuJoCo/beam ratios 0.97 (controllers) and 1.01 (shapes); 1.0 gives
-    #                                  2.05 and 1.31. Static cantilevers match the beam model within 3 % at 1.0
+    #                                  median MuJoCo/beam ratios 1.05 (controllers) and 1.07 (shapes); 1.0 gives
+    #                                  2.05 and 1.31. Static cantilevers under gravity: at 0.5 a 6x2x2 one sags
+    #                                  21 % more than the beam model's, a 6x3x3 one 5 % less (at 1.0: +2 %, -31 %)
     body_diagonals: bool = False  # add springs along cube body diagonals (stiffer, 30 % more springs)
     contact_stiffness: float = 2e5  # floor normal stiffness per voxel, N/m (Voxelyze: 2 E L)
     contact_damping_ratio: float = 0.8  # floor damping c = ratio * 2 sqrt(m E L) = 506 N s/m (ColDampingZ)
     friction: float = 1.0  # MuJoCo's single Coulomb coefficient (Voxelyze: mu_s 1.0, mu_d 0.5). Calibration:
     #                        0.75 and 1.0 agree alike (Spearman 0.73 / 0.72); switching 1.0 / 0.5 by sliding
-    #                        speed, as Voxelyze does, did not improve agreement
+    #                        speed, as Voxelyze does, did not improve agreement (tried before relative damping)
     solver_iterations: int = 4  # Newton iterations of the contact solve
     divergence_strain: float = 5.0  # a spring stretched beyond this engineering strain means divergence
 
