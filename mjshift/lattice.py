@@ -45,7 +45,7 @@ class Springs:
     def rest_lengths(self, scale: np.ndarray) -> np.ndarray:
         """(..., n_springs) rest lengths, m, from (..., n_voxels) voxel scales, m."""
         i, j = self.pairs.T
-        return 0.5 * self.length_factor * (scale[..., i] + scale[..., j])
+        return (np.take(scale, i, axis=-1) + np.take(scale, j, axis=-1)) * (0.5 * self.length_factor)
 
 
 def _index_grid(structure: Structure) -> np.ndarray:

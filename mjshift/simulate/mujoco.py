@@ -110,7 +110,6 @@ def simulate(
     qpos = batch.bind("qpos")  # (nsim, 3 n_voxels) slide displacements from the nominal centres, m
     origin = model.body_pos[1:]  # (n_voxels, 3) nominal voxel centres, m
     first, second = lattice.pairs.T
-    half_factor = 0.5 * lattice.length_factor
     strain_limit = physics.mujoco.divergence_strain
 
     schedule = ScaleSchedule(np.stack([r.rest_size for r in robots]), np.stack([r.phase for r in robots]), physics)
@@ -150,7 +149,7 @@ def simulate(
     if record_every:
         record(0.0)
     for k in range(end_step):
-        rest = (np.take(scale, first, axis=1) + np.take(scale, second, axis=1)) * half_factor
+        rest = lattice.rest_lengths(scale)
         rest_lengths[:, :, 0] = rest
         rest_lengths[:, :, 1] = rest
         radii[:] = 0.5 * scale
