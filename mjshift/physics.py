@@ -82,6 +82,14 @@ class MujocoLattice:
     solver_iterations: int = 4  # Newton iterations of the contact solve
     divergence_strain: float = 5.0  # a spring stretched beyond this engineering strain means divergence
 
+    def __post_init__(self):
+        choices = {"integrator": ("euler", "implicitfast"), "bracing": ("both", "alternate")}
+        for name, allowed in choices.items():
+            if getattr(self, name) not in allowed:
+                raise ValueError(f"MujocoLattice.{name} must be one of {allowed}, got {getattr(self, name)!r}")
+        if not self.timestep > 0:
+            raise ValueError(f"MujocoLattice.timestep must be positive, got {self.timestep}")
+
 
 @dataclass(frozen=True)
 class BeamSolver:
