@@ -24,8 +24,8 @@ import numpy as np
 
 from mjshift.physics import Physics
 from mjshift.robot import MAX_REST_SIZE, MIN_REST_SIZE, Robot
-from mjshift.simulate.mujoco import Trajectory, compiled, simulate
-from mjshift.simulate.outcome import Outcome
+from mjshift.simulate.mujoco import compiled, simulate
+from mjshift.simulate.outcome import Outcome, Trajectory
 
 BACKENDS = ("egl", "osmesa")
 """Offscreen OpenGL back-ends, in the order they are tried."""
@@ -103,7 +103,7 @@ def render_frames(robot: Robot, trajectory: Trajectory, physics: Physics, settin
 
     Args:
       robot: the robot (for colours).
-      trajectory: a one-robot Trajectory, positions (1, nframe, n_voxels, 3).
+      trajectory: a one-robot Trajectory, positions (1, nframe, n_voxels, 3), from either engine.
       physics: the physics it was simulated with (selects the model).
       settings: image size, voxel shape, colours and camera.
       caption: text drawn on every frame, followed by the time.

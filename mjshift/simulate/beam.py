@@ -34,7 +34,7 @@ from mjshift.physics import Physics
 from mjshift.robot import Robot
 from mjshift.simulate import beam_quat as quat
 from mjshift.simulate.beam_lattice import Lattice, lattice
-from mjshift.simulate.outcome import Outcome
+from mjshift.simulate.outcome import Outcome, Trajectory
 from mjshift.structure import Structure
 
 SMALL_ANGLE = 1.732e-2
@@ -497,25 +497,23 @@ def _energy(state: BeamState, batch: _Batch, contacts: _Contacts, c: BeamConstan
 
 
 @dataclass(frozen=True)
-class BeamTrajectory:
-    """States of a batch of robots recorded during one beam simulation.
+class BeamTrajectory(Trajectory):
+    """States of a batch of robots recorded during one beam simulation: a Trajectory (time, positions, scales;
+    the renderer draws it like MuJoCo's) with more.
 
     Attributes:
-      steps: (T,) int indices k of the recorded states; state k is at time k * dt.
       time: (T,) s.
-      com: (B, T, 3) centres of mass (mean voxel positions; voxels have equal masses), m.
       positions: (B, T, n_voxels, 3) voxel centres, m; None unless asked for.
       scales: (B, T, n_voxels) voxel edge lengths in force at each recorded state, m; None with positions.
+      steps: (T,) int indices k of the recorded states; state k is at time k * dt.
+      com: (B, T, 3) centres of mass (mean voxel positions; voxels have equal masses), m.
       energy: (B, T) total mechanical energy, J; None unless asked for.
       diverged: (B,) bool, robots whose simulation blew up (their later states are meaningless).
       reasons: (B,) why each diverged robot diverged ("" otherwise).
     """
 
     steps: np.ndarray
-    time: np.ndarray
     com: np.ndarray
-    positions: np.ndarray | None
-    scales: np.ndarray | None
     energy: np.ndarray | None
     diverged: np.ndarray
     reasons: tuple[str, ...]

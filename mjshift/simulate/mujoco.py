@@ -13,7 +13,6 @@ unaffected. Results are bit-identical for the same input at any thread count.
 from __future__ import annotations
 
 from collections import defaultdict
-from dataclasses import dataclass
 import functools
 from typing import Sequence
 
@@ -27,26 +26,11 @@ from mjshift.lattice import Springs, springs
 from mjshift.mjcf import build_spec
 from mjshift.physics import Physics
 from mjshift.robot import Robot
-from mjshift.simulate.outcome import Outcome
+from mjshift.simulate.outcome import Outcome, Trajectory
 from mjshift.structure import Structure
 
 CHECK_EVERY = 50
 """Steps between divergence checks."""
-
-
-@dataclass(frozen=True)
-class Trajectory:
-    """Recorded states of a batch of robots of one structure.
-
-    Attributes:
-      time: (nframe,) times of the frames, s.
-      positions: (nsim, nframe, n_voxels, 3) voxel centres, m.
-      scales: (nsim, nframe, n_voxels) voxel edge lengths in force at each frame, m.
-    """
-
-    time: np.ndarray
-    positions: np.ndarray
-    scales: np.ndarray
 
 
 @functools.lru_cache(maxsize=64)

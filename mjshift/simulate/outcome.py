@@ -1,8 +1,10 @@
-"""What an engine returns for one robot."""
+"""What an engine returns: an Outcome per robot, and on request the recorded Trajectory of a batch."""
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+
+import numpy as np
 
 from mjshift.fitness import WORST_FITNESS
 
@@ -34,3 +36,18 @@ class Outcome:
     def failed(cls, reason: str) -> Outcome:
         nan3 = (float("nan"),) * 3
         return cls(float("nan"), nan3, nan3, diverged=True, reason=reason)
+
+
+@dataclass(frozen=True)
+class Trajectory:
+    """Recorded states of a batch of robots of one structure (what the renderer draws).
+
+    Attributes:
+      time: (nframe,) times of the frames, s.
+      positions: (nsim, nframe, n_voxels, 3) voxel centres, m.
+      scales: (nsim, nframe, n_voxels) voxel edge lengths in force at each frame, m.
+    """
+
+    time: np.ndarray
+    positions: np.ndarray
+    scales: np.ndarray
