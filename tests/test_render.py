@@ -83,3 +83,13 @@ def test_unknown_backend_gives_a_clear_error():
     out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, timeout=120)
     assert "no offscreen OpenGL back-end works here" in out.stdout
     assert "libosmesa6" in out.stdout
+
+
+def test_a_beam_model_trajectory_renders_too():
+    from mjshift.simulate import beam
+
+    body = damage("three_quarter_body")
+    robot = Robot(body, phase=body.coords[:, 0] / 6)
+    trajectory = beam.simulate([robot], SHORT, record_every=500)
+    images = render_frames(robot, trajectory, SHORT, SMALL)
+    assert images.shape[0] == len(trajectory.time) and images[:, 20:].std() > 10
