@@ -1,1 +1,23 @@
-"""mjshift: automated shapeshifting for function recovery in damaged soft robots, on MuJoCo."""
+"""mjshift: automated shapeshifting for function recovery in damaged soft robots, on MuJoCo.
+
+The pipeline, one module per arrow (engines are imported from their modules, so that this package and its
+evolution layer load without MuJoCo):
+
+  structure -> robot -> MJCF -> simulate -> fitness -> evolve -> campaign -> report / export
+  mjshift.structure, mjshift.robot, mjshift.mjcf, mjshift.simulate.mujoco (main engine) and
+  mjshift.simulate.beam (reference), mjshift.fitness, mjshift.evolve, mjshift.campaign, mjshift.report,
+  mjshift.export; mjshift.render draws runs, mjshift.crosscheck compares the engines.
+"""
+
+from mjshift.fitness import WORST_FITNESS, displacement
+from mjshift.physics import BIG, CONTROL_RECOVERY, PRESETS, PRETRAIN, SHAPE_RECOVERY, Physics
+from mjshift.robot import Robot, RobotError
+from mjshift.simulate.outcome import Outcome, Trajectory
+from mjshift.structure import DAMAGES, GRID_SHAPE, QUADRUPED, Structure, StructureError, damage, rotate_quarter_turns
+from mjshift.units import CM
+
+__all__ = [
+    "BIG", "CM", "CONTROL_RECOVERY", "DAMAGES", "GRID_SHAPE", "Outcome", "PRESETS", "PRETRAIN", "Physics",
+    "QUADRUPED", "Robot", "RobotError", "SHAPE_RECOVERY", "Structure", "StructureError", "Trajectory",
+    "WORST_FITNESS", "damage", "displacement", "rotate_quarter_turns",
+]

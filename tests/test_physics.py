@@ -31,3 +31,12 @@ def test_integrator_option_reaches_the_model():
 def test_bad_lattice_settings_are_refused(field, value):
     with pytest.raises(ValueError, match=field):
         MujocoLattice(**{field: value})
+
+
+def test_the_package_and_its_evolution_layer_load_without_mujoco():
+    import subprocess
+    import sys
+
+    code = "import sys, mjshift, mjshift.evolve; print('mujoco' in sys.modules)"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "False"
