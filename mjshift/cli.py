@@ -201,7 +201,7 @@ def parser() -> argparse.ArgumentParser:
         command.add_argument("--no-progress", action="store_true", help="no progress bars")
 
     demo = sub.add_parser("demo", help="train briefly, cut the legs, recover by shape and by control, compare "
-                                       "(about 7 minutes; a second call reuses the finished runs)")
+                                       "(about 5 minutes; a second call reuses the finished runs)")
     demo.add_argument("--out", default="runs/demo", help="campaign directory")
     add_run_arguments(demo)
     demo.set_defaults(func=cmd_demo)
