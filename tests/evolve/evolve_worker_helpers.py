@@ -11,6 +11,15 @@ from dataclasses import dataclass
 from mjshift.evolve import travelling_wave
 
 
+def first_call_anywhere(marker: str) -> bool:
+    """True for the first caller in any process: it creates the marker file, which makes every later call False."""
+    try:
+        os.close(os.open(marker, os.O_CREAT | os.O_EXCL))
+    except FileExistsError:
+        return False
+    return True
+
+
 @dataclass(frozen=True)
 class KillWorkerOnce:
     """Evaluates travelling_wave, except that the first call anywhere (marked by a file) kills its own process."""
@@ -18,9 +27,7 @@ class KillWorkerOnce:
     marker: str
 
     def __call__(self, phenotypes):
-        try:
-            os.close(os.open(self.marker, os.O_CREAT | os.O_EXCL))
-        except FileExistsError:
+        if not first_call_anywhere(self.marker):
             return travelling_wave(phenotypes)
         os.kill(os.getpid(), signal.SIGKILL)
 
@@ -32,9 +39,7 @@ class FailOnce:
     marker: str
 
     def __call__(self, phenotypes):
-        try:
-            os.close(os.open(self.marker, os.O_CREAT | os.O_EXCL))
-        except FileExistsError:
+        if not first_call_anywhere(self.marker):
             return travelling_wave(phenotypes)
         raise RuntimeError("transient failure")
 
