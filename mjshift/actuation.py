@@ -27,6 +27,12 @@ def growth_fraction(t: float, growth_time: float) -> float:
     return 1.0 if growth_time <= 0 else min(1.0, t / growth_time)
 
 
+def drive_on(t: float, start_time: float) -> bool:
+    """Whether the drive acts at time t, s. Before it does, a voxel's scale depends on its rest size alone, so
+    robots of equal shape have equal scales whatever their phases."""
+    return t >= start_time
+
+
 def drive_damping(rest_size: np.ndarray, voxel_size: float) -> np.ndarray:
     """xi(b) = min(1, b / L): the drive amplitude factor of each voxel (the original code's form)."""
     return np.minimum(1.0, np.asarray(rest_size) / voxel_size)
@@ -71,7 +77,7 @@ class ScaleSchedule:
     def target(self, t: float) -> np.ndarray:
         """(..., n_voxels) unclamped scale b_i(t) + xi_i u_i(t) at time t, m."""
         grown = self._size + growth_fraction(t, self._act.growth_time) * (self._rest - self._size)
-        if t < self._act.start_time:
+        if not drive_on(t, self._act.start_time):
             return grown
         angle = 2.0 * math.pi * self._act.frequency * t
         return grown + self._amp_cos * math.sin(angle) + self._amp_sin * math.cos(angle)

@@ -8,6 +8,10 @@ step k - 1 from that step's (pre-increment) time; the scales start at L.
 A robot whose simulation diverges (MuJoCo error or warning, non-finite state, a spring stretched past
 ``MujocoLattice.divergence_strain``) stops there and gets a failed Outcome; the rest of its batch runs on
 unaffected. Results are bit-identical for the same input at any thread count.
+
+Until the drive starts (Actuation.start_time, 9 % of the paper's 4.4 s) a robot's motion depends on its shape
+alone, so robots of one shape (all of a controller-evolution batch) share those steps: one of them is simulated
+and its state copied to the rest. The outcome is bit-identical to simulating each on its own.
 """
 
 from __future__ import annotations
@@ -20,7 +24,7 @@ import mujoco
 from mujoco import batch as mj_batch
 import numpy as np
 
-from mjshift.actuation import ScaleSchedule
+from mjshift.actuation import ScaleSchedule, drive_on
 from mjshift.fitness import displacement, measurement_window
 from mjshift.lattice import Springs, springs
 from mjshift.mjcf import build_spec
@@ -31,6 +35,16 @@ from mjshift.structure import Structure
 
 CHECK_EVERY = 50
 """Steps between divergence checks."""
+
+STATE_FIELDS = ("time", "qpos", "qvel", "act", "qacc_warmstart")
+"""The MjData fields that carry a simulation from one step to the next (MuJoCo's integration state here: the
+models have no plugins, mocap bodies or delays)."""
+
+
+def shape_leaders(rest_size: np.ndarray) -> np.ndarray:
+    """(nsim,) for each robot the index of the first robot with exactly its rest sizes, from (nsim, n_voxels)."""
+    _, first, inverse = np.unique(rest_size, axis=0, return_index=True, return_inverse=True)
+    return first[inverse.reshape(-1)]
 
 
 @functools.lru_cache(maxsize=64)
@@ -96,12 +110,19 @@ def simulate(
     first, second = lattice.pairs.T
     strain_limit = physics.mujoco.divergence_strain
 
-    schedule = ScaleSchedule(np.stack([r.rest_size for r in robots]), np.stack([r.phase for r in robots]), physics)
+    rest_size = np.stack([r.rest_size for r in robots])
+    schedule = ScaleSchedule(rest_size, np.stack([r.phase for r in robots]), physics)
     scale = schedule.last
     alive = np.ones(nsim, dtype=bool)
     reasons = [""] * nsim
     com_start = np.full((nsim, 3), np.nan)
     frames_t, frames_pos, frames_scale = [], [], []
+
+    # Robots of one shape move alike until the drive starts: only the first of each shape (its leader) is stepped,
+    # and its state is copied to the others just before their phases first matter. Not while recording.
+    leader = np.arange(nsim) if record_every else shape_leaders(rest_size)
+    stepping = leader == np.arange(nsim)
+    state = [batch.bind(name) for name in STATE_FIELDS]
 
     def positions() -> np.ndarray:
         return origin + qpos.reshape(nsim, -1, 3)
@@ -113,39 +134,47 @@ def simulate(
 
     def kill(sims, reason: str) -> None:
         for sim in np.atleast_1d(sims):
-            if alive[sim]:
-                alive[sim] = False
-                reasons[sim] = reason
+            group = [sim] if stepping.all() else np.flatnonzero(leader == sim)  # a leader's failure is its followers'
+            for member in group:
+                if alive[member]:
+                    alive[member] = False
+                    reasons[member] = reason
 
     def check(rest: np.ndarray) -> None:
+        active = alive & stepping
         pos = positions()
         finite = np.isfinite(pos).all(axis=(1, 2))
-        kill(np.flatnonzero(alive & ~finite), "non-finite state")
+        kill(np.flatnonzero(active & ~finite), "non-finite state")
         warned = batch.warning[:, :, 0].sum(axis=1) > 0
-        for sim in np.flatnonzero(alive & warned):
+        for sim in np.flatnonzero(active & warned):
             kinds = [mujoco.mjtWarning(w).name for w in np.flatnonzero(batch.warning[sim, :, 0])]
             kill(sim, f"MuJoCo warning {', '.join(kinds)}")
         with np.errstate(invalid="ignore"):
             length = np.linalg.norm(pos[:, second] - pos[:, first], axis=-1)
             strain = np.abs(length / rest - 1.0).max(axis=1)
-        kill(np.flatnonzero(alive & (strain > strain_limit)), f"spring strain above {strain_limit}")
+        kill(np.flatnonzero(active & (strain > strain_limit)), f"spring strain above {strain_limit}")
 
     if record_every:
         record(0.0)
     for k in range(end_step):
         rest = lattice.rest_lengths(scale)
-        rest_lengths[:, :, 0] = rest
-        rest_lengths[:, :, 1] = rest
+        rest_lengths[:] = rest[:, :, None]
         radii[:] = 0.5 * scale
-        ids = None if alive.all() else np.flatnonzero(alive)
-        if ids is not None and len(ids) == 0:
+        running = alive & stepping
+        if not running.any():
             break
         try:
-            batch.step(ids=ids)
+            batch.step(ids=None if running.all() else np.flatnonzero(running))
         except mj_batch.SimulationError as error:
             for sim in error.ids:
                 kill(int(sim), f"MuJoCo error: {batch.error(int(sim))}")
-        scale = schedule(k * dt)
+        t = k * dt
+        scale = schedule(t)  # drives step k + 1
+        if not stepping.all() and (drive_on(t, physics.actuation.start_time) or k + 1 >= start_step):
+            followers = np.flatnonzero(alive & ~stepping)
+            for field in state:
+                field[followers] = field[leader[followers]]
+            stepping[:] = True
         if (k + 1) % CHECK_EVERY == 0 or k + 1 in (start_step, end_step):
             check(rest)
         if k + 1 == start_step:

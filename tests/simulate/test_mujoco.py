@@ -3,10 +3,11 @@
 from dataclasses import replace
 
 import mujoco
+from mujoco import batch as mj_batch
 import numpy as np
 import pytest
 
-from mjshift.fitness import WORST_FITNESS
+from mjshift.fitness import WORST_FITNESS, measurement_window
 from mjshift.mjcf import write_model
 from mjshift.physics import PRETRAIN
 from mjshift.robot import Robot
@@ -72,6 +73,29 @@ def test_batching_and_threads_change_speed_not_results():
     assert evaluate(robots, SHORT, nthread=2) == together
 
 
+def test_robots_of_one_shape_share_the_steps_before_the_drive(monkeypatch):
+    """Three controllers on one body and one on another: the steps before the drive starts are simulated once
+    per shape, and the outcomes are those of each robot simulated alone."""
+    sim_steps = []
+    original_step = mj_batch.Batch.step
+
+    def counting_step(self, ids=None, **kwargs):
+        sim_steps.append(self.nsim if ids is None else len(ids))
+        return original_step(self, ids, **kwargs)
+
+    rng = np.random.default_rng(4)
+    grown = np.full(140, 1.2 * CM)
+    robots = [Robot(QUADRUPED, phase=rng.uniform(-1, 1, 140)) for _ in range(3)]
+    robots.append(Robot(QUADRUPED, rest_size=grown, phase=X_WAVE))
+    alone = [evaluate([r], SHORT, nthread=1)[0] for r in robots]
+    monkeypatch.setattr(mj_batch.Batch, "step", counting_step)
+    together = evaluate(robots, SHORT, nthread=2)
+    assert together == alone
+    start, end = measurement_window(SHORT.actuation.start_time, SHORT.duration, SHORT.mujoco.timestep)
+    assert len(sim_steps) == end
+    assert set(sim_steps[:start - 1]) == {2} and set(sim_steps[start:]) == {4}
+
+
 def test_evaluate_keeps_input_order_across_structures():
     legless = Robot(damage("all_legs"), phase=damage("all_legs").coords[:, 0] / 6)
     quad = Robot(QUADRUPED, phase=X_WAVE)
@@ -86,11 +110,13 @@ def test_an_unstable_robot_fails_alone_in_its_batch():
     rough = replace(SHORT, mujoco=replace(SHORT.mujoco, timestep=5.9e-4))
     unstable = Robot(QUADRUPED)
     small = Robot(QUADRUPED, rest_size=np.full(140, 0.25 * CM))
-    together = evaluate([unstable, small], rough)
+    twin = Robot(QUADRUPED, phase=X_WAVE)  # unstable's shape: it fails with it, before the drive starts
+    together = evaluate([unstable, small, twin], rough)
     assert together[0].diverged and together[0].fitness == WORST_FITNESS
     assert together[0].reason
     assert not together[1].diverged
     assert together[1] == evaluate([small], rough)[0]
+    assert together[2].diverged and together[2].reason == together[0].reason == evaluate([twin], rough)[0].reason
 
 
 def test_an_overstretched_robot_is_caught_by_the_strain_rule():
