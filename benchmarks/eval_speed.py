@@ -13,7 +13,6 @@ Then it measures the peak resident memory of a batch of 101 robots in a fresh pr
 import argparse
 from dataclasses import replace
 import os
-import resource
 import statistics
 import subprocess
 import sys

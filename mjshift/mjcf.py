@@ -61,11 +61,6 @@ def contact_solref(physics: Physics) -> tuple[float, float]:
     return (-physics.mujoco.contact_stiffness / m, -damping / m)
 
 
-def relative_damping(physics: Physics) -> float:
-    """Damping of the relative velocity of two face neighbours, N s/m: Voxelyze's 0.5 BondDampingZ 2 sqrt(E L m)."""
-    return 0.5 * physics.damping.bond * 2.0 * math.sqrt(physics.spring_stiffness * physics.voxel_mass)
-
-
 def _add_relative_dampers(spec: mujoco.MjSpec, lattice: Springs, physics: Physics) -> None:
     """Three fixed tendons per face bond, lengths x_j - x_i, y_j - y_i, z_j - z_i, that only damp.
 
@@ -73,7 +68,7 @@ def _add_relative_dampers(spec: mujoco.MjSpec, lattice: Springs, physics: Physic
     its own length. Fixed tendons are linear in the slide joints, so these cost little. They follow the springs
     in the tendon list (simulation rewrites only the springs' rest lengths).
     """
-    c = relative_damping(physics)
+    c = physics.bond_damping
     for n, (i, j) in enumerate(lattice.pairs[lattice.kind == AXIAL]):
         for axis in "xyz":
             damper = spec.add_tendon(name=f"d{n}{axis}", damping=c)

@@ -128,6 +128,12 @@ class Physics:
         return 2.0 * self.damping.global_ * math.sqrt(self.voxel_mass * self.spring_stiffness)
 
     @property
+    def bond_damping(self) -> float:
+        """Damping of the relative velocity of two bonded voxels, 0.5 BondDampingZ 2 sqrt(E L m), N s/m (316 for
+        the paper): the axial damping of Voxelyze's bonds, and of the MuJoCo lattice's relative dampers."""
+        return 0.5 * self.damping.bond * 2.0 * math.sqrt(self.spring_stiffness * self.voxel_mass)
+
+    @property
     def beam_timestep(self) -> float:
         """The original simulator's timestep DtFrac / (2 pi sqrt(k/m)), s."""
         return self.beam.dt_frac / (2.0 * 3.1415926 * math.sqrt(self.spring_stiffness / self.voxel_mass))

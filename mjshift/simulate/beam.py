@@ -107,7 +107,7 @@ class BeamConstants:
             b1=b1,
             b2=b2,
             b3=b3,
-            damp_axial=zeta_bond * 2.0 * math.sqrt(a1 * m),
+            damp_axial=physics.bond_damping,
             damp_shear=zeta_bond * 2.0 * math.sqrt(b1 * m),
             damp_coupling=zeta_bond * 2.0 * math.sqrt(b2 * m * size / 2.0),
             damp_torsion=0.5 * zeta_bond * 2.0 * math.sqrt(a2 * inertia),

@@ -155,7 +155,7 @@ def test_bad_inputs_raise_clear_errors():
 def test_relative_dampers_damp_lateral_motion_of_bonded_voxels():
     """Voxelyze damps the lateral relative velocity of bonded voxels; spring tendons alone do not."""
     from mjshift.lattice import AXIAL, springs
-    from mjshift.mjcf import build_spec, relative_damping
+    from mjshift.mjcf import build_spec
     from mjshift.structure import Structure
 
     pair = Structure(np.ones((2, 1, 1), bool), name="pair")
@@ -171,5 +171,5 @@ def test_relative_dampers_damp_lateral_motion_of_bonded_voxels():
         for _ in range(100):
             mujoco.mj_step(model, data)
         speeds[name] = abs(data.qvel[4] - data.qvel[1])
-    assert relative_damping(PRETRAIN) == pytest.approx(316.23, rel=1e-4)
+    assert PRETRAIN.bond_damping == pytest.approx(316.23, rel=1e-4)
     assert speeds["damped"] < 0.01 * speeds["plain"]
