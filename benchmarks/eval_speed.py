@@ -1,9 +1,13 @@
 """Evaluation speed and memory of the MuJoCo engine.
 
-Simulates a batch of random-controller quadrupeds (i.i.d. uniform phases, 1 cm voxels) for the paper's 4.4 s,
-with 1 and with 2 threads, alternating the two settings over the repeats so that both see the same machine
-load, and prints medians: evaluations per minute (total and per thread), microseconds per voxel-step, and the
-ratio to the original simulator (about 5 s of one core per quadruped evaluation, i.e. 12 per minute per core).
+Simulates two batches of quadrupeds for the paper's 4.4 s, with 1 and with 2 threads, alternating the settings
+over the repeats so that all see the same machine load, and prints medians: evaluations per minute (total and per
+thread), microseconds per voxel-step, and the ratio to the original simulator (about 5 s of one core per
+quadruped evaluation, i.e. 12 per minute per core).
+  controllers: random controllers (i.i.d. uniform phases) on 1 cm voxels, as in predamage training and control
+               recovery; robots of one shape share the 0.4 s before the drive starts.
+  shapes:      random rest-size CPPNs (0.25-2 cm) with the travelling wave phi = x/6, as in shape recovery;
+               every robot is simulated from t = 0.
 Then it measures the peak resident memory of a batch of 101 robots in a fresh process.
 
   python benchmarks/eval_speed.py                   # 50 robots, 1 and 2 threads, 3 repeats
@@ -20,6 +24,7 @@ import time
 
 import numpy as np
 
+from mjshift.crosscheck import random_shapes
 from mjshift.fitness import steps_after
 from mjshift.physics import PRETRAIN
 from mjshift.robot import Robot
@@ -32,6 +37,12 @@ ORIGINAL_EVALS_PER_MINUTE_PER_CORE = 60 / 5.0
 def random_robots(n: int, seed: int) -> list[Robot]:
     rng = np.random.default_rng(seed)
     return [Robot(QUADRUPED, phase=rng.uniform(-1, 1, QUADRUPED.n_voxels)) for _ in range(n)]
+
+
+def workloads(n: int, seed: int) -> dict[str, list[Robot]]:
+    """The two batches of the module docstring."""
+    shapes = random_shapes(QUADRUPED, n, np.random.default_rng(seed), phase=QUADRUPED.coords[:, 0] / 6)
+    return {"controllers": random_robots(n, seed), "shapes": shapes}
 
 
 def peak_memory_mb(n: int, duration: float) -> float:
@@ -60,29 +71,31 @@ def main():
     args = parser.parse_args()
 
     physics = replace(PRETRAIN, duration=args.duration)
-    robots = random_robots(args.robots, seed=0)
+    batches = workloads(args.robots, seed=0)
     compiled(QUADRUPED, physics)  # compile outside the timing
     steps = steps_after(args.duration, physics.mujoco.timestep)
     print(f"machine: {os.cpu_count()} CPUs, load average {os.getloadavg()[0]:.2f} at start")
-    print(f"{args.robots} quadrupeds x {args.duration} s = {steps} steps of {physics.mujoco.timestep} s each; "
-          f"{len(compiled(QUADRUPED, physics)[1])} springs; bracing {physics.mujoco.bracing}")
-    walls = {n: [] for n in args.threads}
+    print(f"{args.robots} quadrupeds per batch x {args.duration} s = {steps} steps of {physics.mujoco.timestep} s "
+          f"each; {len(compiled(QUADRUPED, physics)[1])} springs; bracing {physics.mujoco.bracing}")
+    walls = {(name, n): [] for name in batches for n in args.threads}
     for _ in range(args.repeats):
-        for n in args.threads:
+        for name, n in walls:
             start = time.perf_counter()
-            evaluate(robots, physics, nthread=n)
-            walls[n].append(time.perf_counter() - start)
-    print(f"{'threads':>7} {'median wall (s)':>15} {'evals/min':>10} {'per thread':>10} "
+            evaluate(batches[name], physics, nthread=n)
+            walls[name, n].append(time.perf_counter() - start)
+    print(f"{'batch':>11} {'threads':>7} {'median wall (s)':>15} {'evals/min':>10} {'per thread':>10} "
           f"{'us/voxel-step':>13} {'x original/core':>15}")
-    for n, times in walls.items():
+    for (name, n), times in walls.items():
         wall = statistics.median(times)
         per_minute = args.robots / wall * 60 * args.duration / PRETRAIN.duration  # full 4.4 s evaluations
         per_voxel_step = wall * n / (args.robots * steps * QUADRUPED.n_voxels) * 1e6
-        print(f"{n:7d} {wall:15.2f} {per_minute:10.1f} {per_minute / n:10.1f} {per_voxel_step:13.3f} "
+        print(f"{name:>11} {n:7d} {wall:15.2f} {per_minute:10.1f} {per_minute / n:10.1f} {per_voxel_step:13.3f} "
               f"{per_minute / n / ORIGINAL_EVALS_PER_MINUTE_PER_CORE:15.2f}")
     if len(args.threads) > 1:
         a, b = args.threads[0], args.threads[-1]
-        print(f"speed-up {b} vs {a} threads: {statistics.median(walls[a]) / statistics.median(walls[b]):.2f}")
+        for name in batches:
+            ratio = statistics.median(walls[name, a]) / statistics.median(walls[name, b])
+            print(f"speed-up {b} vs {a} threads, {name}: {ratio:.2f}")
     print(f"load average {os.getloadavg()[0]:.2f} at end")
     if args.memory_robots:
         mb = peak_memory_mb(args.memory_robots, duration=0.5)
