@@ -20,7 +20,7 @@ from mjshift.evolve.genome import Encoding, random_genome
 from mjshift.physics import Physics
 from mjshift.robot import Robot
 from mjshift.simulate import beam, mujoco
-from mjshift.simulate.outcome import Outcome
+from mjshift.simulate.outcome import Outcome, displacement_ratio
 from mjshift.structure import Structure
 
 
@@ -35,9 +35,7 @@ class CrossCheckRow:
     @property
     def ratio(self) -> float:
         """MuJoCo / beam displacement; nan if either diverged or the beam displacement is 0."""
-        if self.mujoco.diverged or self.beam.diverged or self.beam.displacement == 0:
-            return math.nan
-        return self.mujoco.displacement / self.beam.displacement
+        return displacement_ratio(self.mujoco, self.beam)
 
 
 @dataclass(frozen=True)

@@ -29,7 +29,7 @@ import numpy as np
 from mjshift.physics import Physics
 from mjshift.robot import Robot
 from mjshift.simulate import mujoco
-from mjshift.simulate.outcome import Outcome
+from mjshift.simulate.outcome import Outcome, displacement_ratio
 from mjshift.units import CM
 
 PUNCTURED_SIZES = ("nominal", "deflated")
@@ -178,9 +178,7 @@ class GroupingCost:
     @property
     def ratio(self) -> float:
         """Grouped / designed displacement; nan if either diverged or the designed robot did not move."""
-        if self.original.diverged or self.grouped.diverged or self.original.displacement == 0:
-            return math.nan
-        return self.grouped.displacement / self.original.displacement
+        return displacement_ratio(self.grouped, self.original)
 
     def summary(self) -> str:
         def shown(outcome: Outcome) -> str:

@@ -36,7 +36,7 @@ All pressures are gauge pressures in Pa; files write kPa and cm (conversion at t
 from __future__ import annotations
 
 import csv
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 import json
 import math
 from pathlib import Path
@@ -137,13 +137,10 @@ BLUE = Membrane(
 )
 """The paper's blue robot: single-layer Dragon Skin 10 voxels (peak resting pressure 3.6 kPa at eps = 0.5)."""
 
-PURPLE = Membrane(
+PURPLE = replace(
+    BLUE,
     name="purple: Dragon Skin 10, two layers",
-    youngs_modulus=DRAGON_SKIN_10_MODULUS,
-    poisson_ratio=0.5,
     wall_thickness=2.0e-3,
-    voxel_edge=2.5 * CM,
-    max_pressure=20e3,
     source=_BLUE_SOURCE.replace("1.0 mm per drip-molded layer", "2.0 mm (two drip-molded layers of 1.0 mm)"),
 )
 """The paper's purple robot: two layers, twice the wall thickness, so twice the pressure at every strain."""

@@ -38,6 +38,13 @@ class Outcome:
         return cls(float("nan"), nan3, nan3, diverged=True, reason=reason)
 
 
+def displacement_ratio(numerator: Outcome, denominator: Outcome) -> float:
+    """numerator / denominator displacement; nan if either diverged or the denominator did not move."""
+    if numerator.diverged or denominator.diverged or denominator.displacement == 0:
+        return float("nan")
+    return numerator.displacement / denominator.displacement
+
+
 @dataclass(frozen=True)
 class Trajectory:
     """Recorded states of a batch of robots of one structure (what the renderer draws).
