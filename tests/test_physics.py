@@ -1,11 +1,20 @@
-from dataclasses import replace
+from dataclasses import asdict, replace
+import json
 import math
 
 import mujoco
 import pytest
 
 from mjshift.mjcf import build_spec
-from mjshift.physics import BIG, CONTROL_RECOVERY, PRETRAIN, SHAPE_RECOVERY, MujocoLattice
+from mjshift.physics import (
+    BIG,
+    CONTROL_RECOVERY,
+    PRESETS,
+    PRETRAIN,
+    SHAPE_RECOVERY,
+    MujocoLattice,
+    physics_from_dict,
+)
 from mjshift.structure import damage
 
 
@@ -40,3 +49,65 @@ def test_the_package_and_its_evolution_layer_load_without_mujoco():
     code = "import sys, mjshift, mjshift.evolve; print('mujoco' in sys.modules)"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "False"
+
+
+VARIANT = replace(
+    SHAPE_RECOVERY, duration=0.6, gravity=9.8,
+    mujoco=replace(SHAPE_RECOVERY.mujoco, timestep=2e-4, integrator="implicitfast", solver_iterations=7,
+                   body_diagonals=True),
+    actuation=replace(SHAPE_RECOVERY.actuation, min_scale=0.3),
+    beam=replace(SHAPE_RECOVERY.beam, dt_frac=0.5),
+)
+"""A variant made with replace(), changing a float, a string, an int and a bool in the nested sections."""
+
+
+@pytest.mark.parametrize("name", [*PRESETS, "variant"])
+def test_physics_round_trips_through_asdict_and_json_as_campaign_json_records_it(name):
+    physics = VARIANT if name == "variant" else PRESETS[name]
+    recorded = json.loads(json.dumps({"preset": name, **asdict(physics)}))
+    restored = physics_from_dict(recorded)
+    assert restored == physics and type(restored.mujoco) is MujocoLattice
+    assert restored.mujoco.timestep == physics.mujoco.timestep and restored.beam == physics.beam
+    assert physics_from_dict(asdict(physics)) == physics
+
+
+def test_the_variant_differs_from_its_preset_after_the_round_trip():
+    assert physics_from_dict(asdict(VARIANT)) != SHAPE_RECOVERY
+    assert physics_from_dict(asdict(VARIANT)).mujoco.integrator == "implicitfast"
+
+
+def test_integers_are_accepted_for_float_fields():
+    data = asdict(PRETRAIN)
+    data["duration"], data["material"]["youngs_modulus"] = 2, 10000000
+    restored = physics_from_dict(data)
+    assert restored.duration == 2.0 and type(restored.duration) is float
+    assert restored == replace(PRETRAIN, duration=2.0)
+
+
+def _edited(edit):
+    data = asdict(PRETRAIN)
+    edit(data)
+    return data
+
+
+@pytest.mark.parametrize("edit, message", [
+    (lambda d: d.update(speed=1.0), "unknown physics key 'speed'"),
+    (lambda d: d["mujoco"].update(stiffness=1.0), "unknown physics key 'mujoco.stiffness'"),
+    (lambda d: d["beam"].pop("dt_frac"), "physics key 'beam.dt_frac' is missing"),
+    (lambda d: d.pop("actuation"), "physics key 'actuation' is missing"),
+    (lambda d: d["mujoco"].update(timestep="fast"), "physics key 'mujoco.timestep' must be float, got 'fast'"),
+    (lambda d: d["mujoco"].update(solver_iterations=4.0), "'mujoco.solver_iterations' must be int"),
+    (lambda d: d["mujoco"].update(relative_damping=1), "'mujoco.relative_damping' must be bool"),
+    (lambda d: d["material"].update(density=True), "'material.density' must be float"),
+    (lambda d: d.update(damping=0.5), "physics key 'damping' must be a mapping"),
+    (lambda d: d["mujoco"].update(bracing="none"), "MujocoLattice.bracing must be one of"),
+])
+def test_bad_recorded_physics_is_refused_naming_the_key(edit, message):
+    with pytest.raises(ValueError, match=message) as error:
+        physics_from_dict(_edited(edit))
+    assert "\n" not in str(error.value)
+
+
+def test_a_non_mapping_is_refused():
+    with pytest.raises(ValueError, match="physics must be a mapping"):
+        physics_from_dict(["pretrain"])

@@ -23,6 +23,7 @@ from mjshift.report.tables import (
     size_effect_rows,
     write_csv,
 )
+from mjshift.report.transfer import transfer_section
 
 
 @dataclass(frozen=True)
@@ -57,7 +58,8 @@ def report_main(campaign_dir: Path, out_dir: Path | None = None, n_resamples: in
     Files in out_dir: report.md; results.csv and results.md (recovery per scenario: n per option, mean final
     relative displacement with 99 % CI, U of shape vs control, Bonferroni-corrected p, effect sizes, winner at
     alpha); size_effect.csv and size_effect.md; recovery.png/.svg; size_effect.png/.svg; best_shapes.png/.svg and
-    shapes/<scenario>.png/.svg.
+    shapes/<scenario>.png/.svg; when campaign_dir holds transfer.csv (``mjshift transfer``), transfer_summary.csv
+    and transfer.png/.svg, with report.md's section "How much holds in the reference" (else a hint to run it).
 
     Args:
       campaign_dir: the campaign directory (campaign.json, curves.csv, champions).
@@ -88,7 +90,10 @@ def report_main(campaign_dir: Path, out_dir: Path | None = None, n_resamples: in
     shape_files, no_picture = best_shapes_figures(campaign, out_dir)
     files += shape_files
     missing += no_picture
+    transfer_md, transfer_files = transfer_section(campaign, out_dir)
+    files += transfer_files
     text = _report_text(campaign, missing, results_md, size_md, bool(shape_files), n_resamples, seed, alpha)
+    text += transfer_md
     report_path = _write(out_dir / "report.md", text)
     return Report(out_dir, (report_path, *files), tuple(missing))
 
