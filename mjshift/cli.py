@@ -107,16 +107,16 @@ def _run_campaign(directory, preset, args) -> int:
 
 def cmd_demo(args) -> int:
     """The default end-to-end job: train briefly, cut all four legs, recover by control and by shape, compare."""
-    from mjshift.campaign import DEMO
+    from mjshift.campaign import preset
 
-    return _run_campaign(args.out, DEMO, args)
+    return _run_campaign(args.out, preset("demo", transfer_aware=args.transfer_aware), args)
 
 
 def cmd_campaign(args) -> int:
     from mjshift.campaign import cost_table, preset
 
     chosen = preset(args.preset, scenarios=args.scenarios, options=args.options, n_controllers=args.controllers,
-                    control_start=args.control_start)
+                    control_start=args.control_start, transfer_aware=args.transfer_aware)
     if args.plan:
         print(cost_table(chosen))
         return 0
@@ -174,6 +174,25 @@ def cmd_report(args) -> int:
     return 0
 
 
+def cmd_transfer(args) -> int:
+    """Every champion of a campaign in MuJoCo and in the reference beam model: DIR/transfer.csv and a summary."""
+    from mjshift.campaign.transfer import TRANSFER_FILE, TransferError, transfer_campaign
+
+    try:
+        table = transfer_campaign(args.directory, nthread=args.nthread, progress=not args.no_progress,
+                                  report=lambda line: print(line, flush=True))
+    except TransferError as error:
+        print(f"mjshift transfer: {error}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print(f"interrupted: {args.directory}/{TRANSFER_FILE} holds the rows done so far; run the same command "
+              "again to finish it", file=sys.stderr)
+        return 130
+    print(table.summary())
+    print(table.kind_table())
+    return 0
+
+
 def cmd_export(args) -> int:
     from mjshift.export.command import cli_export
 
@@ -186,6 +205,10 @@ def cmd_export_mjcf(args) -> int:
     for path in write_paper_models(args.out, PRESETS[args.physics]):
         print(path)
     return 0
+
+
+TRANSFER_AWARE_HELP = ("re-simulate the K best new robots of every generation in the reference beam model and "
+                       "evolve on min(MuJoCo, beam) (default 0: MuJoCo alone)")
 
 
 def parser() -> argparse.ArgumentParser:
@@ -202,6 +225,7 @@ def parser() -> argparse.ArgumentParser:
     demo = sub.add_parser("demo", help="train briefly, cut the legs, recover by shape and by control, compare "
                                        "(about 5 minutes; a second call reuses the finished runs)")
     demo.add_argument("--out", default="runs/demo", help="campaign directory")
+    demo.add_argument("--transfer-aware", type=int, metavar="K", help=TRANSFER_AWARE_HELP)
     add_run_arguments(demo)
     demo.set_defaults(func=cmd_demo)
 
@@ -214,6 +238,7 @@ def parser() -> argparse.ArgumentParser:
     campaign.add_argument("--controllers", type=int, help="controllers per scenario and option")
     campaign.add_argument("--control-start", choices=["random", "predamage"],
                           help="control recovery from random CPPNs (the original) or the predamage CPPN")
+    campaign.add_argument("--transfer-aware", type=int, metavar="K", help=TRANSFER_AWARE_HELP)
     campaign.add_argument("--plan", action="store_true", help="print the design and its cost, run nothing")
     add_run_arguments(campaign)
     campaign.set_defaults(func=cmd_campaign)
@@ -268,6 +293,13 @@ def parser() -> argparse.ArgumentParser:
     report.add_argument("--seed", type=int, default=0, help="bootstrap seed")
     report.add_argument("--alpha", type=float, default=0.01, help="significance level of the corrected p-values")
     report.set_defaults(func=cmd_report)
+
+    transfer = sub.add_parser("transfer", help="simulate every champion of a campaign in the reference beam model "
+                                                "too: DIR/transfer.csv (reference cm / MuJoCo cm)")
+    transfer.add_argument("directory", help="the campaign directory; a second call computes only new champions")
+    transfer.add_argument("--nthread", type=int, default=0, help="MuJoCo simulation threads (0: all CPUs)")
+    transfer.add_argument("--no-progress", action="store_true", help="no progress bar")
+    transfer.set_defaults(func=cmd_transfer)
 
     from mjshift.export.command import add_export_arguments
 

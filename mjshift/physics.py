@@ -7,8 +7,9 @@ Engine-specific mappings (how a Voxelyze beam becomes MuJoCo tendons and contact
 :class:`MujocoLattice` and :class:`BeamSolver`, each field documented with how its value was found.
 """
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields, is_dataclass
 import math
+import typing
 
 
 @dataclass(frozen=True)
@@ -74,21 +75,47 @@ class MujocoLattice:
     #                                  2.05 and 1.31. Static cantilevers under gravity: at 0.5 a 6x2x2 one sags
     #                                  21 % more than the beam model's, a 6x3x3 one 5 % less (at 1.0: +2 %, -31 %)
     body_diagonals: bool = False  # add springs along cube body diagonals (stiffer, 30 % more springs)
+    self_collision: bool = False  # voxel-voxel contact as Voxelyze has it: frictionless spheres of diameter
+    #                              1.5 x scale, stiffness E L per metre of overlap, between surface voxels more than
+    #                              three bonds apart (mjshift.lattice.self_collision_pairs)
+    self_collision_reach: float = 3.0  # only pairs at most this many cells apart at rest get a contact pair (the
+    #                                    rest would have to fold by more than half their distance to touch)
     contact_stiffness: float = 2e5  # floor normal stiffness per voxel, N/m (Voxelyze: 2 E L)
     contact_damping_ratio: float = 0.8  # floor damping c = ratio * 2 sqrt(m E L) = 506 N s/m (ColDampingZ)
     friction: float = 1.0  # MuJoCo's single Coulomb coefficient (Voxelyze: mu_s 1.0, mu_d 0.5). Calibration:
     #                        0.75 and 1.0 agree alike (Spearman 0.73 / 0.72); switching 1.0 / 0.5 by sliding
     #                        speed, as Voxelyze does, did not improve agreement (tried before relative damping)
+    floor_impedance: float = 0.0  # 0: MuJoCo's default constraint impedance (solimp 0.9-0.95) with solref
+    #                               (-k/m, -c/m), which makes the floor about 19x stiffer than Voxelyze's under a
+    #                               steady load. d in (0, 1): solimp (d, d) with solref (-k/m, -c/m) / d, which
+    #                               for small d acts as Voxelyze's penalty spring (mjcf.PENALTY_IMPEDANCE explains)
+    cone: str = "pyramidal"  # friction cone: "pyramidal" or "elliptic" (needed for friction_damping)
+    impratio: float = 1.0  # frictional-to-normal impedance ratio (elliptic cones): larger holds a foot harder
+    friction_damping: float = 0.0  # 0: friction rows share the normal solref. > 0: their reference deceleration
+    #                                is -friction_damping x slip speed, 1/s (solreffriction; elliptic cones). Under
+    #                                MuJoCo's soft friction a foot below the Coulomb limit creeps at the lateral
+    #                                force / (m x this damping): with the default 506 1/s champions' feet slid
+    #                                at a median 42 mm/s while their friction was below half its limit
+    friction_dynamic: bool = False  # switch each floor contact's coefficient every step between
+    #                                 Material.friction_static (voxel at rest) and friction_dynamic (sliding
+    #                                 faster than stick_speed), as Voxelyze does; otherwise `friction` throughout
+    stick_speed: float = 1e-3  # m/s: a voxel slower than this laterally counts as at rest (friction_dynamic)
     solver_iterations: int = 4  # Newton iterations of the contact solve
     divergence_strain: float = 5.0  # a spring stretched beyond this engineering strain means divergence
 
     def __post_init__(self):
-        choices = {"integrator": ("euler", "implicitfast"), "bracing": ("both", "alternate")}
+        choices = {"integrator": ("euler", "implicitfast"), "bracing": ("both", "alternate"),
+                   "cone": ("pyramidal", "elliptic")}
         for name, allowed in choices.items():
             if getattr(self, name) not in allowed:
                 raise ValueError(f"MujocoLattice.{name} must be one of {allowed}, got {getattr(self, name)!r}")
         if not self.timestep > 0:
             raise ValueError(f"MujocoLattice.timestep must be positive, got {self.timestep}")
+        if not 0.0 <= self.floor_impedance < 1.0:
+            raise ValueError(f"MujocoLattice.floor_impedance must lie in [0, 1), got {self.floor_impedance}")
+        if self.friction_damping < 0 or (self.friction_damping > 0 and self.cone != "elliptic"):
+            raise ValueError("MujocoLattice.friction_damping must be >= 0, and > 0 only with cone='elliptic'; got "
+                             f"{self.friction_damping} with cone {self.cone!r}")
 
 
 @dataclass(frozen=True)
@@ -157,3 +184,54 @@ PRESETS = {
     "shape": SHAPE_RECOVERY,
     "big": BIG,
 }
+
+
+def physics_from_dict(data: dict) -> Physics:
+    """The Physics that ``dataclasses.asdict`` turned into ``data``: its exact inverse, nested sections included.
+
+    campaign.json records each kind of run's physics as ``{"preset": name, **asdict(physics)}``; the top-level
+    "preset" key (the preset's name) is ignored. Every field must be present (a recorded physics is complete, and
+    a missing value is not silently replaced by today's default). Integers are accepted for float fields.
+
+    Args:
+      data: {"voxel_size": m, "gravity": m/s^2, "duration": s, "material": {...}, "damping": {...},
+        "actuation": {...}, "mujoco": {...}, "beam": {...}}, as in asdict(physics).
+
+    Returns:
+      The Physics; ``physics_from_dict(asdict(p)) == p`` for every Physics p.
+
+    Raises:
+      ValueError: for an unknown, missing or mistyped key, naming it (e.g. "mujoco.timestep"), or a value the
+        dataclass itself refuses.
+    """
+    data = {key: value for key, value in _mapping(data, "physics").items() if key != "preset"}
+    return _from_dict(Physics, data, "")
+
+
+def _mapping(data, where: str) -> dict:
+    if not isinstance(data, dict):
+        raise ValueError(f"{where} must be a mapping of field names to values, got {type(data).__name__}")
+    return data
+
+
+def _from_dict(cls, data: dict, prefix: str):
+    hints = typing.get_type_hints(cls)
+    names = [f.name for f in fields(cls)]
+    unknown = [key for key in data if key not in names]
+    if unknown:
+        raise ValueError(f"unknown physics key {prefix + str(unknown[0])!r}; {cls.__name__} has {', '.join(names)}")
+    missing = [name for name in names if name not in data]
+    if missing:
+        raise ValueError(f"physics key {prefix + missing[0]!r} is missing ({cls.__name__} needs every field)")
+    values = {}
+    for name in names:
+        key, kind, value = prefix + name, hints[name], data[name]
+        if is_dataclass(kind):
+            values[name] = _from_dict(kind, _mapping(value, f"physics key {key!r}"), key + ".")
+        elif kind is float and isinstance(value, (int, float)) and not isinstance(value, bool):
+            values[name] = float(value)
+        elif kind in (int, bool, str) and type(value) is kind:
+            values[name] = value
+        else:
+            raise ValueError(f"physics key {key!r} must be {kind.__name__}, got {value!r}")
+    return cls(**values)

@@ -33,6 +33,19 @@ Measured over a whole `mjshift demo` campaign (344 evaluations of 140 and 108 vo
 machine run at 5.2e-7 s and under moderate load at 6.5e-7 s (experiments/time_evaluation.py), so estimates are
 upper bounds there. A 4.4 s quadruped evaluation is 140 voxels x 11001 steps."""
 
+BEAM_SECONDS_PER_STEP = 3.6e-4
+"""Wall seconds per step of one reference beam-model batch, whatever its size (numpy's per-call overhead), on one
+core of this machine: the fixed part of the beam model's cost, which dominates the small batches of a
+transfer-aware run's confirmations."""
+BEAM_SECONDS_PER_VOXEL_STEP = 8.6e-7
+"""Wall seconds per voxel per step of the reference beam model on one core, on top of BEAM_SECONDS_PER_STEP.
+
+Measured with benchmarks/beam_speed.py (quadrupeds, DtFrac 0.9, batches of 1, 2, 8 and 25 for 1-2 s) on this
+2-core machine while other jobs kept it loaded (load average 2.5): a batch of n quadrupeds takes 0.48, 0.61, 1.36
+and 3.4 ms per step for n = 1, 2, 8 and 25, i.e. 3.6e-4 s + 8.6e-7 s x 140 n. A batch of 50 is thus 0.91 us per
+voxel-step (the README: 0.94); a 4.4 s quadruped alone costs 4.6 s at DtFrac 0.9 (9714 steps) and 14 s at the
+shape physics' DtFrac 0.3 (29142 steps), against about 1.1 s in MuJoCo."""
+
 
 @dataclass(frozen=True)
 class RunSpec:
@@ -97,21 +110,53 @@ def max_evaluations(preset: CampaignPreset, generations: int) -> int:
     return preset.population + generations * (preset.population + preset.immigrants)
 
 
+def max_reference_evaluations(preset: CampaignPreset, generations: int) -> int:
+    """Reference (beam-model) evaluations of one transfer-aware run at most: the top ``preset.transfer_aware`` new
+    robots of the random start and of every later generation (fewer when fewer are new and valid); 0 when off."""
+    k = preset.transfer_aware
+    return min(k, preset.population) + generations * min(k, preset.population + preset.immigrants)
+
+
+def reference_seconds(preset: CampaignPreset, spec: RunSpec) -> float:
+    """Estimated wall seconds of one run's beam-model confirmations: per generation, one batch of the top
+    ``preset.transfer_aware`` robots for the beam's steps (duration / physics.beam_timestep) at
+    BEAM_SECONDS_PER_STEP + BEAM_SECONDS_PER_VOXEL_STEP per voxel; 0 when not transfer-aware."""
+    if preset.transfer_aware == 0:
+        return 0.0
+    physics = preset.physics(spec.option)
+    steps = steps_after(physics.duration, physics.beam_timestep)
+    voxels = spec.structure.n_voxels
+    start = min(preset.transfer_aware, preset.population)
+    batch = min(preset.transfer_aware, preset.population + preset.immigrants)
+    per_step = [BEAM_SECONDS_PER_STEP + n * voxels * BEAM_SECONDS_PER_VOXEL_STEP for n in (start, batch)]
+    return steps * (per_step[0] + spec.generations * per_step[1])
+
+
 def run_seconds(preset: CampaignPreset, spec: RunSpec) -> float:
-    """Estimated wall seconds of one run on this machine: its voxel-steps at SECONDS_PER_VOXEL_STEP."""
+    """Estimated wall seconds of one run on this machine: its MuJoCo voxel-steps at SECONDS_PER_VOXEL_STEP, plus
+    its beam-model confirmations (``reference_seconds``) when the preset is transfer-aware."""
     physics = preset.physics(spec.option)
     steps = steps_after(physics.duration, physics.mujoco.timestep)
-    return max_evaluations(preset, spec.generations) * spec.structure.n_voxels * steps * SECONDS_PER_VOXEL_STEP
+    mujoco = max_evaluations(preset, spec.generations) * spec.structure.n_voxels * steps * SECONDS_PER_VOXEL_STEP
+    return mujoco + reference_seconds(preset, spec)
 
 
 @dataclass(frozen=True)
 class Cost:
-    """What a group of runs costs: runs, evaluations (at most) and estimated wall hours on this machine."""
+    """What a group of runs costs: runs, evaluations (at most) and estimated wall hours on this machine.
+
+    Attributes:
+      hours: everything, the beam-model confirmations of a transfer-aware campaign included.
+      reference_evaluations: beam-model evaluations (at most) of a transfer-aware campaign; 0 otherwise.
+      reference_hours: the part of ``hours`` they take.
+    """
 
     label: str
     runs: int
     evaluations: int
     hours: float
+    reference_evaluations: int = 0
+    reference_hours: float = 0.0
 
 
 def estimate(preset: CampaignPreset) -> tuple[Cost, ...]:
@@ -120,9 +165,12 @@ def estimate(preset: CampaignPreset) -> tuple[Cost, ...]:
     for experiment in EXPERIMENTS:
         specs = [s for s in design(preset) if s.experiment == experiment]
         costs.append(Cost(experiment, len(specs), sum(max_evaluations(preset, s.generations) for s in specs),
-                          sum(run_seconds(preset, s) for s in specs) / 3600))
+                          sum(run_seconds(preset, s) for s in specs) / 3600,
+                          sum(max_reference_evaluations(preset, s.generations) for s in specs),
+                          sum(reference_seconds(preset, s) for s in specs) / 3600))
     costs.append(Cost("total", sum(c.runs for c in costs), sum(c.evaluations for c in costs),
-                      sum(c.hours for c in costs)))
+                      sum(c.hours for c in costs), sum(c.reference_evaluations for c in costs),
+                      sum(c.reference_hours for c in costs)))
     return tuple(costs)
 
 
@@ -140,4 +188,10 @@ def cost_table(preset: CampaignPreset) -> str:
         lines.append(f"{cost.label:>12} {cost.runs:6d} {cost.evaluations:12d} {cost.hours:11.3g}")
     lines.append(f"(hours at the measured {SECONDS_PER_VOXEL_STEP:.2g} s per voxel-step on this 2-core machine; "
                  "evaluations are an upper bound)")
+    if preset.transfer_aware:
+        total = estimate(preset)[-1]
+        lines.append(f"reference confirmations (transfer-aware, top {preset.transfer_aware} per generation in the "
+                     f"beam model): {total.reference_evaluations} evaluations, +{total.reference_hours:.3g} h "
+                     f"(included in the hours above; {BEAM_SECONDS_PER_STEP:.2g} s per step + "
+                     f"{BEAM_SECONDS_PER_VOXEL_STEP:.2g} s per voxel-step on one core)")
     return "\n".join(lines)

@@ -4,6 +4,9 @@ A :class:`BodyFitness` is the evaluation function of one run. It is a picklable 
 backend can ship it), and its ``repr`` is the text the run's checkpoint fingerprints (``describe_callable``
 falls back to it): the body, the physics preset with every value, what evolves and digests of the frozen
 fields. A run resumed with another body, physics or frozen field is therefore refused.
+
+``engine="beam"`` evaluates in the reference beam model (mjshift.simulate.beam, single-threaded numpy, no MuJoCo)
+instead of MuJoCo, e.g. as the reference of a transfer-aware run (mjshift.evolve.Confirmation).
 """
 
 from __future__ import annotations
@@ -18,8 +21,13 @@ from mjshift.evolve import EVOLVE, Phenotype
 from mjshift.fitness import WORST_FITNESS
 from mjshift.physics import Physics
 from mjshift.robot import Robot
+from mjshift.simulate import beam
 from mjshift.simulate.mujoco import evaluate
 from mjshift.structure import Structure
+
+ENGINES = ("mujoco", "beam")
+"""Simulators a BodyFitness can evaluate in: MuJoCo (the fast model evolution runs on) and the reference beam
+model."""
 
 
 def _digest(array: np.ndarray | None) -> str:
@@ -51,7 +59,10 @@ class BodyFitness:
       rest_size: (nx, ny, nz) frozen rest sizes, m, read at the structure's voxels; None gives 1 cm. Must be None
         when the rest size evolves.
       phase: (nx, ny, nz) frozen phase offsets, cycles; required when the phase does not evolve, else None.
-      nthread: simulation threads (0: all CPUs); it changes speed, not results, so it is not fingerprinted.
+      nthread: MuJoCo simulation threads (0: all CPUs); it changes speed, not results, so it is not
+        fingerprinted. The beam model runs on one thread.
+      engine: "mujoco" or "beam" (ENGINES); the fingerprint names it only when it is not "mujoco", so runs made
+        before the field existed resume.
 
     Calling it with a list of Phenotype returns a (n,) float array of fitnesses. A phenotype that does not carry
     exactly the evolved fields, or whose values make an invalid robot, and a robot whose simulation diverges,
@@ -65,8 +76,11 @@ class BodyFitness:
     rest_size: np.ndarray | None = None
     phase: np.ndarray | None = None
     nthread: int = field(default=0, compare=False)
+    engine: str = "mujoco"
 
     def __post_init__(self):
+        if self.engine not in ENGINES:
+            raise ValueError(f"engine must be one of {', '.join(ENGINES)}, got {self.engine!r}")
         if not isinstance(self.structure, Structure):
             raise TypeError(f"structure must be a Structure, got {type(self.structure).__name__}")
         if self.evolve not in EVOLVE:
@@ -87,7 +101,8 @@ class BodyFitness:
         return (
             f"BodyFitness(structure={self.structure.name!r} {_digest(self.structure.occupied)}, "
             f"evolve={self.evolve!r}, physics={self.physics_name!r} {self.physics!r}, "
-            f"rest_size={_digest(self.rest_size)}, phase={_digest(self.phase)})"
+            f"rest_size={_digest(self.rest_size)}, phase={_digest(self.phase)}"
+            + ("" if self.engine == "mujoco" else f", engine={self.engine!r}") + ")"
         )
 
     def robot(self, phenotype: Phenotype) -> Robot:
@@ -112,6 +127,10 @@ class BodyFitness:
             except (ValueError, TypeError, AttributeError):
                 continue
             where.append(index)
-        for index, outcome in zip(where, evaluate(robots, self.physics, nthread=self.nthread)):
+        if self.engine == "beam":
+            outcomes = beam.evaluate(robots, self.physics) if robots else []
+        else:
+            outcomes = evaluate(robots, self.physics, nthread=self.nthread)
+        for index, outcome in zip(where, outcomes):
             fitness[index] = outcome.fitness
         return fitness

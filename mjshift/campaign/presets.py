@@ -6,7 +6,9 @@
     PAPER   the paper's numbers: population 50, 1500 + 500 generations, 20 controllers (meant for a cluster).
 
 A variant is one line, e.g. ``replace(QUICK, options=("control", "shape", "both"))``; ``preset(name, ...)`` does
-that with checks. ``mjshift presets`` prints what each costs (mjshift.campaign.design.estimate).
+that with checks. ``mjshift presets`` prints what each costs (mjshift.campaign.design.estimate). Transfer-aware
+evolution, confirming the 2 best new robots of every generation in the beam model: ``replace(QUICK,
+transfer_aware=2)``.
 
 Physics per experiment (reference-spec sections 0 and 2): predamage training "pretrain" (DtFrac 0.9,
 MinTempFact 0.1), control recovery "control" (MinTempFact 0.25), shape recovery and shape-plus-control "shape"
@@ -55,6 +57,9 @@ class CampaignPreset:
       immigrants: random individuals added every generation.
       fill: AFPO's fill rule, "log_rank" (the original code) or "proportional" (the paper's wording).
       seed: the campaign seed every run's seed is derived from.
+      transfer_aware: 0 evolves on the MuJoCo fitness alone; K > 0 re-evaluates the K best new robots of every
+        generation (the random start included) in the reference beam model and evolves on the confirmed fitness,
+        min(MuJoCo, beam), bounded for the others (mjshift.evolve.confirm). At most population + immigrants.
     """
 
     name: str
@@ -72,6 +77,7 @@ class CampaignPreset:
     immigrants: int = 1
     fill: str = "log_rank"
     seed: int = 0
+    transfer_aware: int = 0
 
     def __post_init__(self):
         object.__setattr__(self, "scenarios", tuple(self.scenarios))
@@ -96,6 +102,11 @@ class CampaignPreset:
             raise ValueError(f"control_start must be one of {', '.join(CONTROL_STARTS)}, got {self.control_start!r}")
         if self.fill not in FILL_RULES:
             raise ValueError(f"fill must be one of {', '.join(FILL_RULES)}, got {self.fill!r}")
+        if isinstance(self.transfer_aware, bool) or not isinstance(self.transfer_aware, int):
+            raise ValueError(f"transfer_aware must be an integer number of robots, got {self.transfer_aware!r}")
+        if not 0 <= self.transfer_aware <= self.population + self.immigrants:
+            raise ValueError(f"transfer_aware must lie in 0..{self.population + self.immigrants} (population + "
+                             f"immigrants: the new robots of a generation), got {self.transfer_aware}")
         if self.duration is not None:
             start = min(PHYSICS_PRESETS[name].actuation.start_time for name in PHYSICS_OF.values())
             if not self.duration > start:

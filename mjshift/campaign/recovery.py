@@ -14,10 +14,16 @@
 
 Every function resumes a run found in ``run_dir`` (evolve checkpoint) and returns the run's champion, which it
 also writes to ``run_dir / "champion.npz"``.
+
+With ``preset.transfer_aware`` = K > 0 every run is transfer-aware: the K best new robots of each generation are
+re-simulated in the reference beam model (the same body, physics and frozen fields) and evolution runs on
+min(MuJoCo, beam), bounded for the unconfirmed ones (mjshift.evolve.confirm); the champion's fitness is then its
+confirmed value.
 """
 
 from __future__ import annotations
 
+from dataclasses import replace
 from pathlib import Path
 from typing import Callable, Sequence
 
@@ -27,7 +33,7 @@ from mjshift.campaign.champion import CHAMPION_NAME, Champion, champion_from_rob
 from mjshift.campaign.design import RunSpec
 from mjshift.campaign.evaluation import BodyFitness
 from mjshift.campaign.presets import OPTIONS, PHYSICS_OF, CampaignPreset
-from mjshift.evolve import Afpo, AfpoConfig, Backend, Encoding, GenerationStatus, Genome, run
+from mjshift.evolve import Afpo, AfpoConfig, Backend, Confirmation, Encoding, GenerationStatus, Genome, run
 from mjshift.robot import MAX_REST_SIZE
 from mjshift.structure import rotate_quarter_turns
 
@@ -43,12 +49,24 @@ def _encoding(spec: RunSpec, evolve: str, quarter_turns: int = 0) -> Encoding:
     return Encoding(evolve, grid_shape=spec.structure.shape, phase_quarter_turns=quarter_turns)
 
 
+def confirmation(preset: CampaignPreset, fitness: BodyFitness) -> Confirmation | None:
+    """The reference check of a run: ``fitness`` in the beam model for the top ``preset.transfer_aware`` new
+    robots of each generation; None when the preset is not transfer-aware."""
+    if preset.transfer_aware == 0:
+        return None
+    return Confirmation(replace(fitness, engine="beam"), top=preset.transfer_aware)
+
+
 def _evolve(
     spec: RunSpec, preset: CampaignPreset, afpo: Afpo, fitness: BodyFitness, run_dir: Path, *,
     backend: Backend | None, hooks: Hooks, code_version: str, metadata: dict,
 ) -> Champion:
     seed = spec.seed(preset.seed)
-    result = run(afpo, fitness, spec.generations, seed=seed, backend=backend, run_dir=run_dir, hooks=hooks)
+    result = run(afpo, fitness, spec.generations, seed=seed, backend=backend, run_dir=run_dir, hooks=hooks,
+                 confirm=confirmation(preset, fitness))
+    if preset.transfer_aware:
+        metadata = {**metadata, "transfer_aware": preset.transfer_aware,
+                    "reference_evaluations": result.reference_evaluations}
     best = result.champion
     champion = champion_from_robot(fitness.robot(best.phenotype), best.fitness, {
         "experiment": spec.experiment, "scenario": spec.scenario, "option": spec.option, "controller": spec.index,

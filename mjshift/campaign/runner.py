@@ -74,6 +74,19 @@ def expected_design(preset: CampaignPreset) -> dict:
             "runs": [str(spec.path) for spec in design(preset)]}
 
 
+ADDED_PRESET_FIELDS = {"transfer_aware": 0}
+"""Preset fields added after campaigns were first recorded, with the value a record without them means (an old
+campaign.json without "transfer_aware" was not transfer-aware)."""
+
+
+def _with_added_fields(configuration: dict) -> dict:
+    """A recorded configuration with the preset fields it predates filled in as they were then."""
+    preset = configuration.get("preset") if isinstance(configuration, dict) else None
+    if not isinstance(preset, dict) or all(key in preset for key in ADDED_PRESET_FIELDS):
+        return configuration
+    return {**configuration, "preset": {**ADDED_PRESET_FIELDS, **preset}}
+
+
 def _flat(data, prefix: str = "") -> dict:
     if isinstance(data, dict):
         out = {}
@@ -95,8 +108,11 @@ def _atomic_write_text(path: Path, text: str) -> None:
 def open_campaign(directory: Path, preset: CampaignPreset, version: str) -> dict:
     """Creates campaign.json in a new directory, or checks the existing one against ``preset``.
 
+    A record written before a preset field of ADDED_PRESET_FIELDS existed compares as if it held that field's
+    value then (so an old campaign reopens with ``transfer_aware`` 0, and is refused with any other value).
+
     Returns:
-      the campaign record (the contents of campaign.json).
+      the campaign record (the contents of campaign.json, as written).
 
     Raises:
       CampaignError: if the directory's campaign has another configuration, its campaign.json is unreadable, or
@@ -108,7 +124,7 @@ def open_campaign(directory: Path, preset: CampaignPreset, version: str) -> dict
     if path.exists():
         try:
             record = json.loads(path.read_text())
-            existing = record["configuration"]
+            existing = _with_added_fields(record["configuration"])
         except (json.JSONDecodeError, KeyError, TypeError) as error:
             raise CampaignError(f"{path} is not a readable campaign record ({error!r}); use a new directory") from None
         if existing != wanted:

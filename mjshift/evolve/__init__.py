@@ -16,6 +16,7 @@ from mjshift.evolve.afpo import (
 )
 from mjshift.evolve.backends import BACKENDS, Backend, DaskBackend, LocalBackend, make_backend
 from mjshift.evolve.checkpoint import Checkpoint, CheckpointError, load_checkpoint, save_checkpoint
+from mjshift.evolve.confirm import Confirmation, confirmed_fitness, evaluate_confirmed
 from mjshift.evolve.cppn import ACTIVATIONS, INPUTS, OUTPUT, CppnError, Network, cppn_inputs, squash
 from mjshift.evolve.genome import (
     EVOLVE,
@@ -51,6 +52,7 @@ __all__ = [
     "Backend",
     "Checkpoint",
     "CheckpointError",
+    "Confirmation",
     "CppnError",
     "DaskBackend",
     "Encoding",
@@ -63,9 +65,11 @@ __all__ = [
     "Phenotype",
     "ProgressBar",
     "RunResult",
+    "confirmed_fitness",
     "cppn_inputs",
     "dominated_by",
     "evaluate_cached",
+    "evaluate_confirmed",
     "express",
     "load_checkpoint",
     "make_backend",

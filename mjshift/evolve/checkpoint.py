@@ -34,6 +34,8 @@ class Checkpoint:
       cache: phenotype key -> fitness, every phenotype evaluated so far.
       log_bytes: length of the CSV log, bytes, once this generation's rows were written.
       evaluations: fitness evaluations run so far (cache hits excluded).
+      reference_evaluations: evaluations of the confirming reference model so far (loop.run's ``confirm``); 0
+        without one, and for checkpoints written before it existed (the class default).
     """
 
     fingerprint: str
@@ -43,6 +45,7 @@ class Checkpoint:
     cache: dict[str, float]
     log_bytes: int
     evaluations: int
+    reference_evaluations: int = 0
 
     @property
     def generation(self) -> int:

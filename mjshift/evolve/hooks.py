@@ -25,6 +25,8 @@ class GenerationStatus:
       evaluations: fitness evaluations run this generation (cache hits excluded).
       total_evaluations: fitness evaluations run so far in the whole run, resumed parts included.
       seconds: wall time of this generation (variation, evaluation and selection), s.
+      reference_evaluations: evaluations of the confirming reference model this generation (0 without one).
+      total_reference_evaluations: the same over the whole run, resumed parts included.
     """
 
     generation: int
@@ -33,6 +35,8 @@ class GenerationStatus:
     evaluations: int
     total_evaluations: int
     seconds: float
+    reference_evaluations: int = 0
+    total_reference_evaluations: int = 0
 
     @property
     def champion(self) -> Individual:
@@ -78,4 +82,6 @@ class ProgressBar:
         return (
             f"generation {status.generation}: best fitness {champion.fitness:.6g} (id {champion.id}, age {champion.age}); "
             f"{status.total_evaluations} evaluations in the run, {rate:.3g}/s here"
+            + (f", {status.total_reference_evaluations} confirmed in the reference"
+               if status.total_reference_evaluations else "")
         )

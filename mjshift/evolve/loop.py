@@ -5,6 +5,11 @@ With a run directory, every generation first appends its rows to ``log.csv`` (fs
 so rows of a generation that was logged but not checkpointed (or half written) are dropped and that generation is
 run again from the checkpointed RNG state: the resumed run writes the same bytes an uninterrupted one would. A
 checkpoint of generation -1 (before the random start) is written first, so a log never exists without one.
+
+With ``confirm`` (mjshift.evolve.confirm), each generation's best new phenotypes are also evaluated in a
+reference model and evolution runs on the confirmed fitness: transfer-aware evolution. It happens here, once per
+generation, not inside the evaluator, so the backend's chunking of a batch cannot change which robots are
+confirmed.
 """
 
 from __future__ import annotations
@@ -20,6 +25,7 @@ import numpy as np
 from mjshift.evolve.afpo import Afpo, AfpoState, Individual
 from mjshift.evolve.backends import Backend, LocalBackend
 from mjshift.evolve.checkpoint import Checkpoint, CheckpointError, fingerprint, load_checkpoint, save_checkpoint
+from mjshift.evolve.confirm import Confirmation, evaluate_confirmed
 from mjshift.evolve.hooks import GenerationStatus
 from mjshift.evolve.runlog import append_rows, generation_rows, truncate_log
 
@@ -34,10 +40,13 @@ class RunResult:
     Attributes:
       state: the final AFPO state.
       evaluations: fitness evaluations run over the whole run (cache hits excluded), resumed parts included.
+      reference_evaluations: evaluations of the confirming reference model over the whole run (0 without
+        confirmation), resumed parts included.
     """
 
     state: AfpoState
     evaluations: int
+    reference_evaluations: int = 0
 
     @property
     def champion(self) -> Individual:
@@ -54,13 +63,17 @@ def describe_callable(function: Callable) -> str:
     return repr(function)
 
 
-def describe_run(afpo: Afpo, evaluate: Callable, seed: int) -> str:
+def describe_run(afpo: Afpo, evaluate: Callable, seed: int, confirm: Confirmation | None = None) -> str:
     """The configuration text a checkpoint's fingerprint is taken of: what determines the run's results.
 
     The number of generations and the backend are not part of it: a finished run may be extended, and any backend
-    gives the same results.
+    gives the same results. A confirmation adds a last line naming its reference and top; without one the text is
+    what it was before confirmation existed, so older runs resume.
     """
-    return f"afpo={afpo!r}\nevaluate={describe_callable(evaluate)}\nseed={seed!r}"
+    text = f"afpo={afpo!r}\nevaluate={describe_callable(evaluate)}\nseed={seed!r}"
+    if confirm is not None:
+        text += f"\nconfirm=Confirmation(reference={describe_callable(confirm.reference)}, top={confirm.top!r})"
+    return text
 
 
 def evaluate_cached(phenotypes: Sequence, evaluate: Callable, backend: Backend, cache: dict) -> tuple[np.ndarray, int]:
@@ -115,9 +128,11 @@ class _RunFiles:
             raise CheckpointError(f"cannot resume from {self.checkpoint_path}: {error}") from None
         return checkpoint
 
-    def save(self, state: AfpoState, rng: np.random.Generator, cache: dict, log_bytes: int, evaluations: int):
+    def save(self, state: AfpoState, rng: np.random.Generator, cache: dict, log_bytes: int, evaluations: int,
+             reference_evaluations: int = 0):
         checkpoint = Checkpoint(
-            self.fingerprint, self.configuration, state, rng.bit_generator.state, dict(cache), log_bytes, evaluations
+            self.fingerprint, self.configuration, state, rng.bit_generator.state, dict(cache), log_bytes, evaluations,
+            reference_evaluations,
         )
         save_checkpoint(self.checkpoint_path, checkpoint)
 
@@ -131,6 +146,7 @@ def run(
     backend: Backend | None = None,
     run_dir: Path | None = None,
     hooks: Sequence[Callable[[GenerationStatus], None]] = (),
+    confirm: Confirmation | None = None,
 ) -> RunResult:
     """Evolves from the random start (generation 0) through generation ``generations``.
 
@@ -142,36 +158,49 @@ def run(
       backend: where evaluations run; LocalBackend() when None.
       run_dir: where log.csv and checkpoint.pkl live; an existing run there is resumed. None keeps nothing.
       hooks: called with a GenerationStatus after each generation, once it is logged and checkpointed.
+      confirm: transfer-aware evolution: every generation's ``confirm.top`` best new phenotypes are re-evaluated
+        with ``confirm.reference`` (through the same backend) and evolution uses the confirmed fitness, bounded for
+        the others (mjshift.evolve.confirm). The cache, the log and the checkpoint hold the combined value. None:
+        the main fitness alone.
 
     Raises:
       CheckpointError: if run_dir holds a corrupt checkpoint, another configuration's, or a log without one.
     """
     if generations < 0:
         raise ValueError(f"generations must be >= 0, got {generations}")
+    if confirm is not None and not isinstance(confirm, Confirmation):
+        raise TypeError(f"confirm must be a Confirmation or None, got {type(confirm).__name__}")
     backend = LocalBackend() if backend is None else backend
     rng = np.random.default_rng(seed)
-    state, cache, evaluations = afpo.init(), {}, 0
+    state, cache, evaluations, references = afpo.init(), {}, 0, 0
     files = None
     if run_dir is not None:
         Path(run_dir).mkdir(parents=True, exist_ok=True)
-        files = _RunFiles(run_dir, describe_run(afpo, evaluate, seed))
+        files = _RunFiles(run_dir, describe_run(afpo, evaluate, seed, confirm))
         checkpoint = files.resume()
         if checkpoint is None:
-            files.save(state, rng, cache, 0, evaluations)
+            files.save(state, rng, cache, 0, evaluations, references)
         else:
             state, cache, evaluations = checkpoint.state, dict(checkpoint.cache), checkpoint.evaluations
+            references = checkpoint.reference_evaluations
             rng.bit_generator.state = checkpoint.rng_state
     while state.generation < generations:
         start = time.perf_counter()
         candidates = afpo.ask(state, rng)
-        fitness, evaluated = evaluate_cached([c.phenotype for c in candidates], evaluate, backend, cache)
+        phenotypes = [c.phenotype for c in candidates]
+        if confirm is None:
+            (fitness, evaluated), confirmed = evaluate_cached(phenotypes, evaluate, backend, cache), 0
+        else:
+            fitness, evaluated, confirmed = evaluate_confirmed(phenotypes, evaluate, confirm, backend, cache)
         state = afpo.tell(state, candidates, fitness, rng)
         evaluations += evaluated
+        references += confirmed
         seconds = time.perf_counter() - start
         if files is not None:
             log_bytes = append_rows(files.log_path, generation_rows(state))
-            files.save(state, rng, cache, log_bytes, evaluations)
-        status = GenerationStatus(state.generation, generations, state, evaluated, evaluations, seconds)
+            files.save(state, rng, cache, log_bytes, evaluations, references)
+        status = GenerationStatus(state.generation, generations, state, evaluated, evaluations, seconds, confirmed,
+                                  references)
         for hook in hooks:
             hook(status)
-    return RunResult(state, evaluations)
+    return RunResult(state, evaluations, references)

@@ -1,0 +1,135 @@
+"""Transfer-aware evolution: the best new robots of every generation are re-evaluated in a reference model.
+
+After Koos, Mouret and Doncieux, "The transferability approach", IEEE TEVC 2013: a fast model (MuJoCo) ranks
+the candidates, a trusted one (the beam model) confirms the best few, and evolution runs on a fitness the
+reference agrees with, so it cannot climb on the fast model's artefacts.
+
+    confirm = Confirmation(BodyFitness(body, "phase", physics, "pretrain", engine="beam"), top=2)
+    result = run(afpo, BodyFitness(body, "phase", physics, "pretrain"), 100, seed=0, confirm=confirm)
+
+The rule, per generation (the random start included), over the phenotypes first evaluated in it (cache hits keep
+the value they were given when first evaluated):
+
+1. main fitness m from the main evaluator (nan or infinite counts as WORST_FITNESS);
+2. the ``top`` phenotypes with the highest m, ties in evaluation order, among those with m > WORST_FITNESS, are
+   evaluated by the reference (r) and get min(m, r): a robot is as good as the worse of the two models says;
+3. with b the best of those confirmed values, every other new phenotype gets min(m, c), c = the largest float
+   below b (np.nextafter towards -inf): an unconfirmed robot never ranks above a confirmed one of its own
+   generation, so the run's champion has always been confirmed;
+4. if every confirmed robot failed in the reference (b = WORST_FITNESS), there is nothing to bound by, and "just
+   below b" is no fitness at all: the unconfirmed ones get WORST_FITNESS too. The robots the main model liked
+   best did not transfer, so nothing of this generation is trusted above the survivors of earlier ones (which
+   were confirmed or bounded the same way); the parents survive and AFPO carries on. Keeping their main fitness
+   instead would let an unconfirmed robot become the champion.
+
+Robots whose main simulation failed stay WORST_FITNESS and are never sent to the reference (it could only
+confirm the worst value). A generation therefore costs at most ``top`` reference evaluations, fewer when fewer of
+its new phenotypes are valid.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Callable, Sequence
+
+import numpy as np
+
+from mjshift.evolve.afpo import clean_fitness
+from mjshift.evolve.backends import Backend
+from mjshift.fitness import WORST_FITNESS
+
+
+@dataclass(frozen=True)
+class Confirmation:
+    """Re-evaluate the ``top`` best new phenotypes of every generation with ``reference``.
+
+    Attributes:
+      reference: picklable module-level ``reference(list of Phenotype) -> fitnesses``, in the main evaluator's
+        units (e.g. a BodyFitness with engine="beam"); run through the run's backend.
+      top: how many new phenotypes per generation to confirm, >= 1.
+
+    Raises:
+      ValueError: if top is not a positive integer.
+      TypeError: if reference is not callable.
+    """
+
+    reference: Callable
+    top: int
+
+    def __post_init__(self):
+        if isinstance(self.top, bool) or not isinstance(self.top, (int, np.integer)) or self.top < 1:
+            raise ValueError(f"top must be a positive number of phenotypes to confirm, got {self.top!r}")
+        if not callable(self.reference):
+            raise TypeError(f"reference must be callable, got {type(self.reference).__name__}")
+        object.__setattr__(self, "top", int(self.top))
+
+    def chosen(self, main: np.ndarray) -> np.ndarray:
+        """Indices of the phenotypes to confirm: the ``top`` highest main fitnesses above WORST_FITNESS.
+
+        Args:
+          main: (n,) cleaned main fitnesses of the generation's new phenotypes, in evaluation order.
+
+        Returns:
+          (k,) int indices into main, k <= top, best first; ties keep evaluation order.
+        """
+        main = np.asarray(main, dtype=float)
+        order = np.argsort(-main, kind="stable")
+        return order[main[order] > WORST_FITNESS][: self.top]
+
+
+def confirmed_fitness(main: np.ndarray, chosen: np.ndarray, reference: np.ndarray) -> np.ndarray:
+    """The fitness evolution uses for a generation's new phenotypes (rules 2-4 of the module docstring).
+
+    Args:
+      main: (n,) main fitnesses, cleaned (finite; WORST_FITNESS for a failure).
+      chosen: (k,) indices of the confirmed phenotypes (Confirmation.chosen).
+      reference: (k,) reference fitnesses of main[chosen]; nan or infinite counts as WORST_FITNESS.
+
+    Returns:
+      (n,) fitnesses: min(main, reference) at chosen, min(main, just below the best of those) elsewhere, or
+      WORST_FITNESS elsewhere when every confirmed one is WORST_FITNESS; main unchanged when k = 0.
+
+    Raises:
+      ValueError: if reference does not have one value per chosen index.
+    """
+    main = np.asarray(main, dtype=float)
+    chosen = np.asarray(chosen, dtype=int)
+    reference = np.array([clean_fitness(v) for v in np.asarray(reference, dtype=float).ravel()])
+    if reference.shape != chosen.shape:
+        raise ValueError(f"reference must hold one fitness per confirmed phenotype, shape {chosen.shape}; "
+                         f"got {reference.shape}")
+    if chosen.size == 0:
+        return main.copy()
+    confirmed = np.minimum(main[chosen], reference)
+    best = confirmed.max()
+    bound = np.nextafter(best, -np.inf) if best > WORST_FITNESS else WORST_FITNESS
+    fitness = np.minimum(main, bound)
+    fitness[chosen] = confirmed
+    return fitness
+
+
+def evaluate_confirmed(
+    phenotypes: Sequence, evaluate: Callable, confirm: Confirmation, backend: Backend, cache: dict
+) -> tuple[np.ndarray, int, int]:
+    """Like ``loop.evaluate_cached``, with the new phenotypes' fitness confirmed in the reference.
+
+    The phenotypes not in ``cache`` (each key once, in first-appearance order) are evaluated with ``evaluate``,
+    the best ``confirm.top`` of them again with ``confirm.reference`` (both through ``backend``), and their
+    combined fitness (``confirmed_fitness``) is added to the cache. Nothing is added when an evaluation raises.
+
+    Returns:
+      ((n,) fitnesses in phenotype order, main evaluations run, reference evaluations run).
+    """
+    missing = {}
+    for phenotype in phenotypes:
+        if phenotype.key not in cache:
+            missing.setdefault(phenotype.key, phenotype)
+    confirmed = 0
+    if missing:
+        new = list(missing.values())
+        main = np.array([clean_fitness(v) for v in backend.evaluate(evaluate, new)])
+        chosen = confirm.chosen(main)
+        reference = backend.evaluate(confirm.reference, [new[i] for i in chosen]) if chosen.size else np.zeros(0)
+        cache.update(zip(missing, (float(v) for v in confirmed_fitness(main, chosen, reference))))
+        confirmed = int(chosen.size)
+    return np.array([cache[p.key] for p in phenotypes]), len(missing), confirmed

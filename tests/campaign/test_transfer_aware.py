@@ -1,0 +1,137 @@
+"""Transfer-aware campaigns: the beam engine of BodyFitness, the preset option, its cost, the command line, old
+campaign records, and a tiny real campaign whose champions are confirmed in the beam model."""
+
+import json
+import pickle
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+import mjshift.cli as cli
+from mjshift.campaign import DEMO, QUICK, SMOKE, BodyFitness, CampaignError, cost_table, estimate, preset, run_campaign
+from mjshift.campaign.design import design, max_reference_evaluations
+from mjshift.campaign.evaluation import _digest
+from mjshift.campaign.recovery import confirmation
+from mjshift.campaign.runner import CAMPAIGN_FILE, configuration, open_campaign
+from mjshift.evolve import Confirmation, Phenotype, load_checkpoint
+from mjshift.physics import PRETRAIN
+from mjshift.robot import Robot
+from mjshift.simulate import beam, mujoco
+from mjshift.structure import damage
+
+BODY = damage("three_quarter_body")
+SHORT = replace(PRETRAIN, duration=0.6)
+TINY = replace(SMOKE, scenarios=("three_quarter_body",), options=("shape",), n_controllers=1, size_effect_runs=0,
+               transfer_aware=1)
+
+
+def test_the_beam_engine_evaluates_in_the_reference_model_and_says_so_in_its_fingerprint():
+    rng = np.random.default_rng(0)
+    phenotypes = [Phenotype(phase=rng.uniform(-1, 1, (6, 6, 5))) for _ in range(2)]
+    fitness = BodyFitness(BODY, "phase", SHORT, "pretrain", engine="beam")
+    robots = [Robot.from_grids(BODY, None, p.phase) for p in phenotypes]
+    assert fitness(phenotypes).tolist() == [o.fitness for o in beam.evaluate(robots, SHORT)]
+    assert pickle.loads(pickle.dumps(fitness))(phenotypes[:1]).tolist() == fitness(phenotypes[:1]).tolist()
+    mujoco_fitness = BodyFitness(BODY, "phase", SHORT, "pretrain")
+    old_text = (f"BodyFitness(structure='three_quarter_body' {_digest(BODY.occupied)}, evolve='phase', "
+                f"physics='pretrain' {SHORT!r}, rest_size=None, phase=None)")
+    assert repr(mujoco_fitness) == repr(replace(fitness, engine="mujoco")) == old_text  # old runs resume
+    assert repr(fitness) == old_text[:-1] + ", engine='beam')"
+    with pytest.raises(ValueError, match="engine must be one of mujoco, beam, got 'voxelyze'"):
+        BodyFitness(BODY, "phase", SHORT, "pretrain", engine="voxelyze")
+
+
+def test_the_preset_option_is_checked_and_recorded():
+    assert QUICK.transfer_aware == 0 and preset("quick", transfer_aware=None) == QUICK
+    assert preset("quick", transfer_aware=9).transfer_aware == 9  # population 8 + 1 immigrant
+    with pytest.raises(ValueError, match=r"transfer_aware must lie in 0..9 \(population \+ immigrants"):
+        preset("quick", transfer_aware=10)
+    with pytest.raises(ValueError, match=r"transfer_aware must lie in 0..9 .* got -1"):
+        preset("quick", transfer_aware=-1)
+    with pytest.raises(ValueError, match="transfer_aware must be an integer number of robots, got 1.5"):
+        preset("quick", transfer_aware=1.5)
+    assert configuration(replace(SMOKE, transfer_aware=2))["preset"]["transfer_aware"] == 2
+    assert configuration(SMOKE)["preset"]["transfer_aware"] == 0
+
+
+def test_runs_confirm_in_the_beam_model_only_when_asked():
+    fitness = BodyFitness(BODY, "rest_size", SHORT, "pretrain", phase=np.zeros((6, 6, 5)), nthread=1)
+    assert confirmation(SMOKE, fitness) is None
+    check = confirmation(replace(SMOKE, transfer_aware=2), fitness)
+    assert check == Confirmation(check.reference, top=2)
+    assert check.reference.engine == "beam" and repr(check.reference) == repr(fitness)[:-1] + ", engine='beam')"
+
+
+def test_a_campaign_recorded_before_the_option_existed_opens_as_not_transfer_aware(tmp_path):
+    open_campaign(tmp_path, SMOKE, "old code")
+    record = json.loads((tmp_path / CAMPAIGN_FILE).read_text())
+    del record["configuration"]["preset"]["transfer_aware"]
+    (tmp_path / CAMPAIGN_FILE).write_text(json.dumps(record))
+    assert open_campaign(tmp_path, SMOKE, "new code")["code_version"] == "old code"
+    with pytest.raises(CampaignError, match="preset.transfer_aware: 0 there, 1 now"):
+        open_campaign(tmp_path, replace(SMOKE, transfer_aware=1), "new code")
+    assert "transfer_aware" not in json.loads((tmp_path / CAMPAIGN_FILE).read_text())["configuration"]["preset"]
+
+
+def test_the_cost_grows_with_the_confirmations():
+    costs = [estimate(replace(QUICK, transfer_aware=k)) for k in range(4)]
+    assert costs[0] == estimate(QUICK) and all(c.reference_evaluations == 0 == c.reference_hours for c in costs[0])
+    totals = [c[-1] for c in costs]
+    assert all(a.hours < b.hours for a, b in zip(totals, totals[1:]))
+    assert all(t.evaluations == totals[0].evaluations for t in totals)  # MuJoCo's share does not change
+    for k, total in enumerate(totals):
+        assert total.hours == pytest.approx(totals[0].hours + total.reference_hours)
+        assert total.reference_evaluations == sum(k * (s.generations + 1) for s in design(QUICK))
+    assert max_reference_evaluations(replace(SMOKE, transfer_aware=4), 2) == 3 + 2 * 4  # 3 robots at the start
+    plain, aware = cost_table(QUICK), cost_table(replace(QUICK, transfer_aware=2))
+    assert "reference confirmations" not in plain
+    last = aware.splitlines()[-1]
+    assert last.startswith(f"reference confirmations (transfer-aware, top 2 per generation in the beam model): "
+                           f"{totals[2].reference_evaluations} evaluations, +{totals[2].reference_hours:.3g} h")
+    assert aware.splitlines()[0] == plain.splitlines()[0] and len(aware.splitlines()) == len(plain.splitlines()) + 1
+
+
+def test_the_command_line_passes_transfer_aware_to_the_preset(tmp_path, capsys, monkeypatch):
+    assert cli.main(["campaign", str(tmp_path / "p"), "--preset", "quick", "--transfer-aware", "2", "--plan"]) == 0
+    assert "reference confirmations (transfer-aware, top 2" in capsys.readouterr().out
+    assert cli.main(["campaign", str(tmp_path / "p"), "--preset", "quick", "--transfer-aware", "-1", "--plan"]) == 2
+    assert "transfer_aware must lie in 0..9" in capsys.readouterr().err
+    seen = []
+    monkeypatch.setattr(cli, "_run_campaign", lambda directory, chosen, args: seen.append(chosen) or 0)
+    assert cli.main(["demo", "--out", str(tmp_path / "d"), "--transfer-aware", "2"]) == 0
+    assert cli.main(["demo", "--out", str(tmp_path / "d")]) == 0
+    assert cli.main(["campaign", str(tmp_path / "c"), "--preset", "smoke", "--transfer-aware", "1"]) == 0
+    assert seen == [replace(DEMO, transfer_aware=2), DEMO, replace(SMOKE, transfer_aware=1)]
+
+
+@pytest.fixture(scope="module")
+def tiny_campaign(tmp_path_factory):
+    directory = tmp_path_factory.mktemp("transfer_aware")
+    return directory, run_campaign(directory, TINY, nthread=2, report=lambda line: None)
+
+
+def test_a_transfer_aware_campaign_has_champions_confirmed_in_the_beam_model(tiny_campaign):
+    directory, summary = tiny_campaign
+    assert summary.ran == len(design(TINY)) == 2
+    for spec in design(TINY):
+        champion = summary.champions[spec.path]
+        physics = TINY.physics(spec.option)
+        (in_mujoco,) = mujoco.evaluate([champion.robot()], physics)
+        (in_beam,) = beam.evaluate([champion.robot()], physics)
+        assert champion.fitness == min(in_mujoco.fitness, in_beam.fitness)
+        checkpoint = load_checkpoint(directory / spec.path / "checkpoint.pkl")
+        assert checkpoint.reference_evaluations == champion.metadata["reference_evaluations"] > 0
+        assert checkpoint.reference_evaluations <= spec.generations + 1
+        assert champion.metadata["transfer_aware"] == 1
+        assert checkpoint.configuration.endswith("engine='beam'), top=1)")
+    record = json.loads((directory / CAMPAIGN_FILE).read_text())
+    assert record["configuration"]["preset"]["transfer_aware"] == 1
+
+
+def test_a_finished_transfer_aware_campaign_is_skipped_and_refuses_another_setting(tiny_campaign):
+    directory, _ = tiny_campaign
+    again = run_campaign(directory, TINY, report=lambda line: None)
+    assert (again.ran, again.skipped, again.evaluations) == (0, 2, 0)
+    with pytest.raises(CampaignError, match="preset.transfer_aware: 1 there, 2 now"):
+        run_campaign(directory, replace(TINY, transfer_aware=2), report=lambda line: None)
