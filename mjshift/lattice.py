@@ -112,3 +112,18 @@ def springs(structure: Structure, bracing: str = "both", body_diagonals: bool = 
         kind=np.array(kinds, dtype=int),
         length_factor=np.array(factors, dtype=float),
     )
+
+
+COLLISION_DIAMETER = 1.5
+"""A voxel collides with another as a sphere of this diameter, in units of its current scale (Voxelyze's)."""
+
+
+def self_collision_pairs(structure: Structure, reach: float) -> np.ndarray:
+    """(n_pairs, 2) int voxel pairs that may touch each other: Voxelyze's collision candidates (surface voxels more
+    than three bonds apart, mjshift.simulate.beam_lattice) whose cells are at most ``reach`` cells apart at rest."""
+    from mjshift.simulate.beam_lattice import lattice as beam_lattice  # the one owner of Voxelyze's rule
+
+    candidates = beam_lattice(structure)
+    gap = np.linalg.norm(candidates.cells[candidates.pair_i] - candidates.cells[candidates.pair_j], axis=1)
+    near = gap <= reach + 1e-9
+    return np.stack([candidates.pair_i[near], candidates.pair_j[near]], axis=1).astype(int)

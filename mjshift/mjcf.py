@@ -13,7 +13,7 @@ Mapping from the original simulator (Voxelyze, reference-spec section 3) to MuJo
 | floor: N = 2 E L p, c = 0.8 x 2 sqrt(m E L) | explicit floor-sphere contact pair, solref = (-k/m, -c/m) |
 | floor radius 0.5 x scale               | sphere geom radius 0.5 x scale, rewritten every step      |
 | mu_s 1.0 / mu_d 0.5                    | one Coulomb coefficient ``friction``                      |
-| voxel-voxel contact                    | none (not modelled)                                       |
+| voxel-voxel contact (spheres of diameter 1.5 x scale, E L per overlap, no friction) | optional (``self_collision``): a second sphere per voxel, radius 0.75 x scale, frictionless contact pairs |
 | symplectic Euler, dt = DtFrac dt_max   | Euler (semi-implicit), ``timestep``                       |
 
 Voxels do not rotate here (slide joints): a voxel's orientation only matters in Voxelyze through its beams'
@@ -28,18 +28,38 @@ from pathlib import Path
 import mujoco
 import numpy as np
 
-from mjshift.lattice import AXIAL, Springs, springs
+from mjshift.lattice import AXIAL, COLLISION_DIAMETER, Springs, self_collision_pairs, springs
 from mjshift.physics import Physics
 from mjshift.robot import Robot
 from mjshift.structure import DAMAGES, QUADRUPED, Structure
 
 FLOOR = "floor"
+CONES = {"pyramidal": mujoco.mjtCone.mjCONE_PYRAMIDAL, "elliptic": mujoco.mjtCone.mjCONE_ELLIPTIC}
 INTEGRATORS = {"euler": mujoco.mjtIntegrator.mjINT_EULER, "implicitfast": mujoco.mjtIntegrator.mjINT_IMPLICITFAST}
 FLOOR_MATERIAL = "grid"
+HIDDEN_GROUP = 3
+"""Geom group of the collision hulls (not drawn by default)."""
+PENALTY_IMPEDANCE = 0.02
+"""Impedance d of contacts meant to act as penalty springs. With a constant impedance (solimp d, d) and a direct
+solref (-K/m, -C/m), MuJoCo gives a contact's normal the acceleration (1 - d) a0 - (C v + K r) / m (a0: without
+the contact, r: penetration, v: its rate): for small d that is Voxelyze's spring floor, where MuJoCo's default
+impedance (0.9-0.95) scales the load a0 by 0.05-0.1 and so sinks a foot 10-20x less (measured: 0.0049 mm instead
+of m g / K = 0.049 mm for a 1 kg sphere; 0.048 mm at d = 0.02)."""
 
 
 def voxel_body_name(i: int) -> str:
     return f"v{i}"
+
+
+def voxel_geoms(physics: Physics) -> tuple[slice, slice | None]:
+    """Where the voxels' geoms are in the model's geom list: (floor spheres, collision hulls or None).
+
+    Geom 0 is the floor; each voxel body holds its floor sphere (radius 0.5 x scale) and, with self-collision on,
+    then its collision hull (radius 0.75 x scale), so the two kinds alternate.
+    """
+    if physics.mujoco.self_collision:
+        return slice(1, None, 2), slice(2, None, 2)
+    return slice(1, None), None
 
 
 def spring_stiffness(lattice: Springs, physics: Physics) -> np.ndarray:
@@ -59,6 +79,22 @@ def contact_solref(physics: Physics) -> tuple[float, float]:
     m = physics.voxel_mass
     damping = physics.mujoco.contact_damping_ratio * 2.0 * math.sqrt(m * physics.spring_stiffness)
     return (-physics.mujoco.contact_stiffness / m, -damping / m)
+
+
+def friction_solref_damping(physics: Physics) -> float:
+    """The solreffriction damping, 1/s, that makes a floor contact's friction rows take slip out at the rate
+    ``friction_damping``: with elliptic cones their impedance is d_f = 1 / (1 + (1 - d) / (d impratio)), and MuJoCo
+    applies solreffriction's damping scaled by d_f / d (d: the normal impedance)."""
+    settings = physics.mujoco
+    d = settings.floor_impedance or 0.95
+    d_f = 1.0 / (1.0 + (1.0 - d) / (d * settings.impratio))
+    return settings.friction_damping * d / d_f
+
+
+def contact_solimp(physics: Physics) -> list[float]:
+    """Floor contact impedance (MuJoCo's solimp): the default, or a constant ``floor_impedance``."""
+    d = physics.mujoco.floor_impedance
+    return [0.9, 0.95, 0.001, 0.5, 2.0] if d == 0 else [d, d, 0.001, 0.5, 2.0]
 
 
 def _add_relative_dampers(spec: mujoco.MjSpec, lattice: Springs, physics: Physics) -> None:
@@ -116,7 +152,8 @@ def build_spec(structure: Structure, physics: Physics, robot: Robot | None = Non
     opt.integrator = INTEGRATORS[settings.integrator]
     opt.gravity = [0.0, 0.0, -physics.gravity]
     opt.solver = mujoco.mjtSolver.mjSOL_NEWTON
-    opt.cone = mujoco.mjtCone.mjCONE_PYRAMIDAL
+    opt.cone = CONES[settings.cone]
+    opt.impratio = settings.impratio
     opt.iterations = settings.solver_iterations
     spec.stat.extent = 0.1
     spec.stat.center = [0.03, 0.03, 0.03]
@@ -138,6 +175,12 @@ def build_spec(structure: Structure, physics: Physics, robot: Robot | None = Non
         geom.contype = geom.conaffinity = 0
         geom.mass = physics.voxel_mass  # the body's only mass; its inertia is unused (no rotation)
         geom.rgba = [0.2, 0.45, 0.85, 1.0]
+        if settings.self_collision:
+            hull = body.add_geom(name=f"{voxel_body_name(i)}_hull", type=mujoco.mjtGeom.mjGEOM_SPHERE,
+                                 size=[0.5 * COLLISION_DIAMETER * size, 0, 0], group=HIDDEN_GROUP)
+            hull.contype = hull.conaffinity = 0
+            hull.mass = 0.0
+            hull.rgba = [0.2, 0.45, 0.85, 0.0]
         body.add_site(name=f"{voxel_body_name(i)}_centre")
 
     rest = lattice.rest_lengths(rest_size)
@@ -150,12 +193,26 @@ def build_spec(structure: Structure, physics: Physics, robot: Robot | None = Non
     if settings.relative_damping:
         _add_relative_dampers(spec, lattice, physics)
 
-    solref = contact_solref(physics)
-    mu = settings.friction
+    solref, solimp = contact_solref(physics), contact_solimp(physics)
+    solreffriction = [0.0, -friction_solref_damping(physics)] if settings.friction_damping > 0 else [0.0, 0.0]
+    mu = physics.material.friction_static if settings.friction_dynamic else settings.friction
     for i in range(structure.n_voxels):
         spec.add_pair(geomname1=FLOOR, geomname2=f"{voxel_body_name(i)}_sphere", condim=3,
-                      friction=[mu, mu, 0.005, 0.0001, 0.0001], solref=list(solref))
+                      friction=[mu, mu, 0.005, 0.0001, 0.0001], solref=list(solref), solimp=solimp,
+                      solreffriction=solreffriction)
+    if settings.self_collision:
+        _add_self_collision(spec, structure, physics)
     return spec
+
+
+def _add_self_collision(spec: mujoco.MjSpec, structure: Structure, physics: Physics) -> None:
+    """Frictionless contact pairs between the hulls of voxels that may touch (Voxelyze's rule): stiffness E L per
+    metre of overlap, no damping, written as a soft constraint that acts like that spring (see contact_solref)."""
+    k = physics.spring_stiffness / physics.voxel_mass
+    d = PENALTY_IMPEDANCE
+    for i, j in self_collision_pairs(structure, physics.mujoco.self_collision_reach):
+        spec.add_pair(geomname1=f"{voxel_body_name(i)}_hull", geomname2=f"{voxel_body_name(j)}_hull", condim=1,
+                      solref=[-k, 0.0], solimp=[d, d, 0.001, 0.5, 2.0])
 
 
 def write_model(structure: Structure, physics: Physics, path: str | Path, robot: Robot | None = None) -> Path:

@@ -22,6 +22,7 @@ import sys
 import mujoco
 import numpy as np
 
+from mjshift import mjcf
 from mjshift.physics import Physics
 from mjshift.robot import MAX_REST_SIZE, MIN_REST_SIZE, Robot
 from mjshift.simulate.mujoco import compiled, simulate
@@ -115,7 +116,7 @@ def render_frames(robot: Robot, trajectory: Trajectory, physics: Physics, settin
         raise ValueError(f"shape must be 'box' or 'sphere', got {settings.shape!r}")
     choose_backend()
     model = _copy(compiled(robot.structure, physics)[0])
-    voxel_geoms = np.arange(1, model.ngeom)
+    voxel_geoms = np.arange(model.ngeom)[mjcf.voxel_geoms(physics)[0]]
     model.geom_type[voxel_geoms] = mujoco.mjtGeom.mjGEOM_BOX if settings.shape == "box" else mujoco.mjtGeom.mjGEOM_SPHERE
     model.geom_rgba[voxel_geoms] = voxel_colors(robot, settings.color_by)
     model.vis.headlight.ambient[:] = 0.45

@@ -27,7 +27,8 @@ import numpy as np
 from mjshift.actuation import ScaleSchedule, drive_on
 from mjshift.fitness import displacement, measurement_window
 from mjshift.lattice import Springs, springs
-from mjshift.mjcf import build_spec
+from mjshift.lattice import COLLISION_DIAMETER
+from mjshift.mjcf import build_spec, voxel_geoms
 from mjshift.physics import Physics
 from mjshift.robot import Robot
 from mjshift.simulate.outcome import Outcome, Trajectory
@@ -104,10 +105,21 @@ def simulate(
     nsim = len(robots)
     batch = mj_batch.Batch(model, nsim, nthread)
     rest_lengths = batch.expand("tendon_lengthspring")[:, :len(lattice)]  # (nsim, n_springs, 2), m; springs first
-    radii = batch.expand("geom_size")[:, 1:, 0]  # (nsim, n_voxels) sphere radii, m (geom 0 is the floor)
+    sizes = batch.expand("geom_size")
+    spheres, hulls = voxel_geoms(physics)
+    radii = sizes[:, spheres, 0]  # (nsim, n_voxels) floor-contact sphere radii, m
+    hull_radii = hull_bounds = None
+    if hulls is not None:  # self-collision radii, and the bounding radii MuJoCo's pair test reads, (nsim, n_voxels) m
+        hull_radii, hull_bounds = sizes[:, hulls, 0], batch.expand("geom_rbound")[:, hulls]
     qpos = batch.bind("qpos")  # (nsim, 3 n_voxels) slide displacements from the nominal centres, m
     origin = model.body_pos[1:]  # (n_voxels, 3) nominal voxel centres, m
     first, second = lattice.pairs.T
+    sliding_friction = None
+    if physics.mujoco.friction_dynamic:  # Voxelyze's two coefficients, chosen per voxel and step by its slip
+        sliding_friction = batch.expand("pair_friction")[:, :structure.n_voxels, :2]  # (nsim, n_voxels, 2)
+        qvel = batch.bind("qvel")  # (nsim, 3 n_voxels) m/s
+        mu_static, mu_dynamic = physics.material.friction_static, physics.material.friction_dynamic
+        stick2 = physics.mujoco.stick_speed ** 2
     strain_limit = physics.mujoco.divergence_strain
 
     rest_size = np.stack([r.rest_size for r in robots])
@@ -161,6 +173,13 @@ def simulate(
         rest_lengths[:, :, 0] = rest  # two plain copies are 4x faster than one broadcast into both columns
         rest_lengths[:, :, 1] = rest
         radii[:] = 0.5 * scale
+        if hull_radii is not None:
+            hull_radii[:] = (0.5 * COLLISION_DIAMETER) * scale
+            hull_bounds[:] = hull_radii
+        if sliding_friction is not None:
+            velocity = qvel.reshape(nsim, -1, 3)
+            slipping = velocity[:, :, 0] ** 2 + velocity[:, :, 1] ** 2 > stick2
+            sliding_friction[:] = np.where(slipping, mu_dynamic, mu_static)[:, :, None]
         running = alive & stepping
         if not running.any():
             break
