@@ -186,12 +186,32 @@ PRESETS = {
 }
 
 
+ADDED_FIELDS = {
+    "mujoco": {"self_collision": False, "self_collision_reach": 3.0, "floor_impedance": 0.0, "cone": "pyramidal",
+               "impratio": 1.0, "friction_damping": 0.0, "friction_dynamic": False, "stick_speed": 1e-3},
+}
+"""Physics fields added after physics was first recorded (campaign.json), by section, with the value that a
+record without them means: the behaviour before they existed. Not today's defaults, which may differ."""
+
+
+def with_added_fields(data: dict) -> dict:
+    """A recorded physics dict (as ``asdict``) with the fields it predates filled in as they were then."""
+    if not isinstance(data, dict):
+        return data
+    out = dict(data)
+    for section, added in ADDED_FIELDS.items():
+        if isinstance(out.get(section), dict):
+            out[section] = {**added, **out[section]}
+    return out
+
+
 def physics_from_dict(data: dict) -> Physics:
     """The Physics that ``dataclasses.asdict`` turned into ``data``: its exact inverse, nested sections included.
 
     campaign.json records each kind of run's physics as ``{"preset": name, **asdict(physics)}``; the top-level
     "preset" key (the preset's name) is ignored. Every field must be present (a recorded physics is complete, and
-    a missing value is not silently replaced by today's default). Integers are accepted for float fields.
+    a missing value is not silently replaced by today's default), except those of ADDED_FIELDS, which a record
+    older than them lacks: they take the value that reproduces it. Integers are accepted for float fields.
 
     Args:
       data: {"voxel_size": m, "gravity": m/s^2, "duration": s, "material": {...}, "damping": {...},
@@ -204,7 +224,7 @@ def physics_from_dict(data: dict) -> Physics:
       ValueError: for an unknown, missing or mistyped key, naming it (e.g. "mujoco.timestep"), or a value the
         dataclass itself refuses.
     """
-    data = {key: value for key, value in _mapping(data, "physics").items() if key != "preset"}
+    data = {key: value for key, value in with_added_fields(_mapping(data, "physics")).items() if key != "preset"}
     return _from_dict(Physics, data, "")
 
 

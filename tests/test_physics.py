@@ -111,3 +111,18 @@ def test_bad_recorded_physics_is_refused_naming_the_key(edit, message):
 def test_a_non_mapping_is_refused():
     with pytest.raises(ValueError, match="physics must be a mapping"):
         physics_from_dict(["pretrain"])
+
+
+def test_a_record_older_than_the_added_fields_reads_as_the_physics_it_ran():
+    """A recorded physics without the fields of ADDED_FIELDS takes the values that reproduce it, not a refusal."""
+    from dataclasses import asdict
+
+    from mjshift.physics import ADDED_FIELDS, PRETRAIN, physics_from_dict
+
+    old = asdict(PRETRAIN)
+    for name in ADDED_FIELDS["mujoco"]:
+        del old["mujoco"][name]
+    restored = physics_from_dict(old)
+    for name, value in ADDED_FIELDS["mujoco"].items():
+        assert getattr(restored.mujoco, name) == value
+    assert restored == PRETRAIN  # the added fields' defaults are still the old behaviour

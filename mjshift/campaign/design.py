@@ -14,7 +14,7 @@ quarter-turns about z. Its relative performance is divided by that pretraining r
 from __future__ import annotations
 
 import hashlib
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import PurePosixPath
 
 from mjshift.campaign.presets import CampaignPreset
@@ -194,4 +194,8 @@ def cost_table(preset: CampaignPreset) -> str:
                      f"beam model): {total.reference_evaluations} evaluations, +{total.reference_hours:.3g} h "
                      f"(included in the hours above; {BEAM_SECONDS_PER_STEP:.2g} s per step + "
                      f"{BEAM_SECONDS_PER_VOXEL_STEP:.2g} s per voxel-step on one core)")
+    else:
+        aware = estimate(replace(preset, transfer_aware=1))[-1]
+        lines.append(f"transfer-aware (--transfer-aware 1: the best new robot of each generation confirmed in the "
+                     f"beam model): +{aware.reference_evaluations} reference evaluations, +{aware.reference_hours:.3g} h")
     return "\n".join(lines)

@@ -22,7 +22,7 @@ from types import MappingProxyType
 
 from mjshift.evolve import FILL_RULES
 from mjshift.physics import PRESETS as PHYSICS_PRESETS
-from mjshift.physics import Physics
+from mjshift.physics import MujocoLattice, Physics
 from mjshift.structure import DAMAGES
 
 OPTIONS = ("control", "shape", "both")
@@ -60,6 +60,8 @@ class CampaignPreset:
       transfer_aware: 0 evolves on the MuJoCo fitness alone; K > 0 re-evaluates the K best new robots of every
         generation (the random start included) in the reference beam model and evolves on the confirmed fitness,
         min(MuJoCo, beam), bounded for the others (mjshift.evolve.confirm). At most population + immigrants.
+      lattice: the MuJoCo lattice of every run (e.g. ``replace(MujocoLattice(), self_collision=True)``); None
+        keeps the physics presets'. Recorded in campaign.json with the rest of the physics.
     """
 
     name: str
@@ -78,6 +80,7 @@ class CampaignPreset:
     fill: str = "log_rank"
     seed: int = 0
     transfer_aware: int = 0
+    lattice: MujocoLattice | None = None
 
     def __post_init__(self):
         object.__setattr__(self, "scenarios", tuple(self.scenarios))
@@ -115,6 +118,8 @@ class CampaignPreset:
     def physics(self, option: str) -> Physics:
         """The physics of a kind of run ("pretrain", "big" or a recovery option), with this preset's duration."""
         physics = PHYSICS_PRESETS[PHYSICS_OF[option]]
+        if self.lattice is not None:
+            physics = replace(physics, mujoco=self.lattice)
         return physics if self.duration is None else replace(physics, duration=self.duration)
 
 

@@ -31,6 +31,7 @@ from mjshift.campaign.design import RunSpec, design, pretrain_path
 from mjshift.campaign.presets import PHYSICS_OF, CampaignPreset
 from mjshift.campaign.recovery import pretrain, recover, size_effect
 from mjshift.evolve import AfpoConfig, Backend, GenerationStatus, ProgressBar
+from mjshift.physics import with_added_fields
 
 CAMPAIGN_FILE = "campaign.json"
 CURVES_FILE = "curves.csv"
@@ -74,17 +75,23 @@ def expected_design(preset: CampaignPreset) -> dict:
             "runs": [str(spec.path) for spec in design(preset)]}
 
 
-ADDED_PRESET_FIELDS = {"transfer_aware": 0}
+ADDED_PRESET_FIELDS = {"transfer_aware": 0, "lattice": None}
 """Preset fields added after campaigns were first recorded, with the value a record without them means (an old
-campaign.json without "transfer_aware" was not transfer-aware)."""
+campaign.json without "transfer_aware" was not transfer-aware, and ran the presets' lattice)."""
 
 
 def _with_added_fields(configuration: dict) -> dict:
-    """A recorded configuration with the preset fields it predates filled in as they were then."""
-    preset = configuration.get("preset") if isinstance(configuration, dict) else None
-    if not isinstance(preset, dict) or all(key in preset for key in ADDED_PRESET_FIELDS):
+    """A recorded configuration with the preset and physics fields it predates filled in as they were then."""
+    if not isinstance(configuration, dict):
         return configuration
-    return {**configuration, "preset": {**ADDED_PRESET_FIELDS, **preset}}
+    configuration = dict(configuration)
+    preset = configuration.get("preset")
+    if isinstance(preset, dict):
+        configuration["preset"] = {**ADDED_PRESET_FIELDS, **preset}
+    physics = configuration.get("physics")
+    if isinstance(physics, dict):
+        configuration["physics"] = {kind: with_added_fields(value) for kind, value in physics.items()}
+    return configuration
 
 
 def _flat(data, prefix: str = "") -> dict:

@@ -1,0 +1,55 @@
+"""A fresh campaign over every scenario and both options, then its transfer to the reference (issue 12's check).
+
+    python experiments/transfer_campaign.py runs/heldout --seed 2026                      # plain MuJoCo evolution
+    python experiments/transfer_campaign.py runs/heldout_ta --seed 2026 --transfer-aware 1
+    python experiments/transfer_campaign.py runs/heldout_pen --seed 2027 --lattice penalty_floor
+
+The design is the quick preset's sizes (population 8, 20 predamage and 7 recovery generations) with two
+pretraining runs and one controller per scenario and option: 2 + 9 x 2 = 20 champions. Give it a seed that no
+fitting used. Both steps resume: rerun the same command after an interruption. It then prints the transfer table
+(mjshift transfer) and the targets: median transfer >= 0.8 and none below 0.5 for plain evolution, median >= 0.9
+with transfer-aware evolution.
+"""
+
+from __future__ import annotations
+
+import argparse
+from dataclasses import replace
+from pathlib import Path
+
+from mjshift.campaign.presets import preset
+from mjshift.campaign.runner import run_campaign
+from mjshift.campaign.transfer import POOR_TRANSFER, transfer_campaign
+from mjshift.physics import MujocoLattice
+
+LATTICES = {
+    "default": MujocoLattice(),
+    "self_collision": replace(MujocoLattice(), self_collision=True),
+    "penalty_floor": replace(MujocoLattice(), floor_impedance=0.02, cone="elliptic", impratio=1000.0,
+                             friction_damping=2000.0, friction_dynamic=True, self_collision=True),
+}
+"""MuJoCo lattices to evolve on, by name ("default": the physics presets' own)."""
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("directory", type=Path)
+    parser.add_argument("--seed", type=int, required=True, help="campaign seed (use one no fitting used)")
+    parser.add_argument("--transfer-aware", type=int, default=0, metavar="K")
+    parser.add_argument("--lattice", choices=sorted(LATTICES), default="default")
+    parser.add_argument("--progress", action="store_true")
+    args = parser.parse_args()
+    design = preset("quick", seed=args.seed, n_pretrain=2, n_controllers=1, size_effect_runs=0,
+                    transfer_aware=args.transfer_aware, lattice=LATTICES[args.lattice])
+    run_campaign(args.directory, design, progress=args.progress)
+    table = transfer_campaign(args.directory, progress=args.progress)
+    print(table.summary())
+    print(table.kind_table())
+    target = 0.9 if args.transfer_aware else 0.8
+    poor = sum(1 for ratio in table.ratios if ratio < POOR_TRANSFER)
+    print(f"target: median >= {target} ({'met' if table.median >= target else 'not met'}: {table.median:.3f}); "
+          f"none below {POOR_TRANSFER} ({'met' if poor == 0 else f'not met: {poor}'})")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,122 @@
+"""The MuJoCo lattice's Voxelyze-matching options: self-collision, a penalty-like floor, holding friction and
+static / dynamic friction. Each is checked for the behaviour it exists for, and against the default where it must
+change nothing."""
+
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from mjshift.lattice import COLLISION_DIAMETER, self_collision_pairs
+from mjshift.physics import PRETRAIN, MujocoLattice
+from mjshift.robot import Robot
+from mjshift.simulate.mujoco import compiled, evaluate, simulate
+from mjshift.structure import QUADRUPED, Structure
+from mjshift.units import CM
+
+STILL = replace(PRETRAIN, actuation=replace(PRETRAIN.actuation, amplitude=0.0))
+HOLD = dict(floor_impedance=0.02, cone="elliptic", impratio=1e6, friction_damping=2000.0)
+
+
+def lattice(physics, **changes):
+    return replace(physics, mujoco=replace(physics.mujoco, **changes))
+
+
+def final_positions(robot, physics, duration):
+    _, trajectory = simulate([robot], physics, nthread=1, record_every=100, duration=duration)
+    return trajectory.positions[0, -1]  # (n_voxels, 3), m
+
+
+def hairpin() -> Structure:
+    """A one-voxel-thick hairpin lying on its side: a bottom row of 5, a post, and a top arm of 5 two cells above
+    the bottom row. Nothing braces it, so the arm falls; only self-collision can hold it off the bottom row."""
+    grid = np.zeros((5, 1, 3), dtype=bool)
+    grid[:, 0, 0] = grid[0, 0, 1] = grid[:, 0, 2] = True
+    return Structure(grid, name="hairpin")
+
+
+def index(structure: Structure, cell) -> int:
+    return [tuple(c) for c in structure.coords.tolist()].index(tuple(cell))
+
+
+def test_self_collision_pairs_follow_voxelyzes_rule():
+    pairs = self_collision_pairs(hairpin(), reach=3.0)
+    structure = hairpin()
+    cells = structure.coords[pairs]  # (n_pairs, 2, 3)
+    assert len(pairs) > 0
+    assert (np.linalg.norm(cells[:, 0] - cells[:, 1], axis=1) <= 3.0).all()
+    # the arm's tip and the bottom row's end are 10 bonds apart and 2 cells apart: a candidate
+    tip, end = index(structure, (4, 0, 2)), index(structure, (4, 0, 0))
+    assert sorted((tip, end)) in pairs.tolist()
+    # neighbours and voxels within three bonds never are
+    assert not any(abs(structure.coords[i] - structure.coords[j]).sum() == 1 for i, j in pairs)
+
+
+def test_self_collision_holds_a_falling_arm_off_the_body():
+    structure = hairpin()
+    robot = Robot(structure)
+    arm = [index(structure, (x, 0, 2)) for x in (3, 4)]
+    row = [index(structure, (x, 0, 0)) for x in (3, 4)]
+    gaps = {}
+    for on in (False, True):
+        pos = final_positions(robot, lattice(STILL, self_collision=on), duration=1.0)
+        gaps[on] = min(np.linalg.norm(pos[a] - pos[r]) for a in arm for r in row)
+    assert gaps[False] < 0.8 * CM  # it falls onto (through) the bottom row
+    assert gaps[True] > 0.9 * COLLISION_DIAMETER * CM  # held at the hulls' contact distance, 1.5 cm
+
+
+def test_self_collision_off_is_the_old_model():
+    model, _ = compiled(QUADRUPED, PRETRAIN)
+    assert model.npair == QUADRUPED.n_voxels and model.ngeom == QUADRUPED.n_voxels + 1
+
+
+def test_penalty_floor_sinks_a_voxel_by_its_weight_over_the_floor_stiffness():
+    slab = Structure(np.ones((2, 2, 1), dtype=bool), name="slab")
+    sink = {}
+    for d in (0.0, 0.02):
+        pos = final_positions(Robot(slab), lattice(STILL, floor_impedance=d), duration=0.5)
+        sink[d] = 0.5 * CM - pos[:, 2].mean()
+    expected = PRETRAIN.voxel_mass * PRETRAIN.gravity / PRETRAIN.mujoco.contact_stiffness  # 0.049 mm
+    assert sink[0.02] == pytest.approx(expected, rel=0.1)
+    assert sink[0.0] < 0.2 * expected  # MuJoCo's default impedance scales the load down
+
+
+def test_holding_friction_stops_the_feet_creeping_apart_under_the_bodys_weight():
+    """Standing still, the quadruped's legs push outwards; Voxelyze's static friction holds the feet, MuJoCo's
+    default soft friction lets them creep."""
+    feet = QUADRUPED.coords[:, 2] == 0
+    nominal = (QUADRUPED.coords[feet, :2] + 0.5) * CM
+    splay = {}
+    for name, changes in (("default", {}), ("hold", HOLD)):
+        pos = final_positions(Robot(QUADRUPED), lattice(STILL, **changes), duration=0.5)
+        splay[name] = np.abs(pos[feet, :2] - nominal).max()
+    assert splay["default"] > 0.3e-3
+    assert splay["hold"] < 0.01e-3
+
+
+def test_dynamic_friction_with_equal_coefficients_is_the_fixed_coefficient():
+    """The per-step switch writes Material's coefficients; with both equal to `friction` nothing may change."""
+    robot = Robot(QUADRUPED, phase=QUADRUPED.coords[:, 0] / 6.0)
+    base = replace(PRETRAIN, duration=0.8, material=replace(PRETRAIN.material, friction_static=0.7,
+                                                             friction_dynamic=0.7))
+    fixed = lattice(base, friction=0.7, **HOLD)
+    switching = lattice(base, friction=0.2, friction_dynamic=True, **HOLD)  # `friction` unused when switching
+    assert evaluate([robot], fixed, nthread=1) == evaluate([robot], switching, nthread=1)
+
+
+def test_dynamic_friction_changes_a_sliding_gait():
+    robot = Robot(QUADRUPED, phase=QUADRUPED.coords[:, 0] / 6.0)
+    physics = replace(PRETRAIN, duration=0.8)
+    (static,), (switching,) = (evaluate([robot], lattice(physics, **HOLD), nthread=1),
+                               evaluate([robot], lattice(physics, friction_dynamic=True, **HOLD), nthread=1))
+    assert static.displacement != switching.displacement
+
+
+@pytest.mark.parametrize("changes, message", [
+    (dict(cone="round"), "cone"),
+    (dict(floor_impedance=1.0), "floor_impedance"),
+    (dict(friction_damping=100.0), "friction_damping"),
+])
+def test_bad_lattice_options_are_refused(changes, message):
+    with pytest.raises(ValueError, match=message):
+        replace(MujocoLattice(), **changes)
