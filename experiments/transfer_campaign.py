@@ -2,7 +2,7 @@
 
     python experiments/transfer_campaign.py runs/heldout --seed 2026                      # plain MuJoCo evolution
     python experiments/transfer_campaign.py runs/heldout_ta --seed 2026 --transfer-aware 1
-    python experiments/transfer_campaign.py runs/heldout_pen --seed 2027 --lattice penalty_floor
+    python experiments/transfer_campaign.py runs/heldout_pen --seed 2027 --lattice voxelyze_floor
 
 The design is the quick preset's sizes (population 8, 20 predamage and 7 recovery generations) with two
 pretraining runs and one controller per scenario and option: 2 + 9 x 2 = 20 champions. Give it a seed that no
@@ -22,11 +22,13 @@ from mjshift.campaign.runner import run_campaign
 from mjshift.campaign.transfer import POOR_TRANSFER, transfer_campaign
 from mjshift.physics import MujocoLattice
 
+HOLDING_FLOOR = replace(MujocoLattice(), floor_impedance=0.02, cone="elliptic", impratio=1e6, friction_damping=2000.0,
+                        self_collision=True)
 LATTICES = {
     "default": MujocoLattice(),
     "self_collision": replace(MujocoLattice(), self_collision=True),
-    "penalty_floor": replace(MujocoLattice(), floor_impedance=0.02, cone="elliptic", impratio=1000.0,
-                             friction_damping=2000.0, friction_dynamic=True, self_collision=True),
+    "holding_floor": HOLDING_FLOOR,
+    "voxelyze_floor": replace(HOLDING_FLOOR, friction_dynamic=True),
 }
 """MuJoCo lattices to evolve on, by name ("default": the physics presets' own)."""
 

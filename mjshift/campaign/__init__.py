@@ -23,6 +23,7 @@ from mjshift.campaign.runner import (
     comparison_table,
     run_campaign,
 )
+from mjshift.campaign.transfer import TRANSFER_FILE, TransferError, TransferTable, read_transfer, transfer_campaign
 
 __all__ = [
     "CAMPAIGN_FILE",
@@ -36,6 +37,7 @@ __all__ = [
     "PRESETS",
     "QUICK",
     "SMOKE",
+    "TRANSFER_FILE",
     "BodyFitness",
     "CampaignError",
     "CampaignPreset",
@@ -44,6 +46,8 @@ __all__ = [
     "ChampionError",
     "Cost",
     "RunSpec",
+    "TransferError",
+    "TransferTable",
     "comparison_table",
     "cost_table",
     "design",
@@ -53,8 +57,10 @@ __all__ = [
     "load_champion",
     "pretrain",
     "preset",
+    "read_transfer",
     "recover",
     "run_campaign",
     "save_champion",
     "size_effect",
+    "transfer_campaign",
 ]

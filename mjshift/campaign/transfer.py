@@ -51,13 +51,14 @@ import numpy as np
 from tqdm import tqdm
 
 from mjshift.campaign.champion import CHAMPION_NAME, ChampionError, load_champion
+from mjshift.campaign.design import INTACT
+from mjshift.campaign.runner import CAMPAIGN_FILE
 from mjshift.physics import Physics, physics_from_dict
 from mjshift.robot import Robot
 from mjshift.simulate import beam, mujoco
 from mjshift.simulate.outcome import Outcome, displacement_ratio
 
 TRANSFER_FILE = "transfer.csv"
-CAMPAIGN_FILE = "campaign.json"
 COLUMNS = ("run", "experiment", "scenario", "option", "controller", "champion_cm", "mujoco_cm", "reference_cm",
            "transfer", "mujoco_diverged", "reference_diverged", "champion_digest")
 """The columns of transfer.csv, in order."""
@@ -67,7 +68,6 @@ GOOD_TRANSFER = 0.8
 """A champion that keeps at least this fraction of its MuJoCo displacement in the reference transfers well."""
 POOR_TRANSFER = 0.5
 """Below this fraction a champion mostly exploits the MuJoCo lattice (the export cross-check's threshold too)."""
-INTACT = "intact"
 _BOOLS = {"true": True, "false": False}
 
 

@@ -162,3 +162,20 @@ def test_a_corrupt_champion_file_stops_the_campaign_with_its_path(smoke, tiny, t
     (copy / "pretrain/run_0/champion.npz").write_bytes(b"not an npz file")
     with pytest.raises(ChampionError, match=r"pretrain/run_0/champion.npz is not a readable champion file.*delete it"):
         run_campaign(copy, tiny, report=lambda line: None)
+
+
+def test_a_campaign_recorded_before_the_lattice_fields_existed_opens_with_the_lattice_it_ran(tmp_path):
+    """A record without the preset's lattice field and without the lattice options added since means the presets'
+    lattice with those options off: it reopens as it was, and a campaign with another lattice is refused."""
+    from mjshift.physics import ADDED_FIELDS, MujocoLattice
+
+    open_campaign(tmp_path, SMOKE, "old code")
+    record = json.loads((tmp_path / "campaign.json").read_text())
+    del record["configuration"]["preset"]["lattice"]
+    for physics in record["configuration"]["physics"].values():
+        for name in ADDED_FIELDS["mujoco"]:
+            del physics["mujoco"][name]
+    (tmp_path / "campaign.json").write_text(json.dumps(record))
+    assert open_campaign(tmp_path, SMOKE, "new code")["code_version"] == "old code"
+    with pytest.raises(CampaignError, match="self_collision"):
+        open_campaign(tmp_path, replace(SMOKE, lattice=replace(MujocoLattice(), self_collision=True)), "new code")
