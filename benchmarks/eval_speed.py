@@ -12,6 +12,7 @@ Then it measures the peak resident memory of a batch of 101 robots in a fresh pr
 
   python benchmarks/eval_speed.py                   # 50 robots, 1 and 2 threads, 3 repeats
   python benchmarks/eval_speed.py --robots 10 --repeats 1 --duration 1.4
+  python benchmarks/eval_speed.py --lattices default voxelyze_floor   # named lattices side by side, interleaved
 """
 
 import argparse
@@ -26,7 +27,7 @@ import numpy as np
 
 from mjshift.crosscheck import random_shapes
 from mjshift.fitness import steps_after
-from mjshift.physics import PRETRAIN
+from mjshift.physics import LATTICES, PRETRAIN
 from mjshift.robot import Robot
 from mjshift.simulate.mujoco import compiled, evaluate
 from mjshift.structure import QUADRUPED
@@ -68,34 +69,45 @@ def main():
     parser.add_argument("--duration", type=float, default=PRETRAIN.duration, help="simulated s per robot")
     parser.add_argument("--threads", type=int, nargs="+", default=[1, 2])
     parser.add_argument("--memory-robots", type=int, default=101)
+    parser.add_argument("--lattices", nargs="+", default=["default"], choices=sorted(LATTICES),
+                        help="named MuJoCo lattices (mjshift.physics.LATTICES), timed side by side")
     args = parser.parse_args()
 
-    physics = replace(PRETRAIN, duration=args.duration)
+    base = replace(PRETRAIN, duration=args.duration)
+    variants = {name: replace(base, mujoco=LATTICES[name]) for name in args.lattices}
     batches = workloads(args.robots, seed=0)
-    compiled(QUADRUPED, physics)  # compile outside the timing
-    steps = steps_after(args.duration, physics.mujoco.timestep)
+    for physics in variants.values():
+        compiled(QUADRUPED, physics)  # compile outside the timing
+    steps = steps_after(args.duration, base.mujoco.timestep)
     print(f"machine: {os.cpu_count()} CPUs, load average {os.getloadavg()[0]:.2f} at start")
-    print(f"{args.robots} quadrupeds per batch x {args.duration} s = {steps} steps of {physics.mujoco.timestep} s "
-          f"each; {len(compiled(QUADRUPED, physics)[1])} springs; bracing {physics.mujoco.bracing}")
-    walls = {(name, n): [] for name in batches for n in args.threads}
+    print(f"{args.robots} quadrupeds per batch x {args.duration} s = {steps} steps of {base.mujoco.timestep} s "
+          f"each; {len(compiled(QUADRUPED, base)[1])} springs; bracing {base.mujoco.bracing}")
+    walls = {(lattice, name, n): [] for lattice in variants for name in batches for n in args.threads}
     for _ in range(args.repeats):
-        for name, n in walls:
+        for lattice, name, n in walls:
             start = time.perf_counter()
-            evaluate(batches[name], physics, nthread=n)
-            walls[name, n].append(time.perf_counter() - start)
-    print(f"{'batch':>11} {'threads':>7} {'median wall (s)':>15} {'evals/min':>10} {'per thread':>10} "
+            evaluate(batches[name], variants[lattice], nthread=n)
+            walls[lattice, name, n].append(time.perf_counter() - start)
+    print(f"{'lattice':>15} {'batch':>11} {'threads':>7} {'median wall (s)':>15} {'evals/min':>10} {'per thread':>10} "
           f"{'us/voxel-step':>13} {'x original/core':>15}")
-    for (name, n), times in walls.items():
+    for (lattice, name, n), times in walls.items():
         wall = statistics.median(times)
         per_minute = args.robots / wall * 60 * args.duration / PRETRAIN.duration  # full 4.4 s evaluations
         per_voxel_step = wall * n / (args.robots * steps * QUADRUPED.n_voxels) * 1e6
-        print(f"{name:>11} {n:7d} {wall:15.2f} {per_minute:10.1f} {per_minute / n:10.1f} {per_voxel_step:13.3f} "
-              f"{per_minute / n / ORIGINAL_EVALS_PER_MINUTE_PER_CORE:15.2f}")
-    if len(args.threads) > 1:
-        a, b = args.threads[0], args.threads[-1]
+        print(f"{lattice:>15} {name:>11} {n:7d} {wall:15.2f} {per_minute:10.1f} {per_minute / n:10.1f} "
+              f"{per_voxel_step:13.3f} {per_minute / n / ORIGINAL_EVALS_PER_MINUTE_PER_CORE:15.2f}")
+    for lattice in variants:
+        if len(args.threads) > 1:
+            a, b = args.threads[0], args.threads[-1]
+            for name in batches:
+                ratio = statistics.median(walls[lattice, name, a]) / statistics.median(walls[lattice, name, b])
+                print(f"speed-up {b} vs {a} threads, {lattice}, {name}: {ratio:.2f}")
+    first = args.lattices[0]
+    for lattice in args.lattices[1:]:
         for name in batches:
-            ratio = statistics.median(walls[name, a]) / statistics.median(walls[name, b])
-            print(f"speed-up {b} vs {a} threads, {name}: {ratio:.2f}")
+            for n in args.threads:
+                ratio = statistics.median(walls[first, name, n]) / statistics.median(walls[lattice, name, n])
+                print(f"speed {lattice} / {first}, {name}, {n} thread(s): {ratio:.2f}")
     print(f"load average {os.getloadavg()[0]:.2f} at end")
     if args.memory_robots:
         mb = peak_memory_mb(args.memory_robots, duration=0.5)

@@ -14,24 +14,12 @@ with transfer-aware evolution.
 from __future__ import annotations
 
 import argparse
-from dataclasses import replace
 from pathlib import Path
 
 from mjshift.campaign.presets import preset
 from mjshift.campaign.runner import run_campaign
 from mjshift.campaign.transfer import POOR_TRANSFER, transfer_campaign
-from mjshift.physics import MujocoLattice
-
-HOLDING_FLOOR = replace(MujocoLattice(), floor_impedance=0.02, cone="elliptic", impratio=1e6, friction_damping=2000.0,
-                        self_collision=True)
-LATTICES = {
-    "default": MujocoLattice(),
-    "self_collision": replace(MujocoLattice(), self_collision=True),
-    "holding_floor": HOLDING_FLOOR,
-    "voxelyze_floor": replace(HOLDING_FLOOR, friction_dynamic=True),
-}
-"""MuJoCo lattices to evolve on, by name ("default": the physics presets' own)."""
-
+from mjshift.physics import LATTICES
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])

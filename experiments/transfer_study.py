@@ -3,7 +3,7 @@
     python experiments/transfer_study.py --champions runs/demo runs/fit1 --variants default penalty_floor
     python experiments/transfer_study.py --champions runs/heldout --seed 1 --variants default   # held-out check
 
-For each variant of the MuJoCo lattice (experiments/transfer_campaign.py LATTICES) it re-simulates, in MuJoCo:
+For each named MuJoCo lattice (mjshift.physics.LATTICES) it re-simulates, in MuJoCo:
 
 * every champion of the given campaign directories, with its run's recorded physics but the variant's lattice:
   transfer = reference cm / MuJoCo cm (median, minimum, how many >= 0.8 and < 0.5);
@@ -32,11 +32,10 @@ from scipy import stats
 
 from mjshift.campaign.champion import load_champion
 from mjshift.crosscheck import random_controllers, random_shapes
-from mjshift.physics import PRETRAIN, SHAPE_RECOVERY, Physics, physics_from_dict
+from mjshift.physics import LATTICES, PRETRAIN, SHAPE_RECOVERY, Physics, physics_from_dict
 from mjshift.robot import Robot
 from mjshift.simulate import beam, mujoco
 from mjshift.structure import QUADRUPED, damage
-from transfer_campaign import LATTICES
 
 RESULTS = Path(__file__).resolve().parent / "results"
 

@@ -7,7 +7,7 @@ Engine-specific mappings (how a Voxelyze beam becomes MuJoCo tendons and contact
 :class:`MujocoLattice` and :class:`BeamSolver`, each field documented with how its value was found.
 """
 
-from dataclasses import dataclass, field, fields, is_dataclass
+from dataclasses import dataclass, field, fields, is_dataclass, replace
 import math
 import typing
 
@@ -185,6 +185,21 @@ PRESETS = {
     "big": BIG,
 }
 
+
+HOLDING_FLOOR = MujocoLattice(floor_impedance=0.02, cone="elliptic", impratio=1e6, friction_damping=2000.0,
+                              self_collision=True)
+"""The lattice with a floor that acts as Voxelyze's: a penalty spring under load (a foot sinks m g / K), feet held
+by friction below the Coulomb limit (standing, the quadruped's feet splay 0.0008 mm in 1.5 s; 1.15 mm with the
+default soft friction), and voxel-voxel contact; MuJoCo's one friction coefficient."""
+
+LATTICES = {
+    "default": MujocoLattice(),
+    "self_collision": MujocoLattice(self_collision=True),
+    "holding_floor": HOLDING_FLOOR,
+    "voxelyze_floor": replace(HOLDING_FLOOR, friction_dynamic=True),
+}
+"""Named MuJoCo lattices (``CampaignPreset.lattice``, experiments/transfer_study.py): the calibrated default and
+the Voxelyze-matching variants; "voxelyze_floor" adds Voxelyze's static / dynamic friction switch."""
 
 ADDED_FIELDS = {
     "mujoco": {"self_collision": False, "self_collision_reach": 3.0, "floor_impedance": 0.0, "cone": "pyramidal",
