@@ -2,6 +2,7 @@
 
     python experiments/transfer_study.py --champions runs/demo runs/fit1 --variants default penalty_floor
     python experiments/transfer_study.py --champions runs/heldout --seed 1 --variants default   # held-out check
+    python experiments/transfer_study.py --variants voxelyze_floor:diagonal_stiffness=0.75,body_diagonals=true
 
 For each named MuJoCo lattice (mjshift.physics.LATTICES) it re-simulates, in MuJoCo:
 
@@ -24,7 +25,7 @@ import hashlib
 import json
 import math
 import time
-from dataclasses import replace
+from dataclasses import fields, replace
 from pathlib import Path
 
 import numpy as np
@@ -32,12 +33,27 @@ from scipy import stats
 
 from mjshift.campaign.champion import load_champion
 from mjshift.crosscheck import random_controllers, random_shapes
-from mjshift.physics import LATTICES, PRETRAIN, SHAPE_RECOVERY, Physics, physics_from_dict
+from mjshift.physics import LATTICES, PRETRAIN, SHAPE_RECOVERY, MujocoLattice, Physics, physics_from_dict
 from mjshift.robot import Robot
 from mjshift.simulate import beam, mujoco
 from mjshift.structure import QUADRUPED, damage
 
 RESULTS = Path(__file__).resolve().parent / "results"
+
+
+def lattice_variant(text: str) -> MujocoLattice:
+    """NAME or NAME:field=value,field=value: a named lattice of mjshift.physics.LATTICES with fields replaced."""
+    name, _, changes = text.partition(":")
+    if name not in LATTICES:
+        raise SystemExit(f"unknown lattice {name!r}; one of {', '.join(LATTICES)}")
+    types = {f.name: type(getattr(MujocoLattice(), f.name)) for f in fields(MujocoLattice)}
+    values = {}
+    for item in filter(None, changes.split(",")):
+        key, _, value = item.partition("=")
+        if key not in types:
+            raise SystemExit(f"unknown MujocoLattice field {key!r}; one of {', '.join(types)}")
+        values[key] = value.lower() in ("1", "true") if types[key] is bool else types[key](value)
+    return replace(LATTICES[name], **values)
 
 
 def champions(directories: list[Path]) -> list[tuple[str, Robot, Physics]]:
@@ -128,7 +144,8 @@ def transfer(ours: list[float], ref: list[float]) -> str:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--champions", nargs="*", type=Path, default=[])
-    parser.add_argument("--variants", nargs="+", default=["default"], choices=sorted(LATTICES))
+    parser.add_argument("--variants", nargs="+", default=["default"],
+                        help=f"NAME[:field=value,...], NAME one of {', '.join(LATTICES)}")
     parser.add_argument("--robots", type=int, default=30)
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--sets", nargs="*", default=None, help="random sets to run (default: all)")
@@ -144,7 +161,7 @@ def main() -> None:
         start = time.perf_counter()
         print(f"{variant}:", flush=True)
         for name, items in sets.items():
-            ours = in_mujoco(items, LATTICES[variant])
+            ours = in_mujoco(items, lattice_variant(variant))
             if name == "champions":
                 line = transfer(ours, refs[name])
             elif name == "slab":

@@ -8,7 +8,7 @@ import time
 
 import numpy as np
 
-from mjshift.physics import PRESETS
+from mjshift.physics import LATTICES, PRESETS
 from mjshift.robot import Robot
 from mjshift.structure import DAMAGES, QUADRUPED, Structure, damage
 from mjshift.units import CM
@@ -105,18 +105,25 @@ def _run_campaign(directory, preset, args) -> int:
     return 0
 
 
+def _lattice(args):
+    """The named MuJoCo lattice asked for, or None (the physics presets' own)."""
+    from mjshift.physics import LATTICES
+
+    return None if args.lattice is None else LATTICES[args.lattice]
+
+
 def cmd_demo(args) -> int:
     """The default end-to-end job: train briefly, cut all four legs, recover by control and by shape, compare."""
     from mjshift.campaign import preset
 
-    return _run_campaign(args.out, preset("demo", transfer_aware=args.transfer_aware), args)
+    return _run_campaign(args.out, preset("demo", transfer_aware=args.transfer_aware, lattice=_lattice(args)), args)
 
 
 def cmd_campaign(args) -> int:
     from mjshift.campaign import cost_table, preset
 
     chosen = preset(args.preset, scenarios=args.scenarios, options=args.options, n_controllers=args.controllers,
-                    control_start=args.control_start, transfer_aware=args.transfer_aware)
+                    control_start=args.control_start, transfer_aware=args.transfer_aware, lattice=_lattice(args))
     if args.plan:
         print(cost_table(chosen))
         return 0
@@ -209,6 +216,8 @@ def cmd_export_mjcf(args) -> int:
 
 TRANSFER_AWARE_HELP = ("re-simulate the K best new robots of every generation in the reference beam model and "
                        "evolve on min(MuJoCo, beam) (default 0: MuJoCo alone)")
+LATTICE_HELP = ("evolve on a named MuJoCo lattice (mjshift.physics.LATTICES), e.g. voxelyze_floor: Voxelyze's penalty "
+                "floor, holding friction and voxel-voxel contact (default: the calibrated lattice)")
 
 
 def parser() -> argparse.ArgumentParser:
@@ -226,6 +235,7 @@ def parser() -> argparse.ArgumentParser:
                                        "(about 5 minutes; a second call reuses the finished runs)")
     demo.add_argument("--out", default="runs/demo", help="campaign directory")
     demo.add_argument("--transfer-aware", type=int, metavar="K", help=TRANSFER_AWARE_HELP)
+    demo.add_argument("--lattice", choices=sorted(LATTICES), help=LATTICE_HELP)
     add_run_arguments(demo)
     demo.set_defaults(func=cmd_demo)
 
@@ -239,6 +249,7 @@ def parser() -> argparse.ArgumentParser:
     campaign.add_argument("--control-start", choices=["random", "predamage"],
                           help="control recovery from random CPPNs (the original) or the predamage CPPN")
     campaign.add_argument("--transfer-aware", type=int, metavar="K", help=TRANSFER_AWARE_HELP)
+    campaign.add_argument("--lattice", choices=sorted(LATTICES), help=LATTICE_HELP)
     campaign.add_argument("--plan", action="store_true", help="print the design and its cost, run nothing")
     add_run_arguments(campaign)
     campaign.set_defaults(func=cmd_campaign)

@@ -19,6 +19,7 @@ from pathlib import PurePosixPath
 
 from mjshift.campaign.presets import CampaignPreset
 from mjshift.fitness import steps_after
+from mjshift.physics import LATTICES
 from mjshift.structure import QUADRUPED, Structure, damage
 
 EXPERIMENTS = ("pretrain", "recovery", "size_effect")
@@ -174,6 +175,11 @@ def estimate(preset: CampaignPreset) -> tuple[Cost, ...]:
     return tuple(costs)
 
 
+def lattice_name(lattice) -> str:
+    """The name of a lattice in mjshift.physics.LATTICES, or "custom"."""
+    return next((name for name, known in LATTICES.items() if known == lattice), "custom")
+
+
 def cost_table(preset: CampaignPreset) -> str:
     """A text table of ``estimate(preset)`` with a heading naming the design."""
     lines = [
@@ -181,7 +187,8 @@ def cost_table(preset: CampaignPreset) -> str:
         f"({', '.join(preset.options)}) x {preset.n_controllers} controllers, {preset.n_pretrain} pretraining and "
         f"{preset.size_effect_runs} size-effect runs; population {preset.population}, generations "
         f"{preset.pretrain_generations} / {preset.recovery_generations} / {preset.size_effect_generations} "
-        f"(pretrain / recovery / size effect), {preset.physics('pretrain').duration:g} s simulations",
+        f"(pretrain / recovery / size effect), {preset.physics('pretrain').duration:g} s simulations"
+        + ("" if preset.lattice is None else f", MuJoCo lattice {lattice_name(preset.lattice)}"),
         f"{'':>12} {'runs':>6} {'evaluations':>12} {'hours here':>11}",
     ]
     for cost in estimate(preset):

@@ -78,3 +78,22 @@ def test_ctrl_c_prints_how_to_resume_and_exits_130(tmp_path, capsys, monkeypatch
     monkeypatch.setattr(mjshift.campaign, "run_campaign", interrupted)
     assert main(["campaign", str(tmp_path / "c"), *ARGS]) == 130
     assert "run the same command again to resume" in capsys.readouterr().err
+
+
+def test_a_campaign_on_a_named_lattice_records_it_and_its_champions_use_it(tmp_path, capsys):
+    import json
+
+    from mjshift.physics import LATTICES
+
+    directory = tmp_path / "v"
+    assert main(["campaign", str(directory), *ARGS, "--lattice", "voxelyze_floor"]) == 0
+    assert "MuJoCo lattice voxelyze_floor" in capsys.readouterr().out
+    record = json.loads((directory / "campaign.json").read_text())
+    assert record["configuration"]["physics"]["shape"]["mujoco"]["friction_dynamic"] is True
+    champion = load_champion(directory / "recovery/three_quarter_body/shape/controller_0/champion.npz")
+    from mjshift.simulate.mujoco import evaluate
+
+    physics = replace(SMOKE.physics("shape"), mujoco=LATTICES["voxelyze_floor"])
+    assert evaluate([champion.robot()], physics)[0].displacement == pytest.approx(champion.fitness, rel=1e-12)
+    # the same directory without the lattice is another configuration
+    assert main(["campaign", str(directory), *ARGS]) == 2
