@@ -89,7 +89,10 @@ def test_the_cost_grows_with_the_confirmations():
     last = aware.splitlines()[-1]
     assert last.startswith(f"reference confirmations (transfer-aware, top 2 per generation in the beam model): "
                            f"{totals[2].reference_evaluations} evaluations, +{totals[2].reference_hours:.3g} h")
-    assert aware.splitlines()[0] == plain.splitlines()[0] and len(aware.splitlines()) == len(plain.splitlines()) + 1
+    assert aware.splitlines()[0] == plain.splitlines()[0] and len(aware.splitlines()) == len(plain.splitlines())
+    assert plain.splitlines()[-1].startswith(
+        f"transfer-aware (--transfer-aware 1: the best new robot of each generation confirmed in the beam model): "
+        f"+{totals[1].reference_evaluations} reference evaluations, +{totals[1].reference_hours:.3g} h")
 
 
 def test_the_command_line_passes_transfer_aware_to_the_preset(tmp_path, capsys, monkeypatch):
