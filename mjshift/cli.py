@@ -116,7 +116,12 @@ def cmd_demo(args) -> int:
     """The default end-to-end job: train briefly, cut all four legs, recover by control and by shape, compare."""
     from mjshift.campaign import preset
 
-    return _run_campaign(args.out, preset("demo", transfer_aware=args.transfer_aware, lattice=_lattice(args)), args)
+    status = _run_campaign(args.out, preset("demo", transfer_aware=args.transfer_aware, lattice=_lattice(args)), args)
+    if status != 0:
+        return status
+    print("How much of it holds in the reference beam model (each champion re-simulated in both engines):",
+          flush=True)
+    return _transfer(args.out, args)
 
 
 def cmd_campaign(args) -> int:
@@ -183,17 +188,21 @@ def cmd_report(args) -> int:
 
 def cmd_transfer(args) -> int:
     """Every champion of a campaign in MuJoCo and in the reference beam model: DIR/transfer.csv and a summary."""
+    return _transfer(args.directory, args)
+
+
+def _transfer(directory, args) -> int:
     from mjshift.campaign.transfer import TRANSFER_FILE, TransferError, transfer_campaign
 
     try:
-        table = transfer_campaign(args.directory, nthread=args.nthread, progress=not args.no_progress,
+        table = transfer_campaign(directory, nthread=args.nthread, progress=not args.no_progress,
                                   report=lambda line: print(line, flush=True))
     except TransferError as error:
         print(f"mjshift transfer: {error}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
-        print(f"interrupted: {args.directory}/{TRANSFER_FILE} holds the rows done so far; run the same command "
-              "again to finish it", file=sys.stderr)
+        print(f"interrupted: {directory}/{TRANSFER_FILE} holds the rows done so far; run `mjshift transfer "
+              f"{directory}` to finish it", file=sys.stderr)
         return 130
     print(table.summary())
     print(table.kind_table())

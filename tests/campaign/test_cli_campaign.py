@@ -97,3 +97,26 @@ def test_a_campaign_on_a_named_lattice_records_it_and_its_champions_use_it(tmp_p
     assert evaluate([champion.robot()], physics)[0].displacement == pytest.approx(champion.fitness, rel=1e-12)
     # the same directory without the lattice is another configuration
     assert main(["campaign", str(directory), *ARGS]) == 2
+
+
+def test_the_demo_ends_by_saying_how_much_holds_in_the_reference(tmp_path, capsys, monkeypatch):
+    """After its campaign the demo runs the transfer of its champions (the campaign itself is stubbed here; the
+    transfer is tested on real campaigns in tests/campaign/test_transfer.py)."""
+    import mjshift.campaign.transfer as transfer
+    import mjshift.cli as cli
+
+    calls = []
+
+    class Table:
+        def summary(self):
+            return "3 champions: median transfer 0.5"
+
+        def kind_table(self):
+            return "per kind"
+
+    monkeypatch.setattr(cli, "_run_campaign", lambda directory, preset, args: calls.append(("campaign", preset.name)) or 0)
+    monkeypatch.setattr(transfer, "transfer_campaign", lambda directory, **kw: calls.append(("transfer", directory)) or Table())
+    assert main(["demo", "--out", str(tmp_path / "d"), "--no-progress"]) == 0
+    assert calls == [("campaign", "demo"), ("transfer", str(tmp_path / "d"))]
+    out = capsys.readouterr().out
+    assert "How much of it holds in the reference" in out and "median transfer 0.5" in out
