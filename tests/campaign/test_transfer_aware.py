@@ -102,6 +102,7 @@ def test_the_command_line_passes_transfer_aware_to_the_preset(tmp_path, capsys, 
     assert "transfer_aware must lie in 0..9" in capsys.readouterr().err
     seen = []
     monkeypatch.setattr(cli, "_run_campaign", lambda directory, chosen, args: seen.append(chosen) or 0)
+    monkeypatch.setattr(cli, "_transfer", lambda directory, args: 0)  # the demo's closing transfer
     assert cli.main(["demo", "--out", str(tmp_path / "d"), "--transfer-aware", "2"]) == 0
     assert cli.main(["demo", "--out", str(tmp_path / "d")]) == 0
     assert cli.main(["campaign", str(tmp_path / "c"), "--preset", "smoke", "--transfer-aware", "1"]) == 0
