@@ -86,7 +86,7 @@ def friction_solref_damping(physics: Physics) -> float:
     ``friction_damping``: with elliptic cones their impedance is d_f = 1 / (1 + (1 - d) / (d impratio)), and MuJoCo
     applies solreffriction's damping scaled by d_f / d (d: the normal impedance)."""
     settings = physics.mujoco
-    d = settings.floor_impedance or 0.95
+    d = contact_solimp(physics)[1]  # the impedance at depth (solimp's dmax), which scales the damping
     d_f = 1.0 / (1.0 + (1.0 - d) / (d * settings.impratio))
     return settings.friction_damping * d / d_f
 
@@ -207,7 +207,7 @@ def build_spec(structure: Structure, physics: Physics, robot: Robot | None = Non
 
 def _add_self_collision(spec: mujoco.MjSpec, structure: Structure, physics: Physics) -> None:
     """Frictionless contact pairs between the hulls of voxels that may touch (Voxelyze's rule): stiffness E L per
-    metre of overlap, no damping, written as a soft constraint that acts like that spring (see contact_solref)."""
+    metre of overlap, no damping, written as a soft constraint that acts like that spring (PENALTY_IMPEDANCE)."""
     k = physics.spring_stiffness / physics.voxel_mass
     d = PENALTY_IMPEDANCE
     for i, j in self_collision_pairs(structure, physics.mujoco.self_collision_reach):

@@ -85,10 +85,11 @@ class MujocoLattice:
     friction: float = 1.0  # MuJoCo's single Coulomb coefficient (Voxelyze: mu_s 1.0, mu_d 0.5). Calibration:
     #                        0.75 and 1.0 agree alike (Spearman 0.73 / 0.72); switching 1.0 / 0.5 by sliding
     #                        speed, as Voxelyze does, did not improve agreement (tried before relative damping)
-    floor_impedance: float = 0.0  # 0: MuJoCo's default constraint impedance (solimp 0.9-0.95) with solref
-    #                               (-k/m, -c/m), which makes the floor about 19x stiffer than Voxelyze's under a
-    #                               steady load. d in (0, 1): solimp (d, d) with solref (-k/m, -c/m) / d, which
-    #                               for small d acts as Voxelyze's penalty spring (mjcf.PENALTY_IMPEDANCE explains)
+    floor_impedance: float = 0.0  # 0: MuJoCo's default constraint impedance (solimp 0.9-0.95), which scales a
+    #                               contact's load by 1 - d: a voxel sinks 10x less than on Voxelyze's floor.
+    #                               d in (0, 1): a constant impedance, solimp (d, d), with the same solref
+    #                               (-k/m, -c/m); for small d this is Voxelyze's penalty spring
+    #                               (mjcf.PENALTY_IMPEDANCE explains; 0.02 sinks a 1 kg voxel 0.048 mm, m g / K 0.049)
     cone: str = "pyramidal"  # friction cone: "pyramidal" or "elliptic" (needed for friction_damping)
     impratio: float = 1.0  # frictional-to-normal impedance ratio (elliptic cones): larger holds a foot harder
     friction_damping: float = 0.0  # 0: friction rows share the normal solref. > 0: their reference deceleration

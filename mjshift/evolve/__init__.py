@@ -16,7 +16,7 @@ from mjshift.evolve.afpo import (
 )
 from mjshift.evolve.backends import BACKENDS, Backend, DaskBackend, LocalBackend, make_backend
 from mjshift.evolve.checkpoint import Checkpoint, CheckpointError, load_checkpoint, save_checkpoint
-from mjshift.evolve.confirm import Confirmation, confirmed_fitness, evaluate_confirmed
+from mjshift.evolve.confirm import Confirmation, confirmed_fitness
 from mjshift.evolve.cppn import ACTIVATIONS, INPUTS, OUTPUT, CppnError, Network, cppn_inputs, squash
 from mjshift.evolve.genome import (
     EVOLVE,
@@ -31,7 +31,7 @@ from mjshift.evolve.genome import (
     rest_size_from_output,
 )
 from mjshift.evolve.hooks import GenerationStatus, ProgressBar
-from mjshift.evolve.loop import RunResult, evaluate_cached, run
+from mjshift.evolve.loop import RunResult, evaluate_cached, evaluate_confirmed, run
 from mjshift.evolve.mutation import OPERATORS, mutate, prune, random_network
 from mjshift.evolve.objectives import tall_top, travelling_wave
 from mjshift.evolve.runlog import LOG_COLUMNS

@@ -30,12 +30,11 @@ its new phenotypes are valid.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Callable, Sequence
+from typing import Callable
 
 import numpy as np
 
 from mjshift.evolve.afpo import clean_fitness
-from mjshift.evolve.backends import Backend
 from mjshift.fitness import WORST_FITNESS
 
 
@@ -107,29 +106,3 @@ def confirmed_fitness(main: np.ndarray, chosen: np.ndarray, reference: np.ndarra
     fitness[chosen] = confirmed
     return fitness
 
-
-def evaluate_confirmed(
-    phenotypes: Sequence, evaluate: Callable, confirm: Confirmation, backend: Backend, cache: dict
-) -> tuple[np.ndarray, int, int]:
-    """Like ``loop.evaluate_cached``, with the new phenotypes' fitness confirmed in the reference.
-
-    The phenotypes not in ``cache`` (each key once, in first-appearance order) are evaluated with ``evaluate``,
-    the best ``confirm.top`` of them again with ``confirm.reference`` (both through ``backend``), and their
-    combined fitness (``confirmed_fitness``) is added to the cache. Nothing is added when an evaluation raises.
-
-    Returns:
-      ((n,) fitnesses in phenotype order, main evaluations run, reference evaluations run).
-    """
-    missing = {}
-    for phenotype in phenotypes:
-        if phenotype.key not in cache:
-            missing.setdefault(phenotype.key, phenotype)
-    confirmed = 0
-    if missing:
-        new = list(missing.values())
-        main = np.array([clean_fitness(v) for v in backend.evaluate(evaluate, new)])
-        chosen = confirm.chosen(main)
-        reference = backend.evaluate(confirm.reference, [new[i] for i in chosen]) if chosen.size else np.zeros(0)
-        cache.update(zip(missing, (float(v) for v in confirmed_fitness(main, chosen, reference))))
-        confirmed = int(chosen.size)
-    return np.array([cache[p.key] for p in phenotypes]), len(missing), confirmed

@@ -22,10 +22,10 @@ from typing import Callable, Sequence
 
 import numpy as np
 
-from mjshift.evolve.afpo import Afpo, AfpoState, Individual
+from mjshift.evolve.afpo import Afpo, AfpoState, Individual, clean_fitness
 from mjshift.evolve.backends import Backend, LocalBackend
 from mjshift.evolve.checkpoint import Checkpoint, CheckpointError, fingerprint, load_checkpoint, save_checkpoint
-from mjshift.evolve.confirm import Confirmation, evaluate_confirmed
+from mjshift.evolve.confirm import Confirmation, confirmed_fitness
 from mjshift.evolve.hooks import GenerationStatus
 from mjshift.evolve.runlog import append_rows, generation_rows, truncate_log
 
@@ -76,20 +76,50 @@ def describe_run(afpo: Afpo, evaluate: Callable, seed: int, confirm: Confirmatio
     return text
 
 
+def _uncached(phenotypes: Sequence, cache: dict) -> dict:
+    """{key: phenotype} of the phenotypes whose key is not in ``cache``, each key once, in first-appearance order."""
+    missing = {}
+    for phenotype in phenotypes:
+        if phenotype.key not in cache:
+            missing.setdefault(phenotype.key, phenotype)
+    return missing
+
+
 def evaluate_cached(phenotypes: Sequence, evaluate: Callable, backend: Backend, cache: dict) -> tuple[np.ndarray, int]:
     """Fitnesses of phenotypes, evaluating only those whose key is not in ``cache`` (each once), then adding them.
 
     Returns:
       ((n,) fitnesses in phenotype order, number of phenotypes actually evaluated).
     """
-    missing = {}
-    for phenotype in phenotypes:
-        if phenotype.key not in cache:
-            missing.setdefault(phenotype.key, phenotype)
+    missing = _uncached(phenotypes, cache)
     if missing:
         values = backend.evaluate(evaluate, list(missing.values()))
         cache.update(zip(missing, (float(v) for v in values)))
     return np.array([cache[p.key] for p in phenotypes]), len(missing)
+
+
+def evaluate_confirmed(
+    phenotypes: Sequence, evaluate: Callable, confirm: Confirmation, backend: Backend, cache: dict
+) -> tuple[np.ndarray, int, int]:
+    """Like ``evaluate_cached``, with the new phenotypes' fitness confirmed in the reference.
+
+    The phenotypes not in ``cache`` (each key once, in first-appearance order) are evaluated with ``evaluate``,
+    the best ``confirm.top`` of them again with ``confirm.reference`` (both through ``backend``), and their
+    combined fitness (``confirmed_fitness``) is added to the cache. Nothing is added when an evaluation raises.
+
+    Returns:
+      ((n,) fitnesses in phenotype order, main evaluations run, reference evaluations run).
+    """
+    missing = _uncached(phenotypes, cache)
+    confirmed = 0
+    if missing:
+        new = list(missing.values())
+        main = np.array([clean_fitness(v) for v in backend.evaluate(evaluate, new)])
+        chosen = confirm.chosen(main)
+        reference = backend.evaluate(confirm.reference, [new[i] for i in chosen]) if chosen.size else np.zeros(0)
+        cache.update(zip(missing, (float(v) for v in confirmed_fitness(main, chosen, reference))))
+        confirmed = int(chosen.size)
+    return np.array([cache[p.key] for p in phenotypes]), len(missing), confirmed
 
 
 class _RunFiles:

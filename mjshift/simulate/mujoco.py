@@ -26,8 +26,7 @@ import numpy as np
 
 from mjshift.actuation import ScaleSchedule, drive_on
 from mjshift.fitness import displacement, measurement_window
-from mjshift.lattice import Springs, springs
-from mjshift.lattice import COLLISION_DIAMETER
+from mjshift.lattice import COLLISION_DIAMETER, Springs, springs
 from mjshift.mjcf import build_spec, voxel_geoms
 from mjshift.physics import Physics
 from mjshift.robot import Robot
