@@ -23,6 +23,7 @@ from dataclasses import dataclass
 from pathlib import Path, PurePosixPath
 from typing import Callable, Sequence
 
+import mujoco
 import numpy as np
 
 from mjshift.records.champion import CHAMPION_NAME, Champion, ChampionError, load_champion
@@ -56,7 +57,10 @@ class CampaignError(MjshiftError, RuntimeError):
 
 
 def code_version() -> str:
-    """The package version plus ``git describe --always --dirty`` of its checkout when there is one."""
+    """The package version plus ``git describe --always --dirty`` of its checkout when there is one, then the
+    versions of the libraries that decide the numbers, e.g. "0.1.0+git.91e18d1 (mujoco 4.0.1, numpy 2.4.6)": a
+    campaign resumed under another MuJoCo or numpy release can differ in the last digits, and the note that
+    ``run_campaign`` prints on a changed code version then says so."""
     try:
         version = importlib.metadata.version("mjshift")
     except importlib.metadata.PackageNotFoundError:
@@ -65,8 +69,10 @@ def code_version() -> str:
         described = subprocess.run(["git", "describe", "--always", "--dirty"], capture_output=True, text=True,
                                    cwd=Path(__file__).resolve().parent, timeout=10)
     except (OSError, subprocess.SubprocessError):
-        return version
-    return f"{version}+git.{described.stdout.strip()}" if described.returncode == 0 else version
+        described = None
+    if described is not None and described.returncode == 0:
+        version = f"{version}+git.{described.stdout.strip()}"
+    return f"{version} (mujoco {mujoco.__version__}, numpy {np.__version__})"
 
 
 def configuration(preset: CampaignPreset) -> dict:

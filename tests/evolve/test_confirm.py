@@ -35,8 +35,10 @@ AFPO = Afpo(AfpoConfig(population=6), Encoding("phase", grid_shape=(4, 4, 3)))
 GENERATIONS = 5
 TOP = 2
 
-# The log and fingerprint of run(AFPO, travelling_wave, 5, seed=7) written before confirmation existed.
-UNCONFIRMED_LOG_SHA256 = "48a1b2641ae60c268948f81bf3b28a1fac14e48cd7da46e7eeb0f253769e2cea"
+# The log of run(AFPO, travelling_wave, 5, seed=7) without confirmation, and the fingerprint written before
+# confirmation existed. numpy's vectorised exp and sin differ in the last bit between CPUs (AVX2 / AVX-512), so the
+# log is compared by value (unconfirmed_log_matches) rather than by its bytes.
+UNCONFIRMED_LOG = Path(__file__).parent / "data" / "unconfirmed_log_seed7.csv"
 UNCONFIRMED_DESCRIPTION_SHA256 = "aeac6f9bc0fb45d831a02a33ea90f36e0fcb50b9741c7e3d84e0f0add68bdaf1"
 
 
@@ -66,6 +68,25 @@ class Spy:
 
 def log_bytes(run_dir):
     return (Path(run_dir) / "log.csv").read_bytes()
+
+
+def unconfirmed_log_matches(run_dir) -> bool:
+    """Whether run_dir's log.csv is UNCONFIRMED_LOG: the same rows, integers and names exactly, fitnesses to 1e-12
+    relative; the phenotype column (a hash of the CPPN's float output) is left out."""
+    def rows(path):
+        lines = Path(path).read_text().splitlines()
+        header = lines[0].split(",")
+        return header, [dict(zip(header, line.split(","))) for line in lines[1:]]
+    header, expected = rows(UNCONFIRMED_LOG)
+    got_header, got = rows(Path(run_dir) / "log.csv")
+    if got_header != header or len(got) != len(expected):
+        return False
+    for a, b in zip(got, expected):
+        if any(a[key] != b[key] for key in header if key not in ("fitness", "phenotype")):
+            return False
+        if not np.isclose(float(a["fitness"]), float(b["fitness"]), rtol=1e-12, atol=0.0):
+            return False
+    return True
 
 
 def confirm():
@@ -189,7 +210,7 @@ def test_the_champion_was_always_confirmed(confirmed_run):
 
 def test_without_confirmation_the_log_and_fingerprint_are_what_they_were(confirmed_run, tmp_path):
     result = run(AFPO, travelling_wave, GENERATIONS, seed=7, run_dir=tmp_path, confirm=None)
-    assert hashlib.sha256(log_bytes(tmp_path)).hexdigest() == UNCONFIRMED_LOG_SHA256
+    assert unconfirmed_log_matches(tmp_path)
     assert hashlib.sha256(describe_run(AFPO, travelling_wave, 7).encode()).hexdigest() == \
         UNCONFIRMED_DESCRIPTION_SHA256
     assert result.reference_evaluations == 0
@@ -207,7 +228,9 @@ def test_a_checkpoint_written_before_reference_counts_existed_resumes(tmp_path):
     save_checkpoint(tmp_path / CHECKPOINT_NAME, older)
     assert load_checkpoint(tmp_path / CHECKPOINT_NAME).reference_evaluations == 0
     run(AFPO, travelling_wave, GENERATIONS, seed=7, run_dir=tmp_path)
-    assert hashlib.sha256(log_bytes(tmp_path)).hexdigest() == UNCONFIRMED_LOG_SHA256
+    uninterrupted = tmp_path / "uninterrupted"
+    run(AFPO, travelling_wave, GENERATIONS, seed=7, run_dir=uninterrupted)
+    assert log_bytes(tmp_path) == log_bytes(uninterrupted)
 
 
 class Interrupted(Exception):
