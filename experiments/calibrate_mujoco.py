@@ -13,7 +13,7 @@ Targets: Spearman >= 0.8 and median ratio in [0.8, 1.25] on both.
 """
 
 import argparse
-from dataclasses import fields, replace
+from dataclasses import replace
 import itertools
 import json
 from pathlib import Path
@@ -22,7 +22,8 @@ import time
 import numpy as np
 
 from mjshift.crosscheck import crosscheck, random_controllers, random_shapes
-from mjshift.physics import PRETRAIN, SHAPE_RECOVERY, MujocoLattice, Physics
+from mjshift.errors import ConfigurationError
+from mjshift.physics import PRETRAIN, SHAPE_RECOVERY, Physics, with_setting
 from mjshift.simulate import beam
 from mjshift.simulate.outcome import Outcome
 from mjshift.structure import QUADRUPED, damage
@@ -66,16 +67,19 @@ def beam_reference(sets, cache: Path) -> dict[str, list[Outcome]]:
 
 
 def parse_grid(items: list[str]) -> list[dict]:
-    """["a=1,2", "b=x"] -> [{a: 1, b: x}, {a: 2, b: x}], typed by MujocoLattice's fields."""
-    types = {f.name: type(getattr(MujocoLattice(), f.name)) for f in fields(MujocoLattice)}
+    """["a=1,2", "b=x"] -> [{a: "1", b: "x"}, {a: "2", b: "x"}]: MujocoLattice fields and values as typed."""
     axes = []
     for item in items:
         name, _, values = item.partition("=")
-        if name not in types:
-            raise SystemExit(f"unknown MujocoLattice field {name!r}; one of {', '.join(types)}")
-        cast = (lambda v: v.lower() in ("1", "true")) if types[name] is bool else types[name]
-        axes.append([(name, cast(v)) for v in values.split(",")])
+        axes.append([(name, v) for v in values.split(",")])
     return [dict(combo) for combo in itertools.product(*axes)] if axes else [{}]
+
+
+def tuned(physics: Physics, setting: dict) -> Physics:
+    """physics with the MujocoLattice fields of one grid point replaced (values read by with_setting)."""
+    for name, value in setting.items():
+        physics = with_setting(physics, f"mujoco.{name}", value)
+    return physics
 
 
 def main():
@@ -87,16 +91,21 @@ def main():
     parser.add_argument("--sets", nargs="+", default=["controllers", "shapes"])
     args = parser.parse_args()
 
+    grid = parse_grid(args.grid)
+    try:
+        for setting in grid:
+            tuned(PRETRAIN, setting)
+    except ConfigurationError as error:
+        parser.error(str(error))
     sets = {k: v for k, v in test_sets(args.robots, args.seed).items() if k in args.sets}
     reference = beam_reference(sets, args.cache)
     print("rho: Spearman; (n): robots diverged in either engine; ratio: median MuJoCo / beam displacement")
     print(f"{'setting':50s} " + " ".join(f"{name + ' rho (n)':>21} {'ratio':>6}" for name in sets) + f" {'wall':>5}")
-    for setting in parse_grid(args.grid):
+    for setting in grid:
         start = time.perf_counter()
         cells = []
         for name, (robots, physics) in sets.items():
-            tuned = replace(physics, mujoco=replace(physics.mujoco, **setting))
-            check = crosscheck(robots, tuned, beam_outcomes=reference[name])
+            check = crosscheck(robots, tuned(physics, setting), beam_outcomes=reference[name])
             failed = len(check.rows) - len(check.valid)
             cells.append(f"{check.spearman:12.3f} ({failed:2d}) {check.median_ratio:6.2f}")
         label = ", ".join(f"{k}={v}" for k, v in setting.items()) or "defaults"

@@ -5,6 +5,7 @@ For each (damping ratio, timestep) it simulates the quadruped with random rest s
 uniform 1 cm voxels and random phases, and prints how many diverged and the median displacement.
 
   python experiments/stability_scan.py --robots 8 --ratios 0.5 0.3 --timesteps 4e-4 4.53e-4 5e-4 6e-4
+  python experiments/stability_scan.py --lattice soft_floor --ratios 0 --timesteps 5e-4 5.5e-4 6e-4
 """
 
 import argparse
@@ -13,7 +14,8 @@ import time
 
 import numpy as np
 
-from mjshift.physics import PRETRAIN
+from mjshift.errors import ConfigurationError
+from mjshift.physics import LATTICES, PRETRAIN, lattice_variant
 from mjshift.robot import MAX_REST_SIZE, MIN_REST_SIZE, Robot
 from mjshift.simulate.mujoco import evaluate
 from mjshift.structure import QUADRUPED
@@ -26,9 +28,15 @@ def main():
     parser.add_argument("--timesteps", type=float, nargs="+", default=[4e-4, 4.53e-4, 5e-4, 6e-4])
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--nthread", type=int, default=0)
+    parser.add_argument("--lattice", default="default", metavar="NAME[:FIELD=VALUE,...]",
+                        help=f"the lattice scanned: NAME one of {', '.join(LATTICES)} (mjshift.physics.lattice_variant)")
     parser.add_argument("--bracing", default=PRETRAIN.mujoco.bracing, choices=["both", "alternate"])
     parser.add_argument("--diagonal-stiffness", type=float, default=PRETRAIN.mujoco.diagonal_stiffness)
     args = parser.parse_args()
+    try:
+        base = replace(PRETRAIN, mujoco=lattice_variant(args.lattice))
+    except ConfigurationError as error:
+        parser.error(str(error))
 
     rng = np.random.default_rng(args.seed)
     n = QUADRUPED.n_voxels
@@ -36,14 +44,15 @@ def main():
         "random b": [Robot(QUADRUPED, rng.uniform(MIN_REST_SIZE, MAX_REST_SIZE, n), rng.uniform(-1, 1, n))
                      for _ in range(args.robots)],
         "b = 1 cm": [Robot(QUADRUPED, phase=rng.uniform(-1, 1, n)) for _ in range(args.robots)],
+        "b = 0.25 cm": [Robot(QUADRUPED, np.full(n, MIN_REST_SIZE), rng.uniform(-1, 1, n)) for _ in range(args.robots)],
     }
-    print(f"bracing {args.bracing}, diagonal stiffness {args.diagonal_stiffness} x E L")
-    print(f"{'zeta':>5} {'dt (s)':>9} {'body':>9} {'diverged':>9} {'median disp (cm)':>17} {'max (cm)':>9} "
+    print(f"lattice {args.lattice}, bracing {args.bracing}, diagonal stiffness {args.diagonal_stiffness} x E L")
+    print(f"{'zeta':>5} {'dt (s)':>9} {'body':>11} {'diverged':>9} {'median disp (cm)':>17} {'max (cm)':>9} "
           f"{'wall (s)':>9}")
     for ratio in args.ratios:
         for dt in args.timesteps:
-            physics = replace(PRETRAIN, mujoco=replace(
-                PRETRAIN.mujoco, timestep=dt, spring_damping_ratio=ratio, bracing=args.bracing,
+            physics = replace(base, mujoco=replace(
+                base.mujoco, timestep=dt, spring_damping_ratio=ratio, bracing=args.bracing,
                 diagonal_stiffness=args.diagonal_stiffness))
             for label, robots in bodies.items():
                 start = time.perf_counter()
@@ -52,7 +61,7 @@ def main():
                 diverged = sum(o.diverged for o in outcomes)
                 ok = [o.displacement for o in outcomes if not o.diverged]
                 median, largest = (np.median(ok), np.max(ok)) if ok else (float("nan"), float("nan"))
-                print(f"{ratio:5.2f} {dt:9.2e} {label:>9} {diverged:5d}/{len(robots):<3d} {median:17.3f} "
+                print(f"{ratio:5.2f} {dt:9.2e} {label:>11} {diverged:5d}/{len(robots):<3d} {median:17.3f} "
                       f"{largest:9.2f} {wall:9.1f}", flush=True)
 
 

@@ -1,10 +1,11 @@
 """A fresh campaign over every scenario and both options, then its transfer to the reference (issue 12's check).
 
-    python experiments/transfer_campaign.py runs/heldout --seed 2026                      # plain MuJoCo evolution
-    python experiments/transfer_campaign.py runs/heldout_ta --seed 2026 --transfer-aware 1
-    python experiments/transfer_campaign.py runs/heldout_hold --seed 2027 --lattice holding_floor
-    python experiments/transfer_campaign.py runs/heldout_pen --seed 2028 --transfer-aware 1 --transfer-penalty 1
-    python experiments/transfer_campaign.py runs/heldout_hfb --seed 2029 --lattice holding_floor --set mujoco.floor_bounds=true
+    python experiments/transfer_campaign.py runs/heldout --seed 2030                      # plain MuJoCo evolution
+    python experiments/transfer_campaign.py runs/heldout_ta --seed 2031 --transfer-aware 1 --transfer-penalty 1
+    python experiments/transfer_campaign.py runs/heldout_soft --seed 2032 --lattice soft_floor  # mjshift 0.1's lattice
+
+(The studies in experiments/results/transfer/ ran lattices that were named differently then; each campaign.json
+there records its exact physics.)
 
 The design is the quick preset's sizes (population 8, 20 predamage and 7 recovery generations) with two
 pretraining runs and one controller per scenario and option: 2 + 9 x 2 = 20 champions. Give it a seed that no
@@ -34,12 +35,13 @@ def main() -> None:
     parser.add_argument("--lattice", choices=sorted(LATTICES), default="default")
     parser.add_argument("--set", action="append", default=[], metavar="[KIND:]FIELD=VALUE",
                         help="a physics change, as `mjshift campaign --set` (e.g. mujoco.floor_bounds=true)")
+    parser.add_argument("--threads", type=int, default=0, help="simulation threads (0: every CPU)")
     parser.add_argument("--progress", action="store_true")
     args = parser.parse_args()
     design = preset("quick", seed=args.seed, n_pretrain=2, n_controllers=1, size_effect_runs=0,
                     transfer_aware=args.transfer_aware, transfer_penalty=args.transfer_penalty, lattice=LATTICES[args.lattice],
                     physics_settings=tuple(tuple(text.split("=", 1)) for text in args.set))
-    run_campaign(args.directory, design, progress=args.progress)
+    run_campaign(args.directory, design, nthread=args.threads, progress=args.progress)
     table = transfer_campaign(args.directory, progress=args.progress)
     print(table.summary())
     print(table.kind_table())

@@ -1,6 +1,6 @@
 """How well MuJoCo lattice variants agree with the reference beam model, on evolved and on random robots.
 
-    python experiments/transfer_study.py --champions runs/demo runs/fit1 --variants default penalty_floor
+    python experiments/transfer_study.py --champions runs/demo runs/fit1 --variants default soft_floor
     python experiments/transfer_study.py --champions runs/heldout --seed 1 --variants default   # held-out check
     python experiments/transfer_study.py --variants voxelyze_floor:diagonal_stiffness=0.75,body_diagonals=true
 
@@ -25,7 +25,7 @@ import hashlib
 import json
 import math
 import time
-from dataclasses import fields, replace
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -33,27 +33,13 @@ from scipy import stats
 
 from mjshift.records.champion import load_champion
 from mjshift.crosscheck import random_controllers, random_shapes
-from mjshift.physics import LATTICES, PRETRAIN, SHAPE_RECOVERY, MujocoLattice, Physics, physics_from_dict
+from mjshift.errors import ConfigurationError
+from mjshift.physics import LATTICES, PRETRAIN, SHAPE_RECOVERY, Physics, lattice_variant, physics_from_dict
 from mjshift.robot import Robot
 from mjshift.simulate import beam, mujoco
 from mjshift.structure import QUADRUPED, damage
 
 RESULTS = Path(__file__).resolve().parent / "results"
-
-
-def lattice_variant(text: str) -> MujocoLattice:
-    """NAME or NAME:field=value,field=value: a named lattice of mjshift.physics.LATTICES with fields replaced."""
-    name, _, changes = text.partition(":")
-    if name not in LATTICES:
-        raise SystemExit(f"unknown lattice {name!r}; one of {', '.join(LATTICES)}")
-    types = {f.name: type(getattr(MujocoLattice(), f.name)) for f in fields(MujocoLattice)}
-    values = {}
-    for item in filter(None, changes.split(",")):
-        key, _, value = item.partition("=")
-        if key not in types:
-            raise SystemExit(f"unknown MujocoLattice field {key!r}; one of {', '.join(types)}")
-        values[key] = value.lower() in ("1", "true") if types[key] is bool else types[key](value)
-    return replace(LATTICES[name], **values)
 
 
 def champions(directories: list[Path]) -> list[tuple[str, Robot, Physics]]:
@@ -151,17 +137,21 @@ def main() -> None:
     parser.add_argument("--sets", nargs="*", default=None, help="random sets to run (default: all)")
     parser.add_argument("--cache", type=Path, default=RESULTS / "transfer_reference_cache.json")
     args = parser.parse_args()
+    try:
+        lattices = {variant: lattice_variant(variant) for variant in args.variants}
+    except ConfigurationError as error:
+        parser.error(str(error))
 
     sets = {"champions": champions(args.champions)} if args.champions else {}
     sets.update({name: items for name, items in random_sets(args.robots, args.seed).items()
                  if args.sets is None or name in args.sets})
     sets["slab"] = [slab()]
     refs = {name: reference(items, args.cache) for name, items in sets.items()}
-    for variant in args.variants:
+    for variant, lattice in lattices.items():
         start = time.perf_counter()
         print(f"{variant}:", flush=True)
         for name, items in sets.items():
-            ours = in_mujoco(items, lattice_variant(variant))
+            ours = in_mujoco(items, lattice)
             if name == "champions":
                 line = transfer(ours, refs[name])
             elif name == "slab":

@@ -407,8 +407,9 @@ scene.xml holds the body; each actuator v<i>_size pulses voxel i's springs (cont
 the rest size minus or plus the drive amplitude). This script starts from the keyframe "{key}" (the grown body as
 mjshift has it at t = {start} s, when its drive starts) and sets every control to
 sin(2 pi (FREQUENCY t + PHASE)), the paper's drive. It also pulses each voxel's floor sphere (radius half the
-voxel's size), which no actuator can, holding the spheres' bounding radius at BOUND as mjshift's engine does: with
-both, the scene moves as mjshift simulated it. ``Driver`` is the whole controller: import this file to step it
+voxel's size), which no actuator can, with the bounding radius that mjshift's engine gives it (BOUND), and, where
+the scene has voxel-voxel contact, each voxel's collision hull (HULL times the sphere's radius): with all of them,
+the scene moves as mjshift simulated it. ``Driver`` is the whole controller: import this file to step it
 without the viewer.
 """
 
@@ -429,6 +430,7 @@ AMPLITUDE = np.array([
 BOUND = {bound!r}  # m: every floor sphere's bounding radius in mjshift's engine, which keeps the value compiled at
 #   the nominal size while it pulses the radii. MuJoCo finds a sphere-floor contact only while the sphere's centre
 #   is within this of the floor, so a sphere grown past it touches down late. None: each sphere's own radius
+HULL = {hull!r}  # collision hull radius / floor sphere radius (the hulls' bounding radii follow their radii)
 
 
 class Driver:
@@ -442,6 +444,8 @@ class Driver:
         names = [self.model.actuator(a).name.removesuffix("_size") for a in range(self.model.nu)]
         self.spheres = np.array([self.model.geom(name + "_sphere").id for name in names])
         self.rest_radius = self.model.geom_size[self.spheres, 0].copy()
+        hulls = [mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_GEOM, name + "_hull") for name in names]
+        self.hulls = np.array(hulls) if min(hulls, default=-1) >= 0 else None  # None: no voxel-voxel contact
 
     def control(self, t: float) -> np.ndarray:
         """(nu,) controls at time t, s."""
@@ -454,6 +458,9 @@ class Driver:
             data.ctrl[:] = self.control(data.time)
             model.geom_size[self.spheres, 0] = self.rest_radius + 0.5 * AMPLITUDE * data.ctrl
             model.geom_rbound[self.spheres] = model.geom_size[self.spheres, 0] if BOUND is None else BOUND
+            if self.hulls is not None:
+                model.geom_size[self.hulls, 0] = HULL * model.geom_size[self.spheres, 0]
+                model.geom_rbound[self.hulls] = model.geom_size[self.hulls, 0]
             mujoco.mj_step(model, data)
 
 
@@ -496,7 +503,8 @@ def write_drive_script(path: str | Path, phase: np.ndarray, amplitude: np.ndarra
       bound: the floor spheres' bounding radius, m, that the script holds (None: each sphere's radius).
     """
     text = DRIVE_SCRIPT.format(key=REST_KEY, label=label, start=start, frequency=float(frequency), phases=_rows(phase),
-                               amplitudes=_rows(amplitude), bound=None if bound is None else float(bound))
+                               amplitudes=_rows(amplitude), bound=None if bound is None else float(bound),
+                               hull=float(COLLISION_DIAMETER))
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text(text)
@@ -523,8 +531,10 @@ def write_driven_scene(robot: Robot, physics: Physics, out_dir: str | Path, rest
     structure = robot.structure
     files = write_scene(structure, physics, out_dir, robot, rest, name)
     voxels = driven_voxels(structure, physics)
-    # mjshift.simulate.mujoco compiles build_spec at nominal sizes and rewrites the sphere radii, not their bounds
+    # mjshift.simulate.mujoco compiles build_spec at nominal sizes and rewrites the sphere radii every step, and
+    # their bounds only with floor_bounds (else they keep the nominal sphere's)
+    bound = None if physics.mujoco.floor_bounds else 0.5 * physics.voxel_size
     script = write_drive_script(Path(out_dir) / "drive.py", robot.phase[voxels],
                                 drive_amplitudes(structure, physics, robot)[voxels], physics.actuation.frequency,
-                                rest[0], label, bound=0.5 * physics.voxel_size)
+                                rest[0], label, bound=bound)
     return files, script

@@ -52,16 +52,20 @@ class MujocoLattice:
 
     The spring stiffness is the Voxelyze axial bond stiffness k = E L (1e5 N/m for 1 cm voxels);
     diagonal springs give the lattice the shear and bending stiffness that beams have in Voxelyze.
-    Calibrated against the reference beam model with experiments/calibrate_mujoco.py (30 random phase CPPNs on
-    the quadruped, 30 random shape CPPNs on the legless body; the issue-3 note has the whole table).
+    Springs and dampers were calibrated against the reference beam model with experiments/calibrate_mujoco.py (30
+    random phase CPPNs on the quadruped, 30 random shape CPPNs on the legless body). The floor and voxel contact
+    follow Voxelyze's (a penalty floor that holds feet below the Coulomb limit, voxel-voxel contact, contact tested
+    at each voxel's current size), chosen by what evolved champions do in the reference (transfer): on champions
+    and random sets that no choice used, the lattice of SOFT_FLOOR (MuJoCo's default soft contact) kept a median
+    0.34 of a fresh campaign's champion displacement in the reference, this one 0.79 (models/README.md).
     """
 
     integrator: str = "euler"  # "euler" (semi-implicit: springs and tendon damping explicit) or "implicitfast"
     #                            (damping implicit too)
-    timestep: float = 5e-4  # s, 8801 steps per 4.4 s. All bodies tried (uniform, i.i.d. random sizes, alternating
-    #                         0.25 / 2 cm) run to 5.5e-4 s and diverge at 6e-4 s; uniform bodies' displacements agree
-    #                         within 0.2 % from 1e-4 to 5.5e-4 s, and the calibration statistics are the same at
-    #                         4e-4 and 5e-4 s (experiments/stability_scan.py, experiments/calibrate_mujoco.py)
+    timestep: float = 5e-4  # s, 8801 steps per 4.4 s. All bodies tried (uniform 0.25 and 1 cm, i.i.d. random sizes,
+    #                         alternating 0.25 / 2 cm) run to 5.5e-4 s; at 5.9e-4 s uniform 0.25 cm bodies diverge
+    #                         (6e-4 s on soft_floor); uniform bodies' displacements agree within 0.2 % from 1e-4 to
+    #                         5.5e-4 s (experiments/stability_scan.py, experiments/results/stability_scan_*.txt)
     spring_damping_ratio: float = 0.0  # zeta of each spring on 2 sqrt(k m / 2), along the spring, on top of the
     #                                    relative damping (Voxelyze has none). Explicit in Euler: with 0.5 bodies of
     #                                    mixed voxel sizes diverge at 4e-4 s, with 0 only from 6e-4 s; agreement with
@@ -77,7 +81,7 @@ class MujocoLattice:
     #                                  2.05 and 1.31. Static cantilevers under gravity: at 0.5 a 6x2x2 one sags
     #                                  21 % more than the beam model's, a 6x3x3 one 5 % less (at 1.0: +2 %, -31 %)
     body_diagonals: bool = False  # add springs along cube body diagonals (stiffer, 30 % more springs)
-    self_collision: bool = False  # voxel-voxel contact as Voxelyze has it: frictionless spheres of diameter
+    self_collision: bool = True  # voxel-voxel contact as Voxelyze has it: frictionless spheres of diameter
     #                              1.5 x scale, stiffness E L per metre of overlap, between surface voxels more than
     #                              three bonds apart (mjshift.lattice.self_collision_pairs)
     self_collision_reach: float = 3.0  # only pairs at most this many cells apart at rest get a contact pair (the
@@ -85,14 +89,14 @@ class MujocoLattice:
     friction: float = 1.0  # MuJoCo's single Coulomb coefficient (Voxelyze: mu_s 1.0, mu_d 0.5). Calibration:
     #                        0.75 and 1.0 agree alike (Spearman 0.73 / 0.72); switching 1.0 / 0.5 by sliding
     #                        speed, as Voxelyze does, did not improve agreement (tried before relative damping)
-    floor_impedance: float = 0.0  # 0: MuJoCo's default constraint impedance (solimp 0.9-0.95), which scales a
+    floor_impedance: float = 0.02  # 0: MuJoCo's default constraint impedance (solimp 0.9-0.95), which scales a
     #                               contact's load by 1 - d: a voxel sinks 10x less than on Voxelyze's floor.
     #                               d in (0, 1): a constant impedance, solimp (d, d), with the same solref
     #                               (-k/m, -c/m); for small d this is Voxelyze's penalty spring
     #                               (mjcf.PENALTY_IMPEDANCE explains; 0.02 sinks a 1 kg voxel 0.048 mm, m g / K 0.049)
-    cone: str = "pyramidal"  # friction cone: "pyramidal" or "elliptic" (needed for friction_damping)
-    impratio: float = 1.0  # frictional-to-normal impedance ratio (elliptic cones): larger holds a foot harder
-    friction_damping: float = 0.0  # 0: friction rows share the normal solref. > 0: their reference deceleration
+    cone: str = "elliptic"  # friction cone: "pyramidal" or "elliptic" (needed for friction_damping)
+    impratio: float = 1e6  # frictional-to-normal impedance ratio (elliptic cones): larger holds a foot harder
+    friction_damping: float = 2000.0  # 0: friction rows share the normal solref. > 0: their reference deceleration
     #                                is -friction_damping x slip speed, 1/s (solreffriction; elliptic cones). Under
     #                                MuJoCo's soft friction a foot below the Coulomb limit creeps at the lateral
     #                                force / (m x this damping): with the default 506 1/s champions' feet slid
@@ -101,7 +105,7 @@ class MujocoLattice:
     #                                 Material.friction_static (voxel at rest) and friction_dynamic (sliding
     #                                 faster than stick_speed), as Voxelyze does; otherwise `friction` throughout
     stick_speed: float = 1e-3  # m/s: a voxel slower than this laterally counts as at rest (friction_dynamic)
-    floor_bounds: bool = False  # rewrite each floor sphere's bounding radius (geom_rbound) with its radius every
+    floor_bounds: bool = True  # rewrite each floor sphere's bounding radius (geom_rbound) with its radius every
     #                             step. MuJoCo tests a sphere-plane pair only while the sphere's centre is within
     #                             geom_rbound of the plane; with the compiled 0.5 cm bound a voxel grown past 1 cm
     #                             (rest sizes to 2 cm, or any voxel at the drive's peak, 1.145 cm) has no floor
@@ -224,20 +228,24 @@ PRESETS = {
 }
 
 
-HOLDING_FLOOR = MujocoLattice(floor_impedance=0.02, cone="elliptic", impratio=1e6, friction_damping=2000.0,
-                              self_collision=True)
-"""The lattice with a floor that acts as Voxelyze's: a penalty spring under load (a foot sinks m g / K), feet held
-by friction below the Coulomb limit (standing, the quadruped's feet splay 0.0008 mm in 1.5 s; 1.15 mm with the
-default soft friction), and voxel-voxel contact; MuJoCo's one friction coefficient."""
+SOFT_FLOOR = MujocoLattice(floor_impedance=0.0, cone="pyramidal", impratio=1.0, friction_damping=0.0,
+                           self_collision=False, floor_bounds=False)
+"""The lattice of mjshift 0.1 (every record that names a physics preset without its values ran it): MuJoCo's
+default contact impedance (a voxel sinks 10x less than on Voxelyze's floor), soft friction that lets a loaded foot
+creep below the Coulomb limit (standing, the quadruped's feet splay 1.15 mm in 1.5 s; 0.0008 mm on the default
+floor), no voxel-voxel contact, and floor contact tested within the sphere's compiled bounding radius."""
 
 LATTICES = {
     "default": MujocoLattice(),
-    "self_collision": MujocoLattice(self_collision=True),
-    "holding_floor": HOLDING_FLOOR,
-    "voxelyze_floor": replace(HOLDING_FLOOR, friction_dynamic=True),
+    "voxelyze_floor": MujocoLattice(friction_dynamic=True),
+    "soft_floor": SOFT_FLOOR,
 }
-"""Named MuJoCo lattices (``CampaignPreset.lattice``, experiments/transfer_study.py): the calibrated default and
-the Voxelyze-matching variants; "voxelyze_floor" adds Voxelyze's static / dynamic friction switch."""
+"""Named MuJoCo lattices (``CampaignPreset.lattice``, ``--lattice``, experiments/transfer_study.py): the default;
+"voxelyze_floor" adds Voxelyze's static / dynamic friction switch; "soft_floor" is mjshift 0.1's."""
+
+LEGACY_PRESETS = {name: replace(physics, mujoco=SOFT_FLOOR) for name, physics in PRESETS.items()}
+"""The physics presets as mjshift 0.1 had them: what a record means that names a preset without its values (a
+champion file of 0.1.0). Not for new work."""
 
 ADDED_FIELDS = {
     "mujoco": {"self_collision": False, "self_collision_reach": 3.0, "floor_impedance": 0.0, "cone": "pyramidal",
@@ -420,3 +428,26 @@ def _parse_setting(name: str, kind, value):
     if kind in (int, bool, str) and type(value) is kind:
         return value
     raise ConfigurationError(f"physics setting {name} must be {kind.__name__}, got {value!r}")
+
+
+def lattice_variant(text: str) -> MujocoLattice:
+    """A named lattice with fields replaced, from its text: NAME or NAME:FIELD=VALUE,FIELD=VALUE.
+
+    Args:
+      text: e.g. "default", "soft_floor:floor_bounds=true", "default:timestep=4e-4,integrator=implicitfast";
+        NAME is a key of LATTICES, each FIELD a MujocoLattice field, each VALUE as ``with_setting`` reads it.
+
+    Raises:
+      ConfigurationError: for an unknown name or field, a change without "=", or a value the field refuses; one
+        line.
+    """
+    name, _, changes = text.partition(":")
+    if name not in LATTICES:
+        raise ConfigurationError(f"unknown lattice {name!r}; choose one of: {', '.join(LATTICES)}")
+    physics = replace(PRETRAIN, mujoco=LATTICES[name])
+    for item in filter(None, changes.split(",")):
+        key, equals, value = item.partition("=")
+        if not equals:
+            raise ConfigurationError(f"lattice change {item!r} in {text!r} needs FIELD=VALUE")
+        physics = with_setting(physics, f"mujoco.{key}", value)
+    return physics.mujoco

@@ -117,15 +117,15 @@ def test_a_record_older_than_the_added_fields_reads_as_the_physics_it_ran():
     """A recorded physics without the fields of ADDED_FIELDS takes the values that reproduce it, not a refusal."""
     from dataclasses import asdict
 
-    from mjshift.physics import ADDED_FIELDS, PRETRAIN, physics_from_dict
+    from mjshift.physics import ADDED_FIELDS, LEGACY_PRESETS, PRETRAIN, physics_from_dict
 
-    old = asdict(PRETRAIN)
+    old = asdict(LEGACY_PRESETS["pretrain"])
     for name in ADDED_FIELDS["mujoco"]:
         del old["mujoco"][name]
     restored = physics_from_dict(old)
     for name, value in ADDED_FIELDS["mujoco"].items():
         assert getattr(restored.mujoco, name) == value
-    assert restored == PRETRAIN  # the added fields' defaults are still the old behaviour
+    assert restored == LEGACY_PRESETS["pretrain"] != PRETRAIN  # the behaviour before the fields, not today's
 
 
 def test_the_floor_is_derived_once_for_both_engines():

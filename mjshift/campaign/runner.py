@@ -33,7 +33,7 @@ from mjshift.campaign.presets import PHYSICS_OF, CampaignPreset
 from mjshift.campaign.recovery import pretrain, recover, size_effect
 from mjshift.evolve import AfpoConfig, Backend, GenerationStatus, ProgressBar
 from mjshift.evolve.loop import LOG_NAME
-from mjshift.physics import with_added_fields
+from mjshift.physics import LATTICES, SOFT_FLOOR, MujocoLattice, with_added_fields
 from mjshift.records import DirectoryLock
 from mjshift.records.campaign_file import CampaignFileError, new_record, read_record, write_record
 from mjshift.records.curves import write_curves
@@ -82,6 +82,7 @@ def configuration(preset: CampaignPreset) -> dict:
     data = {"preset": dataclasses.asdict(preset), "afpo": dataclasses.asdict(afpo),
             "physics": {kind: {"preset": PHYSICS_OF[kind], **dataclasses.asdict(preset.physics(kind))}
                         for kind in kinds}}
+    data["preset"]["lattice"] = dataclasses.asdict(preset.lattice or MujocoLattice())  # None: today's default, named
     return json.loads(json.dumps(data))
 
 
@@ -97,6 +98,10 @@ ADDED_PRESET_FIELDS = {"transfer_aware": 0, "transfer_penalty": 0.0, "lattice": 
 """Preset fields added after campaigns were first recorded, with the value a record without them means (an old
 campaign.json without "transfer_aware" was not transfer-aware, and ran the presets' lattice)."""
 
+RECORDED_DEFAULT_LATTICE = dataclasses.asdict(SOFT_FLOOR)
+"""What a recorded ``"lattice": null`` means: the default lattice when it was written, mjshift 0.1's (records
+written since name the lattice they ran)."""
+
 
 def _with_added_fields(configuration: dict) -> dict:
     """A recorded configuration with the preset and physics fields it predates filled in as they were then."""
@@ -105,7 +110,10 @@ def _with_added_fields(configuration: dict) -> dict:
     configuration = dict(configuration)
     preset = configuration.get("preset")
     if isinstance(preset, dict):
-        configuration["preset"] = {**ADDED_PRESET_FIELDS, **preset}
+        preset = {**ADDED_PRESET_FIELDS, **preset}
+        lattice = RECORDED_DEFAULT_LATTICE if preset["lattice"] is None else preset["lattice"]
+        preset["lattice"] = with_added_fields({"mujoco": lattice})["mujoco"] if isinstance(lattice, dict) else lattice
+        configuration["preset"] = preset
     physics = configuration.get("physics")
     if isinstance(physics, dict):
         configuration["physics"] = {kind: with_added_fields(value) for kind, value in physics.items()}
@@ -178,6 +186,11 @@ def _check_record(directory: Path, preset: CampaignPreset, wanted: dict) -> dict
         more = [f"and {len(rest)} more, {physics} of them physics values; see {path}"] if rest else []
         there = record.get("preset")
         names = f"preset {there!r}" if there == preset.name else f"preset {there!r} there, {preset.name!r} now"
+        ran = existing.get("preset", {}).get("lattice") if isinstance(existing.get("preset"), dict) else None
+        if ran != wanted["preset"]["lattice"]:
+            known = [name for name, lattice in LATTICES.items() if dataclasses.asdict(lattice) == ran]
+            more.append(f"it ran the lattice {known[0]!r}: resume it with --lattice {known[0]}" if known else
+                        "it ran a lattice that has no name now (see preset.lattice in its campaign.json)")
         raise CampaignError(
             f"{directory} holds a campaign with another configuration ({names}; {len(lines)} "
             f"difference{'s' * (len(lines) > 1)}), refusing to mix runs: use a new directory, or the settings it was "

@@ -17,8 +17,9 @@ TRANSFER_PENALTY_HELP = ("with --transfer-aware: the confirmed fitness also lose
                          "beyond the beam model, pushing evolution towards robots that transfer (default 0)")
 SET_HELP = ("change one physics value of every run, or of one kind of run (pretrain, control, shape, both, big), "
             "e.g. --set mujoco.timestep=4e-4 --set shape:duration=2; repeatable; recorded in campaign.json")
-LATTICE_HELP = ("evolve on a named MuJoCo lattice (mjshift.physics.LATTICES), e.g. voxelyze_floor: Voxelyze's penalty "
-                "floor, holding friction and voxel-voxel contact (default: the calibrated lattice)")
+LATTICE_HELP = ("evolve on a named MuJoCo lattice (mjshift.physics.LATTICES): voxelyze_floor adds Voxelyze's static / "
+                "dynamic friction switch to the default; soft_floor is mjshift 0.1's, which campaigns made with it "
+                "resume on (default: default)")
 CONNECT_TIMEOUT = 10.0
 """Seconds to wait for a Dask scheduler to answer (--connect-timeout's default)."""
 

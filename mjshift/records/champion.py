@@ -26,7 +26,7 @@ from pathlib import Path
 
 import numpy as np
 
-from mjshift.physics import PRESETS, Physics, physics_from_dict
+from mjshift.physics import LEGACY_PRESETS, Physics, physics_from_dict
 from mjshift.records.atomic import atomic_write
 from mjshift.records.layout import CHAMPION_FILE
 from mjshift.robot import Robot
@@ -66,11 +66,12 @@ class Champion:
     @property
     def physics(self) -> Physics:
         """The physics its run evolved with: the recorded physics_values, or, in files written before champions
-        recorded them, the named physics preset (``exact_physics`` says which)."""
+        recorded them, the named physics preset as mjshift 0.1 had it (mjshift.physics.LEGACY_PRESETS; ``exact_physics``
+        says which)."""
         values = self.metadata.get("physics_values")
         if values is not None:
             return physics_from_dict(values)
-        return PRESETS[self.metadata["physics"]]
+        return LEGACY_PRESETS[self.metadata["physics"]]
 
     @property
     def exact_physics(self) -> bool:

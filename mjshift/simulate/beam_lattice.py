@@ -12,7 +12,7 @@ import functools
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.sparse import coo_matrix
+from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import shortest_path
 
 from mjshift.structure import Structure
@@ -69,7 +69,7 @@ def _bonds(structure: Structure) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
 
 def _hops(n_voxels: int, v1: np.ndarray, v2: np.ndarray) -> np.ndarray:
     """(n_voxels, n_voxels) number of bonds on the shortest path between each pair of voxels."""
-    adjacency = coo_matrix((np.ones(len(v1)), (v1, v2)), shape=(n_voxels, n_voxels))
+    adjacency = csr_matrix((np.ones(len(v1)), (v1, v2)), shape=(n_voxels, n_voxels))  # scipy refuses some small coo graphs
     return shortest_path(adjacency, directed=False, unweighted=True)
 
 

@@ -1,7 +1,7 @@
 <mujoco model="half_body">
   <!-- half_body: one actuator per voxel, v0_size etc., control -1..1 shrinks or grows the voxel by the paper's drive amplitude. Written by mjshift export-mjcf. -->
   <compiler angle="radian" />
-  <option timestep="0.0005" iterations="4" />
+  <option timestep="0.0005" impratio="1000000" cone="elliptic" iterations="4" />
   <size memory="4M" />
   <worldbody>
     <body name="v0" pos="0.005 0.045 0.005">
@@ -9,6 +9,7 @@
       <joint name="v0_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v0_z" type="slide" damping="6.32456" />
       <geom name="v0_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v0_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v0_centre" />
     </body>
     <body name="v1" pos="0.015 0.045 0.005">
@@ -16,6 +17,7 @@
       <joint name="v1_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v1_z" type="slide" damping="6.32456" />
       <geom name="v1_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v1_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v1_centre" />
     </body>
     <body name="v2" pos="0.045 0.045 0.005">
@@ -23,6 +25,7 @@
       <joint name="v2_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v2_z" type="slide" damping="6.32456" />
       <geom name="v2_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v2_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v2_centre" />
     </body>
     <body name="v3" pos="0.055 0.045 0.005">
@@ -30,6 +33,7 @@
       <joint name="v3_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v3_z" type="slide" damping="6.32456" />
       <geom name="v3_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v3_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v3_centre" />
     </body>
     <body name="v4" pos="0.005 0.055 0.005">
@@ -37,6 +41,7 @@
       <joint name="v4_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v4_z" type="slide" damping="6.32456" />
       <geom name="v4_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v4_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v4_centre" />
     </body>
     <body name="v5" pos="0.015 0.055 0.005">
@@ -44,6 +49,7 @@
       <joint name="v5_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v5_z" type="slide" damping="6.32456" />
       <geom name="v5_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v5_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v5_centre" />
     </body>
     <body name="v6" pos="0.045 0.055 0.005">
@@ -51,6 +57,7 @@
       <joint name="v6_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v6_z" type="slide" damping="6.32456" />
       <geom name="v6_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v6_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v6_centre" />
     </body>
     <body name="v7" pos="0.055 0.055 0.005">
@@ -58,6 +65,7 @@
       <joint name="v7_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v7_z" type="slide" damping="6.32456" />
       <geom name="v7_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v7_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v7_centre" />
     </body>
     <body name="v8" pos="0.005 0.045 0.015">
@@ -65,6 +73,7 @@
       <joint name="v8_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v8_z" type="slide" damping="6.32456" />
       <geom name="v8_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v8_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v8_centre" />
     </body>
     <body name="v9" pos="0.015 0.045 0.015">
@@ -72,6 +81,7 @@
       <joint name="v9_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v9_z" type="slide" damping="6.32456" />
       <geom name="v9_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v9_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v9_centre" />
     </body>
     <body name="v10" pos="0.045 0.045 0.015">
@@ -79,6 +89,7 @@
       <joint name="v10_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v10_z" type="slide" damping="6.32456" />
       <geom name="v10_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v10_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v10_centre" />
     </body>
     <body name="v11" pos="0.055 0.045 0.015">
@@ -86,6 +97,7 @@
       <joint name="v11_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v11_z" type="slide" damping="6.32456" />
       <geom name="v11_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v11_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v11_centre" />
     </body>
     <body name="v12" pos="0.005 0.055 0.015">
@@ -93,6 +105,7 @@
       <joint name="v12_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v12_z" type="slide" damping="6.32456" />
       <geom name="v12_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v12_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v12_centre" />
     </body>
     <body name="v13" pos="0.015 0.055 0.015">
@@ -100,6 +113,7 @@
       <joint name="v13_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v13_z" type="slide" damping="6.32456" />
       <geom name="v13_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v13_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v13_centre" />
     </body>
     <body name="v14" pos="0.045 0.055 0.015">
@@ -107,6 +121,7 @@
       <joint name="v14_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v14_z" type="slide" damping="6.32456" />
       <geom name="v14_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v14_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v14_centre" />
     </body>
     <body name="v15" pos="0.055 0.055 0.015">
@@ -114,6 +129,7 @@
       <joint name="v15_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v15_z" type="slide" damping="6.32456" />
       <geom name="v15_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v15_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v15_centre" />
     </body>
     <body name="v16" pos="0.005 0.035 0.025">
@@ -121,6 +137,7 @@
       <joint name="v16_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v16_z" type="slide" damping="6.32456" />
       <geom name="v16_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v16_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v16_centre" />
     </body>
     <body name="v17" pos="0.015 0.035 0.025">
@@ -128,6 +145,7 @@
       <joint name="v17_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v17_z" type="slide" damping="6.32456" />
       <geom name="v17_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v17_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v17_centre" />
     </body>
     <body name="v18" pos="0.025 0.035 0.025">
@@ -135,6 +153,7 @@
       <joint name="v18_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v18_z" type="slide" damping="6.32456" />
       <geom name="v18_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v18_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v18_centre" />
     </body>
     <body name="v19" pos="0.035 0.035 0.025">
@@ -142,6 +161,7 @@
       <joint name="v19_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v19_z" type="slide" damping="6.32456" />
       <geom name="v19_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v19_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v19_centre" />
     </body>
     <body name="v20" pos="0.045 0.035 0.025">
@@ -149,6 +169,7 @@
       <joint name="v20_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v20_z" type="slide" damping="6.32456" />
       <geom name="v20_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v20_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v20_centre" />
     </body>
     <body name="v21" pos="0.055 0.035 0.025">
@@ -156,6 +177,7 @@
       <joint name="v21_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v21_z" type="slide" damping="6.32456" />
       <geom name="v21_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v21_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v21_centre" />
     </body>
     <body name="v22" pos="0.005 0.045 0.025">
@@ -163,6 +185,7 @@
       <joint name="v22_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v22_z" type="slide" damping="6.32456" />
       <geom name="v22_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v22_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v22_centre" />
     </body>
     <body name="v23" pos="0.015 0.045 0.025">
@@ -170,6 +193,7 @@
       <joint name="v23_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v23_z" type="slide" damping="6.32456" />
       <geom name="v23_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v23_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v23_centre" />
     </body>
     <body name="v24" pos="0.025 0.045 0.025">
@@ -177,6 +201,7 @@
       <joint name="v24_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v24_z" type="slide" damping="6.32456" />
       <geom name="v24_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v24_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v24_centre" />
     </body>
     <body name="v25" pos="0.035 0.045 0.025">
@@ -184,6 +209,7 @@
       <joint name="v25_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v25_z" type="slide" damping="6.32456" />
       <geom name="v25_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v25_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v25_centre" />
     </body>
     <body name="v26" pos="0.045 0.045 0.025">
@@ -191,6 +217,7 @@
       <joint name="v26_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v26_z" type="slide" damping="6.32456" />
       <geom name="v26_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v26_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v26_centre" />
     </body>
     <body name="v27" pos="0.055 0.045 0.025">
@@ -198,6 +225,7 @@
       <joint name="v27_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v27_z" type="slide" damping="6.32456" />
       <geom name="v27_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v27_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v27_centre" />
     </body>
     <body name="v28" pos="0.005 0.055 0.025">
@@ -205,6 +233,7 @@
       <joint name="v28_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v28_z" type="slide" damping="6.32456" />
       <geom name="v28_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v28_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v28_centre" />
     </body>
     <body name="v29" pos="0.015 0.055 0.025">
@@ -212,6 +241,7 @@
       <joint name="v29_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v29_z" type="slide" damping="6.32456" />
       <geom name="v29_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v29_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v29_centre" />
     </body>
     <body name="v30" pos="0.025 0.055 0.025">
@@ -219,6 +249,7 @@
       <joint name="v30_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v30_z" type="slide" damping="6.32456" />
       <geom name="v30_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v30_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v30_centre" />
     </body>
     <body name="v31" pos="0.035 0.055 0.025">
@@ -226,6 +257,7 @@
       <joint name="v31_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v31_z" type="slide" damping="6.32456" />
       <geom name="v31_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v31_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v31_centre" />
     </body>
     <body name="v32" pos="0.045 0.055 0.025">
@@ -233,6 +265,7 @@
       <joint name="v32_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v32_z" type="slide" damping="6.32456" />
       <geom name="v32_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v32_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v32_centre" />
     </body>
     <body name="v33" pos="0.055 0.055 0.025">
@@ -240,6 +273,7 @@
       <joint name="v33_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v33_z" type="slide" damping="6.32456" />
       <geom name="v33_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v33_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v33_centre" />
     </body>
     <body name="v34" pos="0.005 0.035 0.035">
@@ -247,6 +281,7 @@
       <joint name="v34_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v34_z" type="slide" damping="6.32456" />
       <geom name="v34_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v34_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v34_centre" />
     </body>
     <body name="v35" pos="0.015 0.035 0.035">
@@ -254,6 +289,7 @@
       <joint name="v35_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v35_z" type="slide" damping="6.32456" />
       <geom name="v35_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v35_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v35_centre" />
     </body>
     <body name="v36" pos="0.025 0.035 0.035">
@@ -261,6 +297,7 @@
       <joint name="v36_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v36_z" type="slide" damping="6.32456" />
       <geom name="v36_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v36_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v36_centre" />
     </body>
     <body name="v37" pos="0.035 0.035 0.035">
@@ -268,6 +305,7 @@
       <joint name="v37_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v37_z" type="slide" damping="6.32456" />
       <geom name="v37_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v37_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v37_centre" />
     </body>
     <body name="v38" pos="0.045 0.035 0.035">
@@ -275,6 +313,7 @@
       <joint name="v38_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v38_z" type="slide" damping="6.32456" />
       <geom name="v38_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v38_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v38_centre" />
     </body>
     <body name="v39" pos="0.055 0.035 0.035">
@@ -282,6 +321,7 @@
       <joint name="v39_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v39_z" type="slide" damping="6.32456" />
       <geom name="v39_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v39_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v39_centre" />
     </body>
     <body name="v40" pos="0.005 0.045 0.035">
@@ -289,6 +329,7 @@
       <joint name="v40_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v40_z" type="slide" damping="6.32456" />
       <geom name="v40_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v40_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v40_centre" />
     </body>
     <body name="v41" pos="0.015 0.045 0.035">
@@ -296,6 +337,7 @@
       <joint name="v41_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v41_z" type="slide" damping="6.32456" />
       <geom name="v41_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v41_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v41_centre" />
     </body>
     <body name="v42" pos="0.025 0.045 0.035">
@@ -303,6 +345,7 @@
       <joint name="v42_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v42_z" type="slide" damping="6.32456" />
       <geom name="v42_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v42_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v42_centre" />
     </body>
     <body name="v43" pos="0.035 0.045 0.035">
@@ -310,6 +353,7 @@
       <joint name="v43_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v43_z" type="slide" damping="6.32456" />
       <geom name="v43_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v43_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v43_centre" />
     </body>
     <body name="v44" pos="0.045 0.045 0.035">
@@ -317,6 +361,7 @@
       <joint name="v44_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v44_z" type="slide" damping="6.32456" />
       <geom name="v44_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v44_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v44_centre" />
     </body>
     <body name="v45" pos="0.055 0.045 0.035">
@@ -324,6 +369,7 @@
       <joint name="v45_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v45_z" type="slide" damping="6.32456" />
       <geom name="v45_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v45_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v45_centre" />
     </body>
     <body name="v46" pos="0.005 0.055 0.035">
@@ -331,6 +377,7 @@
       <joint name="v46_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v46_z" type="slide" damping="6.32456" />
       <geom name="v46_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v46_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v46_centre" />
     </body>
     <body name="v47" pos="0.015 0.055 0.035">
@@ -338,6 +385,7 @@
       <joint name="v47_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v47_z" type="slide" damping="6.32456" />
       <geom name="v47_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v47_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v47_centre" />
     </body>
     <body name="v48" pos="0.025 0.055 0.035">
@@ -345,6 +393,7 @@
       <joint name="v48_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v48_z" type="slide" damping="6.32456" />
       <geom name="v48_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v48_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v48_centre" />
     </body>
     <body name="v49" pos="0.035 0.055 0.035">
@@ -352,6 +401,7 @@
       <joint name="v49_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v49_z" type="slide" damping="6.32456" />
       <geom name="v49_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v49_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v49_centre" />
     </body>
     <body name="v50" pos="0.045 0.055 0.035">
@@ -359,6 +409,7 @@
       <joint name="v50_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v50_z" type="slide" damping="6.32456" />
       <geom name="v50_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v50_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v50_centre" />
     </body>
     <body name="v51" pos="0.055 0.055 0.035">
@@ -366,6 +417,7 @@
       <joint name="v51_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v51_z" type="slide" damping="6.32456" />
       <geom name="v51_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v51_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v51_centre" />
     </body>
     <body name="v52" pos="0.005 0.035 0.045">
@@ -373,6 +425,7 @@
       <joint name="v52_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v52_z" type="slide" damping="6.32456" />
       <geom name="v52_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v52_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v52_centre" />
     </body>
     <body name="v53" pos="0.015 0.035 0.045">
@@ -380,6 +433,7 @@
       <joint name="v53_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v53_z" type="slide" damping="6.32456" />
       <geom name="v53_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v53_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v53_centre" />
     </body>
     <body name="v54" pos="0.025 0.035 0.045">
@@ -387,6 +441,7 @@
       <joint name="v54_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v54_z" type="slide" damping="6.32456" />
       <geom name="v54_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v54_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v54_centre" />
     </body>
     <body name="v55" pos="0.035 0.035 0.045">
@@ -394,6 +449,7 @@
       <joint name="v55_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v55_z" type="slide" damping="6.32456" />
       <geom name="v55_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v55_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v55_centre" />
     </body>
     <body name="v56" pos="0.045 0.035 0.045">
@@ -401,6 +457,7 @@
       <joint name="v56_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v56_z" type="slide" damping="6.32456" />
       <geom name="v56_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v56_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v56_centre" />
     </body>
     <body name="v57" pos="0.055 0.035 0.045">
@@ -408,6 +465,7 @@
       <joint name="v57_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v57_z" type="slide" damping="6.32456" />
       <geom name="v57_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v57_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v57_centre" />
     </body>
     <body name="v58" pos="0.005 0.045 0.045">
@@ -415,6 +473,7 @@
       <joint name="v58_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v58_z" type="slide" damping="6.32456" />
       <geom name="v58_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v58_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v58_centre" />
     </body>
     <body name="v59" pos="0.015 0.045 0.045">
@@ -422,6 +481,7 @@
       <joint name="v59_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v59_z" type="slide" damping="6.32456" />
       <geom name="v59_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v59_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v59_centre" />
     </body>
     <body name="v60" pos="0.025 0.045 0.045">
@@ -429,6 +489,7 @@
       <joint name="v60_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v60_z" type="slide" damping="6.32456" />
       <geom name="v60_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v60_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v60_centre" />
     </body>
     <body name="v61" pos="0.035 0.045 0.045">
@@ -436,6 +497,7 @@
       <joint name="v61_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v61_z" type="slide" damping="6.32456" />
       <geom name="v61_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v61_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v61_centre" />
     </body>
     <body name="v62" pos="0.045 0.045 0.045">
@@ -443,6 +505,7 @@
       <joint name="v62_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v62_z" type="slide" damping="6.32456" />
       <geom name="v62_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v62_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v62_centre" />
     </body>
     <body name="v63" pos="0.055 0.045 0.045">
@@ -450,6 +513,7 @@
       <joint name="v63_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v63_z" type="slide" damping="6.32456" />
       <geom name="v63_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v63_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v63_centre" />
     </body>
     <body name="v64" pos="0.005 0.055 0.045">
@@ -457,6 +521,7 @@
       <joint name="v64_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v64_z" type="slide" damping="6.32456" />
       <geom name="v64_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v64_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v64_centre" />
     </body>
     <body name="v65" pos="0.015 0.055 0.045">
@@ -464,6 +529,7 @@
       <joint name="v65_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v65_z" type="slide" damping="6.32456" />
       <geom name="v65_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v65_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v65_centre" />
     </body>
     <body name="v66" pos="0.025 0.055 0.045">
@@ -471,6 +537,7 @@
       <joint name="v66_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v66_z" type="slide" damping="6.32456" />
       <geom name="v66_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v66_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v66_centre" />
     </body>
     <body name="v67" pos="0.035 0.055 0.045">
@@ -478,6 +545,7 @@
       <joint name="v67_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v67_z" type="slide" damping="6.32456" />
       <geom name="v67_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v67_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v67_centre" />
     </body>
     <body name="v68" pos="0.045 0.055 0.045">
@@ -485,6 +553,7 @@
       <joint name="v68_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v68_z" type="slide" damping="6.32456" />
       <geom name="v68_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v68_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v68_centre" />
     </body>
     <body name="v69" pos="0.055 0.055 0.045">
@@ -492,6 +561,7 @@
       <joint name="v69_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v69_z" type="slide" damping="6.32456" />
       <geom name="v69_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v69_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v69_centre" />
     </body>
   </worldbody>

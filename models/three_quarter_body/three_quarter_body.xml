@@ -1,7 +1,7 @@
 <mujoco model="three_quarter_body">
   <!-- three_quarter_body: one actuator per voxel, v0_size etc., control -1..1 shrinks or grows the voxel by the paper's drive amplitude. Written by mjshift export-mjcf. -->
   <compiler angle="radian" />
-  <option timestep="0.0005" iterations="4" />
+  <option timestep="0.0005" impratio="1000000" cone="elliptic" iterations="4" />
   <size memory="4M" />
   <worldbody>
     <body name="v0" pos="0.045 0.045 0.005">
@@ -9,6 +9,7 @@
       <joint name="v0_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v0_z" type="slide" damping="6.32456" />
       <geom name="v0_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v0_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v0_centre" />
     </body>
     <body name="v1" pos="0.055 0.045 0.005">
@@ -16,6 +17,7 @@
       <joint name="v1_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v1_z" type="slide" damping="6.32456" />
       <geom name="v1_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v1_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v1_centre" />
     </body>
     <body name="v2" pos="0.045 0.055 0.005">
@@ -23,6 +25,7 @@
       <joint name="v2_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v2_z" type="slide" damping="6.32456" />
       <geom name="v2_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v2_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v2_centre" />
     </body>
     <body name="v3" pos="0.055 0.055 0.005">
@@ -30,6 +33,7 @@
       <joint name="v3_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v3_z" type="slide" damping="6.32456" />
       <geom name="v3_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v3_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v3_centre" />
     </body>
     <body name="v4" pos="0.045 0.045 0.015">
@@ -37,6 +41,7 @@
       <joint name="v4_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v4_z" type="slide" damping="6.32456" />
       <geom name="v4_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v4_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v4_centre" />
     </body>
     <body name="v5" pos="0.055 0.045 0.015">
@@ -44,6 +49,7 @@
       <joint name="v5_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v5_z" type="slide" damping="6.32456" />
       <geom name="v5_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v5_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v5_centre" />
     </body>
     <body name="v6" pos="0.045 0.055 0.015">
@@ -51,6 +57,7 @@
       <joint name="v6_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v6_z" type="slide" damping="6.32456" />
       <geom name="v6_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v6_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v6_centre" />
     </body>
     <body name="v7" pos="0.055 0.055 0.015">
@@ -58,6 +65,7 @@
       <joint name="v7_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v7_z" type="slide" damping="6.32456" />
       <geom name="v7_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v7_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v7_centre" />
     </body>
     <body name="v8" pos="0.035 0.035 0.025">
@@ -65,6 +73,7 @@
       <joint name="v8_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v8_z" type="slide" damping="6.32456" />
       <geom name="v8_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v8_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v8_centre" />
     </body>
     <body name="v9" pos="0.045 0.035 0.025">
@@ -72,6 +81,7 @@
       <joint name="v9_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v9_z" type="slide" damping="6.32456" />
       <geom name="v9_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v9_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v9_centre" />
     </body>
     <body name="v10" pos="0.055 0.035 0.025">
@@ -79,6 +89,7 @@
       <joint name="v10_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v10_z" type="slide" damping="6.32456" />
       <geom name="v10_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v10_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v10_centre" />
     </body>
     <body name="v11" pos="0.035 0.045 0.025">
@@ -86,6 +97,7 @@
       <joint name="v11_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v11_z" type="slide" damping="6.32456" />
       <geom name="v11_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v11_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v11_centre" />
     </body>
     <body name="v12" pos="0.045 0.045 0.025">
@@ -93,6 +105,7 @@
       <joint name="v12_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v12_z" type="slide" damping="6.32456" />
       <geom name="v12_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v12_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v12_centre" />
     </body>
     <body name="v13" pos="0.055 0.045 0.025">
@@ -100,6 +113,7 @@
       <joint name="v13_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v13_z" type="slide" damping="6.32456" />
       <geom name="v13_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v13_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v13_centre" />
     </body>
     <body name="v14" pos="0.035 0.055 0.025">
@@ -107,6 +121,7 @@
       <joint name="v14_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v14_z" type="slide" damping="6.32456" />
       <geom name="v14_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v14_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v14_centre" />
     </body>
     <body name="v15" pos="0.045 0.055 0.025">
@@ -114,6 +129,7 @@
       <joint name="v15_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v15_z" type="slide" damping="6.32456" />
       <geom name="v15_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v15_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v15_centre" />
     </body>
     <body name="v16" pos="0.055 0.055 0.025">
@@ -121,6 +137,7 @@
       <joint name="v16_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v16_z" type="slide" damping="6.32456" />
       <geom name="v16_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v16_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v16_centre" />
     </body>
     <body name="v17" pos="0.035 0.035 0.035">
@@ -128,6 +145,7 @@
       <joint name="v17_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v17_z" type="slide" damping="6.32456" />
       <geom name="v17_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v17_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v17_centre" />
     </body>
     <body name="v18" pos="0.045 0.035 0.035">
@@ -135,6 +153,7 @@
       <joint name="v18_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v18_z" type="slide" damping="6.32456" />
       <geom name="v18_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v18_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v18_centre" />
     </body>
     <body name="v19" pos="0.055 0.035 0.035">
@@ -142,6 +161,7 @@
       <joint name="v19_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v19_z" type="slide" damping="6.32456" />
       <geom name="v19_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v19_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v19_centre" />
     </body>
     <body name="v20" pos="0.035 0.045 0.035">
@@ -149,6 +169,7 @@
       <joint name="v20_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v20_z" type="slide" damping="6.32456" />
       <geom name="v20_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v20_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v20_centre" />
     </body>
     <body name="v21" pos="0.045 0.045 0.035">
@@ -156,6 +177,7 @@
       <joint name="v21_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v21_z" type="slide" damping="6.32456" />
       <geom name="v21_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v21_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v21_centre" />
     </body>
     <body name="v22" pos="0.055 0.045 0.035">
@@ -163,6 +185,7 @@
       <joint name="v22_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v22_z" type="slide" damping="6.32456" />
       <geom name="v22_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v22_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v22_centre" />
     </body>
     <body name="v23" pos="0.035 0.055 0.035">
@@ -170,6 +193,7 @@
       <joint name="v23_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v23_z" type="slide" damping="6.32456" />
       <geom name="v23_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v23_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v23_centre" />
     </body>
     <body name="v24" pos="0.045 0.055 0.035">
@@ -177,6 +201,7 @@
       <joint name="v24_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v24_z" type="slide" damping="6.32456" />
       <geom name="v24_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v24_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v24_centre" />
     </body>
     <body name="v25" pos="0.055 0.055 0.035">
@@ -184,6 +209,7 @@
       <joint name="v25_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v25_z" type="slide" damping="6.32456" />
       <geom name="v25_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v25_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v25_centre" />
     </body>
     <body name="v26" pos="0.035 0.035 0.045">
@@ -191,6 +217,7 @@
       <joint name="v26_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v26_z" type="slide" damping="6.32456" />
       <geom name="v26_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v26_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v26_centre" />
     </body>
     <body name="v27" pos="0.045 0.035 0.045">
@@ -198,6 +225,7 @@
       <joint name="v27_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v27_z" type="slide" damping="6.32456" />
       <geom name="v27_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v27_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v27_centre" />
     </body>
     <body name="v28" pos="0.055 0.035 0.045">
@@ -205,6 +233,7 @@
       <joint name="v28_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v28_z" type="slide" damping="6.32456" />
       <geom name="v28_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v28_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v28_centre" />
     </body>
     <body name="v29" pos="0.035 0.045 0.045">
@@ -212,6 +241,7 @@
       <joint name="v29_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v29_z" type="slide" damping="6.32456" />
       <geom name="v29_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v29_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v29_centre" />
     </body>
     <body name="v30" pos="0.045 0.045 0.045">
@@ -219,6 +249,7 @@
       <joint name="v30_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v30_z" type="slide" damping="6.32456" />
       <geom name="v30_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v30_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v30_centre" />
     </body>
     <body name="v31" pos="0.055 0.045 0.045">
@@ -226,6 +257,7 @@
       <joint name="v31_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v31_z" type="slide" damping="6.32456" />
       <geom name="v31_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v31_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v31_centre" />
     </body>
     <body name="v32" pos="0.035 0.055 0.045">
@@ -233,6 +265,7 @@
       <joint name="v32_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v32_z" type="slide" damping="6.32456" />
       <geom name="v32_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v32_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v32_centre" />
     </body>
     <body name="v33" pos="0.045 0.055 0.045">
@@ -240,6 +273,7 @@
       <joint name="v33_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v33_z" type="slide" damping="6.32456" />
       <geom name="v33_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v33_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v33_centre" />
     </body>
     <body name="v34" pos="0.055 0.055 0.045">
@@ -247,6 +281,7 @@
       <joint name="v34_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v34_z" type="slide" damping="6.32456" />
       <geom name="v34_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v34_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v34_centre" />
     </body>
   </worldbody>

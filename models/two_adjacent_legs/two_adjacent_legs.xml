@@ -1,7 +1,7 @@
 <mujoco model="two_adjacent_legs">
   <!-- two_adjacent_legs: one actuator per voxel, v0_size etc., control -1..1 shrinks or grows the voxel by the paper's drive amplitude. Written by mjshift export-mjcf. -->
   <compiler angle="radian" />
-  <option timestep="0.0005" iterations="4" />
+  <option timestep="0.0005" impratio="1000000" cone="elliptic" iterations="4" />
   <size memory="4M" />
   <worldbody>
     <body name="v0" pos="0.005 0.045 0.005">
@@ -9,6 +9,7 @@
       <joint name="v0_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v0_z" type="slide" damping="6.32456" />
       <geom name="v0_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v0_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v0_centre" />
     </body>
     <body name="v1" pos="0.015 0.045 0.005">
@@ -16,6 +17,7 @@
       <joint name="v1_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v1_z" type="slide" damping="6.32456" />
       <geom name="v1_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v1_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v1_centre" />
     </body>
     <body name="v2" pos="0.045 0.045 0.005">
@@ -23,6 +25,7 @@
       <joint name="v2_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v2_z" type="slide" damping="6.32456" />
       <geom name="v2_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v2_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v2_centre" />
     </body>
     <body name="v3" pos="0.055 0.045 0.005">
@@ -30,6 +33,7 @@
       <joint name="v3_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v3_z" type="slide" damping="6.32456" />
       <geom name="v3_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v3_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v3_centre" />
     </body>
     <body name="v4" pos="0.005 0.055 0.005">
@@ -37,6 +41,7 @@
       <joint name="v4_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v4_z" type="slide" damping="6.32456" />
       <geom name="v4_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v4_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v4_centre" />
     </body>
     <body name="v5" pos="0.015 0.055 0.005">
@@ -44,6 +49,7 @@
       <joint name="v5_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v5_z" type="slide" damping="6.32456" />
       <geom name="v5_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v5_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v5_centre" />
     </body>
     <body name="v6" pos="0.045 0.055 0.005">
@@ -51,6 +57,7 @@
       <joint name="v6_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v6_z" type="slide" damping="6.32456" />
       <geom name="v6_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v6_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v6_centre" />
     </body>
     <body name="v7" pos="0.055 0.055 0.005">
@@ -58,6 +65,7 @@
       <joint name="v7_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v7_z" type="slide" damping="6.32456" />
       <geom name="v7_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v7_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v7_centre" />
     </body>
     <body name="v8" pos="0.005 0.045 0.015">
@@ -65,6 +73,7 @@
       <joint name="v8_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v8_z" type="slide" damping="6.32456" />
       <geom name="v8_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v8_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v8_centre" />
     </body>
     <body name="v9" pos="0.015 0.045 0.015">
@@ -72,6 +81,7 @@
       <joint name="v9_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v9_z" type="slide" damping="6.32456" />
       <geom name="v9_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v9_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v9_centre" />
     </body>
     <body name="v10" pos="0.045 0.045 0.015">
@@ -79,6 +89,7 @@
       <joint name="v10_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v10_z" type="slide" damping="6.32456" />
       <geom name="v10_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v10_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v10_centre" />
     </body>
     <body name="v11" pos="0.055 0.045 0.015">
@@ -86,6 +97,7 @@
       <joint name="v11_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v11_z" type="slide" damping="6.32456" />
       <geom name="v11_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v11_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v11_centre" />
     </body>
     <body name="v12" pos="0.005 0.055 0.015">
@@ -93,6 +105,7 @@
       <joint name="v12_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v12_z" type="slide" damping="6.32456" />
       <geom name="v12_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v12_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v12_centre" />
     </body>
     <body name="v13" pos="0.015 0.055 0.015">
@@ -100,6 +113,7 @@
       <joint name="v13_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v13_z" type="slide" damping="6.32456" />
       <geom name="v13_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v13_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v13_centre" />
     </body>
     <body name="v14" pos="0.045 0.055 0.015">
@@ -107,6 +121,7 @@
       <joint name="v14_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v14_z" type="slide" damping="6.32456" />
       <geom name="v14_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v14_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v14_centre" />
     </body>
     <body name="v15" pos="0.055 0.055 0.015">
@@ -114,6 +129,7 @@
       <joint name="v15_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v15_z" type="slide" damping="6.32456" />
       <geom name="v15_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v15_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v15_centre" />
     </body>
     <body name="v16" pos="0.005 0.005 0.025">
@@ -121,6 +137,7 @@
       <joint name="v16_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v16_z" type="slide" damping="6.32456" />
       <geom name="v16_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v16_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v16_centre" />
     </body>
     <body name="v17" pos="0.015 0.005 0.025">
@@ -128,6 +145,7 @@
       <joint name="v17_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v17_z" type="slide" damping="6.32456" />
       <geom name="v17_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v17_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v17_centre" />
     </body>
     <body name="v18" pos="0.025 0.005 0.025">
@@ -135,6 +153,7 @@
       <joint name="v18_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v18_z" type="slide" damping="6.32456" />
       <geom name="v18_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v18_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v18_centre" />
     </body>
     <body name="v19" pos="0.035 0.005 0.025">
@@ -142,6 +161,7 @@
       <joint name="v19_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v19_z" type="slide" damping="6.32456" />
       <geom name="v19_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v19_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v19_centre" />
     </body>
     <body name="v20" pos="0.045 0.005 0.025">
@@ -149,6 +169,7 @@
       <joint name="v20_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v20_z" type="slide" damping="6.32456" />
       <geom name="v20_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v20_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v20_centre" />
     </body>
     <body name="v21" pos="0.055 0.005 0.025">
@@ -156,6 +177,7 @@
       <joint name="v21_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v21_z" type="slide" damping="6.32456" />
       <geom name="v21_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v21_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v21_centre" />
     </body>
     <body name="v22" pos="0.005 0.015 0.025">
@@ -163,6 +185,7 @@
       <joint name="v22_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v22_z" type="slide" damping="6.32456" />
       <geom name="v22_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v22_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v22_centre" />
     </body>
     <body name="v23" pos="0.015 0.015 0.025">
@@ -170,6 +193,7 @@
       <joint name="v23_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v23_z" type="slide" damping="6.32456" />
       <geom name="v23_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v23_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v23_centre" />
     </body>
     <body name="v24" pos="0.025 0.015 0.025">
@@ -177,6 +201,7 @@
       <joint name="v24_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v24_z" type="slide" damping="6.32456" />
       <geom name="v24_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v24_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v24_centre" />
     </body>
     <body name="v25" pos="0.035 0.015 0.025">
@@ -184,6 +209,7 @@
       <joint name="v25_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v25_z" type="slide" damping="6.32456" />
       <geom name="v25_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v25_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v25_centre" />
     </body>
     <body name="v26" pos="0.045 0.015 0.025">
@@ -191,6 +217,7 @@
       <joint name="v26_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v26_z" type="slide" damping="6.32456" />
       <geom name="v26_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v26_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v26_centre" />
     </body>
     <body name="v27" pos="0.055 0.015 0.025">
@@ -198,6 +225,7 @@
       <joint name="v27_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v27_z" type="slide" damping="6.32456" />
       <geom name="v27_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v27_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v27_centre" />
     </body>
     <body name="v28" pos="0.005 0.025 0.025">
@@ -205,6 +233,7 @@
       <joint name="v28_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v28_z" type="slide" damping="6.32456" />
       <geom name="v28_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v28_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v28_centre" />
     </body>
     <body name="v29" pos="0.015 0.025 0.025">
@@ -212,6 +241,7 @@
       <joint name="v29_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v29_z" type="slide" damping="6.32456" />
       <geom name="v29_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v29_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v29_centre" />
     </body>
     <body name="v30" pos="0.025 0.025 0.025">
@@ -219,6 +249,7 @@
       <joint name="v30_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v30_z" type="slide" damping="6.32456" />
       <geom name="v30_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v30_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v30_centre" />
     </body>
     <body name="v31" pos="0.035 0.025 0.025">
@@ -226,6 +257,7 @@
       <joint name="v31_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v31_z" type="slide" damping="6.32456" />
       <geom name="v31_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v31_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v31_centre" />
     </body>
     <body name="v32" pos="0.045 0.025 0.025">
@@ -233,6 +265,7 @@
       <joint name="v32_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v32_z" type="slide" damping="6.32456" />
       <geom name="v32_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v32_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v32_centre" />
     </body>
     <body name="v33" pos="0.055 0.025 0.025">
@@ -240,6 +273,7 @@
       <joint name="v33_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v33_z" type="slide" damping="6.32456" />
       <geom name="v33_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v33_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v33_centre" />
     </body>
     <body name="v34" pos="0.005 0.035 0.025">
@@ -247,6 +281,7 @@
       <joint name="v34_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v34_z" type="slide" damping="6.32456" />
       <geom name="v34_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v34_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v34_centre" />
     </body>
     <body name="v35" pos="0.015 0.035 0.025">
@@ -254,6 +289,7 @@
       <joint name="v35_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v35_z" type="slide" damping="6.32456" />
       <geom name="v35_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v35_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v35_centre" />
     </body>
     <body name="v36" pos="0.025 0.035 0.025">
@@ -261,6 +297,7 @@
       <joint name="v36_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v36_z" type="slide" damping="6.32456" />
       <geom name="v36_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v36_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v36_centre" />
     </body>
     <body name="v37" pos="0.035 0.035 0.025">
@@ -268,6 +305,7 @@
       <joint name="v37_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v37_z" type="slide" damping="6.32456" />
       <geom name="v37_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v37_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v37_centre" />
     </body>
     <body name="v38" pos="0.045 0.035 0.025">
@@ -275,6 +313,7 @@
       <joint name="v38_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v38_z" type="slide" damping="6.32456" />
       <geom name="v38_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v38_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v38_centre" />
     </body>
     <body name="v39" pos="0.055 0.035 0.025">
@@ -282,6 +321,7 @@
       <joint name="v39_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v39_z" type="slide" damping="6.32456" />
       <geom name="v39_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v39_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v39_centre" />
     </body>
     <body name="v40" pos="0.005 0.045 0.025">
@@ -289,6 +329,7 @@
       <joint name="v40_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v40_z" type="slide" damping="6.32456" />
       <geom name="v40_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v40_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v40_centre" />
     </body>
     <body name="v41" pos="0.015 0.045 0.025">
@@ -296,6 +337,7 @@
       <joint name="v41_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v41_z" type="slide" damping="6.32456" />
       <geom name="v41_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v41_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v41_centre" />
     </body>
     <body name="v42" pos="0.025 0.045 0.025">
@@ -303,6 +345,7 @@
       <joint name="v42_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v42_z" type="slide" damping="6.32456" />
       <geom name="v42_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v42_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v42_centre" />
     </body>
     <body name="v43" pos="0.035 0.045 0.025">
@@ -310,6 +353,7 @@
       <joint name="v43_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v43_z" type="slide" damping="6.32456" />
       <geom name="v43_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v43_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v43_centre" />
     </body>
     <body name="v44" pos="0.045 0.045 0.025">
@@ -317,6 +361,7 @@
       <joint name="v44_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v44_z" type="slide" damping="6.32456" />
       <geom name="v44_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v44_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v44_centre" />
     </body>
     <body name="v45" pos="0.055 0.045 0.025">
@@ -324,6 +369,7 @@
       <joint name="v45_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v45_z" type="slide" damping="6.32456" />
       <geom name="v45_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v45_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v45_centre" />
     </body>
     <body name="v46" pos="0.005 0.055 0.025">
@@ -331,6 +377,7 @@
       <joint name="v46_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v46_z" type="slide" damping="6.32456" />
       <geom name="v46_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v46_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v46_centre" />
     </body>
     <body name="v47" pos="0.015 0.055 0.025">
@@ -338,6 +385,7 @@
       <joint name="v47_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v47_z" type="slide" damping="6.32456" />
       <geom name="v47_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v47_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v47_centre" />
     </body>
     <body name="v48" pos="0.025 0.055 0.025">
@@ -345,6 +393,7 @@
       <joint name="v48_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v48_z" type="slide" damping="6.32456" />
       <geom name="v48_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v48_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v48_centre" />
     </body>
     <body name="v49" pos="0.035 0.055 0.025">
@@ -352,6 +401,7 @@
       <joint name="v49_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v49_z" type="slide" damping="6.32456" />
       <geom name="v49_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v49_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v49_centre" />
     </body>
     <body name="v50" pos="0.045 0.055 0.025">
@@ -359,6 +409,7 @@
       <joint name="v50_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v50_z" type="slide" damping="6.32456" />
       <geom name="v50_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v50_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v50_centre" />
     </body>
     <body name="v51" pos="0.055 0.055 0.025">
@@ -366,6 +417,7 @@
       <joint name="v51_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v51_z" type="slide" damping="6.32456" />
       <geom name="v51_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v51_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v51_centre" />
     </body>
     <body name="v52" pos="0.005 0.005 0.035">
@@ -373,6 +425,7 @@
       <joint name="v52_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v52_z" type="slide" damping="6.32456" />
       <geom name="v52_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v52_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v52_centre" />
     </body>
     <body name="v53" pos="0.015 0.005 0.035">
@@ -380,6 +433,7 @@
       <joint name="v53_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v53_z" type="slide" damping="6.32456" />
       <geom name="v53_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v53_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v53_centre" />
     </body>
     <body name="v54" pos="0.025 0.005 0.035">
@@ -387,6 +441,7 @@
       <joint name="v54_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v54_z" type="slide" damping="6.32456" />
       <geom name="v54_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v54_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v54_centre" />
     </body>
     <body name="v55" pos="0.035 0.005 0.035">
@@ -394,6 +449,7 @@
       <joint name="v55_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v55_z" type="slide" damping="6.32456" />
       <geom name="v55_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v55_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v55_centre" />
     </body>
     <body name="v56" pos="0.045 0.005 0.035">
@@ -401,6 +457,7 @@
       <joint name="v56_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v56_z" type="slide" damping="6.32456" />
       <geom name="v56_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v56_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v56_centre" />
     </body>
     <body name="v57" pos="0.055 0.005 0.035">
@@ -408,6 +465,7 @@
       <joint name="v57_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v57_z" type="slide" damping="6.32456" />
       <geom name="v57_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v57_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v57_centre" />
     </body>
     <body name="v58" pos="0.005 0.015 0.035">
@@ -415,6 +473,7 @@
       <joint name="v58_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v58_z" type="slide" damping="6.32456" />
       <geom name="v58_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v58_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v58_centre" />
     </body>
     <body name="v59" pos="0.015 0.015 0.035">
@@ -422,6 +481,7 @@
       <joint name="v59_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v59_z" type="slide" damping="6.32456" />
       <geom name="v59_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v59_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v59_centre" />
     </body>
     <body name="v60" pos="0.025 0.015 0.035">
@@ -429,6 +489,7 @@
       <joint name="v60_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v60_z" type="slide" damping="6.32456" />
       <geom name="v60_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v60_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v60_centre" />
     </body>
     <body name="v61" pos="0.035 0.015 0.035">
@@ -436,6 +497,7 @@
       <joint name="v61_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v61_z" type="slide" damping="6.32456" />
       <geom name="v61_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v61_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v61_centre" />
     </body>
     <body name="v62" pos="0.045 0.015 0.035">
@@ -443,6 +505,7 @@
       <joint name="v62_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v62_z" type="slide" damping="6.32456" />
       <geom name="v62_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v62_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v62_centre" />
     </body>
     <body name="v63" pos="0.055 0.015 0.035">
@@ -450,6 +513,7 @@
       <joint name="v63_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v63_z" type="slide" damping="6.32456" />
       <geom name="v63_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v63_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v63_centre" />
     </body>
     <body name="v64" pos="0.005 0.025 0.035">
@@ -457,6 +521,7 @@
       <joint name="v64_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v64_z" type="slide" damping="6.32456" />
       <geom name="v64_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v64_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v64_centre" />
     </body>
     <body name="v65" pos="0.015 0.025 0.035">
@@ -464,6 +529,7 @@
       <joint name="v65_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v65_z" type="slide" damping="6.32456" />
       <geom name="v65_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v65_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v65_centre" />
     </body>
     <body name="v66" pos="0.025 0.025 0.035">
@@ -471,6 +537,7 @@
       <joint name="v66_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v66_z" type="slide" damping="6.32456" />
       <geom name="v66_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v66_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v66_centre" />
     </body>
     <body name="v67" pos="0.035 0.025 0.035">
@@ -478,6 +545,7 @@
       <joint name="v67_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v67_z" type="slide" damping="6.32456" />
       <geom name="v67_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v67_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v67_centre" />
     </body>
     <body name="v68" pos="0.045 0.025 0.035">
@@ -485,6 +553,7 @@
       <joint name="v68_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v68_z" type="slide" damping="6.32456" />
       <geom name="v68_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v68_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v68_centre" />
     </body>
     <body name="v69" pos="0.055 0.025 0.035">
@@ -492,6 +561,7 @@
       <joint name="v69_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v69_z" type="slide" damping="6.32456" />
       <geom name="v69_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v69_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v69_centre" />
     </body>
     <body name="v70" pos="0.005 0.035 0.035">
@@ -499,6 +569,7 @@
       <joint name="v70_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v70_z" type="slide" damping="6.32456" />
       <geom name="v70_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v70_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v70_centre" />
     </body>
     <body name="v71" pos="0.015 0.035 0.035">
@@ -506,6 +577,7 @@
       <joint name="v71_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v71_z" type="slide" damping="6.32456" />
       <geom name="v71_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v71_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v71_centre" />
     </body>
     <body name="v72" pos="0.025 0.035 0.035">
@@ -513,6 +585,7 @@
       <joint name="v72_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v72_z" type="slide" damping="6.32456" />
       <geom name="v72_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v72_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v72_centre" />
     </body>
     <body name="v73" pos="0.035 0.035 0.035">
@@ -520,6 +593,7 @@
       <joint name="v73_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v73_z" type="slide" damping="6.32456" />
       <geom name="v73_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v73_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v73_centre" />
     </body>
     <body name="v74" pos="0.045 0.035 0.035">
@@ -527,6 +601,7 @@
       <joint name="v74_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v74_z" type="slide" damping="6.32456" />
       <geom name="v74_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v74_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v74_centre" />
     </body>
     <body name="v75" pos="0.055 0.035 0.035">
@@ -534,6 +609,7 @@
       <joint name="v75_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v75_z" type="slide" damping="6.32456" />
       <geom name="v75_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v75_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v75_centre" />
     </body>
     <body name="v76" pos="0.005 0.045 0.035">
@@ -541,6 +617,7 @@
       <joint name="v76_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v76_z" type="slide" damping="6.32456" />
       <geom name="v76_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v76_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v76_centre" />
     </body>
     <body name="v77" pos="0.015 0.045 0.035">
@@ -548,6 +625,7 @@
       <joint name="v77_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v77_z" type="slide" damping="6.32456" />
       <geom name="v77_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v77_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v77_centre" />
     </body>
     <body name="v78" pos="0.025 0.045 0.035">
@@ -555,6 +633,7 @@
       <joint name="v78_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v78_z" type="slide" damping="6.32456" />
       <geom name="v78_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v78_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v78_centre" />
     </body>
     <body name="v79" pos="0.035 0.045 0.035">
@@ -562,6 +641,7 @@
       <joint name="v79_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v79_z" type="slide" damping="6.32456" />
       <geom name="v79_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v79_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v79_centre" />
     </body>
     <body name="v80" pos="0.045 0.045 0.035">
@@ -569,6 +649,7 @@
       <joint name="v80_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v80_z" type="slide" damping="6.32456" />
       <geom name="v80_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v80_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v80_centre" />
     </body>
     <body name="v81" pos="0.055 0.045 0.035">
@@ -576,6 +657,7 @@
       <joint name="v81_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v81_z" type="slide" damping="6.32456" />
       <geom name="v81_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v81_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v81_centre" />
     </body>
     <body name="v82" pos="0.005 0.055 0.035">
@@ -583,6 +665,7 @@
       <joint name="v82_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v82_z" type="slide" damping="6.32456" />
       <geom name="v82_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v82_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v82_centre" />
     </body>
     <body name="v83" pos="0.015 0.055 0.035">
@@ -590,6 +673,7 @@
       <joint name="v83_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v83_z" type="slide" damping="6.32456" />
       <geom name="v83_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v83_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v83_centre" />
     </body>
     <body name="v84" pos="0.025 0.055 0.035">
@@ -597,6 +681,7 @@
       <joint name="v84_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v84_z" type="slide" damping="6.32456" />
       <geom name="v84_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v84_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v84_centre" />
     </body>
     <body name="v85" pos="0.035 0.055 0.035">
@@ -604,6 +689,7 @@
       <joint name="v85_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v85_z" type="slide" damping="6.32456" />
       <geom name="v85_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v85_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v85_centre" />
     </body>
     <body name="v86" pos="0.045 0.055 0.035">
@@ -611,6 +697,7 @@
       <joint name="v86_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v86_z" type="slide" damping="6.32456" />
       <geom name="v86_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v86_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v86_centre" />
     </body>
     <body name="v87" pos="0.055 0.055 0.035">
@@ -618,6 +705,7 @@
       <joint name="v87_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v87_z" type="slide" damping="6.32456" />
       <geom name="v87_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v87_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v87_centre" />
     </body>
     <body name="v88" pos="0.005 0.005 0.045">
@@ -625,6 +713,7 @@
       <joint name="v88_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v88_z" type="slide" damping="6.32456" />
       <geom name="v88_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v88_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v88_centre" />
     </body>
     <body name="v89" pos="0.015 0.005 0.045">
@@ -632,6 +721,7 @@
       <joint name="v89_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v89_z" type="slide" damping="6.32456" />
       <geom name="v89_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v89_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v89_centre" />
     </body>
     <body name="v90" pos="0.025 0.005 0.045">
@@ -639,6 +729,7 @@
       <joint name="v90_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v90_z" type="slide" damping="6.32456" />
       <geom name="v90_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v90_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v90_centre" />
     </body>
     <body name="v91" pos="0.035 0.005 0.045">
@@ -646,6 +737,7 @@
       <joint name="v91_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v91_z" type="slide" damping="6.32456" />
       <geom name="v91_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v91_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v91_centre" />
     </body>
     <body name="v92" pos="0.045 0.005 0.045">
@@ -653,6 +745,7 @@
       <joint name="v92_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v92_z" type="slide" damping="6.32456" />
       <geom name="v92_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v92_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v92_centre" />
     </body>
     <body name="v93" pos="0.055 0.005 0.045">
@@ -660,6 +753,7 @@
       <joint name="v93_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v93_z" type="slide" damping="6.32456" />
       <geom name="v93_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v93_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v93_centre" />
     </body>
     <body name="v94" pos="0.005 0.015 0.045">
@@ -667,6 +761,7 @@
       <joint name="v94_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v94_z" type="slide" damping="6.32456" />
       <geom name="v94_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v94_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v94_centre" />
     </body>
     <body name="v95" pos="0.015 0.015 0.045">
@@ -674,6 +769,7 @@
       <joint name="v95_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v95_z" type="slide" damping="6.32456" />
       <geom name="v95_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v95_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v95_centre" />
     </body>
     <body name="v96" pos="0.025 0.015 0.045">
@@ -681,6 +777,7 @@
       <joint name="v96_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v96_z" type="slide" damping="6.32456" />
       <geom name="v96_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v96_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v96_centre" />
     </body>
     <body name="v97" pos="0.035 0.015 0.045">
@@ -688,6 +785,7 @@
       <joint name="v97_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v97_z" type="slide" damping="6.32456" />
       <geom name="v97_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v97_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v97_centre" />
     </body>
     <body name="v98" pos="0.045 0.015 0.045">
@@ -695,6 +793,7 @@
       <joint name="v98_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v98_z" type="slide" damping="6.32456" />
       <geom name="v98_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v98_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v98_centre" />
     </body>
     <body name="v99" pos="0.055 0.015 0.045">
@@ -702,6 +801,7 @@
       <joint name="v99_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v99_z" type="slide" damping="6.32456" />
       <geom name="v99_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v99_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v99_centre" />
     </body>
     <body name="v100" pos="0.005 0.025 0.045">
@@ -709,6 +809,7 @@
       <joint name="v100_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v100_z" type="slide" damping="6.32456" />
       <geom name="v100_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v100_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v100_centre" />
     </body>
     <body name="v101" pos="0.015 0.025 0.045">
@@ -716,6 +817,7 @@
       <joint name="v101_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v101_z" type="slide" damping="6.32456" />
       <geom name="v101_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v101_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v101_centre" />
     </body>
     <body name="v102" pos="0.025 0.025 0.045">
@@ -723,6 +825,7 @@
       <joint name="v102_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v102_z" type="slide" damping="6.32456" />
       <geom name="v102_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v102_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v102_centre" />
     </body>
     <body name="v103" pos="0.035 0.025 0.045">
@@ -730,6 +833,7 @@
       <joint name="v103_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v103_z" type="slide" damping="6.32456" />
       <geom name="v103_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v103_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v103_centre" />
     </body>
     <body name="v104" pos="0.045 0.025 0.045">
@@ -737,6 +841,7 @@
       <joint name="v104_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v104_z" type="slide" damping="6.32456" />
       <geom name="v104_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v104_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v104_centre" />
     </body>
     <body name="v105" pos="0.055 0.025 0.045">
@@ -744,6 +849,7 @@
       <joint name="v105_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v105_z" type="slide" damping="6.32456" />
       <geom name="v105_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v105_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v105_centre" />
     </body>
     <body name="v106" pos="0.005 0.035 0.045">
@@ -751,6 +857,7 @@
       <joint name="v106_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v106_z" type="slide" damping="6.32456" />
       <geom name="v106_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v106_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v106_centre" />
     </body>
     <body name="v107" pos="0.015 0.035 0.045">
@@ -758,6 +865,7 @@
       <joint name="v107_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v107_z" type="slide" damping="6.32456" />
       <geom name="v107_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v107_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v107_centre" />
     </body>
     <body name="v108" pos="0.025 0.035 0.045">
@@ -765,6 +873,7 @@
       <joint name="v108_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v108_z" type="slide" damping="6.32456" />
       <geom name="v108_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v108_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v108_centre" />
     </body>
     <body name="v109" pos="0.035 0.035 0.045">
@@ -772,6 +881,7 @@
       <joint name="v109_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v109_z" type="slide" damping="6.32456" />
       <geom name="v109_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v109_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v109_centre" />
     </body>
     <body name="v110" pos="0.045 0.035 0.045">
@@ -779,6 +889,7 @@
       <joint name="v110_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v110_z" type="slide" damping="6.32456" />
       <geom name="v110_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v110_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v110_centre" />
     </body>
     <body name="v111" pos="0.055 0.035 0.045">
@@ -786,6 +897,7 @@
       <joint name="v111_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v111_z" type="slide" damping="6.32456" />
       <geom name="v111_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v111_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v111_centre" />
     </body>
     <body name="v112" pos="0.005 0.045 0.045">
@@ -793,6 +905,7 @@
       <joint name="v112_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v112_z" type="slide" damping="6.32456" />
       <geom name="v112_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v112_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v112_centre" />
     </body>
     <body name="v113" pos="0.015 0.045 0.045">
@@ -800,6 +913,7 @@
       <joint name="v113_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v113_z" type="slide" damping="6.32456" />
       <geom name="v113_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v113_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v113_centre" />
     </body>
     <body name="v114" pos="0.025 0.045 0.045">
@@ -807,6 +921,7 @@
       <joint name="v114_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v114_z" type="slide" damping="6.32456" />
       <geom name="v114_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v114_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v114_centre" />
     </body>
     <body name="v115" pos="0.035 0.045 0.045">
@@ -814,6 +929,7 @@
       <joint name="v115_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v115_z" type="slide" damping="6.32456" />
       <geom name="v115_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v115_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v115_centre" />
     </body>
     <body name="v116" pos="0.045 0.045 0.045">
@@ -821,6 +937,7 @@
       <joint name="v116_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v116_z" type="slide" damping="6.32456" />
       <geom name="v116_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v116_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v116_centre" />
     </body>
     <body name="v117" pos="0.055 0.045 0.045">
@@ -828,6 +945,7 @@
       <joint name="v117_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v117_z" type="slide" damping="6.32456" />
       <geom name="v117_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v117_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v117_centre" />
     </body>
     <body name="v118" pos="0.005 0.055 0.045">
@@ -835,6 +953,7 @@
       <joint name="v118_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v118_z" type="slide" damping="6.32456" />
       <geom name="v118_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v118_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v118_centre" />
     </body>
     <body name="v119" pos="0.015 0.055 0.045">
@@ -842,6 +961,7 @@
       <joint name="v119_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v119_z" type="slide" damping="6.32456" />
       <geom name="v119_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v119_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v119_centre" />
     </body>
     <body name="v120" pos="0.025 0.055 0.045">
@@ -849,6 +969,7 @@
       <joint name="v120_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v120_z" type="slide" damping="6.32456" />
       <geom name="v120_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v120_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v120_centre" />
     </body>
     <body name="v121" pos="0.035 0.055 0.045">
@@ -856,6 +977,7 @@
       <joint name="v121_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v121_z" type="slide" damping="6.32456" />
       <geom name="v121_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v121_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v121_centre" />
     </body>
     <body name="v122" pos="0.045 0.055 0.045">
@@ -863,6 +985,7 @@
       <joint name="v122_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v122_z" type="slide" damping="6.32456" />
       <geom name="v122_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v122_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v122_centre" />
     </body>
     <body name="v123" pos="0.055 0.055 0.045">
@@ -870,6 +993,7 @@
       <joint name="v123_y" type="slide" damping="6.32456" axis="0 1 0" />
       <joint name="v123_z" type="slide" damping="6.32456" />
       <geom name="v123_sphere" size="0.005" contype="0" conaffinity="0" rgba="0.2 0.45 0.85 1" mass="1" />
+      <geom name="v123_hull" size="0.0075" contype="0" conaffinity="0" group="3" rgba="0.2 0.45 0.85 0" mass="0" />
       <site name="v123_centre" />
     </body>
   </worldbody>

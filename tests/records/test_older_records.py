@@ -1,11 +1,14 @@
 """Files written by the previous release (0.1.0, commit e285c9b: a transfer-aware quick campaign) still load."""
 
 import shutil
+from dataclasses import replace
 from pathlib import Path
 
+import pytest
+
 from mjshift.campaign import preset
-from mjshift.campaign.runner import open_campaign
-from mjshift.physics import LATTICES, PRESETS
+from mjshift.campaign.runner import CampaignError, open_campaign
+from mjshift.physics import LATTICES, LEGACY_PRESETS
 from mjshift.records.campaign_file import read_record, recorded_physics, recorded_runs
 from mjshift.records.champion import load_champion
 from mjshift.simulate import mujoco
@@ -13,7 +16,8 @@ from mjshift.simulate import mujoco
 DATA = Path(__file__).parent / "data"
 OLD_CAMPAIGN = DATA / "campaign_0.1.0_e285c9b.json"
 OLD_CHAMPION = DATA / "champion_0.1.0_e285c9b.npz"  # recovery/all_legs/shape/controller_0 of that campaign
-QUICK_2026 = preset("quick", seed=2026, n_pretrain=2, n_controllers=1, size_effect_runs=0, transfer_aware=1)
+QUICK_2026 = preset("quick", seed=2026, n_pretrain=2, n_controllers=1, size_effect_runs=0, transfer_aware=1,
+                    lattice=LATTICES["soft_floor"])  # mjshift 0.1's lattice, which that campaign ran
 
 
 def test_the_old_campaign_record_reopens_with_the_same_preset_and_its_physics_read_back(tmp_path):
@@ -22,13 +26,14 @@ def test_the_old_campaign_record_reopens_with_the_same_preset_and_its_physics_re
     assert record["code_version"] == "0.1.0+git.e285c9b-dirty"
     assert len(recorded_runs(read_record(tmp_path))) == 20
     for kind in ("pretrain", "control", "shape", "big"):
-        assert recorded_physics(record, kind) == QUICK_2026.physics(kind) == PRESETS[kind]
-    assert QUICK_2026.lattice is None and PRESETS["shape"].mujoco == LATTICES["default"]
+        assert recorded_physics(record, kind) == QUICK_2026.physics(kind) == LEGACY_PRESETS[kind]
+    with pytest.raises(CampaignError, match="resume it with --lattice soft_floor"):
+        open_campaign(tmp_path, replace(QUICK_2026, lattice=None), "new code")
 
 
 def test_the_old_champion_loads_with_its_preset_and_re_simulates_to_its_recorded_mujoco_fitness():
     champion = load_champion(OLD_CHAMPION)
-    assert not champion.exact_physics and champion.physics == PRESETS["shape"]
+    assert not champion.exact_physics and champion.physics == LEGACY_PRESETS["shape"]
     (outcome,) = mujoco.evaluate([champion.robot()], champion.physics, nthread=1)
     # transfer-aware: its fitness is min(MuJoCo, beam) = the beam's 8.018 cm; MuJoCo's own is in its transfer.csv
     assert champion.fitness == 8.017995705357677

@@ -1,6 +1,6 @@
 """The MuJoCo lattice's Voxelyze-matching options: self-collision, a penalty-like floor, holding friction and
-static / dynamic friction. Each is checked for the behaviour it exists for, and against the default where it must
-change nothing."""
+static / dynamic friction, and floor contact at each voxel's size. The default lattice has all but the friction
+switch; each is checked for the behaviour it exists for, against mjshift 0.1's lattice (SOFT_FLOOR) without it."""
 
 from dataclasses import replace
 
@@ -8,14 +8,15 @@ import numpy as np
 import pytest
 
 from mjshift.lattice import COLLISION_DIAMETER, self_collision_pairs
-from mjshift.physics import PRETRAIN, MujocoLattice
+from mjshift.physics import PRETRAIN, SOFT_FLOOR, MujocoLattice
 from mjshift.robot import Robot
 from mjshift.simulate.mujoco import compiled, evaluate, simulate
 from mjshift.structure import QUADRUPED, Structure
 from mjshift.units import CM
 
 STILL = replace(PRETRAIN, actuation=replace(PRETRAIN.actuation, amplitude=0.0))
-HOLD = dict(floor_impedance=0.02, cone="elliptic", impratio=1e6, friction_damping=2000.0)
+SOFT_STILL = replace(STILL, mujoco=SOFT_FLOOR)
+HOLD = dict(floor_impedance=0.02, cone="elliptic", impratio=1e6, friction_damping=2000.0)  # the default's floor
 
 
 def lattice(physics, **changes):
@@ -52,6 +53,11 @@ def test_self_collision_pairs_follow_voxelyzes_rule():
     assert not any(abs(structure.coords[i] - structure.coords[j]).sum() == 1 for i, j in pairs)
 
 
+def test_bodies_of_two_to_four_voxels_have_their_self_collision_candidates():
+    for shape in ((2, 1, 1), (2, 2, 1), (1, 1, 1)):
+        assert len(self_collision_pairs(Structure(np.ones(shape, dtype=bool), name="tiny"), reach=3.0)) == 0
+
+
 def test_self_collision_holds_a_falling_arm_off_the_body():
     structure = hairpin()
     robot = Robot(structure)
@@ -66,15 +72,17 @@ def test_self_collision_holds_a_falling_arm_off_the_body():
 
 
 def test_self_collision_off_is_the_old_model():
-    model, _ = compiled(QUADRUPED, PRETRAIN)
+    model, _ = compiled(QUADRUPED, lattice(PRETRAIN, self_collision=False))
     assert model.npair == QUADRUPED.n_voxels and model.ngeom == QUADRUPED.n_voxels + 1
+    default, _ = compiled(QUADRUPED, PRETRAIN)
+    assert default.npair > QUADRUPED.n_voxels and default.ngeom == 2 * QUADRUPED.n_voxels + 1  # hulls and pairs
 
 
 def test_penalty_floor_sinks_a_voxel_by_its_weight_over_the_floor_stiffness():
     slab = Structure(np.ones((2, 2, 1), dtype=bool), name="slab")
     sink = {}
     for d in (0.0, 0.02):
-        pos = final_positions(Robot(slab), lattice(STILL, floor_impedance=d), duration=0.5)
+        pos = final_positions(Robot(slab), lattice(SOFT_STILL, floor_impedance=d), duration=0.5)
         sink[d] = 0.5 * CM - pos[:, 2].mean()
     expected = PRETRAIN.voxel_mass * PRETRAIN.gravity / PRETRAIN.floor_stiffness  # 0.049 mm
     assert sink[0.02] == pytest.approx(expected, rel=0.1)
@@ -82,16 +90,16 @@ def test_penalty_floor_sinks_a_voxel_by_its_weight_over_the_floor_stiffness():
 
 
 def test_holding_friction_stops_the_feet_creeping_apart_under_the_bodys_weight():
-    """Standing still, the quadruped's legs push outwards; Voxelyze's static friction holds the feet, MuJoCo's
-    default soft friction lets them creep."""
+    """Standing still, the quadruped's legs push outwards; Voxelyze's static friction holds the feet, and so does
+    the default lattice's; MuJoCo's default soft friction (SOFT_FLOOR's) lets them creep."""
     feet = QUADRUPED.coords[:, 2] == 0
     nominal = (QUADRUPED.coords[feet, :2] + 0.5) * CM
     splay = {}
-    for name, changes in (("default", {}), ("hold", HOLD)):
-        pos = final_positions(Robot(QUADRUPED), lattice(STILL, **changes), duration=0.5)
+    for name, physics in (("soft", SOFT_STILL), ("hold", lattice(SOFT_STILL, **HOLD)), ("default", STILL)):
+        pos = final_positions(Robot(QUADRUPED), physics, duration=0.5)
         splay[name] = np.abs(pos[feet, :2] - nominal).max()
-    assert splay["default"] > 0.3e-3
-    assert splay["hold"] < 0.01e-3
+    assert splay["soft"] > 0.3e-3
+    assert splay["hold"] < 0.01e-3 and splay["default"] < 0.01e-3
 
 
 def test_dynamic_friction_with_equal_coefficients_is_the_fixed_coefficient():
@@ -115,7 +123,7 @@ def test_dynamic_friction_changes_a_sliding_gait():
 @pytest.mark.parametrize("changes, message", [
     (dict(cone="round"), "cone"),
     (dict(floor_impedance=1.0), "floor_impedance"),
-    (dict(friction_damping=100.0), "friction_damping"),
+    (dict(friction_damping=100.0, cone="pyramidal"), "friction_damping"),
 ])
 def test_bad_lattice_options_are_refused(changes, message):
     with pytest.raises(ValueError, match=message):
@@ -130,8 +138,9 @@ def test_floor_bounds_give_grown_voxels_their_floor_contact():
     heights = {}
     for bounds in (False, True):
         physics = replace(BIG, duration=0.45, actuation=replace(BIG.actuation, amplitude=0.0),  # grown, no drive
-                          mujoco=replace(BIG.mujoco, floor_bounds=bounds))
+                          mujoco=replace(SOFT_FLOOR, floor_bounds=bounds))  # slipping feet: the body stays level
         _, trajectory = simulate([robot], physics, nthread=1, record_every=100)
         heights[bounds] = trajectory.positions[0, -1, :, 2].min()
     assert heights[False] == pytest.approx(0.005, abs=0.5e-3)  # sunk half its radius into the floor
     assert heights[True] == pytest.approx(0.010, abs=0.2e-3)  # on its 1 cm radius (less the spring floor's sink)
+    assert BIG.mujoco.floor_bounds

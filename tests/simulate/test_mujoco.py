@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 
 from mjshift.fitness import WORST_FITNESS, measurement_window
-from mjshift.mjcf import write_model
-from mjshift.physics import PRETRAIN
+from mjshift.mjcf import voxel_geoms, write_model
+from mjshift.physics import PRETRAIN, SOFT_FLOOR
 from mjshift.robot import Robot
 from mjshift.simulate.mujoco import evaluate, simulate
 from mjshift.structure import QUADRUPED, damage
@@ -107,7 +107,7 @@ def test_evaluate_keeps_input_order_across_structures():
 def test_an_unstable_robot_fails_alone_in_its_batch():
     """Just past the stability limit a body of 1 cm voxels blows up (MuJoCo's bad-acceleration warning) while one
     of 0.25 cm voxels does not; the survivor's outcome is the one it has alone."""
-    rough = replace(SHORT, mujoco=replace(SHORT.mujoco, timestep=5.9e-4))
+    rough = replace(SHORT, mujoco=replace(SOFT_FLOOR, timestep=5.9e-4))
     unstable = Robot(QUADRUPED)
     small = Robot(QUADRUPED, rest_size=np.full(140, 0.25 * CM))
     twin = Robot(QUADRUPED, phase=X_WAVE)  # unstable's shape: it fails with it, before the drive starts
@@ -137,7 +137,9 @@ def test_exported_model_loads_and_runs_in_plain_mujoco(tmp_path):
     model = mujoco.MjModel.from_xml_path(str(path))
     data = mujoco.MjData(model)
     assert model.nbody == 71 and model.ntendon > 0
-    np.testing.assert_allclose(model.geom_size[1:, 0], 0.6 * CM)
+    spheres, hulls = voxel_geoms(PRETRAIN)
+    np.testing.assert_allclose(model.geom_size[spheres, 0], 0.6 * CM)
+    np.testing.assert_allclose(model.geom_size[hulls, 0], 0.75 * 1.2 * CM)
     for _ in range(500):
         mujoco.mj_step(model, data)
     assert np.isfinite(data.qpos).all()
