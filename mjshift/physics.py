@@ -388,8 +388,41 @@ def with_setting(physics: Physics, name: str, value) -> Physics:
       The changed Physics (the dataclasses' own checks applied).
 
     Raises:
-      ConfigurationError (a ValueError): for an unknown name (the message lists the sections' fields) or a value of the wrong type or
-        refused by the dataclass; one line.
+      ConfigurationError (a ValueError): for an unknown name (the message lists the sections' fields) or a value of
+        the wrong type or refused by the dataclass; one line.
+    """
+    return with_settings(physics, [(name, value)])
+
+
+def with_settings(physics: Physics, settings) -> Physics:
+    """``physics`` with several fields replaced at once: each (name, value) read as ``with_setting`` reads it, the
+    dataclasses' checks applied to the result only, so that one change may need another (cone "pyramidal" with
+    friction_damping 0). A name given twice keeps its last value.
+
+    Raises:
+      ConfigurationError: as ``with_setting``.
+    """
+    changes: dict[str | None, dict] = {}  # section (None: Physics itself) -> {field: parsed value}
+    for name, value in settings:
+        parts = name.split(".")
+        changes.setdefault(None if len(parts) == 1 else parts[0], {})[parts[-1]] = setting_value(name, value)
+    try:
+        sections = {name: replace(getattr(physics, name), **values) for name, values in changes.items() if name}
+        return replace(physics, **changes.get(None, {}), **sections)
+    except (TypeError, ValueError) as error:
+        shown = ", ".join(f"{name}={value!r}" for name, value in settings)
+        raise ConfigurationError(f"physics setting{'s' * (len(settings) > 1)} {shown}: {error}") from None
+
+
+def setting_value(name: str, value):
+    """A setting's value typed and checked against its field's type alone (not yet against the other fields).
+
+    Args:
+      name: a dotted field path of ``setting_names()``.
+      value: the value or its text, as ``with_setting`` takes it.
+
+    Raises:
+      ConfigurationError: for an unknown name (the message lists the fields) or a value of the wrong type; one line.
     """
     parts = name.split(".")
     if name not in setting_names():
@@ -397,14 +430,7 @@ def with_setting(physics: Physics, name: str, value) -> Physics:
         choices = [n for n in setting_names() if section is None or n.startswith(section + ".")]
         raise ConfigurationError(f"unknown physics setting {name!r}; choose one of: {', '.join(choices)}")
     owner_type = Physics if len(parts) == 1 else typing.get_type_hints(Physics)[parts[0]]
-    kind = typing.get_type_hints(owner_type)[parts[-1]]
-    parsed = _parse_setting(name, kind, value)
-    try:
-        if len(parts) == 1:
-            return replace(physics, **{name: parsed})
-        return replace(physics, **{parts[0]: replace(getattr(physics, parts[0]), **{parts[1]: parsed})})
-    except (TypeError, ValueError) as error:
-        raise ConfigurationError(f"physics setting {name}={value!r}: {error}") from None
+    return _parse_setting(name, typing.get_type_hints(owner_type)[parts[-1]], value)
 
 
 def _parse_setting(name: str, kind, value):
@@ -444,10 +470,13 @@ def lattice_variant(text: str) -> MujocoLattice:
     name, _, changes = text.partition(":")
     if name not in LATTICES:
         raise ConfigurationError(f"unknown lattice {name!r}; choose one of: {', '.join(LATTICES)}")
-    physics = replace(PRETRAIN, mujoco=LATTICES[name])
+    settings = []
     for item in filter(None, changes.split(",")):
         key, equals, value = item.partition("=")
         if not equals:
             raise ConfigurationError(f"lattice change {item!r} in {text!r} needs FIELD=VALUE")
-        physics = with_setting(physics, f"mujoco.{key}", value)
-    return physics.mujoco
+        settings.append((f"mujoco.{key}", value))
+    try:
+        return with_settings(replace(PRETRAIN, mujoco=LATTICES[name]), settings).mujoco
+    except ConfigurationError as error:
+        raise ConfigurationError(f"lattice {text!r}: {error}") from None

@@ -190,3 +190,21 @@ def test_a_bad_setting_is_refused_with_one_line(name, value, message):
     with pytest.raises(ValueError, match=message) as error:
         with_setting(PRETRAIN, name, value)
     assert "\n" not in str(error.value)
+
+
+def test_settings_that_need_each_other_apply_together():
+    """cone "pyramidal" is refused alone (the default's friction damping needs an elliptic cone) and accepted with
+    friction_damping 0, through with_settings, lattice_variant and a campaign preset's physics_settings alike."""
+    from mjshift.campaign import preset
+    from mjshift.errors import ConfigurationError
+    from mjshift.physics import PRETRAIN, lattice_variant, with_setting, with_settings
+
+    with pytest.raises(ConfigurationError, match="only with cone='elliptic'"):
+        with_setting(PRETRAIN, "mujoco.cone", "pyramidal")
+    both = with_settings(PRETRAIN, [("mujoco.cone", "pyramidal"), ("mujoco.friction_damping", "0")])
+    assert (both.mujoco.cone, both.mujoco.friction_damping) == ("pyramidal", 0.0)
+    assert lattice_variant("default:cone=pyramidal,friction_damping=0") == both.mujoco
+    campaign = preset("smoke", physics_settings=(("mujoco.cone", "pyramidal"), ("mujoco.friction_damping", "0")))
+    assert campaign.physics("shape").mujoco.cone == "pyramidal"
+    with pytest.raises(ConfigurationError, match="only with cone='elliptic'"):
+        preset("smoke", physics_settings=(("mujoco.cone", "pyramidal"),))

@@ -24,7 +24,7 @@ from types import MappingProxyType
 from mjshift.errors import ConfigurationError
 from mjshift.evolve import FILL_RULES
 from mjshift.physics import PRESETS as PHYSICS_PRESETS
-from mjshift.physics import MujocoLattice, Physics, with_setting
+from mjshift.physics import MujocoLattice, Physics, setting_value, with_settings
 from mjshift.structure import DAMAGES
 
 OPTIONS = ("control", "shape", "both")
@@ -139,10 +139,10 @@ class CampaignPreset:
             if kind and kind not in PHYSICS_OF:
                 raise ConfigurationError(f"physics setting {item[0]!r}: unknown kind of run {kind!r}; choose one of "
                                  f"{', '.join(PHYSICS_OF)}")
-            # checked once, and kept typed: a preset made from text equals one made from numbers
-            checked = with_setting(PHYSICS_PRESETS[PHYSICS_OF[kind or "pretrain"]], name, item[1])
-            settings.append((item[0], _leaf(checked, name)))
+            settings.append((item[0], setting_value(name, item[1])))  # typed: from text equals from numbers
         object.__setattr__(self, "physics_settings", tuple(settings))
+        for kind in ("pretrain", *self.options, "big"):
+            self.physics(kind)  # every kind's settings together: ConfigurationError here, not in the middle of a run
 
     def physics(self, option: str) -> Physics:
         """The physics of a kind of run ("pretrain", "big" or a recovery option), with this preset's duration."""
@@ -151,19 +151,9 @@ class CampaignPreset:
             physics = replace(physics, mujoco=self.lattice)
         if self.duration is not None:
             physics = replace(physics, duration=self.duration)
-        for target, value in self.physics_settings:
-            kind, _, name = target.rpartition(":")
-            if not kind or kind == option:
-                physics = with_setting(physics, name, value)
-        return physics
-
-
-def _leaf(physics: Physics, name: str):
-    """The value of a dotted physics field, e.g. "mujoco.timestep"."""
-    value = physics
-    for part in name.split("."):
-        value = getattr(value, part)
-    return value
+        mine = [(target.rpartition(":")[2], value) for target, value in self.physics_settings
+                if target.rpartition(":")[0] in ("", option)]
+        return with_settings(physics, mine) if mine else physics
 
 
 SMOKE = CampaignPreset(
