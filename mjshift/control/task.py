@@ -43,14 +43,14 @@ from dm_env import specs
 import mujoco
 import numpy as np
 
-from mjshift.control.voxels import CommandSchedule, ModelWriter, centre_of_mass, max_strain, model_copy
+from mjshift.control.voxels import CommandSchedule, centre_of_mass, max_strain, model_copy
 from mjshift.errors import MjshiftError
 from mjshift.fitness import displacement as fitness_displacement
 from mjshift.fitness import measurement_window, steps_after
 from mjshift.mjcf import FLOOR, voxel_geoms
 from mjshift.physics import PRETRAIN, Physics
 from mjshift.robot import Robot, RobotError
-from mjshift.simulate.mujoco import CHECK_EVERY
+from mjshift.simulate.mujoco import CHECK_EVERY, ScaleWriter
 from mjshift.structure import DAMAGES, GRID_SHAPE, QUADRUPED, Structure, StructureError
 
 OBSERVATIONS = ("com_position", "com_velocity", "voxel_positions", "voxel_velocities", "floor_contact", "phase_clock")
@@ -115,7 +115,7 @@ class VoxelPhysics(MujocoPhysics):
                 self._reload_from_model(wrapper.MjModel(model[0]))
             self.lattice = model[1]
         self.robot, self.config = robot, physics
-        self.writer = ModelWriter(self.model.ptr, self.lattice, physics)
+        self.writer = ScaleWriter.for_model(self.model.ptr, self.lattice, physics)
         self.schedule = CommandSchedule(robot, physics)
         self.start_step = steps_after(physics.actuation.start_time, self.model.opt.timestep)
         spheres = voxel_geoms(physics)[0]
@@ -148,6 +148,7 @@ class VoxelPhysics(MujocoPhysics):
         self._qpos3 = data.qpos.reshape(-1, 3)
         self._qvel = data.qvel
         self._qvel3 = self._qvel.reshape(-1, 3)
+        self._qvel_row = self._qvel[None]  # (1, 3 n_voxels): the writer's batch of one
         self._warnings = data.warning.number
 
     def positions(self) -> np.ndarray:
@@ -176,11 +177,11 @@ class VoxelPhysics(MujocoPhysics):
         if data is not self._bound:
             self._bind(data)
         dt = model.opt.timestep
-        write, schedule, qvel, warnings = self.writer.write, self.schedule, self._qvel, self._warnings
+        write, schedule, qvel, warnings = self.writer.write, self.schedule, self._qvel_row, self._warnings
         for _ in range(nstep):
             if self.failure:
                 return
-            write(schedule.current(), qvel)
+            write(schedule.current()[None], qvel)
             try:
                 mujoco.mj_step(model, data)
             except Exception as error:  # MuJoCo's mjError, raised as a Python exception
@@ -329,7 +330,7 @@ class WalkTask(base.Task):
             reason = "non-finite state"
         limit = self.config.mujoco.divergence_strain
         if not reason and self._strain_due(physics.steps) and \
-                max_strain(positions, physics.lattice, physics.writer.rest) > limit:
+                max_strain(positions, physics.lattice, physics.writer.rest[0]) > limit:
             reason = f"spring strain above {limit}"
         if reason:
             self.diverged, self.reason, self.last_reward = True, reason, 0.0

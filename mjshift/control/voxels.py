@@ -3,9 +3,9 @@
 The evaluator compiles ``build_spec(structure, physics)`` at nominal sizes (``compiled``) and, before every physics
 step, writes the voxel scales into the model: the spring rest lengths ``lattice.rest_lengths(scale)``, the floor
 sphere radii ``0.5 scale`` (and their bounding radii with ``floor_bounds``), the collision hull radii with
-``self_collision``, and each floor contact's friction coefficient with ``friction_dynamic``. ``ModelWriter`` makes
-exactly those writes on one ``mujoco.MjModel``; ``CommandSchedule`` is the evaluator's ``ScaleSchedule`` (same
-growth ramp and clamps) with the sinusoid replaced by a per-voxel drive command.
+``self_collision``, and each floor contact's friction coefficient with ``friction_dynamic``: the evaluator's own
+``ScaleWriter``, which the task uses on its one model (``ScaleWriter.for_model``). ``CommandSchedule`` is the
+evaluator's ``ScaleSchedule`` (same growth ramp and clamps) with the sinusoid replaced by a per-voxel drive command.
 """
 
 from __future__ import annotations
@@ -16,8 +16,8 @@ import mujoco
 import numpy as np
 
 from mjshift.actuation import ScaleSchedule, drive_on, growth_fraction
-from mjshift.lattice import COLLISION_DIAMETER, Springs
-from mjshift.mjcf import drive_amplitudes, voxel_geoms
+from mjshift.lattice import Springs
+from mjshift.mjcf import drive_amplitudes
 from mjshift.physics import Physics
 from mjshift.robot import Robot
 from mjshift.simulate.mujoco import compiled
@@ -33,64 +33,6 @@ def model_copy(structure: Structure, physics: Physics) -> tuple[mujoco.MjModel, 
     """
     model, lattice = compiled(structure, physics)
     return copy.copy(model), lattice
-
-
-class ModelWriter:
-    """Writes one robot's voxel scales into a model before each physics step, as the evaluator does.
-
-    Args:
-      model: a model compiled from ``build_spec(structure, physics)`` (e.g. ``model_copy``'s).
-      lattice: its springs (the first ``len(lattice)`` tendons).
-      physics: the physics it was compiled with.
-    """
-
-    def __init__(self, model: mujoco.MjModel, lattice: Springs, physics: Physics):
-        settings = physics.mujoco
-        n_voxels = model.nbody - 1
-        self.lattice = lattice
-        self._rest_lengths = model.tendon_lengthspring[:len(lattice)]  # (n_springs, 2) m, views into the model
-        spheres, hulls = voxel_geoms(physics)
-        self._radii = model.geom_size[spheres, 0]  # (n_voxels,) floor sphere radii, m
-        self._sphere_bounds = model.geom_rbound[spheres] if settings.floor_bounds else None
-        self._hull_radii = self._hull_bounds = None
-        if hulls is not None:
-            self._hull_radii, self._hull_bounds = model.geom_size[hulls, 0], model.geom_rbound[hulls]
-        self._friction = model.pair_friction[:n_voxels, :2] if settings.friction_dynamic else None
-        self._mu = (physics.material.friction_static, physics.material.friction_dynamic)
-        self._stick2 = settings.stick_speed ** 2
-        self.rest = lattice.rest_lengths(np.full(n_voxels, physics.voxel_size))
-        """(n_springs,) the spring rest lengths last written, m (a buffer the next write overwrites)."""
-        self._pair_index = np.ascontiguousarray(lattice.pairs.T)
-        self._half_factor = 0.5 * lattice.length_factor
-        self._rest, self._ends = self.rest.copy(), np.empty((2, len(lattice)))
-        self._speed2, self._other_speed2 = np.empty(n_voxels), np.empty(n_voxels)
-        self._slipping = np.empty(n_voxels, dtype=bool)
-
-    def write(self, scale: np.ndarray, qvel: np.ndarray) -> None:
-        """Writes (n_voxels,) scales, m, given the (3 n_voxels,) velocities, m/s (for friction switching).
-
-        The evaluator's arithmetic, operation for operation (so the same bits), into preallocated buffers."""
-        rest, ends = self._rest, self._ends
-        np.take(scale, self._pair_index, out=ends)  # (2, n_springs): each spring's two voxel scales
-        np.add(ends[0], ends[1], out=rest)
-        np.multiply(rest, self._half_factor, out=rest)  # Springs.rest_lengths: (s_i + s_j) (0.5 length_factor)
-        self._rest_lengths[:, 0] = rest
-        self._rest_lengths[:, 1] = rest
-        self.rest = rest
-        np.multiply(scale, 0.5, out=self._radii)
-        if self._sphere_bounds is not None:
-            np.copyto(self._sphere_bounds, self._radii)
-        if self._hull_radii is not None:
-            np.multiply(scale, 0.5 * COLLISION_DIAMETER, out=self._hull_radii)
-            np.copyto(self._hull_bounds, self._hull_radii)
-        if self._friction is not None:
-            velocity = qvel.reshape(-1, 3)
-            speed2, other = self._speed2, self._other_speed2
-            np.square(velocity[:, 0], out=speed2)
-            np.square(velocity[:, 1], out=other)
-            np.add(speed2, other, out=speed2)
-            np.greater(speed2, self._stick2, out=self._slipping)
-            self._friction[:] = np.where(self._slipping, self._mu[1], self._mu[0])[:, None]
 
 
 class CommandSchedule(ScaleSchedule):

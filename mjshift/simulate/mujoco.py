@@ -54,6 +54,78 @@ def compiled(structure: Structure, physics: Physics) -> tuple[mujoco.MjModel, Sp
     return model, springs(structure, physics.mujoco.bracing, physics.mujoco.body_diagonals)
 
 
+class ScaleWriter:
+    """Writes voxel scales into a model's per-step fields before a physics step: the spring rest lengths, the floor
+    sphere radii 0.5 scale (and, with ``floor_bounds``, their bounding radii), the collision hulls' radii and bounds
+    (``self_collision``), and, with ``friction_dynamic``, each floor pair's friction coefficient by its voxel's slip.
+
+    One implementation for the batch evaluator (``simulate``) and the control task (one model: ``for_model``):
+    every field is a view with a leading simulation axis, and the arithmetic is the same operation for operation
+    (so the same bits) into preallocated buffers.
+
+    Args:
+      lattice: the springs (the first ``len(lattice)`` tendons).
+      physics: the physics the model was compiled with (``build_spec``).
+      rest_lengths: (nsim, n_springs, 2) views of tendon_lengthspring, m.
+      geom_size: (nsim, ngeom, 3) views of geom_size, m.
+      geom_rbound: (nsim, ngeom) views of geom_rbound, m.
+      pair_friction: (nsim, npair, 5) views of pair_friction; needed with ``friction_dynamic`` only.
+    """
+
+    def __init__(self, lattice: Springs, physics: Physics, rest_lengths: np.ndarray, geom_size: np.ndarray,
+                 geom_rbound: np.ndarray, pair_friction: np.ndarray | None = None):
+        settings = physics.mujoco
+        self.lattice = lattice
+        self._rest_lengths = rest_lengths
+        spheres, hulls = voxel_geoms(physics)  # slices: the fields below are views
+        self._radii = geom_size[:, spheres, 0]  # (nsim, n_voxels) floor sphere radii, m
+        nsim, n_voxels = self._radii.shape
+        self._sphere_bounds = geom_rbound[:, spheres] if settings.floor_bounds else None
+        self._hull_radii = self._hull_bounds = None
+        if hulls is not None:
+            self._hull_radii, self._hull_bounds = geom_size[:, hulls, 0], geom_rbound[:, hulls]
+        self._friction = pair_friction[:, :n_voxels, :2] if settings.friction_dynamic else None
+        self._mu = (physics.material.friction_static, physics.material.friction_dynamic)
+        self._stick2 = settings.stick_speed ** 2
+        self._pair_index = np.ascontiguousarray(lattice.pairs.T)  # (2, n_springs)
+        self._half_factor = 0.5 * lattice.length_factor
+        self.rest = np.empty((nsim, len(lattice)))
+        """(nsim, n_springs) the spring rest lengths last written, m (a buffer the next write overwrites)."""
+        self._ends = np.empty((nsim, 2, len(lattice)))
+        self._speed2, self._other_speed2 = np.empty((nsim, n_voxels)), np.empty((nsim, n_voxels))
+        self._slipping = np.empty((nsim, n_voxels), dtype=bool)
+
+    @classmethod
+    def for_model(cls, model: mujoco.MjModel, lattice: Springs, physics: Physics) -> "ScaleWriter":
+        """The writer of one model (nsim 1): its fields' views with a leading axis of 1."""
+        return cls(lattice, physics, model.tendon_lengthspring[None, :len(lattice)], model.geom_size[None],
+                   model.geom_rbound[None], model.pair_friction[None])
+
+    def write(self, scale: np.ndarray, qvel: np.ndarray) -> None:
+        """Writes (nsim, n_voxels) scales, m, given the (nsim, 3 n_voxels) velocities, m/s (read for friction
+        switching only)."""
+        rest, ends = self.rest, self._ends
+        np.take(scale, self._pair_index, axis=1, out=ends)  # (nsim, 2, n_springs): each spring's voxel scales
+        np.add(ends[:, 0], ends[:, 1], out=rest)
+        np.multiply(rest, self._half_factor, out=rest)  # Springs.rest_lengths: (s_i + s_j) (0.5 length_factor)
+        self._rest_lengths[:, :, 0] = rest  # two plain copies are 4x faster than one broadcast into both columns
+        self._rest_lengths[:, :, 1] = rest
+        np.multiply(scale, 0.5, out=self._radii)
+        if self._sphere_bounds is not None:
+            np.copyto(self._sphere_bounds, self._radii)
+        if self._hull_radii is not None:
+            np.multiply(scale, 0.5 * COLLISION_DIAMETER, out=self._hull_radii)
+            np.copyto(self._hull_bounds, self._hull_radii)
+        if self._friction is not None:
+            velocity = qvel.reshape(len(scale), -1, 3)
+            speed2, other = self._speed2, self._other_speed2
+            np.square(velocity[:, :, 0], out=speed2)
+            np.square(velocity[:, :, 1], out=other)
+            np.add(speed2, other, out=speed2)
+            np.greater(speed2, self._stick2, out=self._slipping)
+            self._friction[:] = np.where(self._slipping, self._mu[1], self._mu[0])[:, :, None]
+
+
 def evaluate(robots: Sequence[Robot], physics: Physics, nthread: int = 0) -> list[Outcome]:
     """Simulates robots and returns one Outcome each, in input order.
 
@@ -103,23 +175,13 @@ def simulate(
 
     nsim = len(robots)
     batch = mj_batch.Batch(model, nsim, nthread)
-    rest_lengths = batch.expand("tendon_lengthspring")[:, :len(lattice)]  # (nsim, n_springs, 2), m; springs first
-    sizes = batch.expand("geom_size")
-    spheres, hulls = voxel_geoms(physics)
-    radii = sizes[:, spheres, 0]  # (nsim, n_voxels) floor-contact sphere radii, m
-    sphere_bounds = batch.expand("geom_rbound")[:, spheres] if physics.mujoco.floor_bounds else None
-    hull_radii = hull_bounds = None
-    if hulls is not None:  # self-collision radii, and the bounding radii MuJoCo's pair test reads, (nsim, n_voxels) m
-        hull_radii, hull_bounds = sizes[:, hulls, 0], batch.expand("geom_rbound")[:, hulls]
+    writer = ScaleWriter(lattice, physics, batch.expand("tendon_lengthspring")[:, :len(lattice)],  # springs first
+                         batch.expand("geom_size"), batch.expand("geom_rbound"),
+                         batch.expand("pair_friction") if physics.mujoco.friction_dynamic else None)
     qpos = batch.bind("qpos")  # (nsim, 3 n_voxels) slide displacements from the nominal centres, m
+    qvel = batch.bind("qvel")  # (nsim, 3 n_voxels) m/s
     origin = model.body_pos[1:]  # (n_voxels, 3) nominal voxel centres, m
     first, second = lattice.pairs.T
-    sliding_friction = None
-    if physics.mujoco.friction_dynamic:  # Voxelyze's two coefficients, chosen per voxel and step by its slip
-        sliding_friction = batch.expand("pair_friction")[:, :structure.n_voxels, :2]  # (nsim, n_voxels, 2)
-        qvel = batch.bind("qvel")  # (nsim, 3 n_voxels) m/s
-        mu_static, mu_dynamic = physics.material.friction_static, physics.material.friction_dynamic
-        stick2 = physics.mujoco.stick_speed ** 2
     strain_limit = physics.mujoco.divergence_strain
 
     rest_size = np.stack([r.rest_size for r in robots])
@@ -169,19 +231,8 @@ def simulate(
     if record_every:
         record(0.0)
     for k in range(end_step):
-        rest = lattice.rest_lengths(scale)
-        rest_lengths[:, :, 0] = rest  # two plain copies are 4x faster than one broadcast into both columns
-        rest_lengths[:, :, 1] = rest
-        radii[:] = 0.5 * scale
-        if sphere_bounds is not None:
-            sphere_bounds[:] = radii
-        if hull_radii is not None:
-            hull_radii[:] = (0.5 * COLLISION_DIAMETER) * scale
-            hull_bounds[:] = hull_radii
-        if sliding_friction is not None:
-            velocity = qvel.reshape(nsim, -1, 3)
-            slipping = velocity[:, :, 0] ** 2 + velocity[:, :, 1] ** 2 > stick2
-            sliding_friction[:] = np.where(slipping, mu_dynamic, mu_static)[:, :, None]
+        writer.write(scale, qvel)
+        rest = writer.rest
         running = alive & stepping
         if not running.any():
             break

@@ -190,7 +190,7 @@ def test_render_when_gl_is_available():
 
 def test_fast_paths_match_their_references():
     """floor_contact's lookup table against a loop over data.contact; CommandSchedule (its clamp-free shortcut and
-    cached growth) against ScaleSchedule's clamps with the drive written out; ModelWriter's buffers against
+    cached growth) against ScaleSchedule's clamps with the drive written out; ScaleWriter's buffers against
     Springs.rest_lengths. Bit for bit."""
     from mjshift.actuation import ScaleSchedule
     from mjshift.control.voxels import CommandSchedule
@@ -209,9 +209,9 @@ def test_fast_paths_match_their_references():
                 expected[physics.sphere_voxel[g2]] = 1.0
         assert np.array_equal(physics.floor_contact(), expected)
         scale = physics.schedule.current()
-        physics.writer.write(scale, physics.data.qvel)  # the next step's writes, made early: the same values
+        physics.writer.write(scale[None], physics.data.qvel[None])  # the next step's writes, made early: the same
         rest = physics.lattice.rest_lengths(scale)
-        assert np.array_equal(physics.writer.rest, rest)
+        assert np.array_equal(physics.writer.rest[0], rest)
         assert np.array_equal(physics.model.tendon_lengthspring[:len(rest)], np.stack([rest, rest], axis=1))
         assert np.array_equal(physics.model.geom_size[1::2, 0], 0.5 * scale)
         seen += expected.any()
