@@ -1,0 +1,134 @@
+"""The MuJoCo Warp engine on Warp's CPU device against the CPU engine: per-robot displacements, per-step writes,
+divergence, and the message without the extra.
+
+Warp computes in float32 on every device (MuJoCo C: float64), so the engines agree to a tolerance, not bit for
+bit. Measured here (3 x 2 x 2 block, 0.45 s of PRETRAIN: growth ramp, settling, the drive's start at 0.4 s and a
+quarter drive cycle): robots of uniform size agree to 2e-6 cm of displacement (1e-9 m of position); a robot of
+random rest sizes to 4e-4 cm (0.4 %), from one step where a floor contact starts: there Warp's float32 Newton
+solve of the elliptic cone with impratio 1e6 runs all 4 iterations where C stops after 1 and the state moves
+1.7e-6 m apart (on the SOFT_FLOOR lattice, pyramidal with impratio 1, the same robot agrees to 3e-9 m). The
+tolerance is issue 16's target, 1 % of the displacement, and 1e-5 m on each centre of mass.
+
+The first run compiles Warp's kernels for the CPU (about 35 s here; cached in ~/.cache/warp after that).
+"""
+
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from mjshift.errors import MjshiftError
+from mjshift.physics import PRETRAIN
+from mjshift.robot import Robot
+from mjshift.simulate import mujoco as cpu_engine
+from mjshift.simulate import warp as warp_engine
+from mjshift.structure import Structure
+from mjshift.units import CM
+
+PHYSICS = replace(PRETRAIN, duration=0.45)  # growth 0-0.2 s, drive from 0.4 s: 901 steps
+RTOL = 0.01  # of each displacement
+COM_ATOL = 1e-5  # m, each centre of mass coordinate
+BLOCK = Structure(np.ones((3, 2, 2), dtype=bool), name="block_3x2x2")
+
+
+def robots() -> list[Robot]:
+    """Four robots of one body: different phases and different rest sizes."""
+    rng = np.random.default_rng(0)
+    n = BLOCK.n_voxels
+    return [
+        Robot(BLOCK),
+        Robot(BLOCK, phase=rng.uniform(-1, 1, n)),
+        Robot(BLOCK, rest_size=rng.uniform(0.5 * CM, 1.8 * CM, n), phase=rng.uniform(-1, 1, n)),
+        Robot(BLOCK, rest_size=np.full(n, 1.6 * CM), phase=BLOCK.coords[:, 0] / 3),
+    ]
+
+
+@pytest.fixture(scope="module")
+def wp():
+    pytest.importorskip("mujoco_warp", reason='mujoco-warp is not installed (pip install -e ".[gpu]")')
+    import warp
+
+    warp.config.quiet = True
+    return warp
+
+
+@pytest.fixture(scope="module")
+def both(wp):
+    batch = robots()
+    return cpu_engine.evaluate(batch, PHYSICS, nthread=1), warp_engine.evaluate(batch, PHYSICS, device="cpu")
+
+
+def assert_close(cpu, gpu):
+    assert not cpu.diverged and not gpu.diverged
+    assert gpu.displacement == pytest.approx(cpu.displacement, rel=RTOL)
+    np.testing.assert_allclose(gpu.com_start, cpu.com_start, rtol=0, atol=COM_ATOL)
+    np.testing.assert_allclose(gpu.com_end, cpu.com_end, rtol=0, atol=COM_ATOL)
+
+
+def test_each_robot_moves_as_in_the_cpu_engine(both):
+    cpu, gpu = both
+    displacements = [o.displacement for o in cpu]
+    assert min(displacements) > 0.01  # cm: every robot moves, so the comparison means something
+    # the robots differ from one another by far more than the tolerance: each world has its own rest lengths
+    assert min(np.diff(sorted(displacements))) > 5 * RTOL * max(displacements)
+    for c, g in zip(cpu, gpu):
+        assert_close(c, g)
+
+
+def test_the_per_step_writes_are_the_scale_writers(wp):
+    """One write of random scales, with every optional write on (floor bounds, hulls, friction switching), gives
+    the CPU engine's ScaleWriter values in each world (to float32 rounding)."""
+    physics = replace(PHYSICS, mujoco=replace(PHYSICS.mujoco, friction_dynamic=True))
+    nworld = 3
+    batch = warp_engine.WarpBatch(BLOCK, physics, nworld, device="cpu")
+    rng = np.random.default_rng(1)
+    scale = rng.uniform(0.3 * CM, 2.5 * CM, (nworld, BLOCK.n_voxels))
+    qvel = rng.normal(0.0, 2e-3, (nworld, batch.model.nv))  # about half the voxels above stick_speed
+    batch.d.qvel.assign(qvel.astype(np.float32))
+    batch.write(scale)
+
+    model = batch.model
+    lengths = np.tile(model.tendon_lengthspring, (nworld, 1, 1))
+    size, bound = np.tile(model.geom_size, (nworld, 1, 1)), np.tile(model.geom_rbound, (nworld, 1))
+    friction = np.tile(model.pair_friction, (nworld, 1, 1))
+    writer = cpu_engine.ScaleWriter(batch.lattice, physics, lengths[:, :batch.n_springs], size, bound, friction)
+    writer.write(scale, qvel.astype(np.float32).astype(float))
+    for name, expected in (("tendon_lengthspring", lengths), ("geom_size", size), ("geom_rbound", bound),
+                           ("pair_friction", friction)):
+        np.testing.assert_allclose(getattr(batch.m, name).numpy(), expected, rtol=1e-6, atol=0, err_msg=name)
+    assert len(np.unique(friction[:, :BLOCK.n_voxels, 0])) == 2  # both coefficients occur
+
+
+def test_a_diverging_robot_is_flagged_and_spares_its_batch(wp, both):
+    """With a strict strain limit, a body alternating 0.25 and 2 cm voxels fails (as in the CPU engine) and the
+    robots beside it get the outcomes they get without it."""
+    strict = replace(PHYSICS, mujoco=replace(PHYSICS.mujoco, divergence_strain=0.5))
+    mixed = Robot(BLOCK, rest_size=np.where(np.arange(BLOCK.n_voxels) % 2, 0.25 * CM, 2 * CM))
+    batch = robots()
+    batch.insert(1, mixed)
+    cpu = cpu_engine.evaluate([mixed], strict, nthread=1)[0]
+    gpu = warp_engine.evaluate(batch, strict, device="cpu")
+    assert cpu.diverged and "strain" in cpu.reason
+    assert gpu[1].diverged and gpu[1].reason == cpu.reason and gpu[1].fitness == cpu.fitness
+    others = gpu[:1] + gpu[2:]
+    assert not any(o.diverged for o in others)
+    for alone, beside in zip(both[1], others):
+        assert beside.displacement == pytest.approx(alone.displacement, rel=1e-6)
+        np.testing.assert_allclose(beside.com_end, alone.com_end, rtol=0, atol=1e-9)
+
+
+def test_contact_capacity_covers_every_pair():
+    model, _ = cpu_engine.compiled(BLOCK, PHYSICS)
+    nconmax, njmax = warp_engine.constraint_capacity(model)
+    assert nconmax == model.npair
+    floor = BLOCK.n_voxels  # condim 3, elliptic: 3 rows each; the hull pairs are frictionless: 1 row each
+    assert njmax == 3 * floor + (model.npair - floor)
+
+
+def test_without_the_extra_the_engine_names_it(monkeypatch):
+    if warp_engine.available():
+        monkeypatch.setattr(warp_engine, "_IMPORT_ERROR", ImportError("No module named 'mujoco_warp'"))
+    with pytest.raises(MjshiftError) as caught:
+        warp_engine.evaluate([Robot(BLOCK)], PHYSICS)
+    message = str(caught.value)
+    assert 'pip install -e ".[gpu]"' in message and "\n" not in message
