@@ -32,12 +32,15 @@ Checked in mujoco-warp 4.0.0 (``types.py``, ``io.put_model``, ``collision_driver
   bit for bit (tests/simulate/test_warp.py states it).
 - ``opt.tolerance`` is raised by ``put_model`` to at least 1e-6 (C: 1e-8 here) for float32. Setting it back to
   1e-8 changed nothing measurable (3 x 2 x 2 block, 0.45 s).
-- Measured on Warp's CPU device (3 x 2 x 2 block, 0.45 s of PRETRAIN): positions agree with C to about 4e-8 m
-  until a floor contact starts; on that step the default lattice's elliptic cone with ``impratio`` 1e6 (friction
-  rows a million times stiffer than the normal) is solved in float32 with all 4 Newton iterations where C stops
-  after 1, and the states move about 2e-6 m apart (a robot of random rest sizes: 0.4 % of its displacement).
-  With ``impratio`` 1 (elliptic) or the SOFT_FLOOR lattice (pyramidal) the same robot agrees to 1e-8 m
-  throughout. Whether this stays within 1 % over the paper's 4.4 s is not yet measured.
+- The Newton solver needs more iterations in float32 on the default lattice (``FLOAT32_SOLVER_ITERATIONS``).
+  Measured on Warp's CPU device, 0.45 s of PRETRAIN: positions agree with C to about 4e-8 m until a floor contact
+  starts; on that step the elliptic cone with ``impratio`` 1e6 (friction rows a million times stiffer than the
+  normal) is solved in float32 with all 4 iterations where C converges after 1, and the states move about
+  2e-6 m apart. With C's cap of 4 the displacements of two random quadruped controllers differed from C's by
+  0.8 % and 3.4 % (a 3 x 2 x 2 block of random rest sizes: 0.4 %); with a cap of 8: 3e-6 and 7e-5, 12: 5e-7
+  and 5e-6, 16: 5e-7 and 1.8e-6 (relative). With ``impratio`` 1 (elliptic) or the SOFT_FLOOR lattice
+  (pyramidal) the cap of 4 already agrees to 1e-6. The cap only bounds the loop: a world stops iterating when
+  it converges (C's lattice solves take 0-2 iterations), so the extra cost is paid at contact changes.
 - ``implicitfast`` is accepted by ``put_model`` but has not been compared with C here.
 
 Contacts: each explicit pair makes at most one contact (sphere-plane and sphere-sphere give one), so ``nconmax`` is
@@ -83,6 +86,12 @@ else:
     _IMPORT_ERROR = None
 
 INSTALL_HINT = 'pip install -e ".[gpu]"'
+
+FLOAT32_SOLVER_ITERATIONS = 16
+"""The least cap on Warp's Newton iterations (the physics' ``solver_iterations`` if larger): in float32 the
+default lattice's stiff friction rows need more iterations than C's float64 solve to converge to the same
+accelerations (module docstring: 4 gave 0.8-3.4 % displacement differences on the quadruped in 0.45 s, 16 gave
+2e-6)."""
 
 
 class ContactCapacityError(MjshiftError, RuntimeError):
@@ -186,12 +195,25 @@ class WarpBatch:
       physics: the physics (compiled with ``mjshift.simulate.mujoco.compiled``).
       nworld: number of worlds (robots).
       device: a Warp device or its name ("cpu", "cuda:0"); None: Warp's default device.
+      solver: None (the physics' Newton solver) or "newton" / "cg" (for benchmarks).
+      iterations: the solver's iteration cap; None: max(physics' solver_iterations, FLOAT32_SOLVER_ITERATIONS).
     """
 
-    def __init__(self, structure: Structure, physics: Physics, nworld: int, device=None):
+    def __init__(self, structure: Structure, physics: Physics, nworld: int, device=None, solver: str | None = None,
+                 iterations: int | None = None):
         require()
         self.physics = physics
         self.model, self.lattice = compiled(structure, physics)
+        if solver is not None:  # benchmarks only: another constraint solver than the physics' Newton
+            import copy
+
+            import mujoco
+
+            solvers = {"newton": mujoco.mjtSolver.mjSOL_NEWTON, "cg": mujoco.mjtSolver.mjSOL_CG}
+            if solver not in solvers:
+                raise ConfigurationError(f"solver must be one of {tuple(solvers)}, got {solver!r}")
+            self.model = copy.copy(self.model)
+            self.model.opt.solver = solvers[solver]
         self.nworld = nworld
         self.device = wp.get_device(device)
         self.n_voxels = structure.n_voxels
@@ -205,8 +227,11 @@ class WarpBatch:
             self.m = mjw.put_model(self.model, batch_sizes=batched)
             # MuJoCo C filters explicit pairs by bounding spheres (and the plane test) only; see the docstring
             self.m.opt.broadphase_filter = mjw.BroadphaseFilter.PLANE | mjw.BroadphaseFilter.SPHERE
-            # the solver's iteration limit is reached by design (4 Newton iterations, as in C): warn of capacity only
+            # the iteration cap may be reached (as in C): warn of dropped contacts and rows only
             self.m.opt.warn_overflow = int(_capacity_flags())
+            if iterations is None:
+                iterations = max(settings.solver_iterations, FLOAT32_SOLVER_ITERATIONS)
+            self.m.opt.iterations = int(iterations)
             self.d = mjw.make_data(self.model, nworld=nworld, nconmax=self.nconmax, njmax=self.njmax)
             spheres, hulls = voxel_geoms(physics)
             geom_ids = np.arange(self.model.ngeom)
@@ -270,6 +295,31 @@ class WarpBatch:
                 f"njmax {self.njmax} per world): this is a bug in mjshift.simulate.warp's sizing")
 
 
+def health(lattice, pos: np.ndarray, scale: np.ndarray, chunk: int = 512) -> tuple[np.ndarray, np.ndarray]:
+    """The divergence test's two numbers per world, as the CPU engine computes them.
+
+    Args:
+      lattice: the springs (``Springs``).
+      pos: (nworld, n_voxels, 3) voxel centres, m.
+      scale: (nworld, n_voxels) the scales the last step's rest lengths came from, m.
+      chunk: worlds per pass (bounds the temporaries at large nworld).
+
+    Returns:
+      (finite, strain): (nworld,) bool, all positions finite; (nworld,) the largest |length / rest - 1| of any
+      spring (0 without springs, nan where a position is not finite).
+    """
+    first, second = lattice.pairs.T
+    finite = np.isfinite(pos).all(axis=(1, 2))
+    strain = np.zeros(len(pos))
+    for lo in range(0, len(pos), chunk):
+        part = slice(lo, lo + chunk)
+        rest = lattice.rest_lengths(scale[part])  # (chunk, n_springs) m
+        with np.errstate(invalid="ignore"):
+            length = np.linalg.norm(pos[part, second] - pos[part, first], axis=-1)
+            strain[part] = np.abs(length / rest - 1.0).max(axis=1, initial=0.0)
+    return finite, strain
+
+
 def evaluate(robots: Sequence[Robot], physics: Physics, nthread: int = 0, device=None) -> list[Outcome]:
     """Simulates robots on MuJoCo Warp and returns one Outcome each, in input order.
 
@@ -321,7 +371,6 @@ def simulate(robots: Sequence[Robot], physics: Physics, device=None, duration: f
     model, lattice = batch.model, batch.lattice
     dt = model.opt.timestep
     start_step, end_step = measurement_window(physics.actuation.start_time, duration, dt)
-    first, second = lattice.pairs.T
     strain_limit = physics.mujoco.divergence_strain
 
     schedule = ScaleSchedule(np.stack([r.rest_size for r in robots]), np.stack([r.phase for r in robots]), physics)
@@ -332,11 +381,7 @@ def simulate(robots: Sequence[Robot], physics: Physics, device=None, duration: f
     com_end = np.full((nworld, 3), np.nan)
 
     def check(pos: np.ndarray, used: np.ndarray) -> None:
-        finite = np.isfinite(pos).all(axis=(1, 2))
-        rest = lattice.rest_lengths(used)  # (nworld, n_springs) the rest lengths of the step just taken, m
-        with np.errstate(invalid="ignore"):
-            length = np.linalg.norm(pos[:, second] - pos[:, first], axis=-1)
-            strain = np.abs(length / rest - 1.0).max(axis=1, initial=0.0)
+        finite, strain = health(lattice, pos, used)
         dead = []
         for world in np.flatnonzero(alive):
             if not finite[world]:

@@ -1,13 +1,13 @@
 """The MuJoCo Warp engine on Warp's CPU device against the CPU engine: per-robot displacements, per-step writes,
 divergence, and the message without the extra.
 
-Warp computes in float32 on every device (MuJoCo C: float64), so the engines agree to a tolerance, not bit for
-bit. Measured here (3 x 2 x 2 block, 0.45 s of PRETRAIN: growth ramp, settling, the drive's start at 0.4 s and a
-quarter drive cycle): robots of uniform size agree to 2e-6 cm of displacement (1e-9 m of position); a robot of
-random rest sizes to 4e-4 cm (0.4 %), from one step where a floor contact starts: there Warp's float32 Newton
-solve of the elliptic cone with impratio 1e6 runs all 4 iterations where C stops after 1 and the state moves
-1.7e-6 m apart (on the SOFT_FLOOR lattice, pyramidal with impratio 1, the same robot agrees to 3e-9 m). The
-tolerance is issue 16's target, 1 % of the displacement, and 1e-5 m on each centre of mass.
+Warp computes in float32 on every device, its CPU device included (MuJoCo C: float64), so the engines agree to
+a tolerance, not bit for bit. Measured here (3 x 2 x 2 block, 0.45 s of PRETRAIN: growth ramp, settling, the
+drive's start at 0.4 s and a quarter drive cycle; Warp's Newton cap FLOAT32_SOLVER_ITERATIONS = 16): displacements
+within 2.3e-6 cm of the CPU engine's (relative: at most 7e-5, on the robot that moves least), centres of mass
+within 4e-8 m. The test allows 1e-3 of each displacement and 1e-6 m on each centre-of-mass coordinate (issue 16's
+target is 1e-2). With C's cap of 4 iterations the robot of random rest sizes was 0.4 % off (see
+mjshift/simulate/warp.py).
 
 The first run compiles Warp's kernels for the CPU (about 35 s here; cached in ~/.cache/warp after that).
 """
@@ -26,8 +26,8 @@ from mjshift.structure import Structure
 from mjshift.units import CM
 
 PHYSICS = replace(PRETRAIN, duration=0.45)  # growth 0-0.2 s, drive from 0.4 s: 901 steps
-RTOL = 0.01  # of each displacement
-COM_ATOL = 1e-5  # m, each centre of mass coordinate
+RTOL = 1e-3  # of each displacement
+COM_ATOL = 1e-6  # m, each centre of mass coordinate
 BLOCK = Structure(np.ones((3, 2, 2), dtype=bool), name="block_3x2x2")
 
 
