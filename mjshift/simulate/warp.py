@@ -251,6 +251,8 @@ class WarpBatch:
 
     def write(self, scale: np.ndarray) -> None:
         """Writes (nworld, n_voxels) scales, m, into the worlds' model fields (ScaleWriter's writes)."""
+        if self.device.is_cuda:  # the previous step's copy out of the pinned staging buffer may still be queued
+            wp.synchronize_device(self.device)
         self._staging.numpy()[:] = scale
         wp.copy(self._scale, self._staging)
         springs, voxels, friction = _kernels()
