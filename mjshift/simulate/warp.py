@@ -40,13 +40,20 @@ Checked in mujoco-warp 4.0.0 (``types.py``, ``io.put_model``, ``collision_driver
   0.8 % and 3.4 % (a 3 x 2 x 2 block of random rest sizes: 0.4 %); with a cap of 8: 3e-6 and 7e-5, 12: 5e-7
   and 5e-6, 16: 5e-7 and 1.8e-6 (relative). With ``impratio`` 1 (elliptic) or the SOFT_FLOOR lattice
   (pyramidal) the cap of 4 already agrees to 1e-6. The cap only bounds the loop: a world stops iterating when
-  it converges (C's lattice solves take 0-2 iterations), so the extra cost is paid at contact changes.
+  it converges (C's solves on the block took 0-2 iterations), so only unconverged worlds spend the extra
+  iterations; what that costs on a GPU is for benchmarks/gpu_speed.py --iterations 16 4 to measure.
+- Over the paper's whole 4.4 s (PRETRAIN, cap 16, Warp's CPU device), four quadrupeds (two random controllers,
+  a random rest-size shape and a uniform one with the x-wave phi = x/6; 0.23-2.0 cm) matched the CPU engine's
+  displacements to at most 6.3e-4 relative (3.1e-4 cm), with the same (no) divergence verdicts. Warp's CPU
+  device took 232 s for them, the CPU engine 13 s on one thread (about 18x).
 - ``implicitfast`` is accepted by ``put_model`` but has not been compared with C here.
 
 Contacts: each explicit pair makes at most one contact (sphere-plane and sphere-sphere give one), so ``nconmax`` is
 the number of pairs and ``njmax`` the sum of their constraint rows (condim 1: 1; condim 3: 3 elliptic, 4
 pyramidal): no contact or row can be dropped. That is checked, not assumed: after the run, any world whose
-``Data.overflow`` flags are set, or a contact count above the capacity, raises :class:`ContactCapacityError`.
+``Data.overflow`` capacity flags are set (dropped contacts or rows; not the solver's iteration cap), or a
+contact count above the capacity, raises :class:`ContactCapacityError` (a world reset after diverging has its
+flags cleared).
 
 Divergence, as the CPU engine: every ``CHECK_EVERY`` steps and at the measurement window's two ends, a robot with
 a non-finite position or a spring strained beyond ``divergence_strain`` gets ``Outcome.failed``; its world is then
