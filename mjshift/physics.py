@@ -57,7 +57,8 @@ class MujocoLattice:
     follow Voxelyze's (a penalty floor that holds feet below the Coulomb limit, voxel-voxel contact, contact tested
     at each voxel's current size), chosen by what evolved champions do in the reference (transfer): on champions
     and random sets that no choice used, the lattice of SOFT_FLOOR (MuJoCo's default soft contact) kept a median
-    0.34 of a fresh campaign's champion displacement in the reference, this one 0.79 (models/README.md).
+    0.31-0.34 of a fresh campaign's champion displacement in the reference, this one 0.79 and 0.56 (two
+    campaigns; README.md's physics section).
     """
 
     integrator: str = "euler"  # "euler" (semi-implicit: springs and tendon damping explicit) or "implicitfast"
