@@ -320,3 +320,25 @@ def test_every_option_of_the_robot_commands_has_help_and_shows_its_default():
         assert "(default: 0)" in text, name  # --nthread or --seed
     assert "(default: 480)" in commands["render"].format_help()
     assert "(default: None)" not in commands["render"].format_help()
+
+
+def test_simulate_in_the_reference_engine(tmp_path, capsys):
+    """--engine beam simulates the design in the beam model: its displacement, not MuJoCo's."""
+    from mjshift.simulate import beam
+
+    design = write_vxa(walker(), SHORT, tmp_path / "walker.vxa")
+    assert main(["simulate", str(design), "--engine", "beam"]) == 0
+    out = capsys.readouterr().out
+    reference = beam.evaluate([walker()], SHORT)[0].displacement
+    ours = mujoco.evaluate([walker()], SHORT, nthread=1)[0].displacement
+    assert f"{reference:.3f} cm" in out and f"{reference:.3f}" != f"{ours:.3f}"
+
+
+def test_simulate_on_mujoco_warp(tmp_path, capsys):
+    """--engine warp (the gpu extra; Warp's CPU device here): the CPU engine's displacement to float32 precision."""
+    pytest.importorskip("mujoco_warp", reason="the gpu extra (mujoco-warp) is not installed")
+    design = write_vxa(walker(), SHORT, tmp_path / "walker.vxa")
+    assert main(["simulate", str(design), "--engine", "warp"]) == 0
+    out = capsys.readouterr().out
+    shown = float(out.split("displacement")[1].split()[0])
+    assert shown == pytest.approx(mujoco.evaluate([walker()], SHORT, nthread=1)[0].displacement, rel=1e-3, abs=2e-3)

@@ -98,12 +98,22 @@ def _structure(name: str) -> Structure:
     return QUADRUPED if name == "quadruped" else damage(name)
 
 
-def _engine(name: str):
+ENGINES = ("mujoco", "beam", "warp")
+"""``simulate --engine``: the MuJoCo engine, the reference beam model, MuJoCo Warp (the gpu extra)."""
+
+
+def _evaluate(name: str, robots, physics, nthread: int):
+    """Outcomes of robots in the named engine (ENGINES)."""
     if name == "mujoco":
-        from mjshift.simulate import mujoco as engine
-    else:
-        raise UsageError(f"unknown engine {name!r}")
-    return engine
+        from mjshift.simulate import mujoco
+        return mujoco.evaluate(robots, physics, nthread=nthread)
+    if name == "beam":
+        from mjshift.simulate import beam
+        return beam.evaluate(robots, physics)  # numpy: one thread
+    if name == "warp":
+        from mjshift.simulate import warp  # without the extra its evaluate says what to install, one line
+        return warp.evaluate(robots, physics, nthread=nthread)
+    raise UsageError(f"unknown engine {name!r}; choose one of {', '.join(ENGINES)}")
 
 
 def _robot(args) -> Robot:
@@ -176,10 +186,9 @@ def _recorded(chosen: _Chosen) -> str:
 # -- commands -------------------------------------------------------------------------------------------------
 
 def cmd_simulate(args) -> int:
-    engine = _engine(args.engine)
     chosen = _chosen(args)
     start = time.perf_counter()
-    (outcome,) = engine.evaluate([chosen.robot], chosen.physics, nthread=args.nthread)
+    (outcome,) = _evaluate(args.engine, [chosen.robot], chosen.physics, args.nthread)
     wall = time.perf_counter() - start
     if outcome.diverged:
         print(f"{chosen.name}: {_recorded(chosen)}diverged ({outcome.reason})")
@@ -421,7 +430,9 @@ def add_commands(sub) -> None:
                          formatter_class=formatter)
     add_robot_arguments(sim, "a campaign's champion.npz (prints its recorded fitness too) or a .vxa file: "
                              "simulate that robot with the physics the file records (default: the named pattern)")
-    sim.add_argument("--engine", default="mujoco", choices=["mujoco"], help="simulator")
+    sim.add_argument("--engine", default="mujoco", choices=ENGINES,
+                     help="simulator: MuJoCo, the reference beam model, or MuJoCo Warp (pip install -e \".[gpu]\"; "
+                          "a GPU if there is one, else Warp's CPU device)")
     sim.add_argument("--nthread", type=threads, default=0, help="simulation threads (0: all CPUs)")
     sim.set_defaults(func=cmd_simulate)
 

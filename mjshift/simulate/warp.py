@@ -91,6 +91,7 @@ except ImportError as error:  # pragma: no cover - exercised by the missing-extr
     _IMPORT_ERROR: ImportError | None = error
 else:
     _IMPORT_ERROR = None
+    wp.config.quiet = True  # no per-module load lines on stdout (command output is ours)
 
 INSTALL_HINT = 'pip install -e ".[gpu]"'
 
