@@ -25,12 +25,12 @@ from mujoco import batch as mj_batch
 import numpy as np
 
 from mjshift.actuation import ScaleSchedule, drive_on
-from mjshift.fitness import displacement, measurement_window
+from mjshift.fitness import measurement_window
 from mjshift.lattice import COLLISION_DIAMETER, Springs, springs
 from mjshift.mjcf import build_spec, voxel_geoms
 from mjshift.physics import Physics
 from mjshift.robot import Robot
-from mjshift.simulate.outcome import Outcome, Trajectory
+from mjshift.simulate.outcome import Outcome, Trajectory, batch_outcomes
 from mjshift.structure import Structure
 
 CHECK_EVERY = 50
@@ -256,16 +256,7 @@ def simulate(
             record((k + 1) * dt)
 
     com_end = positions().mean(axis=1)
-    outcomes = []
-    for sim in range(nsim):
-        if not alive[sim]:
-            outcomes.append(Outcome.failed(reasons[sim]))
-            continue
-        outcomes.append(Outcome(
-            displacement=displacement(com_start[sim], com_end[sim], physics.voxel_size),
-            com_start=tuple(float(v) for v in com_start[sim]),
-            com_end=tuple(float(v) for v in com_end[sim]),
-        ))
+    outcomes = batch_outcomes(alive, reasons, com_start, com_end, physics.voxel_size)
     trajectory = None
     if record_every:
         trajectory = Trajectory(np.array(frames_t), np.stack(frames_pos, axis=1), np.stack(frames_scale, axis=1))

@@ -6,7 +6,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from mjshift.fitness import WORST_FITNESS
+from mjshift.fitness import WORST_FITNESS, displacement
 
 
 @dataclass(frozen=True)
@@ -36,6 +36,27 @@ class Outcome:
     def failed(cls, reason: str) -> Outcome:
         nan3 = (float("nan"),) * 3
         return cls(float("nan"), nan3, nan3, diverged=True, reason=reason)
+
+
+def batch_outcomes(alive: np.ndarray, reasons, com_start: np.ndarray, com_end: np.ndarray,
+                   voxel_size: float) -> list[Outcome]:
+    """One Outcome per simulation of a batch: failed with its reason where not alive, else the displacement of the
+    centre of mass from com_start to com_end.
+
+    Args:
+      alive: (nsim,) bool; reasons: (nsim,) failure reasons; com_start, com_end: (nsim, 3) m; voxel_size: L, m.
+    """
+    outcomes = []
+    for sim in range(len(alive)):
+        if not alive[sim]:
+            outcomes.append(Outcome.failed(reasons[sim]))
+            continue
+        outcomes.append(Outcome(
+            displacement=displacement(com_start[sim], com_end[sim], voxel_size),
+            com_start=tuple(float(v) for v in com_start[sim]),
+            com_end=tuple(float(v) for v in com_end[sim]),
+        ))
+    return outcomes
 
 
 def displacement_ratio(numerator: Outcome, denominator: Outcome) -> float:

@@ -74,13 +74,13 @@ import numpy as np
 
 from mjshift.actuation import ScaleSchedule
 from mjshift.errors import ConfigurationError, MjshiftError
-from mjshift.fitness import displacement, measurement_window
+from mjshift.fitness import measurement_window
 from mjshift.lattice import COLLISION_DIAMETER
 from mjshift.mjcf import voxel_geoms
 from mjshift.physics import Physics
 from mjshift.robot import Robot
 from mjshift.simulate.mujoco import CHECK_EVERY, compiled
-from mjshift.simulate.outcome import Outcome
+from mjshift.simulate.outcome import Outcome, batch_outcomes
 from mjshift.structure import Structure
 
 try:  # the optional extra: pip install -e ".[gpu]"
@@ -421,14 +421,5 @@ def simulate(robots: Sequence[Robot], physics: Physics, device=None, duration: f
                 break
     batch.check_capacity()
 
-    outcomes = []
-    for world in range(nworld):
-        if not alive[world]:
-            outcomes.append(Outcome.failed(reasons[world]))
-            continue
-        outcomes.append(Outcome(
-            displacement=displacement(com_start[world], com_end[world], physics.voxel_size),
-            com_start=tuple(float(v) for v in com_start[world]),
-            com_end=tuple(float(v) for v in com_end[world]),
-        ))
+    outcomes = batch_outcomes(alive, reasons, com_start, com_end, physics.voxel_size)
     return outcomes
