@@ -234,3 +234,12 @@ def test_a_set_campaign_records_its_physics_and_its_champion_re_simulates_to_its
         assert physics.mujoco.timestep == 4e-4 and physics.actuation.frequency == (4.0 if kind == "control" else 5.0)
         (outcome,) = mujoco.evaluate([champion.robot()], physics, nthread=1)
         assert outcome.fitness == champion.fitness
+
+
+def test_the_code_version_names_the_libraries_that_decide_the_numbers():
+    import mujoco
+    import numpy
+
+    from mjshift.campaign.runner import code_version
+
+    assert code_version().endswith(f"(mujoco {mujoco.__version__}, numpy {numpy.__version__})")
