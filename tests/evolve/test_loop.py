@@ -2,6 +2,7 @@
 
 import csv
 import io
+import re
 import os
 import subprocess
 import sys
@@ -352,7 +353,8 @@ def test_progress_bar_and_summary(tmp_path):
     result = run(afpo, travelling_wave, 3, seed=1, hooks=[ProgressBar(file=out), statuses.append])
     text = out.getvalue()
     assert "best=" in text and "evals_per_s=" in text and "3/3" in text  # a 3-generation run ends at 3/3
-    assert "0/3" in text and "4/" not in text and "/4" not in text  # the random start is generation 0
+    counts = [(int(done), int(total)) for done, total in re.findall(r"(\d+)/(\d+) \[", text)]  # the bar's n/total
+    assert counts[0] == (0, 3) and all(total == 3 and done <= 3 for done, total in counts)  # generation 0 first
     last_line = text.strip().splitlines()[-1]
     assert last_line.startswith(f"generation 3: best fitness {result.champion.fitness:.6g} (id {result.champion.id}")
     assert [s.generation for s in statuses] == [0, 1, 2, 3]
