@@ -83,11 +83,11 @@ class OpenLoopPolicy:
         self.phase = np.asarray(phase, dtype=float)
         self.frequency, self.control_timestep = float(frequency), float(control_timestep)
         self._count = 0
+        self._phase_angle = 2.0 * np.pi * self.phase  # (n_voxels,) 2 pi phi_i, rad
 
     def action(self, t: float) -> np.ndarray:
-        """(n_voxels,) drive commands at time t, s."""
-        angle = self.frequency * t + self.phase  # sin(2 pi (f t + phi)), in place on one new array
-        np.multiply(2.0 * np.pi, angle, out=angle)
+        """(n_voxels,) drive commands at time t, s: sin(2 pi f t + 2 pi phi_i), in place on one new array."""
+        angle = np.add(self._phase_angle, 2.0 * np.pi * self.frequency * t)
         return np.sin(angle, out=angle)
 
     def __call__(self, time_step) -> np.ndarray:

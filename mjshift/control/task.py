@@ -122,9 +122,10 @@ class VoxelPhysics(MujocoPhysics):
         self.floor = self.model.name2id(FLOOR, "geom")
         self.sphere_voxel = np.full(self.model.ngeom, -1)
         self.sphere_voxel[np.arange(self.model.ngeom)[spheres]] = np.arange(robot.n_voxels)
-        # floor_contact's lookup: contact geom pair (g1, g2) -> the voxel of a (floor, sphere) pair, else n_voxels
-        self._contact_voxel = np.full((self.model.ngeom, self.model.ngeom), robot.n_voxels, dtype=np.intp)
-        self._contact_voxel[self.floor] = np.where(self.sphere_voxel >= 0, self.sphere_voxel, robot.n_voxels)
+        # floor_contact's lookup: a contact's second geom -> its voxel if it is a floor sphere, else n_voxels. The
+        # model's only contacts are its explicit pairs (every geom has contype = conaffinity = 0): (floor, sphere)
+        # and (hull, hull), so a floor sphere as a contact's second geom is a floor contact.
+        self._sphere_slot = np.where(self.sphere_voxel >= 0, self.sphere_voxel, robot.n_voxels)
         self._bound = None  # the MjData whose field views _bind holds
         self._n, self._dt = robot.n_voxels, self.model.opt.timestep
         self.reset_drive()
@@ -202,15 +203,16 @@ class VoxelPhysics(MujocoPhysics):
         contact = np.zeros(n + 1)  # the last entry collects the contacts that are not (floor, sphere)
         data = self._bound
         if data.ncon:
-            geoms = data.contact.geom  # (ncon, 2): the floor (geom 0) and a sphere, or two hulls
-            contact[self._contact_voxel[geoms[:, 0], geoms[:, 1]]] = 1.0
+            contact[self._sphere_slot[data.contact.geom2]] = 1.0  # (ncon,) a sphere (after the floor) or a hull
         return contact[:n]
 
 
-def _means(state: np.ndarray) -> np.ndarray:
-    """(6,) the centre of mass, m, and the mean velocity, m/s, of a VoxelPhysics.state: one reduction, each column
-    summed row by row as centre_of_mass (and numpy's mean, which is this sum over the count) sums it."""
-    return np.add.reduce(state, axis=0) / len(state)
+def _means(weights: np.ndarray, state: np.ndarray) -> np.ndarray:
+    """(6,) the centre of mass, m, and the mean velocity, m/s, of a (n_voxels, 6) VoxelPhysics.state: one
+    matrix-vector product with the (n_voxels,) weights 1 / n_voxels (every voxel weighs the same). It rounds
+    otherwise than centre_of_mass's row-by-row sum, by about 1e-16 relative: the reward's start state is
+    VoxelPhysics.com_start, the evaluator's sum."""
+    return weights @ state
 
 
 class WalkTask(base.Task):
@@ -253,6 +255,7 @@ class WalkTask(base.Task):
         self._physics: VoxelPhysics | None = None
         self._observation = self._state = self._means = None
         self._buffer: np.ndarray | None = None  # (n_voxels, 6) VoxelPhysics.state's buffer (never handed out)
+        self._weights: np.ndarray | None = None  # (n_voxels,) 1 / n_voxels, _means's weights
         self._last_steps = 0
         self.diverged, self.reason, self.last_reward = False, "", 0.0
 
@@ -284,6 +287,7 @@ class WalkTask(base.Task):
         self._last_steps = 0  # physics steps at the end of the previous control step
         self._observation = self._state = self._means = None
         self._buffer = np.empty((self.robot.n_voxels, 6))
+        self._weights = np.full(self.robot.n_voxels, 1.0 / self.robot.n_voxels)
         super().initialize_episode(physics)
 
     def action_spec(self, physics):
@@ -322,7 +326,7 @@ class WalkTask(base.Task):
     def after_step(self, physics: VoxelPhysics) -> None:
         state = physics.state(self._buffer)
         positions = state[:, :3]
-        means = _means(state)
+        means = _means(self._weights, state)
         reason = physics.failure
         # positions and velocities: finite column sums mean finite entries (a finite state whose sum overflows
         # goes to the full check)
@@ -369,14 +373,17 @@ class WalkTask(base.Task):
             return self._observation
         state, means = self._state, self._means
         if state is None:  # reset's observation (after_step gives the others theirs)
-            state = physics.state(self._buffer if self._buffer is not None else np.empty((physics._n, 6)))
-            means = _means(state)
+            if self._buffer is None or len(self._buffer) != physics._n:
+                self._buffer = np.empty((physics._n, 6))
+                self._weights = np.full(physics._n, 1.0 / physics._n)
+            state = physics.state(self._buffer)
+            means = _means(self._weights, state)
         com = means[:3]
         observation = collections.OrderedDict()
         for name in self.observations:  # only the requested ones are computed
             if name == "com_position":
                 value = com
-            elif name == "com_velocity":  # qvel.reshape(-1, 3).mean(axis=0): numpy's mean is this sum / count
+            elif name == "com_velocity":
                 value = means[3:]
             elif name == "voxel_positions":
                 value = state[:, :3] - com
