@@ -25,22 +25,21 @@ REPRODUCTION_TOLERANCE = 1e-9
 
 
 class _Conformance(test_utils.EnvironmentTestMixin):
+    """dm_env's conformance tests on one registered task (subclasses below, one per entry of mc.TASKS)."""
     body = "quadruped"
+    task = "walk"
 
     def make_object_under_test(self):
-        return mc.make(self.body, physics=SHORT, control_timestep=0.01, random_state=0)
+        return mc.load(self.body, self.task, physics=SHORT, control_timestep=0.01, random_state=0)
 
     def make_action_sequence(self):  # 61 control steps end the 0.6 s episode: run past it, into the next
         for _ in range(70):
             yield self.make_action()
 
 
-class QuadrupedConformanceTest(_Conformance, absltest.TestCase):
-    body = "quadruped"
-
-
-class DamagedConformanceTest(_Conformance, absltest.TestCase):
-    body = "two_diagonal_legs"
+for _body, _task in mc.TASKS:  # every registered task, as its own absltest.TestCase
+    _name = "".join(part.title() for part in f"{_body}_{_task}".split("_")) + "ConformanceTest"
+    globals()[_name] = type(_name, (_Conformance, absltest.TestCase), {"body": _body, "task": _task})
 
 
 def run_episode(env, policy):
