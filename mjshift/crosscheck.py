@@ -1,8 +1,9 @@
-"""Cross-check: the same robots in the MuJoCo engine and in the reference beam model (Voxelyze's algorithm).
+"""Cross-check: the same robots in a MuJoCo engine and in the reference beam model (Voxelyze's algorithm).
 
-Over a set of robots it reports each displacement in both engines, their ratio (MuJoCo / beam), the median
-ratio and the Spearman rank correlation: the question evolution cares about is whether MuJoCo ranks robots as
-the original simulator would.
+The MuJoCo engine is MuJoCo C ("mujoco", the default) or MuJoCo Warp ("warp", the gpu extra): the same lattice in
+float32 (mjshift.simulate.MUJOCO_ENGINES). Over a set of robots it reports each displacement in both engines,
+their ratio (MuJoCo / beam), the median ratio and the Spearman rank correlation: the question evolution cares
+about is whether MuJoCo ranks robots as the original simulator would.
 """
 
 from __future__ import annotations
@@ -19,7 +20,7 @@ from scipy import stats
 from mjshift.evolve.genome import Encoding, random_genome
 from mjshift.physics import Physics
 from mjshift.robot import Robot
-from mjshift.simulate import beam, mujoco
+from mjshift.simulate import LABELS, MUJOCO_ENGINES, beam, check, evaluator, require
 from mjshift.simulate.outcome import Outcome, displacement_ratio
 from mjshift.structure import Structure
 
@@ -29,7 +30,7 @@ BEAM_BATCH = 50
 
 @dataclass(frozen=True)
 class CrossCheckRow:
-    """One robot in both engines."""
+    """One robot in both engines: ``mujoco`` is the outcome in the cross-check's MuJoCo engine (C or Warp)."""
 
     label: str
     mujoco: Outcome
@@ -43,9 +44,15 @@ class CrossCheckRow:
 
 @dataclass(frozen=True)
 class CrossCheck:
-    """A set of robots in both engines, with the agreement statistics over those that diverged in neither."""
+    """A set of robots in both engines, with the agreement statistics over those that diverged in neither.
+
+    Attributes:
+      rows: one CrossCheckRow per robot.
+      engine: the MuJoCo engine of the rows' ``mujoco`` outcomes, "mujoco" or "warp".
+    """
 
     rows: tuple[CrossCheckRow, ...]
+    engine: str = "mujoco"
 
     @property
     def valid(self) -> list[CrossCheckRow]:
@@ -68,24 +75,30 @@ class CrossCheck:
     def summary(self) -> str:
         diverged = len(self.rows) - len(self.valid)
         return (f"{len(self.rows)} robots ({diverged} diverged in either engine): Spearman {self.spearman:.3f}, "
-                f"median MuJoCo/beam ratio {self.median_ratio:.3f}")
+                f"median {LABELS[self.engine]}/beam ratio {self.median_ratio:.3f}")
 
 
 def crosscheck(robots: Sequence[Robot], physics: Physics, labels: Sequence[str] | None = None,
                nthread: int = 0, beam_outcomes: Sequence[Outcome] | None = None,
-               progress: Callable[[str, int], None] | None = None) -> CrossCheck:
-    """Simulates robots in both engines with the same physics.
+               progress: Callable[[str, int], None] | None = None, engine: str = "mujoco") -> CrossCheck:
+    """Simulates robots in a MuJoCo engine and in the beam model with the same physics.
 
     Args:
       robots: the robots (any structures).
       physics: one configuration for both (MuJoCo uses physics.mujoco, the beam model physics.beam).
       labels: a name per robot (default: robot.label or its index).
-      nthread: MuJoCo threads (0: all CPUs).
-      beam_outcomes: the beam model's outcomes if already known (it is the slow engine), else simulated.
-      progress: if given, called as progress(engine, 0) when an engine ("beam", "mujoco") starts and
-        progress(engine, n) each time it has simulated n more robots (the beam model in its batches of
-        BEAM_BATCH robots, MuJoCo all at once); the numbers do not depend on it.
+      nthread: MuJoCo threads (0: all CPUs; Warp ignores it).
+      beam_outcomes: the beam model's outcomes if already known (it is the slow engine on a CPU), else simulated.
+      progress: if given, called as progress(name, 0) when an engine ("beam", then ``engine``) starts and
+        progress(name, n) each time it has simulated n more robots (the beam model in its batches of
+        BEAM_BATCH robots, the MuJoCo engine all at once); the numbers do not depend on it.
+      engine: the MuJoCo engine, "mujoco" (MuJoCo C) or "warp" (MuJoCo Warp; the gpu extra).
+
+    Raises:
+      ConfigurationError: for an engine that is not a MuJoCo engine.
+      MjshiftError: for "warp" without mujoco-warp installed (one line naming the extra), before any simulation.
     """
+    require(check(engine, MUJOCO_ENGINES))
     labels = list(labels) if labels is not None else [r.label or str(i) for i, r in enumerate(robots)]
     if len(labels) != len(robots):
         raise ValueError(f"got {len(labels)} labels for {len(robots)} robots")
@@ -100,10 +113,10 @@ def crosscheck(robots: Sequence[Robot], physics: Physics, labels: Sequence[str] 
             report("beam", len(robots[first:first + BEAM_BATCH]))
     if len(reference) != len(robots):
         raise ValueError(f"got {len(reference)} beam outcomes for {len(robots)} robots")
-    report("mujoco", 0)
-    ours = mujoco.evaluate(robots, physics, nthread=nthread)
-    report("mujoco", len(robots))
-    return CrossCheck(tuple(CrossCheckRow(l, m, b) for l, m, b in zip(labels, ours, reference)))
+    report(engine, 0)
+    ours = evaluator(engine)(robots, physics, nthread=nthread)
+    report(engine, len(robots))
+    return CrossCheck(tuple(CrossCheckRow(l, m, b) for l, m, b in zip(labels, ours, reference)), engine)
 
 
 def random_controllers(structure: Structure, n: int, rng: np.random.Generator) -> list[Robot]:
@@ -121,13 +134,14 @@ def random_shapes(structure: Structure, n: int, rng: np.random.Generator, phase:
 
 
 def write_csv(check: CrossCheck, path: str | Path) -> Path:
-    """One row per robot: label, both displacements (cm), ratio, divergence flags."""
+    """One row per robot: label, both displacements (cm), ratio, divergence flags, and the MuJoCo engine of
+    mujoco_cm ("mujoco" or "warp")."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     with path.open("w", newline="") as f:
         writer = csv.writer(f)
-        writer.writerow(["label", "mujoco_cm", "beam_cm", "ratio", "mujoco_diverged", "beam_diverged"])
+        writer.writerow(["label", "mujoco_cm", "beam_cm", "ratio", "mujoco_diverged", "beam_diverged", "engine"])
         for r in check.rows:
             writer.writerow([r.label, f"{r.mujoco.displacement:.6g}", f"{r.beam.displacement:.6g}", f"{r.ratio:.6g}",
-                             int(r.mujoco.diverged), int(r.beam.diverged)])
+                             int(r.mujoco.diverged), int(r.beam.diverged), check.engine])
     return path

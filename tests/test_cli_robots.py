@@ -310,6 +310,32 @@ def test_crosscheck_shows_a_progress_bar(capsys, monkeypatch):
     assert "beam model" in err and "MuJoCo" in err and "4/4" in err
 
 
+def test_crosscheck_on_mujoco_warp_compares_warp_with_the_beam_model(tmp_path, capsys, monkeypatch):
+    """--engine warp (the gpu extra; Warp's CPU device here): Warp's column is MuJoCo C's to float32 precision
+    (tests/simulate/test_warp.py's 1e-3), the beam model's is the same as beside MuJoCo C."""
+    pytest.importorskip("mujoco_warp", reason="the gpu extra (mujoco-warp) is not installed")
+    import csv
+
+    import mjshift.cli.robots as cli
+    from mjshift.crosscheck import crosscheck, random_controllers
+
+    physics = replace(PRETRAIN, duration=0.45)
+    monkeypatch.setitem(cli.PRESETS, "short", physics)
+    path = tmp_path / "check.csv"
+    assert main(["crosscheck", "--structure", "three_quarter_body", "--robots", "2", "--physics", "short",
+                 "--engine", "warp", "--csv", str(path), "--no-progress"]) == 0
+    out = capsys.readouterr().out
+    assert "MuJoCo Warp (cm)" in out and "median MuJoCo Warp/beam ratio" in out
+    rows = list(csv.DictReader(path.open()))
+    in_c = crosscheck(random_controllers(damage("three_quarter_body"), 2, np.random.default_rng(0)), physics,
+                      nthread=1)
+    assert [row["engine"] for row in rows] == ["warp", "warp"] and in_c.engine == "mujoco"
+    for row, expected in zip(rows, in_c.rows):
+        assert float(row["beam_cm"]) == pytest.approx(expected.beam.displacement, rel=1e-5)  # 6 digits written
+        assert expected.mujoco.displacement > 0.01
+        assert float(row["mujoco_cm"]) == pytest.approx(expected.mujoco.displacement, rel=1e-3)
+
+
 def test_every_option_of_the_robot_commands_has_help_and_shows_its_default():
     commands = parser()._subparsers._group_actions[0].choices
     for name in ("simulate", "gaits", "render", "crosscheck"):

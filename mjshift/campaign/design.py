@@ -72,6 +72,9 @@ FALLBACK_SPEED = Speed(SECONDS_PER_VOXEL_STEP, "measured on a 2-core machine wit
 def measure_speed(preset: CampaignPreset, nthread: int = 0) -> Speed:
     """Times one MuJoCo batch of quadrupeds on this machine, now, with the campaign's physics and threads.
 
+    It times MuJoCo C whatever ``preset.engine`` is (``mjshift campaign --engine warp`` does not call it: Warp's
+    first batch compiles its kernels, and its speed on a GPU is unmeasured).
+
     One quadruped per thread (at most population + immigrants, a generation's batch) with random phases and rest
     sizes within 0.1 % of 1 cm (distinct shapes, so that every robot is stepped), simulated for CALIBRATION_TIME
     with the drive on from CALIBRATION_DRIVE_START: about 0.2 s of wall time on an idle 2-core machine, and
@@ -256,6 +259,7 @@ def cost_table(preset: CampaignPreset, speed: Speed = FALLBACK_SPEED) -> str:
         f"{preset.pretrain_generations} / {preset.recovery_generations} / {preset.size_effect_generations} "
         f"(pretrain / recovery / size effect), {preset.physics('pretrain').duration:g} s simulations"
         + ("" if preset.lattice is None else f", MuJoCo lattice {lattice_name(preset.lattice)}")
+        + ("" if preset.engine == "mujoco" else f", engine {preset.engine}")
         + ("" if not preset.physics_settings else
            ", physics set: " + " ".join(f"{target}={value}" for target, value in preset.physics_settings)),
         f"{'':>12} {'runs':>6} {'evaluations':>12} {'hours here':>11}",
@@ -275,4 +279,7 @@ def cost_table(preset: CampaignPreset, speed: Speed = FALLBACK_SPEED) -> str:
         aware = estimate(replace(preset, transfer_aware=1), speed)[-1]
         lines.append(f"transfer-aware (--transfer-aware 1: the best new robot of each generation confirmed in the "
                      f"beam model): +{aware.reference_evaluations} reference evaluations, +{aware.reference_hours:.3g} h")
+    if preset.engine == "warp":
+        lines.append("engine warp: the hours are at MuJoCo C's speed; MuJoCo Warp's on a GPU is unmeasured, and on "
+                     "Warp's CPU device it runs about 18x slower than MuJoCo C")
     return "\n".join(lines)

@@ -5,8 +5,9 @@ backend can ship it), and its ``repr`` is the text the run's checkpoint fingerpr
 falls back to it): the body, the physics preset with every value, what evolves and digests of the frozen
 fields. A run resumed with another body, physics or frozen field is therefore refused.
 
-``engine="beam"`` evaluates in the reference beam model (mjshift.simulate.beam, single-threaded numpy, no MuJoCo)
-instead of MuJoCo, e.g. as the reference of a transfer-aware run (mjshift.evolve.Confirmation).
+The engine is one of mjshift.simulate.ENGINES: "mujoco" (MuJoCo C, the default), "warp" (MuJoCo Warp on a GPU or
+Warp's CPU device; the gpu extra) or "beam" (the reference beam model, single-threaded numpy, no MuJoCo), e.g. as
+the reference of a transfer-aware run (mjshift.evolve.Confirmation).
 """
 
 from __future__ import annotations
@@ -21,13 +22,8 @@ from mjshift.evolve import EVOLVE, Phenotype
 from mjshift.fitness import WORST_FITNESS
 from mjshift.physics import Physics
 from mjshift.robot import Robot
-from mjshift.simulate import beam
-from mjshift.simulate.mujoco import evaluate
+from mjshift.simulate import ENGINES, check, evaluator
 from mjshift.structure import Structure
-
-ENGINES = ("mujoco", "beam")
-"""Simulators a BodyFitness can evaluate in: MuJoCo (the fast model evolution runs on) and the reference beam
-model."""
 
 
 def _digest(array: np.ndarray | None) -> str:
@@ -60,9 +56,10 @@ class BodyFitness:
         when the rest size evolves.
       phase: (nx, ny, nz) frozen phase offsets, cycles; required when the phase does not evolve, else None.
       nthread: MuJoCo simulation threads (0: all CPUs); it changes speed, not results, so it is not
-        fingerprinted. The beam model runs on one thread.
-      engine: "mujoco" or "beam" (ENGINES); the fingerprint names it only when it is not "mujoco", so runs made
-        before the field existed resume.
+        fingerprinted. The beam model runs on one thread; Warp ignores it.
+      engine: "mujoco", "warp" or "beam" (mjshift.simulate.ENGINES); the fingerprint names it only when it is not
+        "mujoco", so runs made before the field existed resume and a run resumed in another engine is refused.
+        Constructing one with "warp" does not need the gpu extra; evaluating does.
 
     Calling it with a list of Phenotype returns a (n,) float array of fitnesses. A phenotype that does not carry
     exactly the evolved fields, or whose values make an invalid robot, and a robot whose simulation diverges,
@@ -79,8 +76,7 @@ class BodyFitness:
     engine: str = "mujoco"
 
     def __post_init__(self):
-        if self.engine not in ENGINES:
-            raise ValueError(f"engine must be one of {', '.join(ENGINES)}, got {self.engine!r}")
+        check(self.engine, ENGINES)
         if not isinstance(self.structure, Structure):
             raise TypeError(f"structure must be a Structure, got {type(self.structure).__name__}")
         if self.evolve not in EVOLVE:
@@ -127,10 +123,7 @@ class BodyFitness:
             except (ValueError, TypeError, AttributeError):
                 continue
             where.append(index)
-        if self.engine == "beam":
-            outcomes = beam.evaluate(robots, self.physics) if robots else []
-        else:
-            outcomes = evaluate(robots, self.physics, nthread=self.nthread)
+        outcomes = evaluator(self.engine)(robots, self.physics, nthread=self.nthread) if robots else []
         for index, outcome in zip(where, outcomes):
             fitness[index] = outcome.fitness
         return fitness

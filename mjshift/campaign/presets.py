@@ -8,7 +8,7 @@
 A variant is one line, e.g. ``replace(QUICK, options=("control", "shape", "both"))``; ``preset(name, ...)`` does
 that with checks. ``mjshift presets`` prints what each costs (mjshift.campaign.design.estimate). Transfer-aware
 evolution, confirming the 2 best new robots of every generation in the beam model: ``replace(QUICK,
-transfer_aware=2)``.
+transfer_aware=2)``; on MuJoCo Warp: ``replace(QUICK, engine="warp")``.
 
 Physics per experiment (reference-spec sections 0 and 2): predamage training "pretrain" (DtFrac 0.9,
 MinTempFact 0.1), control recovery "control" (MinTempFact 0.25), shape recovery and shape-plus-control "shape"
@@ -25,6 +25,7 @@ from mjshift.errors import ConfigurationError
 from mjshift.evolve import FILL_RULES
 from mjshift.physics import PRESETS as PHYSICS_PRESETS
 from mjshift.physics import MujocoLattice, Physics, setting_value, with_settings
+from mjshift.simulate import MUJOCO_ENGINES
 from mjshift.structure import DAMAGES
 
 OPTIONS = ("control", "shape", "both")
@@ -70,6 +71,9 @@ class CampaignPreset:
         ("[KIND:]FIELD", value): FIELD a dotted name of mjshift.physics.setting_names() (e.g. "mujoco.timestep"),
         KIND one of "pretrain", "control", "shape", "both", "big" to change only those runs' physics (all of them
         without). Values are numbers, bools or strings, or their text as typed (``mjshift campaign --set``).
+      engine: the engine every run evolves on, "mujoco" (MuJoCo C) or "warp" (MuJoCo Warp, the gpu extra); one of
+        mjshift.simulate.MUJOCO_ENGINES. Recorded in campaign.json (a record without it ran "mujoco"), so a
+        campaign resumes only in the engine it ran. Transfer-aware confirmations stay in the beam model.
     """
 
     name: str
@@ -91,6 +95,7 @@ class CampaignPreset:
     transfer_penalty: float = 0.0
     lattice: MujocoLattice | None = None
     physics_settings: tuple[tuple[str, object], ...] = ()
+    engine: str = "mujoco"
 
     def __post_init__(self):
         object.__setattr__(self, "scenarios", tuple(self.scenarios))
@@ -113,6 +118,9 @@ class CampaignPreset:
             raise ConfigurationError(f"options must be distinct names out of {', '.join(OPTIONS)}; got {self.options}")
         if self.control_start not in CONTROL_STARTS:
             raise ConfigurationError(f"control_start must be one of {', '.join(CONTROL_STARTS)}, got {self.control_start!r}")
+        if not isinstance(self.engine, str) or self.engine not in MUJOCO_ENGINES:
+            raise ConfigurationError(f"engine must be one of {', '.join(MUJOCO_ENGINES)} (the engines evolution runs "
+                                     f"on; the beam model is the reference), got {self.engine!r}")
         if self.fill not in FILL_RULES:
             raise ConfigurationError(f"fill must be one of {', '.join(FILL_RULES)}, got {self.fill!r}")
         if isinstance(self.transfer_aware, bool) or not isinstance(self.transfer_aware, int):

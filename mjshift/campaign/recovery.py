@@ -13,12 +13,13 @@
   size_effect  a phase CPPN on the intact quadruped with every voxel at 2 cm, physics "big" (quadrupeds_BIG.py).
 
 Every function resumes a run found in ``run_dir`` (evolve checkpoint) and returns the run's champion, which it
-also writes to ``run_dir / "champion.npz"``.
+also writes to ``run_dir / "champion.npz"``. Every run evolves in ``preset.engine`` ("mujoco" or "warp"; the
+champion's fitness is that engine's displacement).
 
 With ``preset.transfer_aware`` = K > 0 every run is transfer-aware: the K best new robots of each generation are
-re-simulated in the reference beam model (the same body, physics and frozen fields) and evolution runs on
-min(MuJoCo, beam), less ``preset.transfer_penalty`` times MuJoCo's excess over the beam, bounded for the
-unconfirmed ones (mjshift.evolve.confirm); the champion's fitness is then its confirmed value.
+re-simulated in the reference beam model (the same body, physics and frozen fields, whatever the engine) and
+evolution runs on min(MuJoCo, beam), less ``preset.transfer_penalty`` times MuJoCo's excess over the beam,
+bounded for the unconfirmed ones (mjshift.evolve.confirm); the champion's fitness is then its confirmed value.
 """
 
 from __future__ import annotations
@@ -66,6 +67,8 @@ def _evolve(
     seed = spec.seed(preset.seed)
     result = run(afpo, fitness, spec.generations, seed=seed, backend=backend, run_dir=run_dir, hooks=hooks,
                  confirm=confirmation(preset, fitness))
+    if preset.engine != "mujoco":  # champions of MuJoCo C runs keep the metadata they had before engines were named
+        metadata = {**metadata, "engine": preset.engine}
     if preset.transfer_aware:
         metadata = {**metadata, "transfer_aware": preset.transfer_aware,
                     "reference_evaluations": result.reference_evaluations}
@@ -87,7 +90,7 @@ def pretrain(
 ) -> Champion:
     """Predamage training run ``spec`` (experiment "pretrain"): a phase CPPN on the intact quadruped."""
     fitness = BodyFitness(spec.structure, "phase", preset.physics("pretrain"), PHYSICS_OF["pretrain"],
-                          nthread=nthread)
+                          nthread=nthread, engine=preset.engine)
     afpo = Afpo(_afpo_config(preset), _encoding(spec, "phase"))
     return _evolve(spec, preset, afpo, fitness, run_dir, backend=backend, hooks=hooks, code_version=code_version,
                    metadata={})
@@ -105,7 +108,8 @@ def recover(
     k = spec.quarter_turns
     predamage_phase = Genome(phase=genome_from_json(predamage.metadata["genome"]).phase)
     if spec.option == "control":
-        fitness = BodyFitness(spec.structure, "phase", physics, PHYSICS_OF["control"], nthread=nthread)
+        fitness = BodyFitness(spec.structure, "phase", physics, PHYSICS_OF["control"], nthread=nthread,
+                              engine=preset.engine)
         if preset.control_start == "predamage":
             afpo = Afpo(_afpo_config(preset), _encoding(spec, "phase", k), start=predamage_phase)
         else:
@@ -113,10 +117,11 @@ def recover(
     elif spec.option == "shape":
         phase = rotate_quarter_turns(predamage.phase, k)
         fitness = BodyFitness(spec.structure, "rest_size", physics, PHYSICS_OF["shape"], phase=phase,
-                              nthread=nthread)
+                              nthread=nthread, engine=preset.engine)
         afpo = Afpo(_afpo_config(preset), _encoding(spec, "rest_size"))
     else:
-        fitness = BodyFitness(spec.structure, "both", physics, PHYSICS_OF["both"], nthread=nthread)
+        fitness = BodyFitness(spec.structure, "both", physics, PHYSICS_OF["both"], nthread=nthread,
+                              engine=preset.engine)
         afpo = Afpo(_afpo_config(preset), _encoding(spec, "both", k), start=predamage_phase)
     metadata = {"pretrain_run": spec.pretrain_run, "quarter_turns": k, "control_start": preset.control_start,
                 "predamage_fitness": predamage.fitness}
@@ -131,7 +136,7 @@ def size_effect(
     """Size-effect run ``spec`` (experiment "size_effect"): a phase CPPN on the intact quadruped at 2 cm."""
     big = np.full(spec.structure.shape, MAX_REST_SIZE)
     fitness = BodyFitness(spec.structure, "phase", preset.physics("big"), PHYSICS_OF["big"], rest_size=big,
-                          nthread=nthread)
+                          nthread=nthread, engine=preset.engine)
     afpo = Afpo(_afpo_config(preset), _encoding(spec, "phase"))
     return _evolve(spec, preset, afpo, fitness, run_dir, backend=backend, hooks=hooks, code_version=code_version,
                    metadata={})

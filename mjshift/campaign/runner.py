@@ -2,10 +2,11 @@
 
     summary = run_campaign("campaigns/quick", QUICK)       # or backend=make_backend("dask", scheduler=...)
 
-``campaign.json`` records the preset, the full configuration (preset, AFPO settings, every physics value), the
-code version and the expected design. Starting over a directory whose configuration differs is refused with a
-CampaignError naming the differences. A run with a champion file is done and skipped; any other run is started,
-or resumed from its checkpoint (a Ctrl-C at any moment leaves every run resumable: each generation is logged and
+``campaign.json`` records the preset, the full configuration (preset with the engine the runs evolve in, AFPO
+settings, every physics value), the code version and the expected design. Starting over a directory whose
+configuration differs is refused with a CampaignError naming the differences (another engine or lattice also says
+which flag resumes it). A run with a champion file is done and skipped; any other run is started, or resumed from
+its checkpoint (a Ctrl-C at any moment leaves every run resumable: each generation is logged and
 checkpointed atomically by mjshift.evolve). ``curves.csv`` is rebuilt from the run logs on disk after every run
 and on an interruption (``rebuild_curves``), so a partial campaign has a partial table and a rerun that stops
 early never drops the runs already finished.
@@ -35,9 +36,17 @@ from mjshift.evolve import AfpoConfig, Backend, GenerationStatus, ProgressBar
 from mjshift.evolve.loop import LOG_NAME
 from mjshift.physics import LATTICES, SOFT_FLOOR, MujocoLattice, with_added_fields
 from mjshift.records import DirectoryLock
-from mjshift.records.campaign_file import CampaignFileError, new_record, read_record, write_record
+from mjshift.records.campaign_file import (
+    RECORDED_DEFAULT_ENGINE,
+    CampaignFileError,
+    new_record,
+    read_record,
+    write_record,
+)
 from mjshift.records.curves import write_curves
 from mjshift.records.layout import CAMPAIGN_FILE, CURVES_FILE
+from mjshift.simulate import MUJOCO_ENGINES
+from mjshift.simulate import require as require_engine
 from mjshift.errors import MjshiftError
 
 
@@ -56,11 +65,12 @@ class CampaignError(MjshiftError, RuntimeError):
         super().__init__("\n".join([message, *(f"  {line}" for line in self.details)]))
 
 
-def code_version() -> str:
+def code_version(engine: str = "mujoco") -> str:
     """The package version plus ``git describe --always --dirty`` of its checkout when there is one, then the
     versions of the libraries that decide the numbers, e.g. "0.1.0+git.91e18d1 (mujoco 4.0.1, numpy 2.4.6)": a
     campaign resumed under another MuJoCo or numpy release can differ in the last digits, and the note that
-    ``run_campaign`` prints on a changed code version then says so."""
+    ``run_campaign`` prints on a changed code version then says so. With ``engine`` "warp" the versions of
+    mujoco-warp and warp-lang follow ("absent" where one is not installed)."""
     try:
         version = importlib.metadata.version("mjshift")
     except importlib.metadata.PackageNotFoundError:
@@ -72,7 +82,14 @@ def code_version() -> str:
         described = None
     if described is not None and described.returncode == 0:
         version = f"{version}+git.{described.stdout.strip()}"
-    return f"{version} (mujoco {mujoco.__version__}, numpy {np.__version__})"
+    libraries = [f"mujoco {mujoco.__version__}", f"numpy {np.__version__}"]
+    if engine == "warp":
+        for name in ("mujoco-warp", "warp-lang"):
+            try:
+                libraries.append(f"{name} {importlib.metadata.version(name)}")
+            except importlib.metadata.PackageNotFoundError:
+                libraries.append(f"{name} absent")
+    return f"{version} ({', '.join(libraries)})"
 
 
 def configuration(preset: CampaignPreset) -> dict:
@@ -94,9 +111,10 @@ def expected_design(preset: CampaignPreset) -> dict:
             "runs": [str(spec.path) for spec in design(preset)]}
 
 
-ADDED_PRESET_FIELDS = {"transfer_aware": 0, "transfer_penalty": 0.0, "lattice": None, "physics_settings": []}
+ADDED_PRESET_FIELDS = {"transfer_aware": 0, "transfer_penalty": 0.0, "lattice": None, "physics_settings": [],
+                       "engine": RECORDED_DEFAULT_ENGINE}
 """Preset fields added after campaigns were first recorded, with the value a record without them means (an old
-campaign.json without "transfer_aware" was not transfer-aware, and ran the presets' lattice)."""
+campaign.json without "transfer_aware" was not transfer-aware, ran the presets' lattice, and evolved in MuJoCo C)."""
 
 RECORDED_DEFAULT_LATTICE = dataclasses.asdict(SOFT_FLOOR)
 """What a recorded ``"lattice": null`` means: the default lattice when it was written, mjshift 0.1's (records
@@ -123,7 +141,7 @@ def _with_added_fields(configuration: dict) -> dict:
 DECISIVE = ("preset.name", "preset.scenarios", "preset.options", "preset.n_pretrain", "preset.n_controllers",
             "preset.size_effect_runs", "preset.population", "preset.immigrants", "preset.pretrain_generations",
             "preset.recovery_generations", "preset.size_effect_generations", "preset.seed", "preset.control_start",
-            "preset.transfer_aware", "preset.transfer_penalty", "preset.lattice", "preset.duration",
+            "preset.transfer_aware", "preset.transfer_penalty", "preset.engine", "preset.lattice", "preset.duration",
             "preset.physics_settings", "preset.fill")
 """Configuration keys in the order a refusal names their differences: the design (preset, scenarios, options),
 its counts and seed, then the other preset fields. AFPO settings and physics values, which follow from these
@@ -186,7 +204,13 @@ def _check_record(directory: Path, preset: CampaignPreset, wanted: dict) -> dict
         more = [f"and {len(rest)} more, {physics} of them physics values; see {path}"] if rest else []
         there = record.get("preset")
         names = f"preset {there!r}" if there == preset.name else f"preset {there!r} there, {preset.name!r} now"
-        ran = existing.get("preset", {}).get("lattice") if isinstance(existing.get("preset"), dict) else None
+        recorded = existing.get("preset") if isinstance(existing.get("preset"), dict) else {}
+        engine = recorded.get("engine")
+        if engine != wanted["preset"]["engine"]:
+            more.append(f"it ran the engine {engine!r}: resume it with --engine {engine}" if engine in MUJOCO_ENGINES
+                        else f"it ran an engine this code does not know ({engine!r}; see preset.engine in its "
+                             f"campaign.json)")
+        ran = recorded.get("lattice")
         if ran != wanted["preset"]["lattice"]:
             known = [name for name, lattice in LATTICES.items() if dataclasses.asdict(lattice) == ran]
             more.append(f"it ran the lattice {known[0]!r}: resume it with --lattice {known[0]}" if known else
@@ -366,15 +390,17 @@ def run_campaign(
 
     Raises:
       CampaignError: see ``open_campaign``; or a run's log.csv that cannot be parsed (``rebuild_curves``).
+      MjshiftError: for ``preset.engine`` "warp" without mujoco-warp installed (one line naming the extra).
       LockError: if another process (a campaign or a transfer) is using the directory; nothing is written.
       ChampionError: if a champion file in the directory is corrupt.
       KeyboardInterrupt: passed on after curves.csv is rebuilt; every run can then be resumed.
     """
     directory = Path(directory)
     _check_directory(directory)
+    require_engine(preset.engine)  # the warp engine without its extra: one line naming it, nothing written
     directory.mkdir(parents=True, exist_ok=True)
     with DirectoryLock(directory):  # a second campaign or a transfer on this directory: LockError, nothing written
-        version = code_version()
+        version = code_version(preset.engine)
         record = open_campaign(directory, preset, version)
         if record["code_version"] != version:
             report(f"note: {directory} was started with code {record['code_version']}, continuing with {version} "

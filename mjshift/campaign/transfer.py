@@ -1,14 +1,16 @@
 """How far evolved champions move in the reference beam model: the transfer of a campaign, in ``transfer.csv``.
 
-Evolution runs on MuJoCo; the numpy beam model (mjshift.simulate.beam, Voxelyze's algorithm) is the trusted
-reference. A champion may exploit something the MuJoCo lattice gets wrong, so every champion of a campaign is
-simulated again in both engines, with the physics recorded in campaign.json for its kind of run, and its
+Evolution runs on the MuJoCo lattice, in MuJoCo C or MuJoCo Warp (the campaign's engine, recorded in
+campaign.json); the numpy beam model (mjshift.simulate.beam, Voxelyze's algorithm) is the trusted reference. A
+champion may exploit something the MuJoCo lattice gets wrong, so every champion of a campaign is simulated again
+in the campaign's engine (or another MuJoCo engine, if asked) and in the beam model, with the physics recorded in
+campaign.json for its kind of run, and its
 
     transfer = reference displacement / MuJoCo displacement
 
 is kept (nan if either engine diverged or MuJoCo's displacement is 0).
 
-    table = transfer_campaign("campaigns/quick")     # resumes: rows whose champion is unchanged are kept
+    table = transfer_campaign("campaigns/quick")     # resumes: rows whose champion and engine are unchanged are kept
     print(table.summary())
 
 The file's format and its reader are mjshift.records.transfer_table's.
@@ -27,7 +29,13 @@ from tqdm import tqdm
 
 from mjshift.records.champion import CHAMPION_NAME, ChampionError, load_champion
 from mjshift.physics import Physics
-from mjshift.records.campaign_file import CampaignFileError, read_record, recorded_physics, recorded_runs
+from mjshift.records.campaign_file import (
+    CampaignFileError,
+    read_record,
+    recorded_engine,
+    recorded_physics,
+    recorded_runs,
+)
 from mjshift.records import DirectoryLock
 from mjshift.records.layout import CAMPAIGN_FILE, TRANSFER_FILE, RunKey
 from mjshift.records.transfer_table import (
@@ -39,7 +47,8 @@ from mjshift.records.transfer_table import (
     write_transfer,
 )
 from mjshift.robot import Robot
-from mjshift.simulate import beam, mujoco
+from mjshift.simulate import LABELS, MUJOCO_ENGINES, REFERENCE, check, evaluator
+from mjshift.simulate import require as require_engine
 from mjshift.simulate.outcome import Outcome, displacement_ratio
 
 CHUNK_SIZE = 8
@@ -140,12 +149,13 @@ def out_of_date(directory: Path, table: TransferTable) -> tuple[str, ...]:
     return tuple(stale)
 
 
-def _row(run: str, champion_cm: float, digest: str, simulated: Outcome, reference: Outcome) -> TransferRow:
+def _row(run: str, champion_cm: float, digest: str, simulated: Outcome, reference: Outcome,
+         engine: str) -> TransferRow:
     experiment, scenario, option, controller = RunKey.parse(run)
     return TransferRow(run, experiment, scenario, option, controller, float(champion_cm),
                        float(simulated.displacement), float(reference.displacement),
                        displacement_ratio(reference, simulated), bool(simulated.diverged), bool(reference.diverged),
-                       digest)
+                       digest, engine)
 
 
 def _chunks(items: list, size: int) -> Iterable[list]:
@@ -156,22 +166,27 @@ def _chunks(items: list, size: int) -> Iterable[list]:
 def transfer_campaign(
     directory: Path,
     *,
+    engine: str | None = None,
     nthread: int = 0,
     progress: bool = False,
     report: Callable[[str], None] = print,
     chunk_size: int = CHUNK_SIZE,
 ) -> TransferTable:
-    """Simulates every champion of a campaign in MuJoCo and in the reference beam model; writes DIR/transfer.csv.
+    """Simulates every champion of a campaign in a MuJoCo engine and in the reference beam model; writes
+    DIR/transfer.csv.
 
     Each champion runs with the physics campaign.json records for its kind of run ("pretrain", the recovery
     option, or "big"), so a campaign with a shortened duration is transferred at that duration. Runs are grouped by
-    kind and simulated chunk_size at a time (one ``mujoco.evaluate`` and one ``beam.evaluate`` call per chunk);
-    after every chunk the whole table is rewritten atomically. Rows already in transfer.csv whose champion file
-    is unchanged (same digest) are kept and not simulated; rows of runs without a champion file now are dropped.
+    kind and simulated chunk_size at a time (one call of the engine's and one of the beam model's ``evaluate`` per
+    chunk); after every chunk the whole table is rewritten atomically. Rows already in transfer.csv whose champion
+    file is unchanged (same digest) and whose engine is this one are kept and not simulated; rows of runs without
+    a champion file now are dropped.
 
     Args:
       directory: the campaign directory (campaign.json, run folders with champion.npz).
-      nthread: MuJoCo simulation threads (0: all CPUs); the beam model runs on one.
+      engine: the MuJoCo engine to re-simulate in, "mujoco" or "warp" (mjshift.simulate.MUJOCO_ENGINES); None:
+        the one the campaign evolved in (campaign.json's preset.engine; "mujoco" in records without it).
+      nthread: MuJoCo simulation threads (0: all CPUs); the beam model runs on one, Warp ignores it.
       progress: show a tqdm bar over the runs to simulate (stderr).
       report: called with one line per champion that cannot be read (skipped) and a closing line.
       chunk_size: runs per chunk (>= 1).
@@ -181,7 +196,11 @@ def transfer_campaign(
 
     Raises:
       TransferError: if the directory or its campaign.json is missing or unreadable, no run has a champion file
-        yet, the existing transfer.csv does not parse, or campaign.json lacks the physics of a kind of run.
+        yet, the existing transfer.csv does not parse, or campaign.json lacks the physics of a kind of run or
+        records an unknown engine.
+      ConfigurationError: for an ``engine`` that is not a MuJoCo engine.
+      MjshiftError: for the "warp" engine without mujoco-warp installed (one line naming the extra; nothing is
+        written).
       LockError: if a campaign or another transfer is using the directory (nothing is written).
       KeyboardInterrupt: passed on; transfer.csv then holds every chunk finished before it.
     """
@@ -189,11 +208,17 @@ def transfer_campaign(
         raise ValueError(f"chunk_size must be at least 1, got {chunk_size}")
     directory = Path(directory)
     runs, record = _campaign_record(directory)
+    if engine is None:
+        try:
+            engine = recorded_engine(record, directory / CAMPAIGN_FILE)
+        except CampaignFileError as error:
+            raise TransferError(str(error)) from None
+    require_engine(check(engine, MUJOCO_ENGINES))
     with DirectoryLock(directory):  # refused (LockError) while a campaign or another transfer writes here
-        return _transfer(directory, runs, record, nthread, progress, report, chunk_size)
+        return _transfer(directory, runs, record, engine, nthread, progress, report, chunk_size)
 
 
-def _transfer(directory: Path, runs: list[str], record: dict, nthread: int, progress: bool,
+def _transfer(directory: Path, runs: list[str], record: dict, engine: str, nthread: int, progress: bool,
               report: Callable[[str], None], chunk_size: int) -> TransferTable:
     """``transfer_campaign``'s work, under the campaign directory's lock."""
     path = directory / TRANSFER_FILE
@@ -207,7 +232,7 @@ def _transfer(directory: Path, runs: list[str], record: dict, nthread: int, prog
     for run in found:
         file = directory / run / CHAMPION_NAME
         digest = champion_digest(file)
-        if run in existing and existing[run].champion_digest == digest:
+        if run in existing and existing[run].champion_digest == digest and existing[run].engine == engine:
             done[run] = existing[run]
             continue
         try:
@@ -232,16 +257,18 @@ def _transfer(directory: Path, runs: list[str], record: dict, nthread: int, prog
     kept = len(done)
     write_transfer(path, table())  # drops rows of runs without a champion now; keeps the file consistent
     bar = tqdm(total=total, unit="run", file=sys.stderr, disable=not progress or total == 0, desc="transfer")
+    simulate, reference_model = evaluator(engine), evaluator(REFERENCE)
     with bar:
         for kind, items in pending.items():
             for chunk in _chunks(items, chunk_size):
                 robots = [robot for _, _, _, robot in chunk]
-                simulated = mujoco.evaluate(robots, physics[kind], nthread=nthread)
-                reference = beam.evaluate(robots, physics[kind])
+                simulated = simulate(robots, physics[kind], nthread=nthread)
+                reference = reference_model(robots, physics[kind])
                 for (run, digest, cm, _), m, b in zip(chunk, simulated, reference):
-                    done[run] = _row(run, cm, digest, m, b)
+                    done[run] = _row(run, cm, digest, m, b, engine)
                 write_transfer(path, table())
                 bar.update(len(chunk))
     result = table()
-    report(f"transfer: {total} champions simulated now, {kept} unchanged since the last call; written {path}")
+    where = "" if engine == "mujoco" else f" (in {LABELS[engine]} and the {LABELS[REFERENCE]})"
+    report(f"transfer: {total} champions simulated now{where}, {kept} unchanged since the last call; written {path}")
     return result

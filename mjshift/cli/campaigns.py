@@ -2,7 +2,9 @@
 
 A campaign that is about to run first measures this machine's MuJoCo speed (``measure_speed``, well under 2 s)
 and prints its plan with the hours that speed gives; ``--plan`` and ``presets`` print the plan at once, at the
-speed measured on a 2-core machine (SECONDS_PER_VOXEL_STEP).
+speed measured on a 2-core machine (SECONDS_PER_VOXEL_STEP). ``campaign --engine warp`` evolves on MuJoCo Warp;
+its plan is priced at that MuJoCo C speed and says so (Warp's speed on a GPU is unmeasured). ``transfer``
+re-simulates in the engine the campaign ran, or in ``--engine``.
 """
 
 from __future__ import annotations
@@ -13,7 +15,9 @@ from dataclasses import replace
 from pathlib import Path
 
 from mjshift.cli.options import (
+    CAMPAIGN_ENGINE_HELP,
     LATTICE_HELP,
+    MUJOCO_ENGINE_HELP,
     SET_HELP,
     TRANSFER_AWARE_HELP,
     TRANSFER_PENALTY_HELP,
@@ -28,6 +32,8 @@ from mjshift.cli.options import (
     threads,
 )
 from mjshift.physics import LATTICES
+from mjshift.simulate import MUJOCO_ENGINES
+from mjshift.simulate import require as require_engine
 from mjshift.structure import DAMAGES
 
 
@@ -46,6 +52,8 @@ def _speed(preset, args, finished: bool):
 
     if finished:  # nothing to measure for
         return replace(FALLBACK_SPEED, source=FALLBACK_SPEED.source + "; every run is done already")
+    if preset.engine == "warp":  # measure_speed times MuJoCo C; timing Warp would compile its kernels first
+        return replace(FALLBACK_SPEED, source=FALLBACK_SPEED.source + "; not measured here for the warp engine")
     if args.backend == "dask":
         return replace(FALLBACK_SPEED, source=FALLBACK_SPEED.source + "; the evaluations run on the Dask cluster")
     return measure_speed(preset, args.nthread)
@@ -125,10 +133,12 @@ def cmd_campaign(args) -> int:
     check_run_arguments(args)
     chosen = preset(args.preset, scenarios=args.scenarios, options=args.options, n_controllers=args.controllers,
                     control_start=args.control_start, transfer_aware=args.transfer_aware,
-                    transfer_penalty=args.transfer_penalty, lattice=_lattice(args), physics_settings=_settings(args))
+                    transfer_penalty=args.transfer_penalty, lattice=_lattice(args), physics_settings=_settings(args),
+                    engine=args.engine)
     if args.plan:
         print(cost_table(chosen))
         return 0
+    require_engine(chosen.engine)  # without the gpu extra: one line naming it, before anything is written
     return _run_campaign(args.directory, chosen, args)
 
 
@@ -153,7 +163,8 @@ def cmd_report(args) -> int:
 
 
 def cmd_transfer(args) -> int:
-    """Every champion of a campaign in MuJoCo and in the reference beam model: DIR/transfer.csv and a summary."""
+    """Every champion of a campaign in its MuJoCo engine (or --engine) and in the reference beam model:
+    DIR/transfer.csv and a summary."""
     return _transfer(args.directory, args)
 
 
@@ -162,8 +173,8 @@ def _transfer(directory, args) -> int:
     from mjshift.records.layout import TRANSFER_FILE
 
     try:
-        table = transfer_campaign(directory, nthread=args.nthread, progress=not args.no_progress,
-                                  report=lambda line: print(line, flush=True))
+        table = transfer_campaign(directory, engine=getattr(args, "engine", None), nthread=args.nthread,
+                                  progress=not args.no_progress, report=lambda line: print(line, flush=True))
     except KeyboardInterrupt:
         print(f"interrupted: {directory}/{TRANSFER_FILE} holds the rows done so far; run `mjshift transfer "
               f"{directory}` to finish it", file=sys.stderr)
@@ -206,6 +217,7 @@ def add_commands(sub) -> None:
     campaign.add_argument("--transfer-penalty", type=nonnegative_float, metavar="P", help=TRANSFER_PENALTY_HELP)
     campaign.add_argument("--lattice", choices=sorted(LATTICES), help=LATTICE_HELP)
     campaign.add_argument("--set", action="append", metavar="[KIND:]FIELD=VALUE", help=SET_HELP)
+    campaign.add_argument("--engine", default="mujoco", choices=MUJOCO_ENGINES, help=CAMPAIGN_ENGINE_HELP)
     campaign.add_argument("--plan", action="store_true",
                           help="print the design and its cost (at the speed measured on a 2-core machine), run "
                                "nothing")
@@ -231,6 +243,8 @@ def add_commands(sub) -> None:
                               help="simulate every champion of a campaign in the reference beam model too: "
                                    "DIR/transfer.csv (reference cm / MuJoCo cm)")
     transfer.add_argument("directory", help="the campaign directory; a second call computes only new champions")
+    transfer.add_argument("--engine", choices=MUJOCO_ENGINES,
+                          help=MUJOCO_ENGINE_HELP + "; default: the engine the campaign ran (its campaign.json)")
     transfer.add_argument("--nthread", type=threads, default=0, metavar="N",
                           help="MuJoCo simulation threads; 0 uses every CPU")
     transfer.add_argument("--no-progress", action="store_true", help="no progress bar")

@@ -20,6 +20,14 @@ SET_HELP = ("change one physics value of every run, or of one kind of run (pretr
 LATTICE_HELP = ("evolve on a named MuJoCo lattice (mjshift.physics.LATTICES): voxelyze_floor adds Voxelyze's static / "
                 "dynamic friction switch to the default; soft_floor is mjshift 0.1's, which campaigns made with it "
                 "resume on (default: default)")
+ENGINE_HELP = ("simulator: MuJoCo C, the reference beam model, or MuJoCo Warp (pip install -e \".[gpu]\"; a GPU if "
+               "there is one, else Warp's CPU device)")
+MUJOCO_ENGINE_HELP = ("the MuJoCo engine the beam model is compared with: MuJoCo C, or MuJoCo Warp (pip install -e "
+                      "\".[gpu]\"; a GPU if there is one, else Warp's CPU device, about 18x slower than MuJoCo C)")
+CAMPAIGN_ENGINE_HELP = ("the engine evolution runs on: MuJoCo C, or MuJoCo Warp (pip install -e \".[gpu]\"; a GPU if "
+                        "there is one, else Warp's CPU device, about 18x slower); recorded in campaign.json, so a "
+                        "campaign resumes only on the engine it ran (transfer-aware confirmations stay in the beam "
+                        "model)")
 CONNECT_TIMEOUT = 10.0
 """Seconds to wait for a Dask scheduler to answer (--connect-timeout's default)."""
 

@@ -2,8 +2,9 @@
 
 A robot is either a named pattern (--structure, --phase, --rest-size, --physics, --seed) or a design file: a
 campaign's champion.npz (with the physics its run recorded) or a .vxa file; ``render`` also takes a campaign
-directory and renders every champion in it. Argument values are checked by argparse types; paths, formats and
-external programs are checked before any simulation starts.
+directory and renders every champion in it. ``simulate --engine`` picks any engine of mjshift.simulate.ENGINES,
+``crosscheck --engine`` the MuJoCo engine (C or Warp) compared with the beam model. Argument values are checked
+by argparse types; paths, formats and external programs are checked before any simulation starts.
 """
 
 from __future__ import annotations
@@ -17,9 +18,21 @@ import time
 
 import numpy as np
 
-from mjshift.cli.options import DefaultsShown, UsageError, integer, number, positive_int, require, threads
+from mjshift.cli.options import (
+    ENGINE_HELP,
+    MUJOCO_ENGINE_HELP,
+    DefaultsShown,
+    UsageError,
+    integer,
+    number,
+    positive_int,
+    require,
+    threads,
+)
 from mjshift.physics import PRESETS, Physics
 from mjshift.robot import MAX_REST_SIZE, MIN_REST_SIZE, Robot
+from mjshift.simulate import ENGINES, LABELS, MUJOCO_ENGINES, evaluator
+from mjshift.simulate import require as require_engine
 from mjshift.structure import DAMAGES, QUADRUPED, Structure, damage
 from mjshift.units import CM
 
@@ -98,24 +111,6 @@ def _structure(name: str) -> Structure:
     return QUADRUPED if name == "quadruped" else damage(name)
 
 
-ENGINES = ("mujoco", "beam", "warp")
-"""``simulate --engine``: the MuJoCo engine, the reference beam model, MuJoCo Warp (the gpu extra)."""
-
-
-def _evaluate(name: str, robots, physics, nthread: int):
-    """Outcomes of robots in the named engine (ENGINES)."""
-    if name == "mujoco":
-        from mjshift.simulate import mujoco
-        return mujoco.evaluate(robots, physics, nthread=nthread)
-    if name == "beam":
-        from mjshift.simulate import beam
-        return beam.evaluate(robots, physics)  # numpy: one thread
-    if name == "warp":
-        from mjshift.simulate import warp  # without the extra its evaluate says what to install, one line
-        return warp.evaluate(robots, physics, nthread=nthread)
-    raise UsageError(f"unknown engine {name!r}; choose one of {', '.join(ENGINES)}")
-
-
 def _robot(args) -> Robot:
     structure = _structure(args.structure)
     rng = np.random.default_rng(args.seed)
@@ -188,7 +183,8 @@ def _recorded(chosen: _Chosen) -> str:
 def cmd_simulate(args) -> int:
     chosen = _chosen(args)
     start = time.perf_counter()
-    (outcome,) = _evaluate(args.engine, [chosen.robot], chosen.physics, args.nthread)
+    require_engine(args.engine)  # without the gpu extra: one line naming it
+    (outcome,) = evaluator(args.engine)([chosen.robot], chosen.physics, nthread=args.nthread)
     wall = time.perf_counter() - start
     if outcome.diverged:
         print(f"{chosen.name}: {_recorded(chosen)}diverged ({outcome.reason})")
@@ -335,8 +331,6 @@ class _CrosscheckBar:
     """A tqdm bar over a cross-check's simulations (every robot once per engine), redrawn every second so that its
     clock moves while the beam model works through a batch; ``crosscheck(progress=...)`` calls it."""
 
-    ENGINES = {"beam": "beam model", "mujoco": "MuJoCo"}
-
     def __init__(self, n_robots: int, disable: bool):
         from tqdm import tqdm
 
@@ -345,7 +339,7 @@ class _CrosscheckBar:
         self._ticker = None if disable else threading.Thread(target=self._tick, daemon=True)
 
     def __call__(self, engine: str, n: int) -> None:
-        self._bar.set_description(self.ENGINES.get(engine, engine), refresh=False)
+        self._bar.set_description(LABELS.get(engine, engine), refresh=False)
         self._bar.update(n)
         self._bar.refresh()
 
@@ -382,6 +376,7 @@ def cmd_crosscheck(args) -> int:
 
     if args.csv:
         _check_csv_path(Path(args.csv))
+    require_engine(args.engine)  # without the gpu extra: one line naming it, before the beam model's minutes
     structure = _structure(args.structure)
     rng = np.random.default_rng(args.seed)
     if args.vary == "phase":
@@ -390,10 +385,12 @@ def cmd_crosscheck(args) -> int:
         robots = random_shapes(structure, args.robots, rng, PHASE_PATTERNS[args.phase](structure.coords, rng))
     start = time.perf_counter()
     with _CrosscheckBar(len(robots), disable=args.no_progress) as bar:
-        check = crosscheck(robots, PRESETS[args.physics], nthread=args.nthread, progress=bar)
-    print(f"{'robot':>14} {'MuJoCo (cm)':>12} {'beam (cm)':>10} {'ratio':>7}")
+        check = crosscheck(robots, PRESETS[args.physics], nthread=args.nthread, progress=bar, engine=args.engine)
+    ours = f"{LABELS[args.engine]} (cm)"
+    width = max(12, len(ours))
+    print(f"{'robot':>14} {ours:>{width}} {'beam (cm)':>10} {'ratio':>7}")
     for row in check.rows:
-        print(f"{row.label:>14} {row.mujoco.fitness:12.4g} {row.beam.fitness:10.4g} {row.ratio:7.3f}")
+        print(f"{row.label:>14} {row.mujoco.fitness:{width}.4g} {row.beam.fitness:10.4g} {row.ratio:7.3f}")
     print(f"{structure.name}, random {args.vary}, physics {args.physics}: {check.summary()} "
           f"({time.perf_counter() - start:.0f} s)")
     if args.csv:
@@ -430,9 +427,7 @@ def add_commands(sub) -> None:
                          formatter_class=formatter)
     add_robot_arguments(sim, "a campaign's champion.npz (prints its recorded fitness too) or a .vxa file: "
                              "simulate that robot with the physics the file records (default: the named pattern)")
-    sim.add_argument("--engine", default="mujoco", choices=ENGINES,
-                     help="simulator: MuJoCo, the reference beam model, or MuJoCo Warp (pip install -e \".[gpu]\"; "
-                          "a GPU if there is one, else Warp's CPU device)")
+    sim.add_argument("--engine", default="mujoco", choices=ENGINES, help=ENGINE_HELP)
     sim.add_argument("--nthread", type=threads, default=0, help="simulation threads (0: all CPUs)")
     sim.set_defaults(func=cmd_simulate)
 
@@ -456,8 +451,8 @@ def add_commands(sub) -> None:
     render.add_argument("--no-progress", action="store_true", help="no progress bar over a campaign's champions")
     render.set_defaults(func=cmd_render)
 
-    check = sub.add_parser("crosscheck", help="the same random robots in MuJoCo and the reference beam model",
-                           formatter_class=formatter)
+    check = sub.add_parser("crosscheck", help="the same random robots in MuJoCo (C or Warp) and the reference beam "
+                                              "model", formatter_class=formatter)
     check.add_argument("--structure", default="quadruped", choices=["quadruped", *DAMAGES],
                        help="the intact quadruped or one of the nine damages")
     check.add_argument("--vary", default="phase", choices=["phase", "shape"],
@@ -466,6 +461,7 @@ def add_commands(sub) -> None:
     check.add_argument("--robots", type=positive_int, default=10, metavar="N", help="how many random robots (>= 1)")
     check.add_argument("--physics", default="pretrain", choices=list(PRESETS), help="physics preset")
     check.add_argument("--seed", type=int, default=0, help="seed of the random robots")
+    check.add_argument("--engine", default="mujoco", choices=MUJOCO_ENGINES, help=MUJOCO_ENGINE_HELP)
     check.add_argument("--nthread", type=threads, default=0, help="MuJoCo threads (0: all CPUs)")
     check.add_argument("--csv", help="also write the table to this CSV file")
     check.add_argument("--no-progress", action="store_true", help="no progress bar")

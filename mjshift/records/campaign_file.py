@@ -11,8 +11,9 @@
 
 kind is "pretrain", each recovery option, and "big". The campaign layer builds the configuration and the design
 (mjshift.campaign.runner); this module writes and reads the file and turns its parts back into values: the
-design (``read_design``, tolerant of missing keys, for the report) and the physics of a kind of run
-(``recorded_physics``, exact).
+design (``read_design``, tolerant of missing keys, for the report), the physics of a kind of run
+(``recorded_physics``, exact) and the engine the runs evolved in (``recorded_engine``: configuration.preset.engine,
+"mujoco" in records written before campaigns could choose one).
 """
 
 from __future__ import annotations
@@ -23,6 +24,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from mjshift.physics import Physics, physics_from_dict
+from mjshift.simulate import MUJOCO_ENGINES
 from mjshift.records.atomic import atomic_write
 from mjshift.records.layout import CAMPAIGN_FILE, EXPERIMENTS, RunKey
 from mjshift.errors import MjshiftError
@@ -103,6 +105,25 @@ def recorded_physics(record: dict, kind: str, where: Path | str = CAMPAIGN_FILE)
         return physics_from_dict(data)
     except ValueError as error:
         raise CampaignFileError(f"{where}, physics of {kind!r} runs: {error}") from None
+
+
+RECORDED_DEFAULT_ENGINE = "mujoco"
+"""What a record without configuration.preset.engine ran: MuJoCo C, the only engine campaigns had then."""
+
+
+def recorded_engine(record: dict, where: Path | str = CAMPAIGN_FILE) -> str:
+    """The engine a campaign's runs evolved in: one of mjshift.simulate.MUJOCO_ENGINES.
+
+    Raises:
+      CampaignFileError: if the record names an engine this release does not know.
+    """
+    configuration = record.get("configuration")
+    preset = configuration.get("preset") if isinstance(configuration, dict) else None
+    engine = preset.get("engine", RECORDED_DEFAULT_ENGINE) if isinstance(preset, dict) else RECORDED_DEFAULT_ENGINE
+    if engine not in MUJOCO_ENGINES:
+        raise CampaignFileError(f"{where} records the engine {engine!r}; this release knows "
+                                f"{', '.join(MUJOCO_ENGINES)}")
+    return engine
 
 
 @dataclass(frozen=True)

@@ -9,7 +9,8 @@ Arrays (numpy ``.npz``, readable with ``np.load(path)``, no pickles):
                  scenario, option, controller, generation, physics (the physics preset's name), seed,
                  code_version and genome (the evolved CPPNs in mjshift.evolve.genome's JSON form, see
                  ``genome_to_json`` there); and, in files of this release on, physics_values: the exact physics
-                 of the run as ``dataclasses.asdict(physics)`` (mjshift.physics.physics_from_dict reads it).
+                 of the run as ``dataclasses.asdict(physics)`` (mjshift.physics.physics_from_dict reads it);
+                 engine ("warp") where the run evolved in another engine than MuJoCo C (absent: "mujoco").
 
 This module is the one reader and writer of champion files: the campaign writes them, transfer, export, the
 report and the experiments read them with ``load_champion``, which checks every array and key.

@@ -1,6 +1,8 @@
 """``transfer.csv``: every champion of a campaign in both engines (written by mjshift.campaign.transfer).
 
-A header, then one row per champion in the design's run order, columns COLUMNS:
+"Both engines" are a MuJoCo engine (the ``engine`` column: MuJoCo C, or MuJoCo Warp for a campaign that evolved
+there) and the reference beam model. A header, then one row per champion in the design's run order, columns
+COLUMNS:
 
     run                 the run's directory in the campaign, e.g. recovery/all_legs/shape/controller_0
     experiment          "pretrain", "recovery" or "size_effect"
@@ -9,12 +11,15 @@ A header, then one row per champion in the design's run order, columns COLUMNS:
     controller          the run's index k or c
     champion_cm         the fitness stored in champion.npz, cm: what the run evolved on (MuJoCo's displacement
                         then); it differs from mujoco_cm if the engine changed since or the run used another fitness
-    mujoco_cm           MuJoCo's displacement now, cm; nan if it diverged
+    mujoco_cm           the displacement now in the MuJoCo engine of the engine column, cm; nan if it diverged
     reference_cm        the beam model's displacement, cm; nan if it diverged
     transfer            reference_cm / mujoco_cm, dimensionless; nan as above
     mujoco_diverged     "true" or "false"
     reference_diverged  "true" or "false"
     champion_digest     the first 16 hex digits of the sha256 of the champion.npz bytes the row was computed from
+    engine              the engine of mujoco_cm: "mujoco" (MuJoCo C) or "warp" (MuJoCo Warp)
+
+A file written before the engine column existed (OLD_COLUMNS, its first 12 columns) reads with engine "mujoco".
 
 Floats are written with ``repr`` (they read back bit for bit). The whole table is rewritten atomically (temporary
 file, fsync, rename) after every chunk of runs, so an interrupted transfer leaves the rows done so far and a later
@@ -35,9 +40,12 @@ import numpy as np
 from mjshift.records.atomic import atomic_write
 from mjshift.records.layout import RunKey
 from mjshift.errors import MjshiftError
+from mjshift.simulate import MUJOCO_ENGINES
 
-COLUMNS = ("run", "experiment", "scenario", "option", "controller", "champion_cm", "mujoco_cm", "reference_cm",
-           "transfer", "mujoco_diverged", "reference_diverged", "champion_digest")
+OLD_COLUMNS = ("run", "experiment", "scenario", "option", "controller", "champion_cm", "mujoco_cm", "reference_cm",
+               "transfer", "mujoco_diverged", "reference_diverged", "champion_digest")
+"""The columns of a transfer.csv written before the engine column existed (its rows ran MuJoCo C)."""
+COLUMNS = (*OLD_COLUMNS, "engine")
 """The columns of transfer.csv, in order."""
 GOOD_TRANSFER = 0.8
 """A champion that keeps at least this fraction of its MuJoCo displacement in the reference transfers well."""
@@ -58,11 +66,12 @@ class TransferRow:
       run: the run's directory inside the campaign, e.g. "pretrain/run_0".
       experiment, scenario, option, controller: the run's key; option is also its physics kind.
       champion_cm: the fitness stored in the champion file, cm (the run's fitness when it was evolved).
-      mujoco_cm: MuJoCo's displacement, cm; nan if diverged.
+      mujoco_cm: the displacement in ``engine``, cm; nan if diverged.
       reference_cm: the beam model's displacement, cm; nan if diverged.
       transfer: reference_cm / mujoco_cm, dimensionless; nan if either diverged or mujoco_cm is 0.
       mujoco_diverged, reference_diverged: whether that engine's simulation blew up.
       champion_digest: 16 hex digits of the sha256 of the champion file's bytes.
+      engine: the MuJoCo engine of mujoco_cm, "mujoco" (MuJoCo C) or "warp" (MuJoCo Warp).
     """
 
     run: str
@@ -77,6 +86,7 @@ class TransferRow:
     mujoco_diverged: bool
     reference_diverged: bool
     champion_digest: str
+    engine: str = "mujoco"
 
     @property
     def kind(self) -> tuple[str, str, str]:
@@ -196,8 +206,8 @@ def read_transfer(path: Path) -> TransferTable:
       Its rows, in file order.
 
     Raises:
-      TransferError: if the file is missing or unreadable, its header is not COLUMNS, or a line does not parse
-        (the message names the file and the line, and says to delete the file to recompute it).
+      TransferError: if the file is missing or unreadable, its header is neither COLUMNS nor OLD_COLUMNS, or a
+        line does not parse (the message names the file and the line, and says to delete the file to recompute it).
     """
     path = Path(path)
     hint = f"delete it and run `mjshift transfer {path.parent}` to recompute it"
@@ -207,13 +217,14 @@ def read_transfer(path: Path) -> TransferTable:
         raise TransferError(f"cannot read {path} ({error})") from None
     reader = csv.reader(io.StringIO(text, newline=""))
     header = next(reader, None)
-    if header is None or tuple(header) != COLUMNS:
+    if header is None or tuple(header) not in (COLUMNS, OLD_COLUMNS):
         raise TransferError(f"{path}, line 1: expected the header {','.join(COLUMNS)}; {hint}")
+    columns = tuple(header)
     rows, seen = [], set()
     for cells in reader:
         line = reader.line_num
         try:
-            row = _parse_row(cells)
+            row = _parse_row(cells, columns)
         except ValueError as error:
             raise TransferError(f"{path}, line {line}: {error}; {hint}") from None
         if row.run in seen:
@@ -223,10 +234,10 @@ def read_transfer(path: Path) -> TransferTable:
     return TransferTable(tuple(rows))
 
 
-def _parse_row(cells: list[str]) -> TransferRow:
-    if len(cells) != len(COLUMNS):
-        raise ValueError(f"expected {len(COLUMNS)} fields, got {len(cells)}")
-    values = dict(zip(COLUMNS, cells))
+def _parse_row(cells: list[str], columns: tuple[str, ...]) -> TransferRow:
+    if len(cells) != len(columns):
+        raise ValueError(f"expected {len(columns)} fields, got {len(cells)}")
+    values = {"engine": "mujoco", **dict(zip(columns, cells))}  # a file without the column ran MuJoCo C
     experiment, scenario, option, controller = RunKey.parse(values["run"])
     if (values["experiment"], values["scenario"], values["option"], values["controller"]) != (
             experiment, scenario, option, str(controller)):
@@ -245,8 +256,10 @@ def _parse_row(cells: list[str]) -> TransferRow:
     digest = values["champion_digest"]
     if len(digest) != 16 or any(c not in "0123456789abcdef" for c in digest):
         raise ValueError(f"champion_digest must be 16 hex digits, got {digest!r}")
+    if values["engine"] not in MUJOCO_ENGINES:
+        raise ValueError(f"engine must be one of {', '.join(MUJOCO_ENGINES)}, got {values['engine']!r}")
     return TransferRow(values["run"], experiment, scenario, option, controller, **floats, **flags,
-                       champion_digest=digest)
+                       champion_digest=digest, engine=values["engine"])
 
 
 def write_transfer(path: Path, table: TransferTable) -> Path:
@@ -259,7 +272,7 @@ def write_transfer(path: Path, table: TransferTable) -> Path:
         writer.writerow([row.run, row.experiment, row.scenario, row.option, row.controller, repr(row.champion_cm),
                          repr(row.mujoco_cm), repr(row.reference_cm), repr(row.transfer),
                          str(row.mujoco_diverged).lower(), str(row.reference_diverged).lower(),
-                         row.champion_digest])
+                         row.champion_digest, row.engine])
     return atomic_write(path, buffer.getvalue())
 
 

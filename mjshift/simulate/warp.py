@@ -91,7 +91,10 @@ except ImportError as error:  # pragma: no cover - exercised by the missing-extr
     _IMPORT_ERROR: ImportError | None = error
 else:
     _IMPORT_ERROR = None
-    wp.config.quiet = True  # no per-module load lines on stdout (command output is ours)
+    # command output is ours: no start-up banner and no per-module load lines on stdout. warp-lang 1.20 prints
+    # them at log level INFO (its config has no "quiet"); releases before it read config.quiet
+    wp.config.quiet = True
+    wp.config.log_level = max(getattr(wp.config, "log_level", 0), getattr(wp, "LOG_WARNING", 30))
 
 INSTALL_HINT = 'pip install -e ".[gpu]"'
 

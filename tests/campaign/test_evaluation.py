@@ -6,7 +6,7 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-import mjshift.campaign.evaluation as evaluation_module
+import mjshift.simulate.mujoco as mujoco_engine  # BodyFitness looks its evaluate up there at each call
 from mjshift.campaign import BodyFitness
 from mjshift.evolve import Phenotype
 from mjshift.evolve.loop import describe_callable
@@ -56,7 +56,7 @@ def test_bad_phenotypes_and_diverged_robots_get_the_worst_fitness_without_stoppi
     values = fitness([bad[0], good, *bad[1:]])
     assert values[1] == evaluate([fitness.robot(good)], SHORT)[0].fitness
     assert values[0] == WORST_FITNESS and np.all(values[2:] == WORST_FITNESS)
-    monkeypatch.setattr(evaluation_module, "evaluate",
+    monkeypatch.setattr(mujoco_engine, "evaluate",
                         lambda robots, physics, nthread: [Outcome.failed("blew up") for _ in robots])
     assert fitness([good]).tolist() == [WORST_FITNESS]
 
@@ -98,3 +98,24 @@ def test_inconsistent_frozen_fields_are_refused_up_front():
         BodyFitness(BODY, "shape", SHORT, "pretrain")
     with pytest.raises(ValueError, match="rest_size must lie in"):
         BodyFitness(BODY, "phase", SHORT, "pretrain", rest_size=np.full((6, 6, 5), 5 * CM))
+
+
+def test_the_engine_is_named_in_the_fingerprint_unless_it_is_mujoco():
+    base = BodyFitness(BODY, "phase", SHORT, "pretrain")
+    names = {engine: repr(replace(base, engine=engine)) for engine in ("mujoco", "beam", "warp")}
+    assert names["mujoco"] == repr(base) and "engine" not in names["mujoco"]
+    assert names["warp"].endswith(", engine='warp')") and names["beam"].endswith(", engine='beam')")
+    assert len(set(names.values())) == 3  # a run resumed in another engine is refused by its checkpoint
+
+
+def test_the_warp_engine_gives_the_mujoco_fitnesses_to_float32_precision():
+    """On Warp's CPU device where there is no GPU; 0.45 s (the growth ramp, settling, the drive's start at 0.4 s)
+    on the 35-voxel body. Tolerance: tests/simulate/test_warp.py's 1e-3 of each displacement."""
+    pytest.importorskip("mujoco_warp", reason='mujoco-warp is not installed (pip install -e ".[gpu]")')
+    physics = replace(PRETRAIN, duration=0.45)
+    phenotypes = [*random_phases(2), Phenotype(phase=np.full((6, 6, 5), 3.0))]  # the last is invalid
+    in_c = BodyFitness(BODY, "phase", physics, "pretrain", nthread=1)(phenotypes)
+    in_warp = BodyFitness(BODY, "phase", physics, "pretrain", engine="warp")(phenotypes)
+    assert in_c[2] == in_warp[2] == WORST_FITNESS
+    assert min(in_c[:2]) > 0.01 and abs(in_c[0] - in_c[1]) > 10 * 1e-3 * max(in_c[:2])  # distinct movers
+    np.testing.assert_allclose(in_warp[:2], in_c[:2], rtol=1e-3, atol=0)

@@ -8,7 +8,7 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-import mjshift.campaign.evaluation as evaluation_module
+import mjshift.simulate.mujoco as mujoco_engine  # BodyFitness looks its evaluate up there at each call
 from mjshift.campaign import (
     CURVE_COLUMNS,
     OPTIONS,
@@ -77,7 +77,7 @@ def test_a_second_invocation_skips_every_run_and_evaluates_nothing(smoke, monkey
     def no_simulation(*args, **kwargs):
         raise AssertionError("a finished campaign must not simulate anything")
 
-    monkeypatch.setattr(evaluation_module, "evaluate", no_simulation)
+    monkeypatch.setattr(mujoco_engine, "evaluate", no_simulation)
     lines = []
     summary = run_campaign(directory, SMOKE, report=lines.append)
     assert (summary.ran, summary.skipped, summary.evaluations) == (0, len(design(SMOKE)), 0)
@@ -97,7 +97,7 @@ def test_ctrl_c_inside_runs_leaves_everything_resumable_to_identical_results(smo
     """Interrupted in the middle of an evaluation batch, then between the last checkpoint of a run and its
     champion file, the campaign resumes to the same logs, champions and curves as the uninterrupted smoke run."""
     smoke_dir = smoke[0]
-    real = evaluation_module.evaluate
+    real = mujoco_engine.evaluate
     calls = {"n": 0}
 
     def interrupt_on_third_batch(robots, physics, nthread=0):
@@ -106,10 +106,10 @@ def test_ctrl_c_inside_runs_leaves_everything_resumable_to_identical_results(smo
             raise KeyboardInterrupt
         return real(robots, physics, nthread)
 
-    monkeypatch.setattr(evaluation_module, "evaluate", interrupt_on_third_batch)
+    monkeypatch.setattr(mujoco_engine, "evaluate", interrupt_on_third_batch)
     with pytest.raises(KeyboardInterrupt):
         run_campaign(tmp_path, tiny, report=lambda line: None)
-    monkeypatch.setattr(evaluation_module, "evaluate", real)
+    monkeypatch.setattr(mujoco_engine, "evaluate", real)
     assert (tmp_path / "pretrain/run_0" / CHECKPOINT_NAME).exists()
     assert not (tmp_path / "pretrain/run_0/champion.npz").exists()
     assert read_curves(tmp_path)[1]  # the partial table has the generations done so far
@@ -172,7 +172,7 @@ def test_a_rerun_stopped_by_a_bad_file_keeps_every_finished_run_in_curves(smoke,
     before = (copy / "curves.csv").read_bytes()
     last = design(SMOKE)[-1]
     (copy / last.path / "champion.npz").write_bytes(b"damaged")  # the rerun stops here, after 55 good runs
-    monkeypatch.setattr(evaluation_module, "evaluate", lambda *a, **k: pytest.fail("nothing may be simulated"))
+    monkeypatch.setattr(mujoco_engine, "evaluate", lambda *a, **k: pytest.fail("nothing may be simulated"))
     with pytest.raises(ChampionError, match="is not a readable champion file"):
         run_campaign(copy, SMOKE, report=lambda line: None)
     assert (copy / "curves.csv").read_bytes() == before
@@ -208,7 +208,7 @@ def test_a_campaign_directory_in_use_is_refused_before_anything_is_written(tiny,
     def no_simulation(*args, **kwargs):
         raise AssertionError("a refused campaign must not simulate anything")
 
-    monkeypatch.setattr(evaluation_module, "evaluate", no_simulation)
+    monkeypatch.setattr(mujoco_engine, "evaluate", no_simulation)
     holder = lock_holder(tmp_path)
     lines = []
     with pytest.raises(LockError, match=f"in use by process {holder.pid} "):

@@ -182,13 +182,15 @@ def test_an_unreadable_champion_is_skipped_with_a_note_and_a_vanished_one_droppe
 
 
 @pytest.mark.parametrize("edit, message", [
-    (lambda lines: lines[:2] + ["garbled,row\n"] + lines[3:], r"transfer.csv, line 3: expected 12 fields, got 2"),
+    (lambda lines: lines[:2] + ["garbled,row\n"] + lines[3:], r"transfer.csv, line 3: expected 13 fields, got 2"),
     (lambda lines: ["run,transfer\n"] + lines[1:], r"transfer.csv, line 1: expected the header"),
     (lambda lines: lines[:1] + [lines[1].replace(",false,", ",maybe,", 1)] + lines[2:],
      r"line 2: mujoco_diverged must be true or false, got 'maybe'"),
     (lambda lines: lines[:1] + [lines[1].replace("pretrain,intact", "recovery,intact", 1)] + lines[2:],
      r"line 2: experiment, scenario, option and controller do not match run pretrain/run_0"),
     (lambda lines: lines + lines[1:2], r"line 6: run pretrain/run_0 appears twice"),
+    (lambda lines: lines[:1] + [lines[1].replace(",mujoco\n", ",bullet\n")] + lines[2:],
+     r"line 2: engine must be one of mujoco, warp, got 'bullet'"),
 ])
 def test_a_corrupt_transfer_csv_is_refused_naming_file_and_line(copy, edit, message):
     path = copy / TRANSFER_FILE
@@ -197,6 +199,52 @@ def test_a_corrupt_transfer_csv_is_refused_naming_file_and_line(copy, edit, mess
         read_transfer(path)
     with pytest.raises(TransferError, match=message):
         transfer_campaign(copy, report=quiet)
+
+
+def test_a_file_written_before_the_engine_column_reads_as_mujoco_and_is_kept(copy, transferred, monkeypatch):
+    from mjshift.records.transfer_table import OLD_COLUMNS
+
+    path = copy / TRANSFER_FILE
+    lines = path.read_text().splitlines()
+    assert lines[0] == ",".join(OLD_COLUMNS) + ",engine" and all(line.endswith(",mujoco") for line in lines[1:])
+    path.write_text("".join(line.rpartition(",")[0] + "\n" for line in lines))  # the file as 0.1 wrote it
+    assert read_transfer(path) == transferred[1]
+    spy = Spy(monkeypatch)
+    assert transfer_campaign(copy, report=quiet) == transferred[1]  # a MuJoCo C campaign: every row still holds
+    assert (spy.mujoco, spy.beam) == ([], [])
+    assert path.read_bytes() == (transferred[0] / TRANSFER_FILE).read_bytes()  # rewritten with the column
+
+
+def test_the_recorded_engine_decides_and_rows_of_another_engine_are_recomputed(copy, transferred, monkeypatch):
+    """A campaign recorded as evolved in Warp is transferred through mjshift.simulate.warp's evaluate (a stand-in
+    that counts the robots and runs MuJoCo C, so no Warp is needed here), and --engine mujoco goes back."""
+    import mjshift.simulate.warp as warp_module
+
+    record = json.loads((copy / "campaign.json").read_text())
+    record["configuration"]["preset"]["engine"] = "warp"
+    (copy / "campaign.json").write_text(json.dumps(record))
+    in_warp, in_c = [], mujoco.evaluate
+
+    def warp_stand_in(robots, physics, nthread=0):
+        in_warp.extend(robots)
+        return in_c(robots, physics, nthread=1)
+
+    monkeypatch.setattr(warp_module, "_IMPORT_ERROR", None)
+    monkeypatch.setattr(warp_module, "evaluate", warp_stand_in)
+    spy = Spy(monkeypatch)
+    lines = []
+    table = transfer_campaign(copy, report=lines.append)
+    assert len(in_warp) == len(spy.beam) == len(RUNS) and spy.mujoco == []  # every row was MuJoCo C's
+    assert lines[-1].startswith("transfer: 4 champions simulated now (in MuJoCo Warp and the beam model), 0 unchanged")
+    assert [row.engine for row in table.rows] == ["warp"] * len(RUNS)
+    assert [replace(row, engine="mujoco") for row in table.rows] == list(transferred[1].rows)
+    assert read_transfer(copy / TRANSFER_FILE) == table
+    in_warp.clear()
+    assert transfer_campaign(copy, report=quiet) == table and in_warp == []  # resumes in the recorded engine
+    assert transfer_campaign(copy, engine="mujoco", report=quiet) == transferred[1]
+    assert len(spy.mujoco) == len(RUNS) and in_warp == []
+    with pytest.raises(ValueError, match="engine must be one of mujoco, warp, got 'beam'"):
+        transfer_campaign(copy, engine="beam")
 
 
 def test_relative_performance_pairs_each_recovery_run_with_its_pretraining_champion(transferred):

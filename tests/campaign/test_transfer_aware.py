@@ -40,7 +40,7 @@ def test_the_beam_engine_evaluates_in_the_reference_model_and_says_so_in_its_fin
                 f"physics='pretrain' {SHORT!r}, rest_size=None, phase=None)")
     assert repr(mujoco_fitness) == repr(replace(fitness, engine="mujoco")) == old_text  # old runs resume
     assert repr(fitness) == old_text[:-1] + ", engine='beam')"
-    with pytest.raises(ValueError, match="engine must be one of mujoco, beam, got 'voxelyze'"):
+    with pytest.raises(ValueError, match="engine must be one of mujoco, beam, warp, got 'voxelyze'"):
         BodyFitness(BODY, "phase", SHORT, "pretrain", engine="voxelyze")
 
 

@@ -31,6 +31,16 @@ def test_the_old_campaign_record_reopens_with_the_same_preset_and_its_physics_re
         open_campaign(tmp_path, replace(QUICK_2026, lattice=None), "new code")
 
 
+def test_the_old_campaign_record_ran_mujoco_c_and_refuses_another_engine(tmp_path):
+    from mjshift.records.campaign_file import recorded_engine
+
+    shutil.copy(OLD_CAMPAIGN, tmp_path / "campaign.json")
+    record = read_record(tmp_path)
+    assert "engine" not in record["configuration"]["preset"] and recorded_engine(record) == "mujoco"
+    with pytest.raises(CampaignError, match="it ran the engine 'mujoco': resume it with --engine mujoco"):
+        open_campaign(tmp_path, replace(QUICK_2026, engine="warp"), "new code")
+
+
 def test_the_old_champion_loads_with_its_preset_and_re_simulates_to_its_recorded_mujoco_fitness():
     champion = load_champion(OLD_CHAMPION)
     assert not champion.exact_physics and champion.physics == LEGACY_PRESETS["shape"]

@@ -125,6 +125,22 @@ def test_contact_capacity_covers_every_pair():
     assert njmax == 3 * floor + (model.npair - floor)
 
 
+def test_the_engine_prints_nothing_on_stdout(wp):
+    """Warp's start-up banner and its per-module load lines would land in every command's output (a fresh process:
+    they are printed once per process and module)."""
+    import subprocess
+    import sys
+
+    script = ("from dataclasses import replace; import numpy as np; from mjshift.physics import PRETRAIN; "
+              "from mjshift.robot import Robot; from mjshift.structure import Structure; "
+              "from mjshift.simulate import warp; "
+              "warp.evaluate([Robot(Structure(np.ones((2, 1, 1), dtype=bool)))], replace(PRETRAIN, duration=0.401), "
+              "device='cpu')")
+    done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr
+    assert done.stdout == ""
+
+
 def test_without_the_extra_the_engine_names_it(monkeypatch):
     if warp_engine.available():
         monkeypatch.setattr(warp_engine, "_IMPORT_ERROR", ImportError("No module named 'mujoco_warp'"))
