@@ -1,23 +1,73 @@
-"""The GPU engine, first slice: the CPU engine's robots stepped as the worlds of one MuJoCo Warp model.
+"""The GPU engine: the CPU engine's robots stepped as the worlds of MuJoCo Warp models, the drive, the divergence
+test and the centres of mass computed on the device.
 
 Same contract as :func:`mjshift.simulate.mujoco.evaluate`: robots in, one :class:`Outcome` each out, in input
-order. Robots are grouped by structure; each group is one Warp model (from the same compiled MuJoCo model,
-``mjshift.simulate.mujoco.compiled``) and one Warp data with ``nworld`` = the group's size, so world w is robot w of
-the group.
+order. Robots are grouped by structure; a group runs in batches of at most ``batch_limit`` worlds, all of one size
+(``batch_plan``: the fewest batches, the last padded with copies of its last robot), each batch one Warp Data on
+one Warp Model of the structure built from the same compiled MuJoCo model (``mjshift.simulate.mujoco.compiled``);
+world w of a batch is its robot w.
 
-Every step, before the physics step, the voxel scales of ``mjshift.actuation.ScaleSchedule`` (the schedule object
-the CPU engine uses, on the host, in float64; the forces of step k use the scales computed at the end of step
-k - 1) are copied to the device as a (nworld, n_voxels) float32 array, and a Warp kernel writes from them what
-``mjshift.simulate.mujoco.ScaleWriter`` writes, with the same formulas: the spring rest lengths
-(``tendon_lengthspring``, (s_i + s_j) x 0.5 length factor, both columns), the floor sphere radii 0.5 s
-(``geom_size[:, 0]``) and, with ``floor_bounds``, their ``geom_rbound``; with ``self_collision`` the hull radii
-0.75 s and their bounds; with ``friction_dynamic`` each floor pair's friction coefficient by its voxel's lateral
-speed. Only the scales cross to the device (4 n_voxels bytes per world per step), not the rest lengths.
+On the device, per world: the actuation schedule's state (the scales last computed, in float64, as
+``ScaleSchedule.last``, and its per-voxel rest sizes and drive amplitudes, uploaded once per batch), the model
+fields the scales drive, the physics state, a live flag and failure reason, the latest spring strain tested and
+the centres of mass at the measurement window's two ends; and one step counter k. Each step is one fixed
+sequence of launches (``WarpBatch._sequence``), in the CPU engine's order (the forces of step k use the scales
+computed at the end of step k - 1):
+
+1. the writes of ``mjshift.simulate.mujoco.ScaleWriter.write``, same formulas (float64 arithmetic, stored in
+   Warp's float32 fields): spring rest lengths (``tendon_lengthspring``, (s_i + s_j) x 0.5 length factor, both
+   columns), floor sphere radii 0.5 s (``geom_size[:, 0]``) and, with ``floor_bounds``, their ``geom_rbound``;
+   with ``self_collision`` the hull radii 0.75 s and bounds; with ``friction_dynamic`` each floor pair's
+   friction coefficient by its voxel's lateral speed;
+2. ``mjw.step``;
+3. the check kernel: at the CPU engine's check states (every ``CHECK_EVERY`` steps and the window's two ends) the
+   divergence test of ``mjshift.simulate.mujoco.simulate`` on each live world, in float64 (a non-finite position;
+   a spring strained beyond ``divergence_strain``, with the rest lengths of the scales the step used), and at the
+   window's ends the centre of mass;
+4. the schedule kernel: ``ScaleSchedule.__call__`` at t = k dt, operation for operation in float64 (the growth
+   ramp, the drive from ``start_time``, the amplitude factor and both stateful clamps); measured on Warp's CPU
+   device, equal to ScaleSchedule's scales bit for bit at every step (4 quadrupeds, 4.4 s, both clamps binding);
+5. the counter to k + 1.
+
+The sequence is captured once per batch in a graph (``wp.ScopedCapture``: a CUDA graph on a GPU; warp-lang 1.20
+also captures on its CPU device, as its APIC operation stream replayed in C++) and replayed every step; the
+batch's first step runs uncaptured, which loads the kernels' modules. ``graph=False`` launches the sequence from
+Python instead: on Warp's CPU device both give the same outcomes bit for bit (tests/simulate/test_warp_device.py).
+
+What crosses between host and device: per step, nothing. At each check state the live flags come back (4 bytes
+a world); if a world has failed since the last check, every failed world is reset to the initial state
+(``mjw.reset_data`` with a device-side mask; a failed world is not tested again). Once per batch: its rest sizes,
+phases and drive amplitudes go up, and the flags, reasons and centres of mass come back with the overflow flags.
+
+Cached per process (``_CACHE``; one lock, as a batch is stateful): the device Model per structure, physics and
+device (``DeviceModel``; the ``MODEL_CACHE_SIZE`` most recent), and the most recent batch (its Data, arrays and
+graph). Warp reads a batched model field at row ``world % rows``, so a model built for C worlds serves any batch
+of up to C worlds on its first rows (every row a batch uses is rewritten before its first step); it is rebuilt
+only for a larger batch. The cached batch is reused for the next batch of the same size, structure and physics:
+reset by ``mjw.reset_data`` and its arrays refilled in place, so its graph stays valid. Cached batches, new batches
+on a cached model and fresh ones give the same outcomes bit for bit (tests/simulate/test_warp_device.py).
+Measured on Warp's CPU device (this 2-core host, a campaign loading one core; quadruped, 8 worlds): building a
+batch took 0.43 s (``put_model`` 0.26 s, ``make_data`` 0.14 s), what every evaluate() call (every generation)
+paid before this cache; reusing the cached batch 0.02 s (reset and uploads); a batch of another size on the
+cached model 0.14 s. Compiling the kernels (about 90 s the first time) is per process, and Warp caches it on disk.
+
+Batch size (``batch_limit``): on a GPU, ``MEMORY_FRACTION`` of its free memory (plus what the cached batch, which
+a new one replaces, holds) over ``per_world_bytes``: the growth of a Data from 1 to 2 worlds, the world's rows of
+the batched model fields and the engine's own arrays; 0.64 MiB for the quadruped (Newton), summed from the arrays
+Warp allocates. On Warp's CPU device a fixed ``CPU_MAX_WORLDS``; a ``max_worlds`` argument overrides both.
+
+Speed on Warp's CPU device (same host and load), 0.45 s of PRETRAIN (901 steps), per step: 8 quadrupeds
+37-45 ms in the first slice (host schedule, one host-to-device copy a step, positions read back at each
+check; two runs), 28 ms replaying the graph, 43 ms launching from Python; a 3 x 2 x 2 block, 4 worlds, 11-13 ms
+in the first slice, 0.5-0.6 ms replaying the graph, 9.5-9.9 ms launching from Python (runs alternating, so the
+load was alike); the CPU engine, from the 13 s below, about 3 ms a step for 8 quadrupeds on one thread. Python's
+launch overhead (hundreds of kernels a step) dominates small bodies; the replayed graph removes it.
 
 Checked in mujoco-warp 4.0.0 (``types.py``, ``io.put_model``, ``collision_driver.py``):
 
 - ``tendon_lengthspring``, ``geom_size``, ``geom_rbound`` and ``pair_friction`` are batched model fields (their
-  array spec starts with ``*``), so ``put_model(..., batch_sizes={name: nworld})`` gives each world its own row.
+  array spec starts with ``*``), so ``put_model(..., batch_sizes={name: rows})`` gives each world its own row;
+  kernels read row ``world % rows``.
 - The Euler and implicitfast integrators, Newton's solver, pyramidal and elliptic cones (with ``impratio``),
   ``pair_solreffriction``, spatial and fixed tendons with springs and damping, slide joints, and explicit
   sphere-plane and sphere-sphere ``<pair>``s are supported. No physics of ``mjshift.physics.MujocoLattice`` is
@@ -29,7 +79,8 @@ Checked in mujoco-warp 4.0.0 (``types.py``, ``io.put_model``, ``collision_driver
   C's test for pairs.
 - Warp's Data and Model are float32 on every device, the CPU device included (``float`` in its kernels); MuJoCo C
   is float64. Trajectories drift apart slowly, so the engines agree on displacements to a float32 tolerance, not
-  bit for bit (tests/simulate/test_warp.py states it).
+  bit for bit (tests/simulate/test_warp.py states it). This engine's own kernels (schedule, writes, checks,
+  centres of mass) compute in float64 from the float32 state.
 - ``opt.tolerance`` is raised by ``put_model`` to at least 1e-6 (C: 1e-8 here) for float32. Setting it back to
   1e-8 changed nothing measurable (3 x 2 x 2 block, 0.45 s).
 - The Newton solver needs more iterations in float32 on the default lattice (``FLOAT32_SOLVER_ITERATIONS``).
@@ -42,37 +93,49 @@ Checked in mujoco-warp 4.0.0 (``types.py``, ``io.put_model``, ``collision_driver
   (pyramidal) the cap of 4 already agrees to 1e-6. The cap only bounds the loop: a world stops iterating when
   it converges (C's solves on the block took 0-2 iterations), so only unconverged worlds spend the extra
   iterations; what that costs on a GPU is for benchmarks/gpu_speed.py --iterations 16 4 to measure.
-- Over the paper's whole 4.4 s (PRETRAIN, cap 16, Warp's CPU device), four quadrupeds (two random controllers,
-  a random rest-size shape and a uniform one with the x-wave phi = x/6; 0.23-2.0 cm) matched the CPU engine's
-  displacements to at most 6.3e-4 relative (3.1e-4 cm), with the same (no) divergence verdicts. Warp's CPU
-  device took 232 s for them, the CPU engine 13 s on one thread (about 18x).
+- Over the paper's whole 4.4 s (PRETRAIN, cap 16, Warp's CPU device; the first slice, whose host schedule was
+  written through float32 scales), four quadrupeds (two random controllers, a random rest-size shape and a uniform
+  one with the x-wave phi = x/6; 0.23-2.0 cm) matched the CPU engine's displacements to at most 6.3e-4 relative
+  (3.1e-4 cm), with the same (no) divergence verdicts. Warp's CPU device took 232 s for them, the CPU engine 13 s
+  on one thread (about 18x). This slice's float64 writes move a displacement by about 1e-7 to 3e-6 relative from
+  the first slice's (8 quadrupeds and a block, 0.45 s).
 - ``implicitfast`` is accepted by ``put_model`` but has not been compared with C here.
 
 Contacts: each explicit pair makes at most one contact (sphere-plane and sphere-sphere give one), so ``nconmax`` is
 the number of pairs and ``njmax`` the sum of their constraint rows (condim 1: 1; condim 3: 3 elliptic, 4
-pyramidal): no contact or row can be dropped. That is checked, not assumed: after the run, any world whose
+pyramidal): no contact or row can be dropped. That is checked, not assumed: after the run, any live world whose
 ``Data.overflow`` capacity flags are set (dropped contacts or rows; not the solver's iteration cap), or a
-contact count above the capacity, raises :class:`ContactCapacityError` (a world reset after diverging has its
-flags cleared).
+contact count above the capacity, raises :class:`ContactCapacityError`.
 
-Divergence, as the CPU engine: every ``CHECK_EVERY`` steps and at the measurement window's two ends, a robot with
-a non-finite position or a spring strained beyond ``divergence_strain`` gets ``Outcome.failed``; its world is then
-reset (so it stays finite) and ignored. MuJoCo C's warnings have no Warp counterpart.
+Divergence, as the CPU engine: at its check states a robot with a non-finite position or a spring strained beyond
+``divergence_strain`` gets ``Outcome.failed`` with the CPU engine's reason; its world is then reset (so it stays
+finite) and never tested again. A batch whose robots have all failed stops at that check. MuJoCo C's warnings have
+no Warp counterpart.
 
-What this slice does not do yet (issue 16): the schedule and the divergence test run on the host, so each step
-makes one small host-to-device copy and each check reads the positions back; no CUDA graph capture; the batch
-size is the group size, not chosen from free memory.
+Not yet (issue 16):
+
+- Nothing here has run on a GPU: the CUDA graph capture of ``mjw.step`` with this model, speed (the issue's
+  target: 2.7 million quadruped robot-steps per second on one H100), whether ``per_world_bytes`` covers what a
+  batch really takes (``mjw.step``'s temporaries and the graph; benchmarks/gpu_speed.py prints the estimate
+  beside Warp's pool high-water mark) and the float64 kernels' cost on GPUs with slow float64.
+- The CPU engine's sharing of the steps before the drive among robots of one shape has no counterpart, so a
+  controller-evolution batch steps every world through the first 0.4 s.
+- A failed world is reset and stepped on to the batch's end (the CPU engine stops stepping it); the per-check
+  copy of the live flags synchronises host and device every ``CHECK_EVERY`` steps.
 """
 
 from __future__ import annotations
 
-from collections import defaultdict
+from collections import OrderedDict, defaultdict
+import dataclasses
 import functools
+import math
+import threading
 from typing import Sequence
 
 import numpy as np
 
-from mjshift.actuation import ScaleSchedule
+from mjshift.actuation import drive_damping
 from mjshift.errors import ConfigurationError, MjshiftError
 from mjshift.fitness import measurement_window
 from mjshift.lattice import COLLISION_DIAMETER
@@ -104,6 +167,21 @@ default lattice's stiff friction rows need more iterations than C's float64 solv
 accelerations (module docstring: 4 gave 0.8-3.4 % displacement differences on the quadruped in 0.45 s, 16 gave
 2e-6)."""
 
+CPU_MAX_WORLDS = 256
+"""Worlds per batch on Warp's CPU device: a fixed cap, not derived from memory (about 2 MB a quadruped world; what
+limits the CPU device is its speed, about 50 ms per step for 8 quadrupeds on this 2-core host)."""
+
+MEMORY_FRACTION = 0.8
+"""The share of a GPU's free memory (``Device.free_memory``, plus what this engine's cached batch holds) that one
+batch's worlds may take; the rest is left for Warp's temporaries, the CUDA graph and other users of the GPU."""
+
+MODEL_CACHE_SIZE = 4
+"""Device models (one per structure, physics and device) kept between calls; only the most recent batch (a
+model's Data and per-world arrays) is kept."""
+
+REASONS = {1: "non-finite state", 2: "spring strain above {limit}"}
+"""The check kernel's reason codes and the Outcome.reason each stands for (those of the CPU engine)."""
+
 
 class ContactCapacityError(MjshiftError, RuntimeError):
     """Warp dropped contacts or constraint rows: its capacity was too small (should not occur; see the module
@@ -124,43 +202,45 @@ def require() -> None:
 
 @functools.lru_cache(maxsize=1)
 def _kernels():
-    """The Warp kernels of the per-step writes (defined on first use: warp may be absent)."""
+    """The engine's Warp kernels (defined on first use: warp may be absent), as a namespace."""
+    f64 = wp.float64
 
     @wp.kernel
-    def write_springs(scale: wp.array2d(dtype=wp.float32), first: wp.array(dtype=wp.int32),
-                      second: wp.array(dtype=wp.int32), half_factor: wp.array(dtype=wp.float32),
+    def write_springs(scale: wp.array2d(dtype=wp.float64), first: wp.array(dtype=wp.int32),
+                      second: wp.array(dtype=wp.int32), half_factor: wp.array(dtype=wp.float64),
                       lengthspring: wp.array2d(dtype=wp.vec2)):
-        """lengthspring[w, n] = (s_i + s_j) 0.5 g_n in both columns; dim (nworld, n_springs)."""
+        """ScaleWriter.write's rest lengths (Springs.rest_lengths): (s_i + s_j) (0.5 g_n) in float64, stored in
+        float32 in both columns; dim (nworld, n_springs)."""
         w, n = wp.tid()
-        rest = (scale[w, first[n]] + scale[w, second[n]]) * half_factor[n]
+        rest = wp.float32((scale[w, first[n]] + scale[w, second[n]]) * half_factor[n])
         lengthspring[w, n] = wp.vec2(rest, rest)
 
     @wp.kernel
-    def write_voxels(scale: wp.array2d(dtype=wp.float32), spheres: wp.array(dtype=wp.int32),
-                     hulls: wp.array(dtype=wp.int32), floor_bounds: int, hull_factor: float,
+    def write_voxels(scale: wp.array2d(dtype=wp.float64), spheres: wp.array(dtype=wp.int32),
+                     hulls: wp.array(dtype=wp.int32), floor_bounds: int, hull_factor: wp.float64,
                      geom_size: wp.array2d(dtype=wp.vec3), geom_rbound: wp.array2d(dtype=float)):
-        """Floor sphere radius 0.5 s (and its bound with floor_bounds); hull radius hull_factor s and its bound
-        (hulls[v] >= 0 only with self-collision); dim (nworld, n_voxels)."""
+        """ScaleWriter.write's radii: floor sphere 0.5 s (and its bound with floor_bounds); hull radius
+        hull_factor s and its bound (hulls[v] >= 0 only with self-collision); dim (nworld, n_voxels)."""
         w, v = wp.tid()
         s = scale[w, v]
         g = spheres[v]
         size = geom_size[w, g]
-        radius = s * 0.5
+        radius = wp.float32(s * f64(0.5))
         geom_size[w, g] = wp.vec3(radius, size[1], size[2])
         if floor_bounds != 0:
             geom_rbound[w, g] = radius
         h = hulls[v]
         if h >= 0:
             hull_size = geom_size[w, h]
-            hull_radius = s * hull_factor
+            hull_radius = wp.float32(s * hull_factor)
             geom_size[w, h] = wp.vec3(hull_radius, hull_size[1], hull_size[2])
             geom_rbound[w, h] = hull_radius
 
     @wp.kernel
     def write_friction(qvel: wp.array2d(dtype=float), stick2: float, mu_static: float, mu_dynamic: float,
                        pair_friction: wp.array2d(dtype=wp.types.vector(length=5, dtype=wp.float32))):
-        """Floor pair v's sliding coefficients: mu_dynamic if voxel v's lateral speed^2 > stick2, else mu_static;
-        dim (nworld, n_voxels)."""
+        """ScaleWriter.write's friction switching: floor pair v's sliding coefficients mu_dynamic if voxel v's
+        lateral speed^2 > stick2, else mu_static; dim (nworld, n_voxels)."""
         w, v = wp.tid()
         vx = qvel[w, 3 * v]
         vy = qvel[w, 3 * v + 1]
@@ -172,7 +252,90 @@ def _kernels():
         f[1] = mu
         pair_friction[w, v] = f
 
-    return write_springs, write_voxels, write_friction
+    @wp.kernel
+    def schedule(step: wp.array(dtype=wp.int32), dt: wp.float64, size: wp.float64, growth_time: wp.float64,
+                 start_time: wp.float64, two_pi_f: wp.float64, low: wp.float64, high: wp.float64,
+                 rest: wp.array2d(dtype=wp.float64), amp_cos: wp.array2d(dtype=wp.float64),
+                 amp_sin: wp.array2d(dtype=wp.float64), last: wp.array2d(dtype=wp.float64)):
+        """ScaleSchedule.__call__(t) at t = step[0] dt, in float64, operation for operation: the target of
+        ScaleSchedule.target (growth_fraction's ramp, drive_on's start, the angle-sum drive), then the stateful
+        clamps (a shrinking voxel below low or a growing one above high keeps its last scale); dim
+        (nworld, n_voxels)."""
+        w, v = wp.tid()
+        t = f64(step[0]) * dt
+        c = f64(1.0)
+        if growth_time > f64(0.0):
+            c = wp.min(f64(1.0), t / growth_time)
+        new = size + c * (rest[w, v] - size)
+        if t >= start_time:
+            angle = two_pi_f * t
+            new = new + amp_cos[w, v] * wp.sin(angle) + amp_sin[w, v] * wp.cos(angle)
+        old = last[w, v]
+        keep = (new < old and new < low) or (new > old and new > high)
+        if not keep:
+            last[w, v] = new
+
+    @wp.kernel
+    def check(step: wp.array(dtype=wp.int32), window: wp.array(dtype=wp.int32), strain_limit: wp.float64,
+              qpos: wp.array2d(dtype=float), origin: wp.array(dtype=wp.vec3d), first: wp.array(dtype=wp.int32),
+              second: wp.array(dtype=wp.int32), half_factor: wp.array(dtype=wp.float64),
+              scale: wp.array2d(dtype=wp.float64), alive: wp.array(dtype=wp.int32),
+              reason: wp.array(dtype=wp.int32), strain: wp.array(dtype=wp.float64),
+              com_start: wp.array(dtype=wp.vec3d), com_end: wp.array(dtype=wp.vec3d)):
+        """After step step[0] (state step[0] + 1), if that is a check state (a multiple of window[0], or the
+        measurement window's ends window[1], window[2]): the CPU engine's divergence test on each live world (a
+        non-finite position: reason 1; the largest spring strain |length / rest - 1|, rest from the scales this
+        step used, above strain_limit: reason 2), then the centre of mass at the window's ends; dim (nworld,)."""
+        w = wp.tid()
+        state = step[0] + 1
+        if state % window[0] != 0 and state != window[1] and state != window[2]:
+            return
+        n_voxels = origin.shape[0]
+        if alive[w] != 0:
+            finite = int(1)
+            for q in range(3 * n_voxels):
+                if not wp.isfinite(qpos[w, q]):
+                    finite = int(0)
+            if finite == 0:
+                alive[w] = 0
+                reason[w] = 1
+            else:
+                worst = f64(0.0)
+                for n in range(first.shape[0]):
+                    i = first[n]
+                    j = second[n]
+                    a = origin[i] + wp.vec3d(f64(qpos[w, 3 * i]), f64(qpos[w, 3 * i + 1]), f64(qpos[w, 3 * i + 2]))
+                    b = origin[j] + wp.vec3d(f64(qpos[w, 3 * j]), f64(qpos[w, 3 * j + 1]), f64(qpos[w, 3 * j + 2]))
+                    rest = (scale[w, i] + scale[w, j]) * half_factor[n]
+                    worst = wp.max(worst, wp.abs(wp.length(b - a) / rest - f64(1.0)))
+                strain[w] = worst
+                if worst > strain_limit:
+                    alive[w] = 0
+                    reason[w] = 2
+        if state == window[1] or state == window[2]:
+            total = wp.vec3d(f64(0.0), f64(0.0), f64(0.0))
+            for v in range(n_voxels):
+                total += origin[v] + wp.vec3d(f64(qpos[w, 3 * v]), f64(qpos[w, 3 * v + 1]), f64(qpos[w, 3 * v + 2]))
+            com = total / f64(n_voxels)
+            if state == window[1]:
+                com_start[w] = com
+            if state == window[2]:
+                com_end[w] = com
+
+    @wp.kernel
+    def advance(step: wp.array(dtype=wp.int32)):
+        """step[0] += 1; dim 1."""
+        step[0] = step[0] + 1
+
+    @wp.kernel
+    def dead_mask(alive: wp.array(dtype=wp.int32), dead: wp.array(dtype=bool)):
+        """dead[w] = not alive[w]; dim (nworld,)."""
+        w = wp.tid()
+        dead[w] = alive[w] == 0
+
+    return dataclasses.make_dataclass("Kernels", [
+        "write_springs", "write_voxels", "write_friction", "schedule", "check", "advance", "dead_mask"])(
+        write_springs, write_voxels, write_friction, schedule, check, advance, dead_mask)
 
 
 def _capacity_flags():
@@ -198,149 +361,427 @@ def constraint_capacity(model) -> tuple[int, int]:
     return max(1, int(model.npair)), max(1, int(rows.sum()))
 
 
-class WarpBatch:
-    """One structure's robots as the worlds of one Warp model, with the per-step writes.
+def _batched_fields(physics: Physics) -> tuple[str, ...]:
+    """The Model fields with one row per world: those the per-step kernels write."""
+    names = ("tendon_lengthspring", "geom_size", "geom_rbound")
+    return names + ("pair_friction",) if physics.mujoco.friction_dynamic else names
+
+
+def _host_model(structure: Structure, physics: Physics, solver: str | None):
+    """The compiled MuJoCo model (a copy with another constraint solver for benchmarks) and its springs."""
+    model, lattice = compiled(structure, physics)
+    if solver is not None:  # benchmarks only: another constraint solver than the physics' Newton
+        import copy
+
+        import mujoco
+
+        solvers = {"newton": mujoco.mjtSolver.mjSOL_NEWTON, "cg": mujoco.mjtSolver.mjSOL_CG}
+        if solver not in solvers:
+            raise ConfigurationError(f"solver must be one of {tuple(solvers)}, got {solver!r}")
+        model = copy.copy(model)
+        model.opt.solver = solvers[solver]
+    return model, lattice
+
+
+class DeviceModel:
+    """One structure's MuJoCo Warp Model on a device, for batches of up to ``capacity`` worlds, and the constant
+    arrays of the per-step kernels.
+
+    The batched fields (``_batched_fields``) have ``capacity`` rows. Warp reads a batched field's row
+    ``world % rows``, so a Data of nworld <= capacity worlds uses the first nworld rows and the rest lie idle: one
+    model serves batches of any size up to its capacity (every row a batch uses is rewritten before its first step).
 
     Args:
-      structure: the robots' structure.
-      physics: the physics (compiled with ``mjshift.simulate.mujoco.compiled``).
-      nworld: number of worlds (robots).
-      device: a Warp device or its name ("cpu", "cuda:0"); None: Warp's default device.
+      structure, physics: what to build (compiled with ``mjshift.simulate.mujoco.compiled``).
+      capacity: rows of the batched fields, >= the largest batch.
+      device: a Warp device or its name; None: Warp's default.
       solver: None (the physics' Newton solver) or "newton" / "cg" (for benchmarks).
       iterations: the solver's iteration cap; None: max(physics' solver_iterations, FLOAT32_SOLVER_ITERATIONS).
     """
 
-    def __init__(self, structure: Structure, physics: Physics, nworld: int, device=None, solver: str | None = None,
-                 iterations: int | None = None):
+    def __init__(self, structure: Structure, physics: Physics, capacity: int, device=None,
+                 solver: str | None = None, iterations: int | None = None):
         require()
-        self.physics = physics
-        self.model, self.lattice = compiled(structure, physics)
-        if solver is not None:  # benchmarks only: another constraint solver than the physics' Newton
-            import copy
-
-            import mujoco
-
-            solvers = {"newton": mujoco.mjtSolver.mjSOL_NEWTON, "cg": mujoco.mjtSolver.mjSOL_CG}
-            if solver not in solvers:
-                raise ConfigurationError(f"solver must be one of {tuple(solvers)}, got {solver!r}")
-            self.model = copy.copy(self.model)
-            self.model.opt.solver = solvers[solver]
-        self.nworld = nworld
+        if capacity < 1:
+            raise ValueError(f"capacity must be at least 1, got {capacity}")
+        self.structure, self.physics, self.capacity, self.solver = structure, physics, int(capacity), solver
+        self.model, self.lattice = _host_model(structure, physics, solver)
         self.device = wp.get_device(device)
         self.n_voxels = structure.n_voxels
         self.n_springs = len(self.lattice)
         self.nconmax, self.njmax = constraint_capacity(self.model)
         settings = physics.mujoco
-        batched = {"tendon_lengthspring": nworld, "geom_size": nworld, "geom_rbound": nworld}
-        if settings.friction_dynamic:
-            batched["pair_friction"] = nworld
+        if iterations is None:
+            iterations = max(settings.solver_iterations, FLOAT32_SOLVER_ITERATIONS)
+        self.iterations = int(iterations)
         with wp.ScopedDevice(self.device):
-            self.m = mjw.put_model(self.model, batch_sizes=batched)
+            self.m = mjw.put_model(self.model, batch_sizes={name: self.capacity for name in _batched_fields(physics)})
             # MuJoCo C filters explicit pairs by bounding spheres (and the plane test) only; see the docstring
             self.m.opt.broadphase_filter = mjw.BroadphaseFilter.PLANE | mjw.BroadphaseFilter.SPHERE
             # the iteration cap may be reached (as in C): warn of dropped contacts and rows only
             self.m.opt.warn_overflow = int(_capacity_flags())
-            if iterations is None:
-                iterations = max(settings.solver_iterations, FLOAT32_SOLVER_ITERATIONS)
-            self.m.opt.iterations = int(iterations)
-            self.d = mjw.make_data(self.model, nworld=nworld, nconmax=self.nconmax, njmax=self.njmax)
+            self.m.opt.iterations = self.iterations
             spheres, hulls = voxel_geoms(physics)
             geom_ids = np.arange(self.model.ngeom)
             hull_ids = geom_ids[hulls] if hulls is not None else np.full(self.n_voxels, -1)
-            self._spheres = wp.array(geom_ids[spheres].astype(np.int32))
-            self._hulls = wp.array(hull_ids.astype(np.int32))
-            self._first = wp.array(self.lattice.pairs[:, 0].astype(np.int32))
-            self._second = wp.array(self.lattice.pairs[:, 1].astype(np.int32))
-            self._half_factor = wp.array((0.5 * self.lattice.length_factor).astype(np.float32))
-            self._scale = wp.zeros((nworld, self.n_voxels), dtype=wp.float32)
-            self._staging = wp.zeros((nworld, self.n_voxels), dtype=wp.float32, device="cpu",
-                                     pinned=self.device.is_cuda)
-        self._floor_bounds = int(settings.floor_bounds)
-        self._hull_factor = 0.5 * COLLISION_DIAMETER
-        self._friction = (settings.stick_speed ** 2, physics.material.friction_static,
-                          physics.material.friction_dynamic) if settings.friction_dynamic else None
+            self.spheres = wp.array(geom_ids[spheres].astype(np.int32))
+            self.hulls = wp.array(hull_ids.astype(np.int32))
+            self.first = wp.array(self.lattice.pairs[:, 0].astype(np.int32))
+            self.second = wp.array(self.lattice.pairs[:, 1].astype(np.int32))
+            self.half_factor = wp.array(0.5 * self.lattice.length_factor, dtype=wp.float64)
+            self.origin = wp.array(self.model.body_pos[1:], dtype=wp.vec3d)  # nominal voxel centres, m
+        self.floor_bounds = int(settings.floor_bounds)
+        self.hull_factor = 0.5 * COLLISION_DIAMETER
+        self.friction = (settings.stick_speed ** 2, physics.material.friction_static,
+                         physics.material.friction_dynamic) if settings.friction_dynamic else None
 
-    def write(self, scale: np.ndarray) -> None:
-        """Writes (nworld, n_voxels) scales, m, into the worlds' model fields (ScaleWriter's writes)."""
-        if self.device.is_cuda:  # the previous step's copy out of the pinned staging buffer may still be queued
-            wp.synchronize_device(self.device)
-        self._staging.numpy()[:] = scale
-        wp.copy(self._scale, self._staging)
-        springs, voxels, friction = _kernels()
+
+def _nbytes(value, seen=None) -> int:
+    """Bytes of the Warp arrays in a (nested) dataclass of mujoco-warp."""
+    seen = set() if seen is None else seen
+    if isinstance(value, wp.array):
+        if id(value) in seen:
+            return 0
+        seen.add(id(value))
+        return int(value.capacity or 0)
+    if dataclasses.is_dataclass(value) and not isinstance(value, type):
+        return sum(_nbytes(getattr(value, f.name), seen) for f in dataclasses.fields(value))
+    return 0
+
+
+ENGINE_ARRAYS_PER_WORLD = 4
+"""The engine's own (nworld, n_voxels) float64 arrays: scales, rest sizes and the drive's two amplitudes."""
+
+
+@functools.lru_cache(maxsize=16)
+def per_world_bytes(structure: Structure, physics: Physics, device_name: str) -> int:
+    """Device bytes one more world of this structure takes: its Data (the difference between Datas of 2 worlds
+    and of 1, allocated once here), its rows of the batched Model fields and the engine's per-world arrays."""
+    require()
+    model, _ = compiled(structure, physics)
+    nconmax, njmax = constraint_capacity(model)
+    with wp.ScopedDevice(wp.get_device(device_name)):
+        one = _nbytes(mjw.make_data(model, nworld=1, nconmax=nconmax, njmax=njmax))
+        two = _nbytes(mjw.make_data(model, nworld=2, nconmax=nconmax, njmax=njmax))
+    rows = {"tendon_lengthspring": 8 * model.ntendon, "geom_size": 12 * model.ngeom, "geom_rbound": 4 * model.ngeom,
+            "pair_friction": 20 * model.npair}
+    fields = sum(rows[name] for name in _batched_fields(physics))
+    return (two - one) + fields + 8 * ENGINE_ARRAYS_PER_WORLD * structure.n_voxels + 64
+
+
+def batch_limit(structure: Structure, physics: Physics, device=None, max_worlds: int | None = None) -> int:
+    """The most worlds one batch of this structure may have on a device.
+
+    ``max_worlds`` if given; on the CPU device CPU_MAX_WORLDS; on a GPU, MEMORY_FRACTION of its free memory (plus
+    what this engine's cached batch holds, which a new batch replaces) over ``per_world_bytes``. Memory that
+    Warp's pool keeps below its release threshold is not counted as free, so the estimate errs small.
+    """
+    if max_worlds is not None:
+        if int(max_worlds) < 1:
+            raise ValueError(f"max_worlds must be at least 1, got {max_worlds}")
+        return int(max_worlds)
+    require()
+    device = wp.get_device(device)
+    if not device.is_cuda:
+        return CPU_MAX_WORLDS
+    wp.synchronize_device(device)
+    held = _CACHE.held_bytes(device)
+    per_world = per_world_bytes(structure, physics, device.alias)
+    return max(1, int(MEMORY_FRACTION * (device.free_memory + held) // per_world))
+
+
+def batch_plan(n: int, limit: int) -> tuple[int, int]:
+    """(batches, worlds per batch) for n robots with at most limit worlds per batch: the fewest batches, all of
+    one size (the last padded), so one Data serves them all."""
+    if n < 1 or limit < 1:
+        raise ValueError(f"need n >= 1 and limit >= 1, got {n} and {limit}")
+    batches = -(-n // limit)
+    return batches, -(-n // batches)
+
+
+def _check_states(start_step: int, end_step: int) -> np.ndarray:
+    """(end_step + 1,) bool: the states after which the check kernel tests divergence (as the CPU engine)."""
+    states = np.arange(end_step + 1)
+    due = states % CHECK_EVERY == 0
+    due[[start_step, end_step]] = True
+    due[0] = False
+    return due
+
+
+class WarpBatch:
+    """One structure's robots as the worlds of one Warp model: the per-step kernels and the device state.
+
+    On the device per world: the schedule's state (scales, rest sizes, the drive's amplitudes), the live flag and
+    failure reason, the last strain tested and the centres of mass at the window's ends; one step counter.
+    ``advance`` runs one step's sequence (write kernels, ``mjw.step``, check kernel, schedule kernel, counter):
+    with ``graph`` (the default) it is captured once in a graph and replayed.
+
+    Args:
+      structure: the robots' structure.
+      physics: the physics (compiled with ``mjshift.simulate.mujoco.compiled``).
+      nworld: number of worlds (robots).
+      device: a Warp device or its name ("cpu", "cuda:0"); None: Warp's default device (ignored with model).
+      solver, iterations: as DeviceModel's (ignored with model).
+      model: a DeviceModel of this structure and physics with capacity >= nworld to share; None builds one.
+      graph: capture the step in a graph and replay it (default); False launches each step's kernels from
+        Python. Both give the same results bit for bit on Warp's CPU device (tests/simulate/test_warp.py); Warp
+        1.20 replays a CPU capture in C++, 1.5x (quadruped) to 20x (small bodies) faster there.
+    """
+
+    def __init__(self, structure: Structure, physics: Physics, nworld: int, device=None, solver: str | None = None,
+                 iterations: int | None = None, model: DeviceModel | None = None, graph: bool = True):
+        require()
+        if model is None:
+            model = DeviceModel(structure, physics, nworld, device, solver, iterations)
+        elif model.structure != structure or model.physics != physics or model.capacity < nworld:
+            raise ValueError("model was built for another structure or physics, or for fewer worlds")
+        self.device_model = model
+        self.structure, self.physics, self.nworld = structure, physics, int(nworld)
+        self.model, self.lattice, self.m, self.device = model.model, model.lattice, model.m, model.device
+        self.n_voxels, self.n_springs = model.n_voxels, model.n_springs
+        self.graph_enabled = bool(graph)
+        self._graph = None
+        self._eager_steps = 0
+        shape = (self.nworld, self.n_voxels)
         with wp.ScopedDevice(self.device):
-            if self.n_springs:
-                wp.launch(springs, dim=(self.nworld, self.n_springs),
-                          inputs=[self._scale, self._first, self._second, self._half_factor],
-                          outputs=[self.m.tendon_lengthspring])
-            wp.launch(voxels, dim=(self.nworld, self.n_voxels),
-                      inputs=[self._scale, self._spheres, self._hulls, self._floor_bounds, self._hull_factor],
-                      outputs=[self.m.geom_size, self.m.geom_rbound])
-            if self._friction is not None:
-                wp.launch(friction, dim=(self.nworld, self.n_voxels), inputs=[self.d.qvel, *self._friction],
-                          outputs=[self.m.pair_friction])
+            self.d = mjw.make_data(self.model, nworld=self.nworld, nconmax=model.nconmax, njmax=model.njmax)
+            self.scale = wp.full(shape, physics.voxel_size, dtype=wp.float64)
+            """(nworld, n_voxels) the scales the next step's writes use (ScaleSchedule.last), m."""
+            self._rest = wp.full(shape, physics.voxel_size, dtype=wp.float64)
+            self._amp_cos = wp.zeros(shape, dtype=wp.float64)
+            self._amp_sin = wp.zeros(shape, dtype=wp.float64)
+            self.alive = wp.ones(self.nworld, dtype=wp.int32)
+            self.reason = wp.zeros(self.nworld, dtype=wp.int32)
+            self.strain = wp.zeros(self.nworld, dtype=wp.float64)
+            """(nworld,) the largest spring strain at the latest check of each live world."""
+            self.com_start = wp.zeros(self.nworld, dtype=wp.vec3d)
+            self.com_end = wp.zeros(self.nworld, dtype=wp.vec3d)
+            self.step_index = wp.zeros(1, dtype=wp.int32)
+            """(1,) the steps taken since load: the schedule's time is step_index dt."""
+            self._window = wp.array(np.array([CHECK_EVERY, 0, 0], dtype=np.int32))
+            self._dead = wp.zeros(self.nworld, dtype=bool)
+        self.window = (0, 0)
+        """(start_step, end_step) of the latest load."""
 
-    def step(self) -> None:
-        """One physics step of every world."""
+    @property
+    def graph_used(self) -> bool:
+        """Whether the step has been captured in a graph (and later steps replay it)."""
+        return self._graph is not None
+
+    def load(self, rest_size: np.ndarray, phase: np.ndarray, duration: float | None = None) -> None:
+        """Resets every world to the initial state and the schedule to t = 0 for new robots.
+
+        Args:
+          rest_size, phase: (nworld, n_voxels) each world's rest sizes, m, and phases, cycles.
+          duration: the simulated time, s, whose measurement window the check kernel uses; None:
+            physics.duration.
+        """
+        physics = self.physics
+        rest_size = np.asarray(rest_size, dtype=float)
+        phase = np.asarray(phase, dtype=float)
+        if rest_size.shape != (self.nworld, self.n_voxels) or phase.shape != rest_size.shape:
+            raise ValueError(f"rest_size and phase must be ({self.nworld}, {self.n_voxels}), got {rest_size.shape} "
+                             f"and {phase.shape}")
+        duration = physics.duration if duration is None else duration
+        self.window = measurement_window(physics.actuation.start_time, duration, self.model.opt.timestep)
+        # ScaleSchedule.__init__'s per-voxel constants, the same numpy operations
+        amplitude = drive_damping(rest_size, physics.voxel_size) * physics.actuation.amplitude
+        angle = 2.0 * math.pi * phase
+        with wp.ScopedDevice(self.device):
+            mjw.reset_data(self.m, self.d)
+            self._rest.assign(rest_size)
+            self._amp_cos.assign(amplitude * np.cos(angle))
+            self._amp_sin.assign(amplitude * np.sin(angle))
+            self.scale.fill_(physics.voxel_size)  # ScaleSchedule.reset: every voxel at L
+            self.alive.fill_(1)
+            self.reason.zero_()
+            self.strain.zero_()
+            self.com_start.fill_(wp.vec3d(np.nan, np.nan, np.nan))
+            self.com_end.fill_(wp.vec3d(np.nan, np.nan, np.nan))
+            self.step_index.zero_()
+            self._window.assign(np.array([CHECK_EVERY, *self.window], dtype=np.int32))
+
+    def write(self) -> None:
+        """Writes the current scales into the worlds' model fields (ScaleWriter.write's writes)."""
+        kernels, model = _kernels(), self.device_model
+        if self.n_springs:
+            wp.launch(kernels.write_springs, dim=(self.nworld, self.n_springs),
+                      inputs=[self.scale, model.first, model.second, model.half_factor],
+                      outputs=[self.m.tendon_lengthspring], device=self.device)
+        wp.launch(kernels.write_voxels, dim=(self.nworld, self.n_voxels),
+                  inputs=[self.scale, model.spheres, model.hulls, model.floor_bounds, model.hull_factor],
+                  outputs=[self.m.geom_size, self.m.geom_rbound], device=self.device)
+        if model.friction is not None:
+            wp.launch(kernels.write_friction, dim=(self.nworld, self.n_voxels), inputs=[self.d.qvel, *model.friction],
+                      outputs=[self.m.pair_friction], device=self.device)
+
+    def schedule(self) -> None:
+        """Advances the scales to t = step_index dt (ScaleSchedule.__call__), on the device."""
+        act, size = self.physics.actuation, self.physics.voxel_size
+        wp.launch(_kernels().schedule, dim=(self.nworld, self.n_voxels),
+                  inputs=[self.step_index, float(self.model.opt.timestep), size, act.growth_time, act.start_time,
+                          2.0 * math.pi * act.frequency, act.min_scale * size, act.max_scale * size, self._rest,
+                          self._amp_cos, self._amp_sin],
+                  outputs=[self.scale], device=self.device)
+
+    def _sequence(self) -> None:
+        """One step k of every world, as mjshift.simulate.mujoco.simulate orders it: the writes of the scales
+        computed after step k - 1, the physics step, the check of state k + 1 (with the scales the step used),
+        the scales at t = k dt for step k + 1, and the counter to k + 1."""
+        kernels, model = _kernels(), self.device_model
+        self.write()
         with wp.ScopedDevice(self.device):
             mjw.step(self.m, self.d)
+        wp.launch(kernels.check, dim=self.nworld,
+                  inputs=[self.step_index, self._window, float(self.physics.mujoco.divergence_strain), self.d.qpos,
+                          model.origin, model.first, model.second, model.half_factor, self.scale],
+                  outputs=[self.alive, self.reason, self.strain, self.com_start, self.com_end], device=self.device)
+        self.schedule()
+        wp.launch(kernels.advance, dim=1, inputs=[self.step_index], device=self.device)
+
+    def advance(self) -> None:
+        """One step of every world (``_sequence``). With graphs, the first step of the batch's life runs eagerly
+        (it loads the kernels' modules), the second is captured and later ones replay the capture."""
+        if self._graph is not None:
+            wp.capture_launch(self._graph)
+        elif not self.graph_enabled or self._eager_steps == 0:
+            self._sequence()
+            self._eager_steps += 1
+        else:
+            with wp.ScopedCapture(device=self.device) as capture:
+                self._sequence()
+            self._graph = capture.graph
+            wp.capture_launch(self._graph)  # a capture records without running (on CUDA and on Warp's CPU device)
+
+    def live(self) -> np.ndarray:
+        """(nworld,) bool: the worlds no check has failed (copied back: nworld int32)."""
+        return self.alive.numpy() != 0
+
+    def reset_dead(self) -> None:
+        """Resets every failed world's state to the initial one, so it stays finite (its outcome is decided)."""
+        wp.launch(_kernels().dead_mask, dim=self.nworld, inputs=[self.alive], outputs=[self._dead],
+                  device=self.device)
+        with wp.ScopedDevice(self.device):
+            mjw.reset_data(self.m, self.d, reset=self._dead)
 
     def positions(self) -> np.ndarray:
-        """(nworld, n_voxels, 3) voxel centres, m (float64 from Warp's float32 state)."""
+        """(nworld, n_voxels, 3) voxel centres, m (float64 from Warp's float32 state; for tests and diagnosis:
+        the engine itself reads no positions back)."""
         qpos = self.d.qpos.numpy().astype(np.float64)
         return self.model.body_pos[1:] + qpos.reshape(self.nworld, -1, 3)
 
-    def reset(self, worlds: np.ndarray) -> None:
-        """Resets the given worlds' state to the initial one (used for diverged worlds)."""
-        mask = np.zeros(self.nworld, dtype=bool)
-        mask[worlds] = True
-        with wp.ScopedDevice(self.device):
-            mjw.reset_data(self.m, self.d, reset=wp.array(mask, dtype=bool))
+    def outcomes(self, nrobot: int | None = None) -> list[Outcome]:
+        """The first nrobot worlds' (default: all) Outcomes from the device's verdicts and centres of mass."""
+        nrobot = self.nworld if nrobot is None else nrobot
+        alive = self.live()[:nrobot]
+        limit = self.physics.mujoco.divergence_strain
+        reasons = [REASONS[code].format(limit=limit) if code else "" for code in self.reason.numpy()[:nrobot]]
+        com_start, com_end = self.com_start.numpy()[:nrobot], self.com_end.numpy()[:nrobot]
+        return batch_outcomes(alive, reasons, com_start, com_end, self.physics.voxel_size)
 
     def check_capacity(self) -> None:
-        """Raises ContactCapacityError if any world overflowed its contact or constraint capacity."""
+        """Raises ContactCapacityError if any live world overflowed its contact or constraint capacity (a failed
+        world's contacts decide nothing)."""
         overflow = self.d.overflow.numpy() & int(_capacity_flags())
+        overflow[~self.live()] = 0
         nacon = int(self.d.nacon.numpy()[0])
         if overflow.any() or nacon > self.d.naconmax:
             worlds = np.flatnonzero(overflow)
             raise ContactCapacityError(
                 f"warp dropped contacts or constraints (overflow flags {sorted(set(overflow[worlds].tolist()))} in "
-                f"{len(worlds)} worlds, {nacon} contacts for {self.d.naconmax} slots; nconmax {self.nconmax}, "
-                f"njmax {self.njmax} per world): this is a bug in mjshift.simulate.warp's sizing")
+                f"{len(worlds)} worlds, {nacon} contacts for {self.d.naconmax} slots; nconmax "
+                f"{self.device_model.nconmax}, njmax {self.device_model.njmax} per world): this is a bug in "
+                f"mjshift.simulate.warp's sizing")
+
+    def run(self, robots: Sequence[Robot], duration: float | None = None) -> list[Outcome]:
+        """Simulates up to nworld robots of this structure (the spare worlds repeat the last robot) and returns
+        their Outcomes. Crossing per step: nothing; at each check state, the live flags (nworld int32)."""
+        if not 0 < len(robots) <= self.nworld:
+            raise ValueError(f"need 1 to {self.nworld} robots, got {len(robots)}")
+        if any(r.structure != self.structure for r in robots):
+            raise ValueError("the robots' structure is not the batch's")
+        rest_size = np.stack([r.rest_size for r in robots])
+        phase = np.stack([r.phase for r in robots])
+        spare = self.nworld - len(robots)
+        rest_size = np.concatenate([rest_size, np.repeat(rest_size[-1:], spare, axis=0)])
+        phase = np.concatenate([phase, np.repeat(phase[-1:], spare, axis=0)])
+        self.load(rest_size, phase, duration)
+        start_step, end_step = self.window
+        due = _check_states(start_step, end_step)
+        alive = np.ones(self.nworld, dtype=bool)
+        for k in range(end_step):
+            self.advance()
+            if due[k + 1]:
+                now = self.live()
+                if (alive & ~now).any():
+                    self.reset_dead()
+                alive = now
+                if not alive[:len(robots)].any():
+                    break
+        self.check_capacity()
+        return self.outcomes(len(robots))
 
 
-def health(lattice, pos: np.ndarray, scale: np.ndarray, chunk: int = 512) -> tuple[np.ndarray, np.ndarray]:
-    """The divergence test's two numbers per world, as the CPU engine computes them.
+class _Cache:
+    """The device models (MODEL_CACHE_SIZE, least recently used dropped) and the most recent batch, per process;
+    one lock, as a batch is stateful."""
 
-    Args:
-      lattice: the springs (``Springs``).
-      pos: (nworld, n_voxels, 3) voxel centres, m.
-      scale: (nworld, n_voxels) the scales the last step's rest lengths came from, m.
-      chunk: worlds per pass (bounds the temporaries at large nworld).
+    def __init__(self):
+        self.lock = threading.RLock()
+        self.models: OrderedDict = OrderedDict()
+        self.batch: WarpBatch | None = None
 
-    Returns:
-      (finite, strain): (nworld,) bool, all positions finite; (nworld,) the largest |length / rest - 1| of any
-      spring (0 without springs, nan where a position is not finite).
-    """
-    first, second = lattice.pairs.T
-    finite = np.isfinite(pos).all(axis=(1, 2))
-    strain = np.zeros(len(pos))
-    for lo in range(0, len(pos), chunk):
-        part = slice(lo, lo + chunk)
-        rest = lattice.rest_lengths(scale[part])  # (chunk, n_springs) m
-        with np.errstate(invalid="ignore"):
-            length = np.linalg.norm(pos[part, second] - pos[part, first], axis=-1)
-            strain[part] = np.abs(length / rest - 1.0).max(axis=1, initial=0.0)
-    return finite, strain
+    def held_bytes(self, device) -> int:
+        """Device bytes of the cached batch's worlds on this device (0 if none)."""
+        batch = self.batch
+        if batch is None or batch.device != device:
+            return 0
+        return batch.nworld * per_world_bytes(batch.structure, batch.physics, device.alias)
+
+    def batch_for(self, structure: Structure, physics: Physics, nworld: int, device, graph: bool) -> WarpBatch:
+        """A batch of nworld worlds: the cached one if it matches, else a new one on the cached model (rebuilt
+        with capacity nworld if it has fewer rows)."""
+        key = (structure, physics, device.alias)
+        batch = self.batch
+        if (batch is not None and (batch.structure, batch.physics, batch.device.alias) == key
+                and batch.nworld == nworld and batch.graph_enabled == graph):
+            return batch
+        self.batch = batch = None  # its memory goes before the new batch's is allocated
+        model = self.models.pop(key, None)
+        if model is None or model.capacity < nworld:
+            model = DeviceModel(structure, physics, nworld, device)
+        self.models[key] = model
+        while len(self.models) > MODEL_CACHE_SIZE:
+            self.models.popitem(last=False)
+        self.batch = WarpBatch(structure, physics, nworld, model=model, graph=graph)
+        return self.batch
+
+    def clear(self) -> None:
+        with self.lock:
+            self.models.clear()
+            self.batch = None
 
 
-def evaluate(robots: Sequence[Robot], physics: Physics, nthread: int = 0, device=None) -> list[Outcome]:
+_CACHE = _Cache()
+
+
+def clear_cache() -> None:
+    """Drops the cached device models and batch (their device memory is freed with them)."""
+    _CACHE.clear()
+
+
+def evaluate(robots: Sequence[Robot], physics: Physics, nthread: int = 0, device=None,
+             max_worlds: int | None = None, graph: bool = True) -> list[Outcome]:
     """Simulates robots on MuJoCo Warp and returns one Outcome each, in input order.
 
     Args:
-      robots: any mix of structures; each structure's robots are the worlds of one Warp model.
+      robots: any mix of structures; each structure's robots are the worlds of one Warp model, in batches of at
+        most ``batch_limit`` worlds.
       physics: the physics configuration (e.g. mjshift.physics.PRETRAIN).
       nthread: ignored (the CPU engine's thread count; kept for the same signature).
       device: Warp device or its name ("cpu", "cuda:0"); None: Warp's default (a GPU if there is one).
+      max_worlds: the most worlds per batch; None: from free GPU memory, or CPU_MAX_WORLDS on the CPU device.
+      graph: capture each step in a graph and replay it (default; WarpBatch's argument).
     """
     del nthread
     require()
@@ -351,78 +792,42 @@ def evaluate(robots: Sequence[Robot], physics: Physics, nthread: int = 0, device
         groups[robot.structure].append(index)
     outcomes: list[Outcome | None] = [None] * len(robots)
     for indices in groups.values():
-        for i, outcome in zip(indices, simulate([robots[i] for i in indices], physics, device)):
+        group = simulate([robots[i] for i in indices], physics, device, max_worlds=max_worlds, graph=graph)
+        for i, outcome in zip(indices, group):
             outcomes[i] = outcome
     return outcomes
 
 
 def simulate(robots: Sequence[Robot], physics: Physics, device=None, duration: float | None = None,
-             batch: WarpBatch | None = None) -> list[Outcome]:
-    """Simulates (nworld,) robots of one structure, one world each; returns their Outcomes.
+             batch: WarpBatch | None = None, max_worlds: int | None = None,
+             graph: bool = True) -> list[Outcome]:
+    """Simulates robots of one structure, one world each; returns their Outcomes.
 
     Args:
       robots: robots of one structure.
       physics: the physics configuration.
       device: Warp device or name; None: Warp's default.
       duration: simulated time, s; defaults to physics.duration.
-      batch: a WarpBatch of this structure, physics and len(robots) worlds to reuse (its state is reset first);
-        None builds one.
+      batch: a WarpBatch of this structure and physics with at least len(robots) worlds to run them on (reset
+        first); None: the process's cached batch and model, rebuilt where they do not fit, in batches of at most
+        ``batch_limit(..., max_worlds)`` worlds, all of one size.
+      max_worlds, graph: as ``evaluate``'s (ignored with batch).
     """
     if not robots:
         return []
     structure = robots[0].structure
     if any(r.structure != structure for r in robots):
         raise ValueError("simulate() needs robots of one structure; use evaluate() for a mix")
-    duration = physics.duration if duration is None else duration
-    nworld = len(robots)
-    if batch is None:
-        batch = WarpBatch(structure, physics, nworld, device)
-    else:
-        if batch.nworld != nworld or batch.physics != physics or batch.n_voxels != structure.n_voxels:
-            raise ValueError("batch was built for another structure, physics or number of robots")
-        batch.reset(np.arange(nworld))
-    model, lattice = batch.model, batch.lattice
-    dt = model.opt.timestep
-    start_step, end_step = measurement_window(physics.actuation.start_time, duration, dt)
-    strain_limit = physics.mujoco.divergence_strain
-
-    schedule = ScaleSchedule(np.stack([r.rest_size for r in robots]), np.stack([r.phase for r in robots]), physics)
-    scale = schedule.last
-    alive = np.ones(nworld, dtype=bool)
-    reasons = [""] * nworld
-    com_start = np.full((nworld, 3), np.nan)
-    com_end = np.full((nworld, 3), np.nan)
-
-    def check(pos: np.ndarray, used: np.ndarray) -> None:
-        finite, strain = health(lattice, pos, used)
-        dead = []
-        for world in np.flatnonzero(alive):
-            if not finite[world]:
-                reasons[world] = "non-finite state"
-            elif strain[world] > strain_limit:
-                reasons[world] = f"spring strain above {strain_limit}"
-            else:
-                continue
-            alive[world] = False
-            dead.append(world)
-        if dead:
-            batch.reset(np.array(dead))
-
-    for k in range(end_step):
-        used = scale
-        batch.write(used)
-        batch.step()
-        scale = schedule(k * dt)  # drives step k + 1
-        if (k + 1) % CHECK_EVERY == 0 or k + 1 in (start_step, end_step):
-            pos = batch.positions()
-            check(pos, used)
-            if k + 1 == start_step:
-                com_start = pos.mean(axis=1)
-            if k + 1 == end_step:
-                com_end = pos.mean(axis=1)
-            if not alive.any():
-                break
-    batch.check_capacity()
-
-    outcomes = batch_outcomes(alive, reasons, com_start, com_end, physics.voxel_size)
+    if batch is not None:
+        if batch.physics != physics or batch.structure != structure:
+            raise ValueError("batch was built for another structure or physics")
+        return batch.run(robots, duration)
+    require()
+    device = wp.get_device(device)
+    outcomes = []
+    with _CACHE.lock:
+        _, size = batch_plan(len(robots), batch_limit(structure, physics, device, max_worlds))
+        for lo in range(0, len(robots), size):
+            cached = _CACHE.batch_for(structure, physics, size, device, graph)
+            outcomes += cached.run(robots[lo:lo + size], duration)
     return outcomes

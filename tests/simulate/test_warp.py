@@ -85,7 +85,8 @@ def test_the_per_step_writes_are_the_scale_writers(wp):
     scale = rng.uniform(0.3 * CM, 2.5 * CM, (nworld, BLOCK.n_voxels))
     qvel = rng.normal(0.0, 2e-3, (nworld, batch.model.nv))  # about half the voxels above stick_speed
     batch.d.qvel.assign(qvel.astype(np.float32))
-    batch.write(scale)
+    batch.scale.assign(scale)
+    batch.write()
 
     model = batch.model
     lengths = np.tile(model.tendon_lengthspring, (nworld, 1, 1))
