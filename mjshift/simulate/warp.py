@@ -52,9 +52,11 @@ paid before this cache; reusing the cached batch 0.02 s (reset and uploads); a b
 cached model 0.14 s. Compiling the kernels (about 90 s the first time) is per process, and Warp caches it on disk.
 
 Batch size (``batch_limit``): on a GPU, ``MEMORY_FRACTION`` of its free memory (plus what the cached batch, which
-a new one replaces, holds) over ``per_world_bytes``: the growth of a Data from 1 to 2 worlds, the world's rows of
-the batched model fields and the engine's own arrays; 0.64 MiB for the quadruped (Newton), summed from the arrays
-Warp allocates. On Warp's CPU device a fixed ``CPU_MAX_WORLDS``; a ``max_worlds`` argument overrides both.
+a new one replaces, holds) over ``per_world_bytes``: the growth from 1 world to 2 of a Data, of the Newton
+solver's workspace that each ``mjw.step`` allocates (the dense Hessian and its factor: more than the Data) and of
+the collision workspace, plus the world's rows of the batched model fields and the engine's own arrays; 1.41 MiB
+for the quadruped (Data 0.62, solver 0.75), summed from the arrays Warp allocates. On Warp's CPU device a fixed
+``CPU_MAX_WORLDS``; a ``max_worlds`` argument overrides both.
 
 Speed on Warp's CPU device (same host and load), 0.45 s of PRETRAIN (901 steps), per step: 8 quadrupeds
 37-45 ms in the first slice (host schedule, one host-to-device copy a step, positions read back at each
@@ -116,7 +118,7 @@ Not yet (issue 16):
 
 - Nothing here has run on a GPU: the CUDA graph capture of ``mjw.step`` with this model, speed (the issue's
   target: 2.7 million quadruped robot-steps per second on one H100), whether ``per_world_bytes`` covers what a
-  batch really takes (``mjw.step``'s temporaries and the graph; benchmarks/gpu_speed.py prints the estimate
+  batch really takes (the step's smaller temporaries, the graph; benchmarks/gpu_speed.py prints the estimate
   beside Warp's pool high-water mark) and the float64 kernels' cost on GPUs with slow float64.
 - The CPU engine's sharing of the steps before the drive among robots of one shape has no counterpart, so a
   controller-evolution batch steps every world through the first 0.4 s.
@@ -168,8 +170,8 @@ accelerations (module docstring: 4 gave 0.8-3.4 % displacement differences on th
 2e-6)."""
 
 CPU_MAX_WORLDS = 256
-"""Worlds per batch on Warp's CPU device: a fixed cap, not derived from memory (about 2 MB a quadruped world; what
-limits the CPU device is its speed, about 50 ms per step for 8 quadrupeds on this 2-core host)."""
+"""Worlds per batch on Warp's CPU device: a fixed cap, not derived from memory (per_world_bytes: 1.4 MiB a
+quadruped world); what limits the CPU device is its speed, 28 ms a step for 8 quadrupeds on this 2-core host."""
 
 MEMORY_FRACTION = 0.8
 """The share of a GPU's free memory (``Device.free_memory``, plus what this engine's cached batch holds) that one
@@ -455,18 +457,27 @@ ENGINE_ARRAYS_PER_WORLD = 4
 
 @functools.lru_cache(maxsize=16)
 def per_world_bytes(structure: Structure, physics: Physics, device_name: str) -> int:
-    """Device bytes one more world of this structure takes: its Data (the difference between Datas of 2 worlds
-    and of 1, allocated once here), its rows of the batched Model fields and the engine's per-world arrays."""
+    """Device bytes one more world of this structure takes, each part the growth from 1 world to 2, allocated
+    once here: its Data; the constraint solver's workspace, which ``mjw.step`` allocates afresh each step (in a
+    graph: once, at capture), the largest of the step's temporaries (Newton's dense Hessian and its factor);
+    the collision workspace; its rows of the batched model fields and the engine's per-world arrays. The step's
+    other temporaries (nv-sized arrays of the integrator) are left to MEMORY_FRACTION's margin."""
     require()
+    from mujoco_warp._src import collision_core, solver  # the step's own workspace factories (mujoco-warp 4.0.0)
+
     model, _ = compiled(structure, physics)
     nconmax, njmax = constraint_capacity(model)
+    grown = []
     with wp.ScopedDevice(wp.get_device(device_name)):
-        one = _nbytes(mjw.make_data(model, nworld=1, nconmax=nconmax, njmax=njmax))
-        two = _nbytes(mjw.make_data(model, nworld=2, nconmax=nconmax, njmax=njmax))
+        m = mjw.put_model(model)
+        for nworld in (1, 2):
+            d = mjw.make_data(model, nworld=nworld, nconmax=nconmax, njmax=njmax)
+            grown.append(_nbytes(d) + _nbytes(solver._create_solver_context(m, d, inplace_cholesky=True))
+                         + _nbytes(collision_core.create_collision_context(d.naconmax)))
     rows = {"tendon_lengthspring": 8 * model.ntendon, "geom_size": 12 * model.ngeom, "geom_rbound": 4 * model.ngeom,
             "pair_friction": 20 * model.npair}
     fields = sum(rows[name] for name in _batched_fields(physics))
-    return (two - one) + fields + 8 * ENGINE_ARRAYS_PER_WORLD * structure.n_voxels + 64
+    return (grown[1] - grown[0]) + fields + 8 * ENGINE_ARRAYS_PER_WORLD * structure.n_voxels + 64
 
 
 def batch_limit(structure: Structure, physics: Physics, device=None, max_worlds: int | None = None) -> int:
