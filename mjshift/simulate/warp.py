@@ -100,7 +100,10 @@ Checked in mujoco-warp 4.0.0 (``types.py``, ``io.put_model``, ``collision_driver
   one with the x-wave phi = x/6; 0.23-2.0 cm) matched the CPU engine's displacements to at most 6.3e-4 relative
   (3.1e-4 cm), with the same (no) divergence verdicts. Warp's CPU device took 232 s for them, the CPU engine 13 s
   on one thread (about 18x). This slice's float64 writes move a displacement by about 1e-7 to 3e-6 relative from
-  the first slice's (8 quadrupeds and a block, 0.45 s).
+  the first slice's (8 quadrupeds and a block, 0.45 s). Rerun on this slice with four other quadrupeds (seed 16:
+  two random controllers, random rest sizes 0.25-2 cm, uniform 1.5 cm with the x-wave; 1.1-2.1 cm): within
+  1.3e-4 relative (2.1e-4 cm), the same (no) divergence verdicts; 126 s on Warp's CPU device with the graph
+  against 12.5 s for the CPU engine on one thread (about 10x).
 - ``implicitfast`` is accepted by ``put_model`` but has not been compared with C here.
 
 Contacts: each explicit pair makes at most one contact (sphere-plane and sphere-sphere give one), so ``nconmax`` is
