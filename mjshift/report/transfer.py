@@ -20,6 +20,7 @@ from mjshift.records.transfer_table import GOOD_TRANSFER, POOR_TRANSFER, Transfe
 from mjshift.report.figures import COLORS, save_figure
 from mjshift.report.load import Campaign
 from mjshift.report.tables import NOT_AVAILABLE, write_csv
+from mjshift.simulate import LABELS
 
 TITLE = "## How much holds in the reference"
 SUMMARY_FILE = "transfer_summary.csv"
@@ -39,6 +40,12 @@ def _n_pretrain(campaign: Campaign, table: TransferTable) -> int:
     if campaign.design.n_pretrain:
         return campaign.design.n_pretrain
     return 1 + max((row.controller for row in table.rows if row.experiment == "pretrain"), default=0)
+
+
+def engine_label(table: TransferTable) -> str:
+    """The MuJoCo engine(s) of the table's rows in words ("MuJoCo", "MuJoCo Warp"); "MuJoCo" for an empty table."""
+    engines = dict.fromkeys(row.engine for row in table.rows)
+    return " and ".join(LABELS[engine] for engine in engines) or LABELS["mujoco"]
 
 
 def transfer_markdown(table: TransferTable) -> str:
@@ -181,9 +188,9 @@ def transfer_section(campaign: Campaign, out_dir: Path) -> tuple[str, list[Path]
     files += transfer_figure(table, out_dir / FIGURE_STEM, f"Transfer to the reference beam model ({design.preset})")
     stale = out_of_date(directory, table)
     lines += [
-        (f"Every champion simulated again, with its run's recorded physics, in MuJoCo and in the reference beam "
-         f"model (Voxelyze's algorithm); transfer = reference displacement / MuJoCo displacement (`mjshift "
-         f"transfer`, {TRANSFER_FILE}). {table.summary()}."),
+        (f"Every champion simulated again, with its run's recorded physics, in {engine_label(table)} and in the "
+         f"reference beam model (Voxelyze's algorithm); transfer = reference displacement / MuJoCo displacement "
+         f"(`mjshift transfer`, {TRANSFER_FILE}). {table.summary()}."),
         "",
         *([f"Not in {TRANSFER_FILE}, or changed since it was written: {len(stale)} champion"
            f"{'' if len(stale) == 1 else 's'} (e.g. {stale[0]}); run `mjshift transfer {directory}` again to "

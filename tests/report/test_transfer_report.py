@@ -115,3 +115,15 @@ def test_without_transfer_csv_the_section_says_to_run_mjshift_transfer(tmp_path)
     assert result.missing == ()
     for name in ("transfer_summary.csv", "transfer.png", "transfer.svg"):
         assert not (result.out_dir / name).exists()
+
+
+def test_the_section_names_the_engine_the_champions_ran_in(transferred):
+    from dataclasses import replace
+
+    from mjshift.report.transfer import engine_label
+    from mjshift.records.transfer_table import TransferTable
+    table = read_transfer(transferred / TRANSFER_FILE)
+    assert {row.engine for row in table.rows} == {"mujoco"} and engine_label(table) == "MuJoCo"
+    warp = replace(table, rows=tuple(replace(row, engine="warp") for row in table.rows))
+    assert engine_label(warp) == "MuJoCo Warp"
+    assert engine_label(TransferTable(rows=())) == "MuJoCo"
