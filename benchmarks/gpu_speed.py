@@ -64,12 +64,7 @@ def time_steps(wp, batch: "warp_engine.WarpBatch", robots: list[Robot], nsteps: 
         if k == warmup:
             wp.synchronize_device(batch.device)
             started = time.perf_counter()
-        batch.advance()
-        if due[k + 1]:
-            now = batch.live()
-            if (alive & ~now).any():
-                batch.reset_dead()
-            alive = now
+        alive = batch.advance_checked(due[k + 1], alive)
     wp.synchronize_device(batch.device)
     return {"seconds": time.perf_counter() - started, "load": load, "failed": int((~alive).sum())}
 

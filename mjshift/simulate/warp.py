@@ -667,6 +667,17 @@ class WarpBatch:
             self._graph = capture.graph
             wp.capture_launch(self._graph)  # a capture records without running (on CUDA and on Warp's CPU device)
 
+    def advance_checked(self, check: bool, alive: np.ndarray) -> np.ndarray:
+        """One step (``advance``); at a check state (``check``) the (nworld,) live flags are read back and worlds that
+        failed since ``alive`` are reset. Returns the live flags: the new ones at a check state, else ``alive``."""
+        self.advance()
+        if not check:
+            return alive
+        now = self.live()
+        if (alive & ~now).any():
+            self.reset_dead()
+        return now
+
     def live(self) -> np.ndarray:
         """(nworld,) bool: the worlds no check has failed (copied back: nworld int32)."""
         return self.alive.numpy() != 0
@@ -724,14 +735,9 @@ class WarpBatch:
         due = _check_states(start_step, end_step)
         alive = np.ones(self.nworld, dtype=bool)
         for k in range(end_step):
-            self.advance()
-            if due[k + 1]:
-                now = self.live()
-                if (alive & ~now).any():
-                    self.reset_dead()
-                alive = now
-                if not alive[:len(robots)].any():
-                    break
+            alive = self.advance_checked(due[k + 1], alive)
+            if due[k + 1] and not alive[:len(robots)].any():
+                break
         self.check_capacity()
         return self.outcomes(len(robots))
 
