@@ -81,13 +81,13 @@ def relative_cells(relatives: tuple[RelativeRow, ...], scenarios, options) -> li
     return records
 
 
-def relative_markdown(records: list[dict[str, object]], options) -> str:
+def relative_markdown(records: list[dict[str, object]], options, engine: str = LABELS["mujoco"]) -> str:
     """The recovery table in both engines: per scenario, n and mean relative performance per option and engine,
-    and which option is higher in each engine."""
+    and which option is higher in each engine; `engine` names the simulating engine in the headers."""
     header = ["scenario"]
     for option in options:
-        header += [f"n {option}", f"{option} MuJoCo", f"{option} reference"]
-    header += ["higher in MuJoCo", "higher in reference"]
+        header += [f"n {option}", f"{option} {engine}", f"{option} reference"]
+    header += [f"higher in {engine}", "higher in reference"]
     lines = [_row(header), _row(["---"] * len(header))]
     by_scenario: dict[str, dict[str, dict]] = {}
     for record in records:
@@ -118,6 +118,7 @@ def transfer_figure(table: TransferTable, stem: Path, title: str = "") -> list[P
       The written paths.
     """
     kinds = list(table.by_kind())
+    engine = engine_label(table)
     figure = Figure(figsize=(max(4.0, 0.5 * len(kinds) + 1.5), 3.6))
     axes = figure.subplots()
     rng = np.random.default_rng(0)  # fixed jitter: the same table gives the same picture
@@ -130,7 +131,7 @@ def transfer_figure(table: TransferTable, stem: Path, title: str = "") -> list[P
         if not finite.all():
             axes.scatter(x + jitter[~finite], np.zeros(int((~finite).sum())), s=20, marker="x", color="gray",
                          zorder=3)
-    axes.axhline(1.0, color="black", linestyle=":", linewidth=0.8, label="1.0: moves as far as in MuJoCo")
+    axes.axhline(1.0, color="black", linestyle=":", linewidth=0.8, label=f"1.0: moves as far as in {engine}")
     axes.axhline(GOOD_TRANSFER, color="tab:orange", linestyle="--", linewidth=0.8,
                  label=f"{GOOD_TRANSFER:g}: keeps {GOOD_TRANSFER:.0%}")
     axes.set_xticks(range(len(kinds)))
@@ -138,7 +139,7 @@ def transfer_figure(table: TransferTable, stem: Path, title: str = "") -> list[P
                          rotation=45, ha="right", rotation_mode="anchor")
     axes.set_xlim(-0.6, max(len(kinds), 1) - 0.4)
     axes.set_ylim(bottom=0)
-    axes.set_ylabel("transfer (reference cm / MuJoCo cm)")
+    axes.set_ylabel(f"transfer (reference cm / {engine} cm)")
     axes.legend(fontsize=7, loc="best")
     if not kinds:
         axes.text(0.5, 0.5, "no champions in transfer.csv", transform=axes.transAxes, ha="center", color="gray")
@@ -187,22 +188,23 @@ def transfer_section(campaign: Campaign, out_dir: Path) -> tuple[str, list[Path]
     files = [write_csv(summary, out_dir / SUMMARY_FILE)]
     files += transfer_figure(table, out_dir / FIGURE_STEM, f"Transfer to the reference beam model ({design.preset})")
     stale = out_of_date(directory, table)
+    engine = engine_label(table)
     lines += [
-        (f"Every champion simulated again, with its run's recorded physics, in {engine_label(table)} and in the "
-         f"reference beam model (Voxelyze's algorithm); transfer = reference displacement / MuJoCo displacement "
+        (f"Every champion simulated again, with its run's recorded physics, in {engine} and in the "
+         f"reference beam model (Voxelyze's algorithm); transfer = reference displacement / {engine} displacement "
          f"(`mjshift transfer`, {TRANSFER_FILE}). {table.summary()}."),
         "",
         *([f"Not in {TRANSFER_FILE}, or changed since it was written: {len(stale)} champion"
            f"{'' if len(stale) == 1 else 's'} (e.g. {stale[0]}); run `mjshift transfer {directory}` again to "
            "include them.", ""] if stale else []),
         f"Transfer per experiment, scenario and option (>= {GOOD_TRANSFER:g}: holds; < {POOR_TRANSFER:g}: mostly "
-        "a MuJoCo effect):",
+        f"a {engine} effect):",
         "",
         transfer_markdown(table),
         ("Recovery in both engines: mean relative performance (the run's displacement / its paired predamage "
          "champion's, each engine divided by its own), over the runs with a value in both:"),
         "",
-        relative_markdown(records, options) if records else "No recovery runs in the table.\n",
+        relative_markdown(records, options, engine) if records else "No recovery runs in the table.\n",
         f"![transfer]({FIGURE_STEM}.png)",
         "",
     ]

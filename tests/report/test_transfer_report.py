@@ -120,10 +120,14 @@ def test_without_transfer_csv_the_section_says_to_run_mjshift_transfer(tmp_path)
 def test_the_section_names_the_engine_the_champions_ran_in(transferred):
     from dataclasses import replace
 
-    from mjshift.report.transfer import engine_label
+    from mjshift.report.transfer import engine_label, relative_markdown
     from mjshift.records.transfer_table import TransferTable
     table = read_transfer(transferred / TRANSFER_FILE)
     assert {row.engine for row in table.rows} == {"mujoco"} and engine_label(table) == "MuJoCo"
     warp = replace(table, rows=tuple(replace(row, engine="warp") for row in table.rows))
     assert engine_label(warp) == "MuJoCo Warp"
     assert engine_label(TransferTable(rows=())) == "MuJoCo"
+    records = [{"scenario": "all_legs", "option": option, "n": 1, "mean_mujoco": 0.5, "mean_reference": 0.4}
+               for option in ("control", "shape")]
+    header = relative_markdown(records, ("control", "shape"), engine_label(warp)).splitlines()[0]
+    assert "| control MuJoCo Warp | control reference |" in header and "| higher in MuJoCo Warp |" in header
