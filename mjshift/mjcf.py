@@ -71,7 +71,7 @@ def voxel_geoms(physics: Physics) -> tuple[slice, slice | None]:
 def spring_stiffness(lattice: Springs, physics: Physics) -> np.ndarray:
     """(n_springs,) stiffness of each tendon, N/m."""
     k = physics.spring_stiffness
-    return np.where(lattice.kind == 0, k, k * physics.mujoco.diagonal_stiffness)
+    return k * np.where(lattice.kind == AXIAL, physics.mujoco.axial_stiffness, physics.mujoco.diagonal_stiffness)
 
 
 def spring_damping(lattice: Springs, physics: Physics) -> np.ndarray:

@@ -77,6 +77,9 @@ class MujocoLattice:
     #                                quadruped set's Spearman is 0.53 (median ratio 2.7); with it 0.72 (1.05)
     bracing: str = "both"  # face diagonals: "both" per complete square, or "alternate" (one, checkerboard);
     #                        alternate is 20 % faster but chiral: an x-wave walks diagonally
+    axial_stiffness: float = 1.0  # face-neighbour (axial) spring stiffness as a multiple of E L. The face diagonals
+    #                               add to the lattice's stiffness along an axis (central springs have a Poisson
+    #                               effect that Voxelyze's beams, nu = 0, lack); below 1 this takes it back
     diagonal_stiffness: float = 0.5  # face-diagonal spring stiffness as a multiple of E L. Calibration: 0.5 gives
     #                                  median MuJoCo/beam ratios 1.05 (controllers) and 1.07 (shapes); 1.0 gives
     #                                  2.05 and 1.31. Static cantilevers under gravity: at 0.5 a 6x2x2 one sags
@@ -122,6 +125,9 @@ class MujocoLattice:
                 raise ConfigurationError(f"MujocoLattice.{name} must be one of {allowed}, got {getattr(self, name)!r}")
         if not self.timestep > 0:
             raise ConfigurationError(f"MujocoLattice.timestep must be positive, got {self.timestep}")
+        if not (self.axial_stiffness > 0 and self.diagonal_stiffness >= 0):
+            raise ConfigurationError("MujocoLattice.axial_stiffness must be positive and diagonal_stiffness >= 0, got "
+                                     f"{self.axial_stiffness} and {self.diagonal_stiffness}")
         if not 0.0 <= self.floor_impedance < 1.0:
             raise ConfigurationError(f"MujocoLattice.floor_impedance must lie in [0, 1), got {self.floor_impedance}")
         if self.friction_damping < 0 or (self.friction_damping > 0 and self.cone != "elliptic"):
@@ -251,7 +257,7 @@ champion file of 0.1.0). Not for new work."""
 ADDED_FIELDS = {
     "mujoco": {"self_collision": False, "self_collision_reach": 3.0, "floor_impedance": 0.0, "cone": "pyramidal",
                "impratio": 1.0, "friction_damping": 0.0, "friction_dynamic": False, "stick_speed": 1e-3,
-               "floor_bounds": False},
+               "floor_bounds": False, "axial_stiffness": 1.0},
 }
 """Physics fields added after physics was first recorded (campaign.json), by section, with the value that a
 record without them means: the behaviour before they existed. Not today's defaults, which may differ."""

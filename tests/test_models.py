@@ -74,12 +74,14 @@ def test_every_scene_loads_and_its_actuators_pulse_the_voxels(body):
     assert np.abs(driven.xpos - still.xpos).max() > 0.1e-3
 
 
-def test_voxel_drives_give_exactly_the_forces_of_mjshifts_rest_lengths():
-    """Control c_i must pull the springs as mjshift's rewritten rest lengths g (s_i + s_j) / 2 do, s = b + c xi A."""
+@pytest.mark.parametrize("axial", [1.0, 0.6])
+def test_voxel_drives_give_exactly_the_forces_of_mjshifts_rest_lengths(axial):
+    """Control c_i must pull the springs as mjshift's rewritten rest lengths g (s_i + s_j) / 2 do, s = b + c xi A,
+    whatever the axial springs' stiffness."""
     structure = damage("half_body")
     rng = np.random.default_rng(5)
     robot = Robot(structure, rng.uniform(0.3, 1.8, structure.n_voxels) * CM)
-    physics = SHAPE_RECOVERY
+    physics = replace(SHAPE_RECOVERY, mujoco=replace(SHAPE_RECOVERY.mujoco, axial_stiffness=axial))
     driven = build_spec(structure, physics, robot)
     add_voxel_drives(driven, structure, physics, robot)
     driven = driven.compile()

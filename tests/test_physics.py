@@ -208,3 +208,22 @@ def test_settings_that_need_each_other_apply_together():
     assert campaign.physics("shape").mujoco.cone == "pyramidal"
     with pytest.raises(ConfigurationError, match="only with cone='elliptic'"):
         preset("smoke", physics_settings=(("mujoco.cone", "pyramidal"),))
+
+
+def test_spring_stiffness_follows_the_axial_and_diagonal_multiples_of_e_l():
+    from dataclasses import replace
+
+    import numpy as np
+
+    from mjshift import mjcf
+    from mjshift.lattice import AXIAL, springs
+    from mjshift.structure import QUADRUPED
+
+    lattice = springs(QUADRUPED)
+    physics = replace(PRETRAIN, mujoco=replace(PRETRAIN.mujoco, axial_stiffness=0.6, diagonal_stiffness=0.45))
+    k = mjcf.spring_stiffness(lattice, physics)
+    np.testing.assert_allclose(k[lattice.kind == AXIAL], 6e4, rtol=1e-12)
+    np.testing.assert_allclose(k[lattice.kind != AXIAL], 4.5e4, rtol=1e-12)
+    assert (lattice.kind == AXIAL).any() and (lattice.kind != AXIAL).any()
+    with pytest.raises(ValueError, match="axial_stiffness must be positive"):
+        replace(PRETRAIN.mujoco, axial_stiffness=0.0)
