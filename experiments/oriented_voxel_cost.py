@@ -1,7 +1,7 @@
-"""What oriented voxels would cost per MuJoCo step: a price for beam-like bonds, and why it is not one yet.
+"""What oriented voxels would cost per MuJoCo step: a price for beam-like bonds.
 
     python experiments/oriented_voxel_cost.py
-    python experiments/oriented_voxel_cost.py --steps 1000 --repeats 5 --offset 0.5
+    python experiments/oriented_voxel_cost.py --steps 1000 --repeats 5 --offsets 0.5 0.25
 
 The default lattice joins point particles (three slide joints each) by central tendon springs. Central springs with
 face diagonals resist shear only by coupling compression along one axis to expansion along the others (a Poisson
@@ -11,16 +11,12 @@ resist bending as beams do need each voxel to carry an orientation.
 
 This prototype prices that; it is not calibrated and evolves nothing. Each voxel becomes a rigid body with a free
 joint (6 degrees of freedom instead of 3, a solid cube's inertia), and each face bond's central spring becomes four
-parallel springs between points --offset voxel edges off the bond's axis on either voxel (together E L axially; they
-resist relative rotation as a beam's bending does), damped along their length with the bond damping; face
-diagonals, floor and voxel contacts as in the default lattice. It prints, for the 140-voxel quadruped at nominal
-sizes with no drive:
-
-* stability: how many steps each model runs standing on the floor before MuJoCo flags a bad acceleration or a
-  speed passes 100 (m/s or rad/s);
-* cost: CPU time per step (the calling thread's, median of interleaved repeats, as benchmarks/step_cost.py
-  measures it) with contact and gravity switched off and small random velocities, so that both models run: the
-  price of the lattice itself, without the floor's share.
+parallel springs between points --offsets voxel edges off the bond's axis on either voxel (together E L axially;
+they resist relative rotation as a beam's bending does, but not a transverse shift), damped along their length with
+the bond damping; face diagonals, floor and voxel contacts as in the default lattice. For the 140-voxel quadruped
+standing at nominal sizes with no drive, it prints each model's CPU time per step (the calling thread's, median of
+interleaved repeats after --settle steps, as benchmarks/step_cost.py measures it), whether it stood, and its leg
+compression (the reference beam model's is 0.761 mm: experiments/results/static_stance.txt).
 """
 
 from __future__ import annotations
@@ -58,6 +54,7 @@ def oriented_spec(structure: Structure, physics: Physics, offset: float) -> mujo
         body.explicitinertial = True
         body.mass = physics.voxel_mass
         body.inertia = [physics.voxel_mass * L * L / 6.0] * 3  # a solid cube
+        body.ipos = [0.0, 0.0, 0.0]  # at the voxel's centre (unset, the spec puts it at the body's position again)
         for axis in range(3):
             for corner, (u, v) in enumerate(CORNERS):
                 position = np.zeros(3)
@@ -75,35 +72,35 @@ def oriented_spec(structure: Structure, physics: Physics, offset: float) -> mujo
     return spec
 
 
-def steps_before_divergence(model: mujoco.MjModel, limit: int) -> int:
-    """Steps from rest until MuJoCo warns of a bad acceleration or a speed passes 100; ``limit`` if neither."""
-    data = mujoco.MjData(model)
-    for step in range(limit):
+def stands(model: mujoco.MjModel, data: mujoco.MjData, steps: int) -> str:
+    """Steps ``data`` from rest ``steps`` times; "stands" or "diverged at step N" (MuJoCo warned of a bad
+    acceleration, or a speed passed 100 m/s or rad/s)."""
+    for step in range(steps):
         mujoco.mj_step(model, data)
         if data.warning[mujoco.mjtWarning.mjWARN_BADQACC].number or not np.abs(data.qvel).max() < 100.0:
-            return step
-    return limit
+            return f"diverged at step {step}"
+    return "stands"
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--steps", type=int, default=1000, help="steps per timed repeat")
     parser.add_argument("--repeats", type=int, default=5)
-    parser.add_argument("--offset", type=float, default=0.5, help="off-axis distance of a bond's springs, voxel edges")
-    parser.add_argument("--standing", type=int, default=2000, help="steps of the stability run")
+    parser.add_argument("--offsets", type=float, nargs="+", default=[0.5, 0.25],
+                        help="off-axis distances of a bond's springs, voxel edges (one model each)")
+    parser.add_argument("--settle", type=int, default=2000, help="steps standing before the timing")
     args = parser.parse_args()
-    specs = {"default (particles, central springs)": lambda: build_spec(QUADRUPED, PRETRAIN),
-             f"oriented voxels, 4 springs per bond at {args.offset:g} L": lambda: oriented_spec(QUADRUPED, PRETRAIN,
-                                                                                              args.offset)}
-    print(f"mujoco {mujoco.__version__}; quadruped, {QUADRUPED.n_voxels} voxels, timestep {PRETRAIN.mujoco.timestep} s")
+    specs = {"default (particles, central springs)": build_spec(QUADRUPED, PRETRAIN)}
+    for offset in args.offsets:
+        specs[f"oriented voxels, bond springs at {offset:g} L"] = oriented_spec(QUADRUPED, PRETRAIN, offset)
+    print(f"mujoco {mujoco.__version__}; quadruped, {QUADRUPED.n_voxels} voxels standing, nominal sizes, no drive; "
+          f"timestep {PRETRAIN.mujoco.timestep} s; CPU us per step, median of {args.repeats} x {args.steps} steps, "
+          "interleaved")
     sims = {}
-    for name, build in specs.items():
-        standing = steps_before_divergence(build().compile(), args.standing)
-        model = build().compile()
-        model.opt.disableflags |= mujoco.mjtDisableBit.mjDSBL_CONTACT | mujoco.mjtDisableBit.mjDSBL_GRAVITY
+    for name, spec in specs.items():
+        model = spec.compile()
         data = mujoco.MjData(model)
-        data.qvel[:] = np.random.default_rng(0).normal(0.0, 1e-2, model.nv)
-        sims[name] = (model, data, standing)
+        sims[name] = (model, data, stands(model, data, args.settle))
     cost = {name: [] for name in sims}
     for _ in range(args.repeats):
         for name, (model, data, _) in sims.items():
@@ -112,11 +109,13 @@ def main() -> None:
                 mujoco.mj_step(model, data)
             cost[name].append((time.thread_time() - started) / args.steps * 1e6)
     first = statistics.median(next(iter(cost.values())))
-    for name, (model, data, standing) in sims.items():
+    for name, (model, data, settled) in sims.items():
         median = statistics.median(cost[name])
-        verdict = f"stands {standing} steps" if standing == args.standing else f"diverges at step {standing}"
-        print(f"  {name:44s} on the floor: {verdict}; without contact and gravity {median:6.1f} us/step "
-              f"({median / first:4.2f}x), {model.nv} dof, {model.ntendon} tendons, finite {np.isfinite(data.qvel).all()}")
+        z = data.xpos[1:, 2]
+        cells = QUADRUPED.coords[:, 2]
+        legs = 10.0 - (z[cells == 1].mean() - z[cells == 0].mean()) * 1e3
+        print(f"  {name:40s} {median:6.1f} us/step ({median / first:4.2f}x); {model.nv} dof, {model.ntendon} "
+              f"tendons, {data.nefc} constraint rows; {settled}; leg compression {legs:.3f} mm")
 
 
 if __name__ == "__main__":
