@@ -10,8 +10,8 @@ voxels, no drive) stand on the floor for --duration seconds, and each engine's s
   layer, mm (quadruped; axial compression of a 2 x 2 column under the torso's weight);
 * torso compression: the same over the torso's layers, mm (quadruped) or over the whole body (legless);
 * sag: corner minus centre height of the top layer, mm (quadruped: the torso bends between its four legs);
-* spread: growth of the bottom layer's x extent, mm (Voxelyze's beams have Poisson's ratio 0; a lattice of central
-  springs with face diagonals spreads as it is compressed).
+* spread: growth of the bottom layer's x extent, mm (Voxelyze's beams do not couple the axes, its volume effects
+  being off; a lattice of central springs with face diagonals spreads as it is compressed).
 
 The reference is the beam model at the paper's physics; no lattice choice changes it.
 """
