@@ -2,6 +2,7 @@
 
     python experiments/oriented_voxels.py
     python experiments/oriented_voxels.py --steps 1000 --repeats 5 --settle 2000
+    python experiments/oriented_voxels.py --gaits 30 --seed 1 --variants spheres boxes
 
 The default lattice joins point particles (three slide joints each) by central tendon springs. Central springs with
 face diagonals resist shear only by coupling compression along one axis to expansion along the others, which
@@ -9,7 +10,7 @@ Voxelyze's beams do not do (its volume effects are off): experiments/static_stan
 too stiff in compression, and softening it to match breaks agreement on gaits (README's physics section). Bonds
 that act as beams need each voxel to carry an orientation, as Voxelyze's voxels do.
 
-This prototype builds two such lattices from the default one (uncalibrated, no drive, evolves nothing). Each voxel
+This prototype builds two such lattices from the default one (uncalibrated; it evolves nothing). Each voxel
 becomes a rigid body with a free joint (6 degrees of freedom instead of 3, Voxelyze's inertia m L^2 / 6, its global
 damping on every degree), and each face bond's central spring is replaced:
 
@@ -29,11 +30,19 @@ For the 140-voxel quadruped at nominal sizes with no drive it prints, per model:
 floor (the calling thread's, median of interleaved repeats after --settle steps, as benchmarks/step_cost.py
 measures it), the degrees of freedom and tendons, whether it stood, and the static measures of
 experiments/static_stance.py beside the reference beam model's.
+
+With --gaits N it first walks the first N random quadruped controllers of experiments/transfer_study.py's sets
+(--seed; seed 1 is the held-out one) in the default lattice and in each bundle variant (BUNDLE_VARIANTS: floor
+contact through spheres, which a rotating voxel rolls on, or cubes; and cubes with the full bond damping, made
+stable by the implicitfast integrator), driven as the engines drive them (``BundleWriter``: the bundle springs'
+rest lengths follow the voxel sizes, their points stay fixed in their voxels), and prints each one's Spearman rank
+correlation and median ratio against the reference beam model (its displacements through transfer_study's cache).
 """
 
 from __future__ import annotations
 
 import argparse
+import math
 import statistics
 import time
 from dataclasses import replace
@@ -42,14 +51,20 @@ import mujoco
 import numpy as np
 from scipy.optimize import least_squares
 
-from mjshift.lattice import AXIAL, springs
-from mjshift.mjcf import build_spec, spring_stiffness, voxel_body_name
+from scipy import stats
+
+from mjshift.actuation import ScaleSchedule
+from mjshift.fitness import displacement, measurement_window
+from mjshift.lattice import AXIAL, COLLISION_DIAMETER, springs
+from mjshift.mjcf import build_spec, spring_stiffness, voxel_body_name, voxel_geoms
 from mjshift.physics import PRETRAIN, Physics
-from mjshift.simulate import beam
+from mjshift.robot import Robot
+from mjshift.simulate import beam, mujoco as mujoco_engine
 from mjshift.simulate.beam import BeamConstants
 from mjshift.structure import QUADRUPED, Structure
 
 from static_stance import MEASURES, settled, shape_measures
+from transfer_study import RESULTS, random_sets, reference
 
 CORNERS = ((1, 1), (1, -1), (-1, 1), (-1, -1))
 
@@ -136,7 +151,8 @@ def _orient(spec: mujoco.MjSpec, structure: Structure, physics: Physics, lattice
 
 def _add_bond_springs(spec, structure: Structure, physics: Physics, lattice, bond, damping_share: float) -> None:
     """Adds the springs ``bond`` = [(point on i, point on j, stiffness)] (bond frame: +x from i to j) for every face
-    bond, each damped at ``damping_share`` of the axial bond damping per unit stiffness."""
+    bond, each damped at ``damping_share`` of the axial bond damping per unit stiffness, named b<bond>p<spring>
+    (``bundle_rest_lengths`` reads them back in this order)."""
     damping_per_stiffness = damping_share * physics.bond_damping / physics.spring_stiffness
     for n in np.flatnonzero(lattice.kind == AXIAL):
         i, j = lattice.pairs[n]
@@ -170,12 +186,20 @@ def parallel_spec(structure: Structure, physics: Physics) -> mujoco.MjSpec:
     return spec
 
 
-def bundle_spec(structure: Structure, physics: Physics, params: np.ndarray) -> mujoco.MjSpec:
-    """Free-jointed voxels, the sixteen-spring beam bundle per face bond, no face diagonals."""
+def bundle_spec(structure: Structure, physics: Physics, params: np.ndarray, feet: str = "sphere",
+                damping_share: float = 0.25) -> mujoco.MjSpec:
+    """Free-jointed voxels, the sixteen-spring beam bundle per face bond, no face diagonals; floor contact through
+    each voxel's sphere (radius 0.5 s, as the default lattice) or a cube of edge s (``feet="box"``: a voxel cannot
+    roll on it)."""
     spec = build_spec(structure, physics)
     lattice = springs(structure, physics.mujoco.bracing, physics.mujoco.body_diagonals)
     _orient(spec, structure, physics, lattice, keep_diagonals=False)
-    _add_bond_springs(spec, structure, physics, lattice, bundle_springs(params, physics.voxel_size), damping_share=0.25)
+    _add_bond_springs(spec, structure, physics, lattice, bundle_springs(params, physics.voxel_size), damping_share)
+    if feet == "box":
+        for i in range(structure.n_voxels):
+            geom = spec.geom(f"{voxel_body_name(i)}_sphere")
+            geom.type = mujoco.mjtGeom.mjGEOM_BOX
+            geom.size = [0.5 * physics.voxel_size] * 3
     return spec
 
 
@@ -187,6 +211,99 @@ def compile_oriented(spec: mujoco.MjSpec, constants: BeamConstants) -> mujoco.Mj
         start = model.jnt_dofadr[joint]
         model.dof_damping[start + 3:start + 6] = (1.0 - constants.angular_decay) * constants.inertia / constants.dt
     return model
+
+
+class BundleWriter:
+    """Writes voxel scales into a bundle model before each step, as the default lattice's ScaleWriter does: each
+    bond spring rests at |((s_i + s_j) / 2 + dx) e_x + t| (its points stay where they are in their voxels: dx and t
+    are its axial and transverse point offsets), floor spheres at radius and bound 0.5 s, hulls at 0.75 s."""
+
+    def __init__(self, model: mujoco.MjModel, structure: Structure, physics: Physics, params: np.ndarray):
+        lattice = springs(structure, physics.mujoco.bracing, physics.mujoco.body_diagonals)
+        bond = bundle_springs(params, physics.voxel_size)
+        bonds = lattice.pairs[lattice.kind == AXIAL]
+        self._pairs = np.repeat(bonds, len(bond), axis=0)  # (n_tendons, 2), tendon order of _add_bond_springs
+        self._dx = np.tile([there[0] - here[0] for here, there, _ in bond], len(bonds))
+        self._t2 = np.tile([float(np.sum((there - here)[1:] ** 2)) for here, there, _ in bond], len(bonds))
+        assert model.ntendon == len(self._pairs)
+        self._model = model
+        self._spheres, self._hulls = voxel_geoms(physics)
+        box = model.geom_type[self._spheres][0] == mujoco.mjtGeom.mjGEOM_BOX
+        self._bound = 0.5 * math.sqrt(3.0) if box else 0.5
+
+    def write(self, scale: np.ndarray) -> None:
+        """Writes (n_voxels,) scales, m."""
+        model = self._model
+        separation = 0.5 * (scale[self._pairs[:, 0]] + scale[self._pairs[:, 1]])
+        rest = np.sqrt((separation + self._dx) ** 2 + self._t2)
+        model.tendon_lengthspring[:, 0] = rest
+        model.tendon_lengthspring[:, 1] = rest
+        model.geom_size[self._spheres] = 0.5 * scale[:, None]  # a sphere reads the first, a box all three
+        model.geom_rbound[self._spheres] = self._bound * scale
+        if self._hulls is not None:
+            model.geom_size[self._hulls, 0] = 0.5 * COLLISION_DIAMETER * scale
+            model.geom_rbound[self._hulls] = 0.5 * COLLISION_DIAMETER * scale
+
+
+def bundle_displacement(robot: Robot, physics: Physics, params: np.ndarray, **variant) -> float:
+    """The robot's displacement, voxel lengths (cm for 1 cm voxels), in the bundle lattice, measured as the engines
+    measure it (ScaleSchedule's scales, the centre of mass from the drive's start to the end); NaN if MuJoCo warns
+    or the state is not finite. ``variant``: bundle_spec's feet and damping_share, and the integrator."""
+    variant = dict(variant)
+    if "integrator" in variant:
+        physics = replace(physics, mujoco=replace(physics.mujoco, integrator=variant.pop("integrator")))
+    constants = BeamConstants.from_physics(physics)
+    model = compile_oriented(bundle_spec(robot.structure, physics, params, **variant), constants)
+    data = mujoco.MjData(model)
+    writer = BundleWriter(model, robot.structure, physics, params)
+    schedule = ScaleSchedule(robot.rest_size, robot.phase, physics)
+    start_step, end_step = measurement_window(physics.actuation.start_time, physics.duration, model.opt.timestep)
+    scale, start = schedule.last, None
+    for k in range(end_step):
+        writer.write(scale)
+        mujoco.mj_step(model, data)
+        scale = schedule(k * model.opt.timestep)
+        if data.warning[mujoco.mjtWarning.mjWARN_BADQACC].number or not np.isfinite(data.qpos).all():
+            return math.nan
+        if k + 1 == start_step:
+            start = data.xpos[1:].mean(axis=0).copy()
+    return displacement(start, data.xpos[1:].mean(axis=0), physics.voxel_size)
+
+
+def _one_gait(job) -> float:
+    robot, physics, params, variant = job
+    return bundle_displacement(robot, physics, params, **variant)
+
+
+BUNDLE_VARIANTS = {"spheres": dict(feet="sphere", damping_share=0.25), "boxes": dict(feet="box", damping_share=0.25),
+                   "boxes, damped, implicit": dict(feet="box", damping_share=1.0, integrator="implicitfast")}
+"""The bundle lattices --gaits runs: floor contact through spheres or cubes; the last with the full bond damping,
+made stable by integrating it implicitly."""
+
+
+def gait_agreement(n: int, seed: int, processes: int, variants: list[str]) -> None:
+    """Prints rank correlation and median ratio against the reference for the first n random quadruped
+    controllers of transfer_study's sets (seed), in the default lattice and in the bundle variants."""
+    from multiprocessing import Pool
+
+    items = random_sets(max(n, 1), seed)["controllers quadruped"][:n]
+    ref = np.array(reference(items, RESULTS / "transfer_reference_cache.json"))
+    default = np.array([o.displacement if not o.diverged else math.nan
+                        for o in mujoco_engine.evaluate([robot for _, robot, _ in items], PRETRAIN)])
+    params, _ = bundle_fit(BeamConstants.from_physics(PRETRAIN))
+    results = {"default": default}
+    for name in variants:
+        started = time.perf_counter()
+        with Pool(processes) as pool:
+            results[f"bundle, {name}"] = np.array(pool.map(_one_gait, [(robot, physics, params, BUNDLE_VARIANTS[name])
+                                                                     for _, robot, physics in items]))
+        print(f"  (bundle, {name}: {time.perf_counter() - started:.0f} s on {processes} processes)", flush=True)
+    print(f"random quadruped controllers, seed {seed}, n = {n}:")
+    for name, ours in results.items():
+        ok = np.isfinite(ours) & np.isfinite(ref) & (ref > 0)
+        rho = stats.spearmanr(ours[ok], ref[ok]).statistic
+        print(f"  {name:12s} rho {rho:5.2f}, median ratio {np.median(ours[ok] / ref[ok]):5.2f}, "
+              f"{(~ok).sum()} failed")
 
 
 def stands(model: mujoco.MjModel, data: mujoco.MjData, steps: int) -> str:
@@ -204,7 +321,15 @@ def main() -> None:
     parser.add_argument("--steps", type=int, default=1000, help="steps per timed repeat")
     parser.add_argument("--repeats", type=int, default=5)
     parser.add_argument("--settle", type=int, default=2000, help="steps standing before the timing (1 s at 2000)")
+    parser.add_argument("--gaits", type=int, default=0, help="also run this many random quadruped controllers of "
+                        "transfer_study's sets in the bundle and the default lattice against the reference")
+    parser.add_argument("--seed", type=int, default=1, help="the random sets' seed for --gaits")
+    parser.add_argument("--processes", type=int, default=2, help="processes for --gaits")
+    parser.add_argument("--variants", nargs="+", default=list(BUNDLE_VARIANTS), choices=list(BUNDLE_VARIANTS),
+                        help="bundle lattices for --gaits")
     args = parser.parse_args()
+    if args.gaits:
+        gait_agreement(args.gaits, args.seed, args.processes, args.variants)
     physics = replace(PRETRAIN, actuation=replace(PRETRAIN.actuation, amplitude=0.0))
     constants = BeamConstants.from_physics(physics)
     params, worst = bundle_fit(constants)
