@@ -10,7 +10,7 @@ Voxelyze's beams do not do (its volume effects are off): experiments/static_stan
 too stiff in compression, and softening it to match breaks agreement on gaits (README's physics section). Bonds
 that act as beams need each voxel to carry an orientation, as Voxelyze's voxels do.
 
-This prototype builds two such lattices from the default one (uncalibrated; it evolves nothing). Each voxel
+This prototype builds such lattices from the default one (uncalibrated; it evolves nothing). Each voxel
 becomes a rigid body with a free joint (6 degrees of freedom instead of 3, Voxelyze's inertia m L^2 / 6, its global
 damping on every degree), and each face bond's central spring is replaced:
 
@@ -22,9 +22,13 @@ damping on every degree), and each face bond's central spring is replaced:
   G J / L, shear 12 E I / L^3, coupling 6 E I / L^2, bending 4 and 2 E I / L; mjshift.simulate.beam's
   BeamConstants) at rest; no face diagonals. Each spring is damped in proportion to its stiffness, at a quarter
   of the axial bond damping's ratio (at the full ratio the bundle's rotational modes, damped explicitly by Euler,
-  diverge within 400 steps).
+  diverge within 400 steps);
+* "beam bundle, centre contact": the same bundle, but each voxel keeps its slide-jointed particle (mass, floor
+  sphere, hull, relative dampers) and its springs attach to a child body on a ball joint that carries the rotation:
+  contact pushes a voxel's centre and never turns it, as Voxelyze's floor and collisions do; the springs are
+  damped at a tenth of the bond damping's ratio (the relative dampers damp translation).
 
-Both oriented lattices step with Euler at the default timestep, as the default lattice does.
+The oriented lattices step with Euler at the default timestep, as the default lattice does.
 
 For the 140-voxel quadruped at nominal sizes with no drive it prints, per model: CPU time per step standing on the
 floor (the calling thread's, median of interleaved repeats after --settle steps, as benchmarks/step_cost.py
@@ -129,16 +133,32 @@ def bundle_fit(constants: BeamConstants) -> tuple[np.ndarray, float]:
     return best.x, float(np.abs(residual(best.x)).max())
 
 
-def _orient(spec: mujoco.MjSpec, structure: Structure, physics: Physics, lattice, keep_diagonals: bool) -> None:
-    """Free-joints the voxels of a default spec and removes its relative dampers, axial springs and, unless kept,
-    its face diagonals."""
+FRAME = "_frame"
+"""Suffix of a voxel's orientation body (``_orient`` with ``ball=True``)."""
+
+
+def _orient(spec: mujoco.MjSpec, structure: Structure, physics: Physics, lattice, keep_diagonals: bool,
+            ball: bool = False) -> None:
+    """Gives the voxels of a default spec an orientation and removes its axial springs and, unless kept, its face
+    diagonals. Free joints (and no relative dampers: they act on the slide joints); or, with ``ball``, each voxel
+    keeps its slide-jointed particle, which carries its mass, floor sphere and hull, and its bond springs attach to
+    a child body on a ball joint that carries its rotational inertia (1 g of mass): floor and voxel contact then
+    push the voxel's centre and never turn it, as Voxelyze's do, and the relative dampers stay."""
     L = physics.voxel_size
     for tendon in list(spec.tendons):
         spring = tendon.name.startswith("s")
-        if tendon.name.startswith("d") or (spring and (lattice.kind[int(tendon.name[1:])] == AXIAL or
-                                                       not keep_diagonals)):
+        if (tendon.name.startswith("d") and not ball) or (spring and (lattice.kind[int(tendon.name[1:])] == AXIAL
+                                                                      or not keep_diagonals)):
             spec.delete(tendon)
     for i in range(structure.n_voxels):
+        if ball:
+            frame = spec.body(voxel_body_name(i)).add_body(name=voxel_body_name(i) + FRAME)
+            frame.add_joint(type=mujoco.mjtJoint.mjJNT_BALL)
+            frame.explicitinertial = True
+            frame.mass = 1e-3
+            frame.inertia = [physics.voxel_mass * L * L / 6.0] * 3
+            frame.ipos = [0.0, 0.0, 0.0]
+            continue
         body = spec.body(voxel_body_name(i))
         for joint in list(body.joints):
             spec.delete(joint)
@@ -164,7 +184,8 @@ def _add_bond_springs(spec, structure: Structure, physics: Physics, lattice, bon
             names = []
             for body, point in ((i, here), (j, there)):
                 name = f"{voxel_body_name(body)}_b{n}p{m}"
-                spec.body(voxel_body_name(body)).add_site(name=name, pos=list(turn @ point))
+                owner = spec.body(voxel_body_name(body) + FRAME) or spec.body(voxel_body_name(body))
+                owner.add_site(name=name, pos=list(turn @ point))
                 names.append(name)
             length = float(np.linalg.norm(np.array([physics.voxel_size, 0, 0]) + there - here))
             tendon = spec.add_tendon(name=f"b{n}p{m}", stiffness=float(k), damping=float(k) * damping_per_stiffness,
@@ -188,12 +209,13 @@ def parallel_spec(structure: Structure, physics: Physics) -> mujoco.MjSpec:
 
 def bundle_spec(structure: Structure, physics: Physics, params: np.ndarray, feet: str = "sphere",
                 damping_share: float = 0.25) -> mujoco.MjSpec:
-    """Free-jointed voxels, the sixteen-spring beam bundle per face bond, no face diagonals; floor contact through
-    each voxel's sphere (radius 0.5 s, as the default lattice) or a cube of edge s (``feet="box"``: a voxel cannot
-    roll on it)."""
+    """Oriented voxels, the sixteen-spring beam bundle per face bond, no face diagonals. ``feet``: "sphere"
+    (free-jointed voxels touching the floor through their spheres, radius 0.5 s, as the default lattice), "box" (a
+    cube of edge s, which a voxel cannot roll on), or "centre" (``_orient``'s ball frames: contact pushes the
+    voxel's centre and never turns it, as in Voxelyze; the relative dampers stay)."""
     spec = build_spec(structure, physics)
     lattice = springs(structure, physics.mujoco.bracing, physics.mujoco.body_diagonals)
-    _orient(spec, structure, physics, lattice, keep_diagonals=False)
+    _orient(spec, structure, physics, lattice, keep_diagonals=False, ball=feet == "centre")
     _add_bond_springs(spec, structure, physics, lattice, bundle_springs(params, physics.voxel_size), damping_share)
     if feet == "box":
         for i in range(structure.n_voxels):
@@ -207,9 +229,13 @@ def compile_oriented(spec: mujoco.MjSpec, constants: BeamConstants) -> mujoco.Mj
     """Compiles an oriented spec and gives its rotational degrees of freedom Voxelyze's angular damping,
     (1 - angular_decay) I / dt, N m s/rad (a free joint's damping is one value for all six)."""
     model = spec.compile()
+    angular = (1.0 - constants.angular_decay) * constants.inertia / constants.dt
     for joint in range(model.njnt):
         start = model.jnt_dofadr[joint]
-        model.dof_damping[start + 3:start + 6] = (1.0 - constants.angular_decay) * constants.inertia / constants.dt
+        if model.jnt_type[joint] == mujoco.mjtJoint.mjJNT_FREE:
+            model.dof_damping[start + 3:start + 6] = angular
+        elif model.jnt_type[joint] == mujoco.mjtJoint.mjJNT_BALL:
+            model.dof_damping[start:start + 3] = angular
     return model
 
 
@@ -225,7 +251,7 @@ class BundleWriter:
         self._pairs = np.repeat(bonds, len(bond), axis=0)  # (n_tendons, 2), tendon order of _add_bond_springs
         self._dx = np.tile([there[0] - here[0] for here, there, _ in bond], len(bonds))
         self._t2 = np.tile([float(np.sum((there - here)[1:] ** 2)) for here, there, _ in bond], len(bonds))
-        assert model.ntendon == len(self._pairs)
+        self._springs = slice(model.ntendon - len(self._pairs), None)  # after the relative dampers, if kept
         self._model = model
         self._spheres, self._hulls = voxel_geoms(physics)
         box = model.geom_type[self._spheres][0] == mujoco.mjtGeom.mjGEOM_BOX
@@ -236,13 +262,18 @@ class BundleWriter:
         model = self._model
         separation = 0.5 * (scale[self._pairs[:, 0]] + scale[self._pairs[:, 1]])
         rest = np.sqrt((separation + self._dx) ** 2 + self._t2)
-        model.tendon_lengthspring[:, 0] = rest
-        model.tendon_lengthspring[:, 1] = rest
+        model.tendon_lengthspring[self._springs, 0] = rest
+        model.tendon_lengthspring[self._springs, 1] = rest
         model.geom_size[self._spheres] = 0.5 * scale[:, None]  # a sphere reads the first, a box all three
         model.geom_rbound[self._spheres] = self._bound * scale
         if self._hulls is not None:
             model.geom_size[self._hulls, 0] = 0.5 * COLLISION_DIAMETER * scale
             model.geom_rbound[self._hulls] = 0.5 * COLLISION_DIAMETER * scale
+
+
+def voxel_positions(model: mujoco.MjModel, data: mujoco.MjData, structure: Structure) -> np.ndarray:
+    """(n_voxels, 3) the voxel bodies' positions, m (not their frames')."""
+    return data.xpos[[model.body(voxel_body_name(i)).id for i in range(structure.n_voxels)]].copy()
 
 
 def bundle_displacement(robot: Robot, physics: Physics, params: np.ndarray, **variant) -> float:
@@ -266,8 +297,8 @@ def bundle_displacement(robot: Robot, physics: Physics, params: np.ndarray, **va
         if data.warning[mujoco.mjtWarning.mjWARN_BADQACC].number or not np.isfinite(data.qpos).all():
             return math.nan
         if k + 1 == start_step:
-            start = data.xpos[1:].mean(axis=0).copy()
-    return displacement(start, data.xpos[1:].mean(axis=0), physics.voxel_size)
+            start = voxel_positions(model, data, robot.structure).mean(axis=0)
+    return displacement(start, voxel_positions(model, data, robot.structure).mean(axis=0), physics.voxel_size)
 
 
 def _one_gait(job) -> float:
@@ -276,9 +307,11 @@ def _one_gait(job) -> float:
 
 
 BUNDLE_VARIANTS = {"spheres": dict(feet="sphere", damping_share=0.25), "boxes": dict(feet="box", damping_share=0.25),
-                   "boxes, damped, implicit": dict(feet="box", damping_share=1.0, integrator="implicitfast")}
-"""The bundle lattices --gaits runs: floor contact through spheres or cubes; the last with the full bond damping,
-made stable by integrating it implicitly."""
+                   "boxes, damped, implicit": dict(feet="box", damping_share=1.0, integrator="implicitfast"),
+                   "centre contact": dict(feet="centre", damping_share=0.1)}
+"""The bundle lattices --gaits runs: floor contact through spheres or cubes; cubes with the full bond damping, made
+stable by integrating it implicitly; and contact at the voxels' centres (particles with ball-jointed frames,
+translation damped by the relative dampers, the springs at a tenth of the bond damping)."""
 
 
 def gait_agreement(n: int, seed: int, processes: int, variants: list[str]) -> None:
@@ -338,7 +371,8 @@ def main() -> None:
           f"{worst:.1e} of the beam's diagonal")
     specs = {"default (particles, central springs)": build_spec(QUADRUPED, physics),
              "4 parallel (oriented)": parallel_spec(QUADRUPED, physics),
-             "beam bundle (oriented)": bundle_spec(QUADRUPED, physics, params)}
+             "beam bundle (oriented)": bundle_spec(QUADRUPED, physics, params),
+             "beam bundle, centre contact": bundle_spec(QUADRUPED, physics, params, feet="centre", damping_share=0.1)}
     sims = {}
     for name, spec in specs.items():
         model = spec.compile() if name.startswith("default") else compile_oriented(spec, constants)
@@ -362,7 +396,7 @@ def main() -> None:
     first = statistics.median(next(iter(cost.values())))
     for name, (model, data, verdict) in sims.items():
         median = statistics.median(cost[name])
-        values = shape_measures(QUADRUPED, data.xpos[1:].copy(), physics.voxel_size)
+        values = shape_measures(QUADRUPED, voxel_positions(model, data, QUADRUPED), physics.voxel_size)
         print(f"  {name:38s} {median:8.1f} {median / first:5.2f}x {model.nv:5d} {model.ntendon:8d}  {verdict:22s}" +
               "".join(f"{values[name]:19.4f}" for name in MEASURES[:3]), flush=True)
 
