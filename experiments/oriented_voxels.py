@@ -144,7 +144,7 @@ def _orient(spec: mujoco.MjSpec, structure: Structure, physics: Physics, lattice
     keeps its slide-jointed particle, which carries its mass, floor sphere and hull, and its bond springs attach to
     a child body on a ball joint that carries its rotational inertia (1 g of mass): floor and voxel contact then
     push the voxel's centre and never turn it, as Voxelyze's do, and the relative dampers stay."""
-    L = physics.voxel_size
+    inertia = [physics.voxel_mass * physics.voxel_size ** 2 / 6.0] * 3  # Voxelyze's m L^2 / 6
     for tendon in list(spec.tendons):
         spring = tendon.name.startswith("s")
         if (tendon.name.startswith("d") and not ball) or (spring and (lattice.kind[int(tendon.name[1:])] == AXIAL
@@ -156,7 +156,7 @@ def _orient(spec: mujoco.MjSpec, structure: Structure, physics: Physics, lattice
             frame.add_joint(type=mujoco.mjtJoint.mjJNT_BALL)
             frame.explicitinertial = True
             frame.mass = 1e-3
-            frame.inertia = [physics.voxel_mass * L * L / 6.0] * 3
+            frame.inertia = inertia
             frame.ipos = [0.0, 0.0, 0.0]
             continue
         body = spec.body(voxel_body_name(i))
@@ -165,14 +165,14 @@ def _orient(spec: mujoco.MjSpec, structure: Structure, physics: Physics, lattice
         body.add_joint(type=mujoco.mjtJoint.mjJNT_FREE, damping=physics.global_damping)  # rotations: compile()
         body.explicitinertial = True
         body.mass = physics.voxel_mass
-        body.inertia = [physics.voxel_mass * L * L / 6.0] * 3
+        body.inertia = inertia
         body.ipos = [0.0, 0.0, 0.0]  # at the voxel's centre (unset, the spec puts it at the body's position again)
 
 
 def _add_bond_springs(spec, structure: Structure, physics: Physics, lattice, bond, damping_share: float) -> None:
     """Adds the springs ``bond`` = [(point on i, point on j, stiffness)] (bond frame: +x from i to j) for every face
     bond, each damped at ``damping_share`` of the axial bond damping per unit stiffness, named b<bond>p<spring>
-    (``bundle_rest_lengths`` reads them back in this order)."""
+    (``BundleWriter`` relies on this order)."""
     damping_per_stiffness = damping_share * physics.bond_damping / physics.spring_stiffness
     for n in np.flatnonzero(lattice.kind == AXIAL):
         i, j = lattice.pairs[n]
@@ -369,13 +369,13 @@ def main() -> None:
     print(f"beam bundle: inset {params[0]:.4f} L, offset {params[1]:.4f} L, stiffness parallel {params[2]:.1f}, "
           f"crossing {params[3]:.1f}, skewed {params[4]:.1f} N/m; largest residual of its stiffness matrix "
           f"{worst:.1e} of the beam's diagonal")
-    specs = {"default (particles, central springs)": build_spec(QUADRUPED, physics),
-             "4 parallel (oriented)": parallel_spec(QUADRUPED, physics),
-             "beam bundle (oriented)": bundle_spec(QUADRUPED, physics, params),
-             "beam bundle, centre contact": bundle_spec(QUADRUPED, physics, params, feet="centre", damping_share=0.1)}
+    models = {"default (particles, central springs)": build_spec(QUADRUPED, physics).compile(),
+              "4 parallel (oriented)": compile_oriented(parallel_spec(QUADRUPED, physics), constants)}
+    for label, variant in (("beam bundle (oriented)", "spheres"), ("beam bundle, centre contact", "centre contact")):
+        spec = bundle_spec(QUADRUPED, physics, params, **BUNDLE_VARIANTS[variant])
+        models[label] = compile_oriented(spec, constants)
     sims = {}
-    for name, spec in specs.items():
-        model = spec.compile() if name.startswith("default") else compile_oriented(spec, constants)
+    for name, model in models.items():
         data = mujoco.MjData(model)
         sims[name] = (model, data, stands(model, data, args.settle))
     cost = {name: [] for name in sims}

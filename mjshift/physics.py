@@ -79,7 +79,8 @@ class MujocoLattice:
     #                        alternate is 20 % faster but chiral: an x-wave walks diagonally
     axial_stiffness: float = 1.0  # face-neighbour (axial) spring stiffness as a multiple of E L. The face diagonals
     #                               add to the lattice's stiffness along an axis (central springs have a Poisson
-    #                               effect that Voxelyze's beams lack: its volume effects are off); below 1 this takes it back
+    #                               effect that Voxelyze's beams lack: its volume effects are off); below 1 this
+    #                               takes it back
     diagonal_stiffness: float = 0.5  # face-diagonal spring stiffness as a multiple of E L. Calibration: 0.5 gives
     #                                  median MuJoCo/beam ratios 1.05 (controllers) and 1.07 (shapes); 1.0 gives
     #                                  2.05 and 1.31. Static cantilevers under gravity: at 0.5 a 6x2x2 one sags
