@@ -2,13 +2,17 @@
 
     SMOKE   minutes: every scenario and all three options, tiny populations, 0.6 s simulations (the tests).
     DEMO    the README's first command: one predamage run, the all-legs cut, recovery by shape and by control.
-    QUICK   a scaled-down design of the paper (all nine scenarios, control and shape): at most 2 h on 2 cores.
+    QUICK   a scaled-down design of the paper (all nine scenarios, control and shape).
     PAPER   the paper's numbers: population 50, 1500 + 500 generations, 20 controllers (meant for a cluster).
 
+Every preset a user runs (DEMO, QUICK, PAPER) evolves on confirmed fitness: the CONFIRM_TOP best new robots of
+every generation are re-simulated in the reference beam model and scored against it with the overshoot penalty
+CONFIRM_PENALTY (mjshift.evolve.confirm), so that what a campaign prints holds in the reference. MuJoCo alone:
+``preset("quick", transfer_aware=0)`` (``--transfer-aware 0``); SMOKE, the tests' preset, is MuJoCo alone.
+
 A variant is one line, e.g. ``replace(QUICK, options=("control", "shape", "both"))``; ``preset(name, ...)`` does
-that with checks. ``mjshift presets`` prints what each costs (mjshift.campaign.design.estimate). Transfer-aware
-evolution, confirming the 2 best new robots of every generation in the beam model: ``replace(QUICK,
-transfer_aware=2)``; on MuJoCo Warp: ``replace(QUICK, engine="warp")``.
+that with checks. ``mjshift presets`` prints what each costs (mjshift.campaign.design.estimate). On MuJoCo
+Warp: ``replace(QUICK, engine="warp")``.
 
 Physics per experiment (reference-spec sections 0 and 2): predamage training "pretrain" (DtFrac 0.9,
 MinTempFact 0.1), control recovery "control" (MinTempFact 0.25), shape recovery and shape-plus-control "shape"
@@ -34,6 +38,13 @@ evolve the rest-size CPPN; evolve both, starting from the turned predamage phase
 PAPER_OPTIONS = ("control", "shape")
 CONTROL_STARTS = ("random", "predamage")
 """How control recovery starts: from random CPPNs (the original D scripts) or from the paired predamage CPPN."""
+CONFIRM_TOP = 2
+"""Robots confirmed in the reference per generation in the user-facing presets (``transfer_aware``). Held-out
+campaigns on the default lattice (experiments/results/transfer/README.md): with one confirmation per generation a
+median transfer of 1.06 but 2 of 20 champions below 0.5; with two, none below 0.5."""
+CONFIRM_PENALTY = 1.0
+"""The user-facing presets' ``transfer_penalty``: a confirmed robot loses once more what MuJoCo promised beyond
+the reference (fitness 2 r - m for m > r)."""
 PHYSICS_OF = MappingProxyType({"pretrain": "pretrain", "control": "control", "shape": "shape", "both": "shape",
                                "big": "big"})
 """The mjshift.physics preset each kind of run uses, by option ("pretrain" and "big" for the intact runs)."""
@@ -172,22 +183,23 @@ SMOKE = CampaignPreset(
 
 DEMO = CampaignPreset(
     name="demo", population=8, pretrain_generations=16, recovery_generations=10, n_pretrain=1, n_controllers=1,
-    size_effect_runs=0, size_effect_generations=0, scenarios=("all_legs",),
+    size_effect_runs=0, size_effect_generations=0, scenarios=("all_legs",), transfer_aware=CONFIRM_TOP,
+    transfer_penalty=CONFIRM_PENALTY,
 )
-"""Train briefly, cut all four legs, recover by control and by shape: 7 minutes on 2 cores (one busy elsewhere)."""
+"""Train briefly, cut all four legs, recover by control and by shape, all confirmed in the reference."""
 
 QUICK = CampaignPreset(
     name="quick", population=8, pretrain_generations=20, recovery_generations=7, n_pretrain=2, n_controllers=4,
-    size_effect_runs=2, size_effect_generations=20,
+    size_effect_runs=2, size_effect_generations=20, transfer_aware=CONFIRM_TOP, transfer_penalty=CONFIRM_PENALTY,
 )
 """The paper's design scaled down: 2 pretraining runs x 2 quarter-turns = 4 controllers per scenario and option,
-population 8, 20 predamage and 7 postdamage generations. Sized from the measured evaluation cost
-(mjshift.campaign.design.SECONDS_PER_VOXEL_STEP) to 1.8 h on this 2-core machine with one core busy elsewhere,
-about 1.1 h when it is idle."""
+population 8, 20 predamage and 7 postdamage generations, confirmed in the reference (``mjshift presets`` prices
+it on the machine at hand)."""
 
 PAPER = CampaignPreset(
     name="paper", population=50, pretrain_generations=1500, recovery_generations=500, n_pretrain=5,
-    n_controllers=20, size_effect_runs=5, size_effect_generations=1500,
+    n_controllers=20, size_effect_runs=5, size_effect_generations=1500, transfer_aware=CONFIRM_TOP,
+    transfer_penalty=CONFIRM_PENALTY,
 )
 """The paper: population 50, 1500 predamage and 500 postdamage generations, 5 runs x 4 quarter-turns = 20
 controllers; the size-effect control runs like pretraining (quadrupeds_BIG.py is quadrupeds.py at 2 cm)."""
@@ -199,6 +211,9 @@ PRESETS = MappingProxyType({p.name: p for p in (SMOKE, DEMO, QUICK, PAPER)})
 def preset(name: str, **changes) -> CampaignPreset:
     """The named preset, with the given fields replaced (checked like any preset); None values are ignored.
 
+    ``transfer_aware=0`` without a ``transfer_penalty`` also sets the penalty to 0 (MuJoCo alone has nothing to
+    penalise against).
+
     Raises:
       ConfigurationError: for an unknown name (the message lists the presets).
       ConfigurationError: for a bad field value (unknown scenario or option, ...).
@@ -206,4 +221,6 @@ def preset(name: str, **changes) -> CampaignPreset:
     if name not in PRESETS:
         raise ConfigurationError(f"unknown campaign preset {name!r}; choose one of: {', '.join(PRESETS)}")
     changes = {key: value for key, value in changes.items() if value is not None}
+    if changes.get("transfer_aware") == 0 and "transfer_penalty" not in changes:
+        changes["transfer_penalty"] = 0.0
     return replace(PRESETS[name], **changes)

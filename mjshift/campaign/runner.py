@@ -187,6 +187,28 @@ def configuration_differences(existing: dict, wanted: dict) -> list[str]:
     return [f"{key}: {_shown(old)} there, {_shown(new)} now" for key, old, new in differences]
 
 
+def recorded_confirmation(directory: Path) -> tuple[int, float] | None:
+    """(transfer_aware, transfer_penalty) of the campaign in ``directory``, as recorded (a record older than
+    confirmation reads as (0, 0.0)); None for a directory without a readable campaign.json.
+
+    A command that resumes a campaign without being told how to confirm uses these, so that a campaign made
+    under other defaults resumes as it was made.
+    """
+    try:
+        record = read_record(Path(directory))
+    except CampaignFileError:
+        return None
+    configuration = _with_added_fields(record.get("configuration"))
+    preset = configuration.get("preset") if isinstance(configuration, dict) else None
+    if not isinstance(preset, dict):
+        return None
+    top, penalty = preset.get("transfer_aware"), preset.get("transfer_penalty")
+    if isinstance(top, bool) or not isinstance(top, int) or isinstance(penalty, bool) \
+            or not isinstance(penalty, (int, float)):
+        return None  # garbled: the configuration check that follows names it
+    return top, float(penalty)
+
+
 def _check_record(directory: Path, preset: CampaignPreset, wanted: dict) -> dict:
     """The campaign record in ``directory``, checked against ``wanted`` (see ``open_campaign``)."""
     path = directory / CAMPAIGN_FILE

@@ -111,14 +111,27 @@ def _settings(args) -> tuple[tuple[str, str], ...]:
     return tuple(pairs)
 
 
+def _confirmation(directory, args) -> dict:
+    """transfer_aware and transfer_penalty for ``preset(...)``: as given on the command line; else as the campaign
+    in ``directory`` recorded them (a campaign made under other defaults resumes as it was made); else None
+    (the preset's default)."""
+    from mjshift.campaign.runner import recorded_confirmation
+
+    given = {"transfer_aware": args.transfer_aware, "transfer_penalty": args.transfer_penalty}
+    if all(value is None for value in given.values()) and directory:
+        recorded = recorded_confirmation(directory)
+        if recorded is not None:
+            return dict(zip(given, recorded))
+    return given
+
+
 def cmd_demo(args) -> int:
     """The default end-to-end job: train briefly, cut all four legs, recover by control and by shape, compare."""
     from mjshift.campaign import preset
 
     check_run_arguments(args)
-    status = _run_campaign(args.out, preset("demo", transfer_aware=args.transfer_aware,
-                                                  transfer_penalty=args.transfer_penalty, lattice=_lattice(args),
-                                                  physics_settings=_settings(args)), args)
+    status = _run_campaign(args.out, preset("demo", **_confirmation(args.out, args), lattice=_lattice(args),
+                                            physics_settings=_settings(args)), args)
     if status != 0:
         return status
     print("How much of it holds in the reference beam model (each champion re-simulated in both engines):",
@@ -132,9 +145,8 @@ def cmd_campaign(args) -> int:
 
     check_run_arguments(args)
     chosen = preset(args.preset, scenarios=args.scenarios, options=args.options, n_controllers=args.controllers,
-                    control_start=args.control_start, transfer_aware=args.transfer_aware,
-                    transfer_penalty=args.transfer_penalty, lattice=_lattice(args), physics_settings=_settings(args),
-                    engine=args.engine)
+                    control_start=args.control_start, **_confirmation(args.directory, args),
+                    lattice=_lattice(args), physics_settings=_settings(args), engine=args.engine)
     if args.plan:
         print(cost_table(chosen))
         return 0

@@ -12,9 +12,11 @@ import math
 from mjshift.errors import MjshiftError
 
 TRANSFER_AWARE_HELP = ("re-simulate the K best new robots of every generation in the reference beam model and "
-                       "evolve on min(MuJoCo, beam) (default 0: MuJoCo alone)")
+                       "evolve on the fitness it confirms; 0: MuJoCo alone (default: the preset's, 2 for demo, quick "
+                       "and paper, 0 for smoke; an existing campaign resumes with what it recorded)")
 TRANSFER_PENALTY_HELP = ("with --transfer-aware: the confirmed fitness also loses P times what MuJoCo promised "
-                         "beyond the beam model, pushing evolution towards robots that transfer (default 0)")
+                         "beyond the beam model, pushing evolution towards robots that transfer (default: the "
+                         "preset's, 1 where it confirms)")
 SET_HELP = ("change one physics value of every run, or of one kind of run (pretrain, control, shape, both, big), "
             "e.g. --set mujoco.timestep=4e-4 --set shape:duration=2; repeatable; recorded in campaign.json")
 LATTICE_HELP = ("evolve on a named MuJoCo lattice (mjshift.physics.LATTICES): voxelyze_floor adds Voxelyze's static / "

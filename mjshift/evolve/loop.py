@@ -38,6 +38,7 @@ from mjshift.evolve.confirm import Confirmation, confirmed_fitness
 from mjshift.evolve.genome import Encoding
 from mjshift.evolve.hooks import GenerationStatus
 from mjshift.evolve.runlog import append_rows, generation_rows, truncate_log
+from mjshift.physics import ADDED_FIELDS
 from mjshift.records import DirectoryLock
 
 CHECKPOINT_NAME = "checkpoint.npz"
@@ -149,6 +150,22 @@ def _check_fits(state: AfpoState, encoding: Encoding, path: Path) -> None:
             )
 
 
+def _without_added_fields(configuration: str) -> str:
+    """A run's configuration text with every physics field of mjshift.physics.ADDED_FIELDS dropped where it holds
+    the value that a text written before the field existed means."""
+    for added in ADDED_FIELDS.values():
+        for name, value in added.items():
+            configuration = configuration.replace(f"{name}={value!r}, ", "").replace(f", {name}={value!r}", "")
+    return configuration
+
+
+def same_configuration(recorded: str, current: str) -> bool:
+    """Whether a checkpoint's configuration text describes the run of ``current``: the same text, or the same
+    once the physics fields added since it was written are dropped where they hold their old value (a field that
+    changed behaviour since keeps its value in ``current`` and makes the texts differ)."""
+    return recorded == current or _without_added_fields(recorded) == _without_added_fields(current)
+
+
 class _RunFiles:
     """The checkpoint and log of one run directory, and the rules for starting or resuming from them."""
 
@@ -181,7 +198,7 @@ class _RunFiles:
                 )
             return None
         checkpoint = load_checkpoint(self.checkpoint_path)
-        if checkpoint.fingerprint != self.fingerprint:
+        if not same_configuration(checkpoint.configuration, self.configuration):
             raise CheckpointError(
                 f"{self.checkpoint_path} belongs to a run with another configuration; refusing to resume or "
                 f"overwrite it. Use a new run directory.\n"

@@ -387,3 +387,15 @@ def test_a_run_directory_in_use_is_refused_before_anything_is_written(tmp_path, 
     run(afpo, travelling_wave, 1, seed=1, run_dir=tmp_path / "mine", hooks=[second_run_here])
     assert len(refusals) == 2 and f"in use by process {os.getpid()} " in refusals[0]
     run(afpo, travelling_wave, 2, seed=1, run_dir=tmp_path / "mine")  # released: it resumes
+
+
+def test_a_checkpoint_written_before_a_physics_field_existed_resumes_only_at_that_fields_old_value():
+    from mjshift.evolve.loop import same_configuration
+    from mjshift.physics import PRETRAIN
+
+    now = f"evaluate=BodyFitness(physics={PRETRAIN!r})"
+    before = now.replace("axial_stiffness=1.0, ", "")  # the text of a run made before axial_stiffness existed
+    assert before != now and same_configuration(before, now)
+    changed = now.replace("axial_stiffness=1.0", "axial_stiffness=0.6")
+    assert not same_configuration(before, changed)  # the field changed behaviour since: refused
+    assert not same_configuration(before.replace("timestep=0.0005", "timestep=0.0004"), now)
