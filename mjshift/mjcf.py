@@ -36,6 +36,7 @@ import numpy as np
 from mjshift.actuation import drive_damping
 from mjshift.lattice import AXIAL, COLLISION_DIAMETER, Springs, self_collision_pairs, springs
 from mjshift.physics import Physics
+from mjshift.records.atomic import atomic_write, output_directory
 from mjshift.robot import Robot
 from mjshift.structure import DAMAGES, QUADRUPED, Structure
 
@@ -223,11 +224,10 @@ def _add_self_collision(spec: mujoco.MjSpec, structure: Structure, physics: Phys
 def write_model(structure: Structure, physics: Physics, path: str | Path, robot: Robot | None = None) -> Path:
     """Writes a standalone MJCF file that plain ``mujoco.MjModel.from_xml_path`` loads."""
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
+    output_directory(path.parent)
     spec = build_spec(structure, physics, robot)
     spec.compile()
-    path.write_text(spec.to_xml())
-    return path
+    return atomic_write(path, spec.to_xml())
 
 
 REST_KEY = "rest"
@@ -333,6 +333,12 @@ class SceneFiles:
     scene: Path
 
 
+def is_scene_name(name: str) -> bool:
+    """Whether ``name`` can name an exported robot file and model: 1-64 ASCII letters, digits and underscores
+    (it becomes ``<name>.xml`` and appears in XML comments, which cannot escape anything)."""
+    return 0 < len(name) <= 64 and name.isascii() and name.replace("_", "").isalnum()
+
+
 SCENE_PARTS = {"statistic", "visual", "asset", "contact"}
 """Top-level MJCF sections that go to scene.xml; worldbody's light, floor and camera go there too."""
 
@@ -348,9 +354,15 @@ def write_scene(structure: Structure, physics: Physics, out_dir: str | Path, rob
       structure, physics, robot: as for build_spec (robot: its rest sizes; phases are not in the files).
       out_dir: folder for the two files (created).
       rest: optional (time s, (3 n_voxels,) qpos m, (3 n_voxels,) qvel m/s): the keyframe REST_KEY.
-      name: the robot file's stem and model name; defaults to structure.name.
+      name: the robot file's stem and model name (``is_scene_name``); defaults to structure.name.
+
+    Raises:
+      ValueError: for a name that ``is_scene_name`` refuses.
+      FileRefused: if out_dir or a file in it is a symbolic link.
     """
     name = name or structure.name
+    if not is_scene_name(name):
+        raise ValueError(f"cannot name an exported robot {name!r}: use 1-64 ASCII letters, digits and underscores")
     out_dir = Path(out_dir)
     spec = build_spec(structure, physics, robot)
     add_voxel_drives(spec, structure, physics, robot)
@@ -377,11 +389,11 @@ def write_scene(structure: Structure, physics: Physics, out_dir: str | Path, rob
     scene.extend(moved[tag] for tag in ("statistic", "visual", "asset", "worldbody", "contact") if tag in moved)
     body.insert(0, ET.Comment(f" {name}: one actuator per voxel, {voxel_drive_name(0)} etc., control -1..1 shrinks "
                               "or grows the voxel by the paper's drive amplitude. Written by mjshift export-mjcf. "))
-    out_dir.mkdir(parents=True, exist_ok=True)
+    output_directory(out_dir)
     files = SceneFiles(out_dir / f"{name}.xml", out_dir / "scene.xml")
     for root, path in ((body, files.robot), (scene, files.scene)):
         ET.indent(root, space="  ")
-        path.write_text(ET.tostring(root, encoding="unicode") + "\n")
+        atomic_write(path, ET.tostring(root, encoding="unicode") + "\n")
     return files
 
 
@@ -399,13 +411,13 @@ def write_paper_models(out_dir: str | Path, physics: Physics) -> list[Path]:
     return paths
 
 
-DRIVE_SCRIPT = '''r"""Watch {label} in MuJoCo's viewer, driven by its controller.
+DRIVE_SCRIPT = '''"""Watch the robot that LABEL names in MuJoCo's viewer, driven by its controller.
 
 Run: python3 drive.py   (needs mujoco and numpy; written by `mjshift export-mjcf`)
 
 scene.xml holds the body; each actuator v<i>_size pulses voxel i's springs (control -1..1: as if its size were
-the rest size minus or plus the drive amplitude). This script starts from the keyframe "{key}" (the grown body as
-mjshift has it at t = {start} s, when its drive starts) and sets every control to
+the rest size minus or plus the drive amplitude). This script starts from the keyframe {key} (the grown body as
+mjshift has it at t = START s, when its drive starts) and sets every control to
 sin(2 pi (FREQUENCY t + PHASE)), the paper's drive. It also pulses each voxel's floor sphere (radius half the
 voxel's size), which no actuator can, with the bounding radius that mjshift's engine gives it (BOUND), and, where
 the scene has voxel-voxel contact, each voxel's collision hull (HULL times the sphere's radius): with all of them,
@@ -420,6 +432,8 @@ import mujoco
 import numpy as np
 
 SCENE = pathlib.Path(__file__).resolve().with_name("scene.xml")
+LABEL = {label}  # what this script drives
+START = {start}  # s: the time of the keyframe {key}, when the drive starts
 FREQUENCY = {frequency!r}  # drive frequency, Hz
 PHASE = np.array([
 {phases}
@@ -434,12 +448,12 @@ HULL = {hull!r}  # collision hull radius / floor sphere radius (the hulls' bound
 
 
 class Driver:
-    """The scene at its keyframe "{key}", and the drive that steps it."""
+    """The scene at its keyframe {key}, and the drive that steps it."""
 
     def __init__(self):
         self.model = mujoco.MjModel.from_xml_path(str(SCENE))
         self.data = mujoco.MjData(self.model)
-        mujoco.mj_resetDataKeyframe(self.model, self.data, self.model.key("{key}").id)
+        mujoco.mj_resetDataKeyframe(self.model, self.data, self.model.key({key}).id)
         mujoco.mj_forward(self.model, self.data)  # positions of the keyframe (reset leaves them stale)
         names = [self.model.actuator(a).name.removesuffix("_size") for a in range(self.model.nu)]
         self.spheres = np.array([self.model.geom(name + "_sphere").id for name in names])
@@ -483,9 +497,17 @@ if __name__ == "__main__":
 '''
 
 
-def _rows(values: np.ndarray) -> str:
+def _float_literal(value: float, what: str) -> str:
+    """A finite float as exact Python source (repr); refuses inf and nan, which are not literals."""
+    value = float(value)
+    if not np.isfinite(value):
+        raise ValueError(f"drive.py cannot hold the {what} {value!r}: it must be a finite number")
+    return repr(value)
+
+
+def _rows(values: np.ndarray, what: str) -> str:
     """Floats as the rows of a Python list literal, six a line, exact (repr)."""
-    return "\n".join("    " + ", ".join(repr(float(v)) for v in values[k:k + 6]) + ","
+    return "\n".join("    " + ", ".join(_float_literal(v, what) for v in values[k:k + 6]) + ","
                      for k in range(0, len(values), 6))
 
 
@@ -493,22 +515,30 @@ def write_drive_script(path: str | Path, phase: np.ndarray, amplitude: np.ndarra
                        label: str, bound: float | None) -> Path:
     """Writes a standalone Python script that opens the scene.xml beside it and drives it in the viewer.
 
+    Every value enters the program as a Python literal: the label as ``ascii(label)`` (a string literal of
+    printable ASCII whatever it holds: quotes, newlines, NUL), numbers as ``repr`` of finite floats; the template
+    itself is the only source text.
+
     Args:
       path: the script, e.g. DIR/drive.py (beside DIR/scene.xml of write_scene with a rest keyframe).
       phase: (nu,) phase offsets, cycles, one per actuator in the scene's actuator order.
       amplitude: (nu,) size change of each actuator's voxel at control 1, m (xi_i A).
       frequency: drive frequency, Hz.
-      start: the keyframe's time, s (for the script's docstring).
-      label: what the script drives, for its docstring.
+      start: the keyframe's time, s (the script's START).
+      label: what the script drives (the script's LABEL); any text.
       bound: the floor spheres' bounding radius, m, that the script holds (None: each sphere's radius).
+
+    Raises:
+      ValueError: if a number is not finite.
     """
-    text = DRIVE_SCRIPT.format(key=REST_KEY, label=label, start=start, frequency=float(frequency), phases=_rows(phase),
-                               amplitudes=_rows(amplitude), bound=None if bound is None else float(bound),
-                               hull=float(COLLISION_DIAMETER))
+    text = DRIVE_SCRIPT.format(
+        key=ascii(REST_KEY), label=ascii(str(label)), start=_float_literal(start, "start time"),
+        frequency=float(_float_literal(frequency, "frequency")), phases=_rows(phase, "phase"),
+        amplitudes=_rows(amplitude, "amplitude"), bound=None if bound is None else float(_float_literal(bound, "bound")),
+        hull=float(COLLISION_DIAMETER))
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(text)
-    return path
+    output_directory(path.parent)
+    return atomic_write(path, text)
 
 
 def write_driven_scene(robot: Robot, physics: Physics, out_dir: str | Path, rest: tuple[float, np.ndarray, np.ndarray],

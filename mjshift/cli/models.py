@@ -79,13 +79,13 @@ def drive_start_state(robot, physics) -> tuple[float, np.ndarray, np.ndarray]:
 
 
 def _export_champion(path: Path, out: Path) -> int:
-    from mjshift.mjcf import write_driven_scene
+    from mjshift.mjcf import is_scene_name, write_driven_scene
     from mjshift.records.champion import load_champion
 
     champion = load_champion(path)
     robot, physics = champion.robot(), champion.physics
-    name = robot.structure.name if robot.structure.name.replace("_", "").isalnum() else "robot"
-    label = (f"the champion {path} ({robot.structure.name}, {robot.structure.n_voxels} voxels, "
+    name = robot.structure.name if is_scene_name(robot.structure.name) else "robot"
+    label = (f"the champion {path} ({robot.structure.name!r}, {robot.structure.n_voxels} voxels, "
              f"{champion.fitness:.2f} cm)")
     files, script = write_driven_scene(robot, physics, out, drive_start_state(robot, physics), label, name=name)
     for written in (files.robot, files.scene, script):
