@@ -13,7 +13,7 @@ from mjshift.records.curves import CURVE_COLUMNS
 from mjshift.records.layout import INTACT
 from mjshift.campaign.design import Cost, RunSpec, cost_table, design, estimate
 from mjshift.campaign.evaluation import BodyFitness
-from mjshift.campaign.presets import DEMO, OPTIONS, PAPER, PRESETS, QUICK, SMOKE, CampaignPreset, preset
+from mjshift.campaign.presets import DEMO, OPTIONS, PAPER, PRESETS, QUICK, SMOKE, STUDY, CampaignPreset, preset
 from mjshift.campaign.recovery import pretrain, recover, size_effect
 from mjshift.campaign.runner import (
     CampaignError,
@@ -36,6 +36,7 @@ __all__ = [
     "PAPER",
     "PRESETS",
     "QUICK",
+    "STUDY",
     "SMOKE",
     "TRANSFER_FILE",
     "BodyFitness",

@@ -3,9 +3,11 @@
     SMOKE   minutes: every scenario and all three options, tiny populations, 0.6 s simulations (the tests).
     DEMO    the README's first command: one predamage run, the all-legs cut, recovery by shape and by control.
     QUICK   a scaled-down design of the paper (all nine scenarios, control and shape).
+    STUDY   the reproduction study: the paper's design with 12 controllers per group, sized for statistics that
+            can decide on a 2-core machine over several sittings.
     PAPER   the paper's numbers: population 50, 1500 + 500 generations, 20 controllers (meant for a cluster).
 
-Every preset a user runs (DEMO, QUICK, PAPER) evolves on confirmed fitness: the CONFIRM_TOP best new robots of
+Every preset a user runs (DEMO, QUICK, STUDY, PAPER) evolves on confirmed fitness: the CONFIRM_TOP best new robots of
 every generation are re-simulated in the reference beam model and scored against it with the overshoot penalty
 CONFIRM_PENALTY (mjshift.evolve.confirm), so that what a campaign prints holds in the reference. MuJoCo alone:
 ``preset("quick", transfer_aware=0)`` (``--transfer-aware 0``); SMOKE, the tests' preset, is MuJoCo alone.
@@ -82,6 +84,9 @@ class CampaignPreset:
         ("[KIND:]FIELD", value): FIELD a dotted name of mjshift.physics.setting_names() (e.g. "mujoco.timestep"),
         KIND one of "pretrain", "control", "shape", "both", "big" to change only those runs' physics (all of them
         without). Values are numbers, bools or strings, or their text as typed (``mjshift campaign --set``).
+      pretrained: sha256 digests of released predamage champion files, one per pretraining run (then
+        n_pretrain of them), that recovery starts from instead of pretraining (mjshift.campaign.pretrained); ()
+        pretrains as the design says.
       engine: the engine every run evolves on, "mujoco" (MuJoCo C) or "warp" (MuJoCo Warp, the gpu extra); one of
         mjshift.simulate.MUJOCO_ENGINES. Recorded in campaign.json (a record without it ran "mujoco"), so a
         campaign resumes only in the engine it ran. Transfer-aware confirmations stay in the beam model.
@@ -107,6 +112,7 @@ class CampaignPreset:
     lattice: MujocoLattice | None = None
     physics_settings: tuple[tuple[str, object], ...] = ()
     engine: str = "mujoco"
+    pretrained: tuple[str, ...] = ()
 
     def __post_init__(self):
         object.__setattr__(self, "scenarios", tuple(self.scenarios))
@@ -132,6 +138,11 @@ class CampaignPreset:
         if not isinstance(self.engine, str) or self.engine not in MUJOCO_ENGINES:
             raise ConfigurationError(f"engine must be one of {', '.join(MUJOCO_ENGINES)} (the engines evolution runs "
                                      f"on; the beam model is the reference), got {self.engine!r}")
+        object.__setattr__(self, "pretrained", tuple(self.pretrained))
+        if self.pretrained and (len(self.pretrained) != self.n_pretrain or not all(
+                isinstance(d, str) and len(d) == 64 and set(d) <= set("0123456789abcdef") for d in self.pretrained)):
+            raise ConfigurationError(f"pretrained must hold one sha256 hex digest per pretraining run "
+                                     f"({self.n_pretrain}), got {self.pretrained!r}")
         if self.fill not in FILL_RULES:
             raise ConfigurationError(f"fill must be one of {', '.join(FILL_RULES)}, got {self.fill!r}")
         if isinstance(self.transfer_aware, bool) or not isinstance(self.transfer_aware, int):
@@ -196,6 +207,15 @@ QUICK = CampaignPreset(
 population 8, 20 predamage and 7 postdamage generations, confirmed in the reference (``mjshift presets`` prices
 it on the machine at hand)."""
 
+STUDY = CampaignPreset(
+    name="study", population=8, pretrain_generations=60, recovery_generations=12, n_pretrain=3, n_controllers=12,
+    size_effect_runs=3, size_effect_generations=60, seed=2027, transfer_aware=CONFIRM_TOP,
+    transfer_penalty=CONFIRM_PENALTY,
+)
+"""The reproduction study (experiments/results/study/): 3 pretraining runs x 4 quarter-turns = 12 controllers
+per scenario and option in all nine scenarios, population 8, 60 predamage and 12 postdamage generations, 3
+size-effect runs, confirmed in the reference; its own seed, used by no earlier study."""
+
 PAPER = CampaignPreset(
     name="paper", population=50, pretrain_generations=1500, recovery_generations=500, n_pretrain=5,
     n_controllers=20, size_effect_runs=5, size_effect_generations=1500, transfer_aware=CONFIRM_TOP,
@@ -204,7 +224,7 @@ PAPER = CampaignPreset(
 """The paper: population 50, 1500 predamage and 500 postdamage generations, 5 runs x 4 quarter-turns = 20
 controllers; the size-effect control runs like pretraining (quadrupeds_BIG.py is quadrupeds.py at 2 cm)."""
 
-PRESETS = MappingProxyType({p.name: p for p in (SMOKE, DEMO, QUICK, PAPER)})
+PRESETS = MappingProxyType({p.name: p for p in (SMOKE, DEMO, QUICK, STUDY, PAPER)})
 """Campaign presets by name."""
 
 

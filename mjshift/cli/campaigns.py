@@ -31,6 +31,7 @@ from mjshift.cli.options import (
     probability,
     threads,
 )
+from mjshift.campaign.presets import PRESETS
 from mjshift.physics import LATTICES
 from mjshift.simulate import MUJOCO_ENGINES
 from mjshift.simulate import require as require_engine
@@ -59,7 +60,7 @@ def _speed(preset, args, finished: bool):
     return measure_speed(preset, args.nthread)
 
 
-def _run_campaign(directory, preset, args) -> int:
+def _run_campaign(directory, preset, args, pretrained=()) -> int:
     from mjshift.campaign import comparison_table, run_campaign
     from mjshift.campaign.design import cost_table, design
     from mjshift.campaign.runner import runs_done
@@ -74,7 +75,8 @@ def _run_campaign(directory, preset, args) -> int:
             print(cost_table(preset, _speed(preset, args, finished=done == len(design(preset)))), flush=True)
             start, started = time.perf_counter(), True
             summary = run_campaign(directory, preset, backend=backend, nthread=args.nthread,
-                                   progress=not args.no_progress, report=lambda line: print(line, flush=True))
+                                   progress=not args.no_progress, report=lambda line: print(line, flush=True),
+                                   pretrained=pretrained)
         finally:
             backend.close()
     except KeyboardInterrupt:
@@ -147,11 +149,17 @@ def cmd_campaign(args) -> int:
     chosen = preset(args.preset, scenarios=args.scenarios, options=args.options, n_controllers=args.controllers,
                     control_start=args.control_start, **_confirmation(args.directory, args),
                     lattice=_lattice(args), physics_settings=_settings(args), engine=args.engine)
+    files = ()
+    if args.pretrained:
+        from mjshift.campaign.pretrained import pretrained_files, with_pretrained
+
+        files = pretrained_files(args.pretrained)
+        chosen = with_pretrained(chosen, files)
     if args.plan:
         print(cost_table(chosen))
         return 0
     require_engine(chosen.engine)  # without the gpu extra: one line naming it, before anything is written
-    return _run_campaign(args.directory, chosen, args)
+    return _run_campaign(args.directory, chosen, args, files)
 
 
 def cmd_presets(args) -> int:
@@ -213,7 +221,7 @@ def add_commands(sub) -> None:
     campaign = sub.add_parser("campaign", formatter_class=DefaultsShown,
                               help="run (or resume) a whole campaign from a preset")
     campaign.add_argument("directory", help="campaign directory; an existing one is resumed")
-    campaign.add_argument("--preset", default="smoke", choices=["smoke", "demo", "quick", "paper"],
+    campaign.add_argument("--preset", default="smoke", choices=list(PRESETS),
                           help="the design and its sizes (`mjshift presets` prints each)")
     campaign.add_argument("--scenarios", nargs="+", choices=list(DAMAGES), metavar="SCENARIO",
                           help=f"damage scenarios instead of the preset's, out of {', '.join(DAMAGES)}")
@@ -230,6 +238,11 @@ def add_commands(sub) -> None:
     campaign.add_argument("--lattice", choices=sorted(LATTICES), help=LATTICE_HELP)
     campaign.add_argument("--set", action="append", metavar="[KIND:]FIELD=VALUE", help=SET_HELP)
     campaign.add_argument("--engine", default="mujoco", choices=MUJOCO_ENGINES, help=CAMPAIGN_ENGINE_HELP)
+    campaign.add_argument("--pretrained", nargs="+", metavar="PATH",
+                          help="start recovery from released predamage champions instead of pretraining: champion "
+                               "files, folders of them, or campaign directories (their pretrain/run_<k>); each "
+                               "becomes a pretraining run, so the preset's controllers must fit 4 quarter-turns "
+                               "of each; recorded by sha256 in campaign.json")
     campaign.add_argument("--plan", action="store_true",
                           help="print the design and its cost (at the speed measured on a 2-core machine), run "
                                "nothing")
