@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import csv
 from dataclasses import dataclass
+import io
 import math
 from pathlib import Path
 from typing import Callable, Sequence
@@ -19,6 +20,7 @@ from scipy import stats
 
 from mjshift.evolve.genome import Encoding, random_genome
 from mjshift.physics import Physics
+from mjshift.records.atomic import atomic_write, output_directory
 from mjshift.robot import Robot
 from mjshift.simulate import LABELS, MUJOCO_ENGINES, beam, check, evaluator, require
 from mjshift.simulate.outcome import Outcome, displacement_ratio
@@ -137,11 +139,11 @@ def write_csv(check: CrossCheck, path: str | Path) -> Path:
     """One row per robot: label, both displacements (cm), ratio, divergence flags, and the MuJoCo engine of
     mujoco_cm ("mujoco" or "warp")."""
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    with path.open("w", newline="") as f:
-        writer = csv.writer(f)
-        writer.writerow(["label", "mujoco_cm", "beam_cm", "ratio", "mujoco_diverged", "beam_diverged", "engine"])
-        for r in check.rows:
-            writer.writerow([r.label, f"{r.mujoco.displacement:.6g}", f"{r.beam.displacement:.6g}", f"{r.ratio:.6g}",
-                             int(r.mujoco.diverged), int(r.beam.diverged), check.engine])
-    return path
+    output_directory(path.parent)
+    f = io.StringIO(newline="")
+    writer = csv.writer(f)
+    writer.writerow(["label", "mujoco_cm", "beam_cm", "ratio", "mujoco_diverged", "beam_diverged", "engine"])
+    for r in check.rows:
+        writer.writerow([r.label, f"{r.mujoco.displacement:.6g}", f"{r.beam.displacement:.6g}", f"{r.ratio:.6g}",
+                         int(r.mujoco.diverged), int(r.beam.diverged), check.engine])
+    return atomic_write(path, f.getvalue())

@@ -13,6 +13,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 import functools
 import importlib
+import io
 import math
 import os
 from pathlib import Path
@@ -26,6 +27,7 @@ import numpy as np
 
 from mjshift import mjcf
 from mjshift.physics import Physics
+from mjshift.records.atomic import atomic_write, output_directory, writable_file
 from mjshift.robot import MAX_REST_SIZE, MIN_REST_SIZE, Robot
 from mjshift.simulate.mujoco import compiled, simulate
 from mjshift.simulate.outcome import Outcome, Trajectory
@@ -268,12 +270,16 @@ def write_video(frames: np.ndarray, path: str | Path, fps: float) -> Path:
       RenderError: for another suffix, a missing ffmpeg, or ffmpeg failing to write the file.
     """
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
+    output_directory(path.parent)
+    writable_file(path)
     if path.suffix.lower() == ".gif":
         from PIL import Image
 
         images = [Image.fromarray(f) for f in frames]
-        images[0].save(path, save_all=True, append_images=images[1:], duration=int(1000 / fps), loop=0)
+        buffer = io.BytesIO()
+        images[0].save(buffer, format="GIF", save_all=True, append_images=images[1:], duration=int(1000 / fps),
+                       loop=0)
+        atomic_write(path, buffer.getvalue())
     elif path.suffix.lower() == ".mp4":
         if ffmpeg_path() is None:
             raise RenderError("writing MP4 needs ffmpeg (`apt-get install ffmpeg`); or ask for a .gif")
@@ -292,12 +298,12 @@ def write_stills(frames: np.ndarray, folder: str | Path) -> list[Path]:
     """Writes the first, middle and last frames as first.png, middle.png and last.png in folder (created)."""
     from PIL import Image
 
-    folder = Path(folder)
-    folder.mkdir(parents=True, exist_ok=True)
+    folder = output_directory(Path(folder))
     written = []
     for name, index in (("first", 0), ("middle", len(frames) // 2), ("last", len(frames) - 1)):
-        Image.fromarray(frames[index]).save(folder / f"{name}.png")
-        written.append(folder / f"{name}.png")
+        buffer = io.BytesIO()
+        Image.fromarray(frames[index]).save(buffer, format="PNG")
+        written.append(atomic_write(folder / f"{name}.png", buffer.getvalue()))
     return written
 
 
@@ -335,9 +341,10 @@ def contact_sheet(images: list[np.ndarray], labels: list[str], path: str | Path,
         for j, line in enumerate(label.split("\n")):
             draw.text((x + 4, y + height + 3 + j * line_height), line, fill=(0, 0, 0))
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    sheet.save(path)
-    return path
+    output_directory(path.parent)
+    buffer = io.BytesIO()
+    sheet.save(buffer, format="PNG")
+    return atomic_write(path, buffer.getvalue())
 
 
 @dataclass(frozen=True, eq=False)

@@ -72,3 +72,123 @@ def test_an_exported_drive_script_runs_no_code_from_the_champion(tmp_path, capsy
     assert not (tmp_path / "PWNED").exists() and not (ROOT / "PWNED").exists()
     assert eval(done.stdout.strip()) == (f"the champion {path} ({text!r}, {QUADRUPED.n_voxels} voxels, 1.00 cm)")
     compile((out / "drive.py").read_text(), "drive.py", "exec")  # the file is one Python program
+
+
+# -- 2. no write through a symbolic link or outside the directory ------------------------------------------------
+
+CAMPAIGN = ["--preset", "smoke", "--scenarios", "three_quarter_body", "--options", "shape", "--no-progress"]
+"""A 4-run campaign (about 5 s): pretraining, two shape recoveries of one body, one size-effect run."""
+RUN = "recovery/three_quarter_body/shape/controller_0"
+
+
+@pytest.fixture(scope="module")
+def finished(tmp_path_factory):
+    """A finished 4-run campaign, made once; cases copy it (``campaign_copy``)."""
+    directory = tmp_path_factory.mktemp("finished") / "c"
+    with io.StringIO() as sink:
+        from contextlib import redirect_stderr, redirect_stdout
+        with redirect_stdout(sink), redirect_stderr(sink):
+            assert main(["campaign", str(directory), *CAMPAIGN]) == 0, sink.getvalue()
+    return directory
+
+
+@pytest.fixture
+def campaign_copy(finished, tmp_path):
+    import shutil
+
+    copy = tmp_path / "c"
+    shutil.copytree(finished, copy, symlinks=True)
+    return copy
+
+
+def victim(tmp_path: Path, text: str = "precious user data\n" * 200) -> Path:
+    """A user's file outside the campaign that nothing may change."""
+    path = tmp_path / "victim.txt"
+    path.write_text(text)
+    return path
+
+
+def unchanged(path: Path, text: str = "precious user data\n" * 200) -> bool:
+    return path.read_text() == text
+
+
+def one_line(argv, capsys) -> tuple[int, str]:
+    """(status, stderr) of ``mjshift argv``; stderr must be one line without a traceback."""
+    code = main(argv)
+    err = capsys.readouterr().err
+    assert "Traceback" not in err and err.count("\n") == 1, err
+    return code, err.strip()
+
+
+def test_a_lock_file_symlinked_to_a_user_file_is_refused_and_the_file_kept(tmp_path, capsys):
+    directory = tmp_path / "c"
+    directory.mkdir()
+    target = victim(tmp_path)
+    os.symlink(target, directory / ".mjshift.lock")
+    code, err = one_line(["campaign", str(directory), *CAMPAIGN], capsys)
+    assert code == 2 and "is not an mjshift lock file (a symbolic link)" in err and unchanged(target)
+
+
+def test_a_lock_file_hard_linked_to_a_user_file_is_refused_and_the_file_kept(tmp_path, capsys):
+    directory = tmp_path / "c"
+    directory.mkdir()
+    target = victim(tmp_path)
+    os.link(target, directory / ".mjshift.lock")
+    code, err = one_line(["campaign", str(directory), *CAMPAIGN], capsys)
+    assert code == 2 and "is not an mjshift lock file (it has 2 hard links)" in err and unchanged(target)
+
+
+def test_a_lock_file_holding_other_data_is_refused_and_kept(tmp_path, capsys):
+    directory = tmp_path / "c"
+    directory.mkdir()
+    (directory / ".mjshift.lock").write_text("my notes")
+    code, err = one_line(["campaign", str(directory), *CAMPAIGN], capsys)
+    assert code == 2 and "is not an mjshift lock file (it holds other data)" in err
+    assert (directory / ".mjshift.lock").read_text() == "my notes"
+
+
+def test_a_symlinked_log_is_not_truncated_on_resume(campaign_copy, tmp_path, capsys):
+    run = campaign_copy / RUN
+    (run / "champion.npz").unlink()  # the run is resumed from its checkpoint, which truncates its log
+    target = victim(tmp_path)
+    (run / "log.csv").unlink()
+    os.symlink(target, run / "log.csv")
+    code, err = one_line(["campaign", str(campaign_copy), *CAMPAIGN], capsys)
+    assert code == 2 and f"refusing to truncate {run / 'log.csv'}: it is a symbolic link" in err
+    assert unchanged(target)
+
+
+@pytest.mark.parametrize("name", ["curves.csv", f"{RUN}/champion.npz", f"{RUN}/checkpoint.npz"])
+def test_a_symlinked_record_is_refused_not_written_through(campaign_copy, tmp_path, capsys, name):
+    if name != "curves.csv":
+        for made in ("champion.npz", "checkpoint.npz", "log.csv"):  # the run starts again, writing these
+            (campaign_copy / RUN / made).unlink()
+    target = victim(tmp_path)
+    (campaign_copy / name).unlink(missing_ok=True)
+    absent = tmp_path / "absent"  # an .npz symlinked to a file that exists is read first, and refused as no npz
+    os.symlink(absent if name.endswith(".npz") else target, campaign_copy / name)
+    code, err = one_line(["campaign", str(campaign_copy), *CAMPAIGN], capsys)
+    assert code == 2 and f"refusing to write {campaign_copy / name}: it is a symbolic link" in err
+    assert unchanged(target) and not absent.exists()
+
+
+def test_a_symlinked_run_folder_is_refused(campaign_copy, tmp_path, capsys):
+    import shutil
+
+    elsewhere = tmp_path / "elsewhere"
+    shutil.move(campaign_copy / RUN, elsewhere)
+    (elsewhere / "champion.npz").unlink()
+    os.symlink(elsewhere, campaign_copy / RUN)
+    before = sorted(p.name for p in elsewhere.iterdir())
+    code, err = one_line(["campaign", str(campaign_copy), *CAMPAIGN], capsys)
+    assert code == 2 and f"refusing to write in {campaign_copy / RUN}: it is a symbolic link" in err
+    assert sorted(p.name for p in elsewhere.iterdir()) == before
+
+
+def test_a_symlinked_report_folder_is_refused(campaign_copy, tmp_path, capsys):
+    elsewhere = tmp_path / "elsewhere"
+    elsewhere.mkdir()
+    os.symlink(elsewhere, campaign_copy / "report")
+    code, err = one_line(["report", str(campaign_copy), "--resamples", "50"], capsys)
+    assert code == 2 and f"refusing to write in {campaign_copy / 'report'}: it is a symbolic link" in err
+    assert list(elsewhere.iterdir()) == []

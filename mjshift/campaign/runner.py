@@ -31,11 +31,13 @@ from mjshift.records.champion import CHAMPION_NAME, Champion, ChampionError, loa
 from mjshift.campaign.curves import best_so_far, curve_rows
 from mjshift.campaign.design import RunSpec, design, pretrain_path
 from mjshift.campaign.presets import PHYSICS_OF, CampaignPreset
+from mjshift.campaign.pretrained import install_pretrained, pretrained_to_install
 from mjshift.campaign.recovery import pretrain, recover, size_effect
 from mjshift.evolve import AfpoConfig, Backend, GenerationStatus, ProgressBar
 from mjshift.evolve.loop import LOG_NAME
 from mjshift.physics import LATTICES, SOFT_FLOOR, MujocoLattice, with_added_fields
 from mjshift.records import DirectoryLock
+from mjshift.records.atomic import inner_directory
 from mjshift.records.campaign_file import (
     RECORDED_DEFAULT_ENGINE,
     CampaignFileError,
@@ -112,7 +114,7 @@ def expected_design(preset: CampaignPreset) -> dict:
 
 
 ADDED_PRESET_FIELDS = {"transfer_aware": 0, "transfer_penalty": 0.0, "lattice": None, "physics_settings": [],
-                       "engine": RECORDED_DEFAULT_ENGINE}
+                       "engine": RECORDED_DEFAULT_ENGINE, "pretrained": []}
 """Preset fields added after campaigns were first recorded, with the value a record without them means (an old
 campaign.json without "transfer_aware" was not transfer-aware, ran the presets' lattice, and evolved in MuJoCo C)."""
 
@@ -142,7 +144,7 @@ DECISIVE = ("preset.name", "preset.scenarios", "preset.options", "preset.n_pretr
             "preset.size_effect_runs", "preset.population", "preset.immigrants", "preset.pretrain_generations",
             "preset.recovery_generations", "preset.size_effect_generations", "preset.seed", "preset.control_start",
             "preset.transfer_aware", "preset.transfer_penalty", "preset.engine", "preset.lattice", "preset.duration",
-            "preset.physics_settings", "preset.fill")
+            "preset.physics_settings", "preset.fill", "preset.pretrained")
 """Configuration keys in the order a refusal names their differences: the design (preset, scenarios, options),
 its counts and seed, then the other preset fields. AFPO settings and physics values, which follow from these
 (or from the code), come after them."""
@@ -398,6 +400,7 @@ def run_campaign(
     hooks: Sequence[Callable[[GenerationStatus], None]] = (),
     progress: bool = False,
     report: Callable[[str], None] = print,
+    pretrained: Sequence[Path] = (),
 ) -> CampaignSummary:
     """Runs (or finishes) a whole campaign in ``directory``.
 
@@ -409,12 +412,15 @@ def run_campaign(
       hooks: extra GenerationStatus hooks, called in every run.
       progress: show a progress bar over each run's generations (stderr).
       report: called with one line per run started, finished or skipped.
+      pretrained: with ``preset.pretrained``, the champion files recovery starts from (mjshift.campaign.pretrained);
+        those already copied into the directory are not needed again.
 
     Raises:
       CampaignError: see ``open_campaign``; or a run's log.csv that cannot be parsed (``rebuild_curves``).
       MjshiftError: for ``preset.engine`` "warp" without mujoco-warp installed (one line naming the extra).
       LockError: if another process (a campaign or a transfer) is using the directory; nothing is written.
       ChampionError: if a champion file in the directory is corrupt.
+      PretrainedError: if a released champion the preset names is neither in the directory nor given.
       KeyboardInterrupt: passed on after curves.csv is rebuilt; every run can then be resumed.
     """
     directory = Path(directory)
@@ -423,10 +429,15 @@ def run_campaign(
     directory.mkdir(parents=True, exist_ok=True)
     with DirectoryLock(directory):  # a second campaign or a transfer on this directory: LockError, nothing written
         version = code_version(preset.engine)
+        released = pretrained_to_install(directory, preset, pretrained) if preset.pretrained else {}
         record = open_campaign(directory, preset, version)
         if record["code_version"] != version:
             report(f"note: {directory} was started with code {record['code_version']}, continuing with {version} "
                    "(each champion file records the code that finished it)")
+        if preset.pretrained:
+            install_pretrained(directory, preset, released)
+            for k in released:
+                report(f"{pretrain_path(k)}: the released champion {preset.pretrained[k][:12]}... (no pretraining)")
         specs = design(preset)
         counter = _EvaluationCounter()
         run_hooks = [counter, *hooks, *([ProgressBar()] if progress else [])]
@@ -434,7 +445,7 @@ def run_campaign(
         ran = skipped = 0
         try:
             for number, spec in enumerate(specs, 1):
-                run_dir = directory / spec.path
+                run_dir = inner_directory(directory, spec.path)  # no folder on the way is a link out of directory
                 if (run_dir / CHAMPION_NAME).exists():
                     champions[spec.path] = load_champion(run_dir / CHAMPION_NAME)
                     skipped += 1

@@ -30,6 +30,7 @@ from mjshift.cli.options import (
     threads,
 )
 from mjshift.physics import PRESETS, Physics
+from mjshift.records.atomic import output_directory
 from mjshift.robot import MAX_REST_SIZE, MIN_REST_SIZE, Robot
 from mjshift.simulate import ENGINES, LABELS, MUJOCO_ENGINES, evaluator
 from mjshift.simulate import require as require_engine
@@ -296,7 +297,7 @@ def _render_campaign(directory: Path, settings, args) -> int:
         print(f"note: {old} champion files predate champions that record their physics; using their physics "
               f"presets (their campaign may have used another duration)")
     render.choose_backend()
-    out.mkdir(exist_ok=True)
+    output_directory(out)
     stills, labels, rows, failures = [], [], [], []
     bar = tqdm(champions.items(), desc="render", unit="champion", file=sys.stderr, disable=args.no_progress)
     for key, champion in bar:

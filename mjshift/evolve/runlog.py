@@ -23,7 +23,10 @@ import os
 from pathlib import Path
 
 from mjshift.evolve.afpo import AfpoState
+from mjshift.records.atomic import ShortFile, open_log, read_file, truncate_file
 
+MAX_LOG_BYTES = 1 << 30
+"""Largest log.csv read, bytes (a paper-sized run writes a few MB)."""
 LOG_COLUMNS = ("gen", "id", "parent_id", "variation", "age", "fitness", "level", "survived", "phenotype")
 
 
@@ -37,10 +40,10 @@ def best_per_generation(path: Path) -> dict[int, float]:
     if not path.exists():
         return {}
     best: dict[int, float] = {}
-    with open(path, newline="") as file:
-        for row in csv.DictReader(file):
-            generation, fitness = int(row["gen"]), float(row["fitness"])
-            best[generation] = max(fitness, best.get(generation, fitness))
+    text = read_file(path, MAX_LOG_BYTES).decode()
+    for row in csv.DictReader(io.StringIO(text, newline="")):
+        generation, fitness = int(row["gen"]), float(row["fitness"])
+        best[generation] = max(fitness, best.get(generation, fitness))
     return best
 
 
@@ -58,8 +61,12 @@ def generation_rows(state: AfpoState) -> str:
 
 
 def append_rows(path: Path, text: str) -> int:
-    """Appends rows to the log (writing the header first if the file is empty), fsyncs it, returns its size, bytes."""
-    with open(path, "ab") as file:
+    """Appends rows to the log (writing the header first if the file is empty), fsyncs it, returns its size, bytes.
+
+    Raises:
+      FileRefused: if the log is a symbolic link or not a regular file (nothing written).
+    """
+    with open_log(path) as file:
         if file.tell() == 0:
             file.write((",".join(LOG_COLUMNS) + "\n").encode())
         file.write(text.encode())
@@ -73,14 +80,13 @@ def truncate_log(path: Path, size: int) -> None:
 
     Raises:
       FileNotFoundError, ValueError: if the log is missing or shorter than ``size`` (rows were lost).
+      FileRefused: if the log is a symbolic link or not a regular file (nothing changed).
     """
     path = Path(path)
-    if size == 0 and not path.exists():
+    if size == 0 and not path.exists() and not path.is_symlink():
         return
-    actual = path.stat().st_size
-    if actual < size:
-        raise ValueError(f"log {path} has {actual} bytes but its checkpoint expects at least {size}: rows were lost")
-    with open(path, "r+b") as file:
-        file.truncate(size)
-        file.flush()
-        os.fsync(file.fileno())
+    try:
+        truncate_file(path, size)
+    except ShortFile as short:
+        raise ValueError(f"log {path} has {short.size} bytes but its checkpoint expects at least {size}: rows were "
+                         "lost") from None

@@ -37,12 +37,14 @@ from __future__ import annotations
 
 import csv
 from dataclasses import asdict, dataclass, replace
+import io
 import json
 import math
 from pathlib import Path
 
 import numpy as np
 
+from mjshift.records.atomic import atomic_write, output_directory
 from mjshift.robot import Robot
 from mjshift.structure import Structure
 from mjshift.units import CM
@@ -308,22 +310,22 @@ def _checked_inlets(inlet, rest: np.ndarray, inflate: np.ndarray) -> np.ndarray:
 def write_csv(plan: PressurePlan, path: str | Path) -> Path:
     """One row per voxel: voxel, x, y, z, rest_size_cm, strain, pressure_kpa, action, inlet, over_max, beyond_peak."""
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
+    output_directory(path.parent)
     rows = plan.rows()
-    with path.open("w", newline="") as f:
-        writer = csv.DictWriter(f, fieldnames=list(rows[0]))
-        writer.writeheader()
-        for row in rows:
-            writer.writerow({**row, "rest_size_cm": f"{row['rest_size_cm']:.12g}", "strain": f"{row['strain']:.12g}",
-                             "pressure_kpa": f"{row['pressure_kpa']:.6g}", "over_max": int(row["over_max"]),
-                             "beyond_peak": int(row["beyond_peak"])})
-    return path
+    f = io.StringIO(newline="")
+    writer = csv.DictWriter(f, fieldnames=list(rows[0]))
+    writer.writeheader()
+    for row in rows:
+        writer.writerow({**row, "rest_size_cm": f"{row['rest_size_cm']:.12g}", "strain": f"{row['strain']:.12g}",
+                         "pressure_kpa": f"{row['pressure_kpa']:.6g}", "over_max": int(row["over_max"]),
+                         "beyond_peak": int(row["beyond_peak"])})
+    return atomic_write(path, f.getvalue())
 
 
 def write_json(plan: PressurePlan, path: str | Path) -> Path:
     """The membrane (with its sources), the model, the air lines and one record per voxel, in cm and kPa."""
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
+    output_directory(path.parent)
     membrane = plan.membrane
     document = {
         "model": "thin-walled sphere: p = 2 E eps t0 (1+eps)^-(1+k) / r0, k = 2 nu/(1-nu), eps = b/L - 1",
@@ -334,8 +336,7 @@ def write_json(plan: PressurePlan, path: str | Path) -> Path:
         "inlets": [{"inlet": k, "pressure_kpa": p / 1e3, "n_voxels": n} for k, p, n in plan.inlet_pressures()],
         "voxels": plan.rows(),
     }
-    path.write_text(json.dumps(document, indent=1))
-    return path
+    return atomic_write(path, json.dumps(document, indent=1))
 
 
 def _finite_or_none(value: float) -> float | None:

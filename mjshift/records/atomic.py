@@ -46,6 +46,14 @@ class FileRefused(MjshiftError, OSError):
         return str(self.args[0]) if self.args else "file refused"
 
 
+class ShortFile(ValueError):
+    """A file shorter than the size it was to be cut back to (``truncate_file``); ``size``: its size, bytes."""
+
+    def __init__(self, size: int):
+        super().__init__(f"the file holds only {size} bytes")
+        self.size = size
+
+
 def _kind(mode: int) -> str:
     if stat.S_ISLNK(mode):
         return "a symbolic link"
@@ -84,6 +92,22 @@ def fsync_directory(directory: Path | int) -> None:
 def _refuse_unless_regular(path: Path, mode: int, verb: str) -> None:
     if not stat.S_ISREG(mode):
         raise FileRefused(f"refusing to {verb} {path}: it is {_kind(mode)}; remove it or use another directory")
+
+
+def writable_file(path: Path) -> Path:
+    """``path`` checked as a file to be written by another library (ffmpeg, say): absent or a regular file, not a
+    symbolic link; returns it.
+
+    Raises:
+      FileRefused: otherwise.
+    """
+    path = Path(path)
+    try:
+        mode = path.lstat().st_mode
+    except FileNotFoundError:
+        return path
+    _refuse_unless_regular(path, mode, "write")
+    return path
 
 
 def atomic_write(path: Path, data: bytes | str) -> Path:
@@ -160,6 +184,7 @@ def truncate_file(path: Path, size: int) -> None:
 
     Raises:
       FileRefused: if ``path`` is a symbolic link or not a regular file (nothing changed).
+      ShortFile (a ValueError): if it holds fewer than ``size`` bytes (nothing changed); ``.size`` is its size.
       OSError: if it cannot be opened (missing) or truncated.
     """
     path = Path(path)
@@ -171,7 +196,10 @@ def truncate_file(path: Path, size: int) -> None:
                               "directory") from None
         raise OSError(error.errno, error.strerror, str(path)) from None
     try:
-        _refuse_unless_regular(path, os.fstat(descriptor).st_mode, "truncate")
+        info = os.fstat(descriptor)
+        _refuse_unless_regular(path, info.st_mode, "truncate")
+        if info.st_size < size:
+            raise ShortFile(info.st_size)
         os.ftruncate(descriptor, size)
         os.fsync(descriptor)
     finally:

@@ -11,7 +11,9 @@ descriptor)::
 
     {"pid": 4242, "host": "node7", "started": "2025-05-01T09:30:12+00:00", "command": "mjshift campaign c"}
 
-so a refused process can say who is in the way. Releasing unlocks and closes the descriptor and leaves the file:
+so a refused process can say who is in the way. The lock file is opened with ``O_NOFOLLOW`` and written only when
+it is this module's: a regular file with one link that is empty or holds such a record. A symbolic link, a
+hard link, a FIFO or any other file under that name is refused (LockError), never truncated. Releasing unlocks and closes the descriptor and leaves the file:
 deleting it would race with a new holder that has just opened it (and deleting it by hand while it is held lets
 a second holder in on a fresh file).
 
@@ -33,10 +35,12 @@ import errno
 import json
 import os
 import socket
+import stat
 import sys
 from pathlib import Path
 
 from mjshift.errors import MjshiftError
+from mjshift.records.atomic import read_file
 
 try:
     import fcntl
@@ -50,12 +54,25 @@ class LockError(MjshiftError, RuntimeError):
     """A directory that cannot be locked: another process holds it, or its lock file cannot be made."""
 
 
+MAX_LOCK_BYTES = 64 << 10
+"""Largest lock file read or reused, bytes (a record is about 150)."""
+
+
+def _record(data: bytes) -> dict | None:
+    """The holder record in a lock file's bytes; None if they are not one."""
+    try:
+        record = json.loads(data.decode())
+    except (UnicodeDecodeError, ValueError, RecursionError):
+        return None
+    return record if isinstance(record, dict) and "pid" in record else None
+
+
 def _holder(path: Path) -> str:
     """Who holds the lock, as the lock file says; "another process" while it says nothing readable."""
     try:
-        record = json.loads(path.read_text())
+        record = _record(read_file(path, MAX_LOCK_BYTES)) or {}
         pid = int(record["pid"])
-    except (OSError, UnicodeDecodeError, ValueError, KeyError, TypeError):
+    except (OSError, ValueError, KeyError, TypeError):
         return "another process"
     host = f" on {record['host']}" if record.get("host") else ""
     started = f", started {record['started']}" if record.get("started") else ""
@@ -91,10 +108,7 @@ class DirectoryLock:
         if fcntl is None:
             raise LockError(f"cannot lock {self.directory}: directory locks need fcntl (Unix), which this "
                             "platform lacks")
-        try:
-            fd = os.open(self.path, os.O_RDWR | os.O_CREAT, 0o644)
-        except OSError as error:
-            raise LockError(f"cannot lock {self.directory}: cannot open {self.path} ({error.strerror})") from None
+        fd = self._open()
         try:
             fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
         except OSError as error:
@@ -117,6 +131,36 @@ class DirectoryLock:
             raise
         self._fd = fd
         return self
+
+    def _open(self) -> int:
+        """A descriptor on the lock file: a new one made here, or an existing one of this module's (see the module
+        docstring); anything else under that name is refused with LockError, untouched."""
+        flags = os.O_RDWR | os.O_NOFOLLOW | os.O_NONBLOCK | getattr(os, "O_CLOEXEC", 0)
+        refuse = (f"cannot lock {self.directory}: {self.path} is not an mjshift lock file "
+                  "({}); it is left as it is: remove it if nothing else needs it")
+        try:
+            return os.open(self.path, flags | os.O_CREAT | os.O_EXCL, 0o644)
+        except FileExistsError:
+            pass
+        except OSError as error:
+            raise LockError(f"cannot lock {self.directory}: cannot open {self.path} ({error.strerror})") from None
+        if self.path.is_symlink():
+            raise LockError(refuse.format("a symbolic link")) from None
+        try:
+            fd = os.open(self.path, flags)
+        except OSError as error:
+            raise LockError(f"cannot lock {self.directory}: cannot open {self.path} ({error.strerror})") from None
+        info = os.fstat(fd)
+        problem = ("not a regular file" if not stat.S_ISREG(info.st_mode) else
+                   f"it has {info.st_nlink} hard links" if info.st_nlink != 1 else
+                   f"{info.st_size} bytes" if info.st_size > MAX_LOCK_BYTES else None)
+        if problem is None:
+            data = os.pread(fd, MAX_LOCK_BYTES, 0)
+            problem = None if not data.strip() or _record(data) is not None else "it holds other data"
+        if problem is not None:
+            os.close(fd)
+            raise LockError(refuse.format(problem))
+        return fd
 
     def release(self) -> None:
         """Unlocks and closes the lock file (which stays); a no-op when not held."""

@@ -7,12 +7,14 @@ matplotlib's object API (no pyplot, no display, no global state) and saved by th
 
 from __future__ import annotations
 
+import io
 import math
 from pathlib import Path
 
 from matplotlib.figure import Figure
 from matplotlib.ticker import MaxNLocator
 
+from mjshift.records.atomic import atomic_write, output_directory
 from mjshift.records.curves import RunCurve
 from mjshift.report.load import Campaign, stack_runs
 from mjshift.report.stats import CONFIDENCE, N_RESAMPLES, mean_ci, mean_ci_columns
@@ -32,12 +34,13 @@ def save_figure(figure: Figure, stem: Path) -> list[Path]:
       The written paths.
     """
     stem = Path(stem)
-    stem.parent.mkdir(parents=True, exist_ok=True)
+    output_directory(stem.parent)
     paths = []
     for extension in FORMATS:
         path = stem.with_suffix(f".{extension}")
-        figure.savefig(path, dpi=DPI, bbox_inches="tight")
-        paths.append(path)
+        buffer = io.BytesIO()
+        figure.savefig(buffer, format=extension, dpi=DPI, bbox_inches="tight")
+        paths.append(atomic_write(path, buffer.getvalue()))
     return paths
 
 

@@ -11,6 +11,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable
 
+from mjshift.records.atomic import atomic_write, output_directory
 from mjshift.report.completeness import missing_lines
 from mjshift.report.figures import recovery_figure, size_effect_figure
 from mjshift.report.load import load_campaign
@@ -85,7 +86,7 @@ def report_main(campaign_dir: Path, out_dir: Path | None = None, n_resamples: in
 
     campaign = load_campaign(campaign_dir)
     out_dir = Path(out_dir) if out_dir is not None else Path(campaign_dir) / "report"
-    out_dir.mkdir(parents=True, exist_ok=True)
+    output_directory(out_dir)
     missing = missing_lines(campaign)
     stage(f"recovery statistics ({len(campaign.design.scenarios)} scenarios, {n_resamples} bootstrap resamples)")
     rows = recovery_rows(campaign, alpha, n_resamples, seed)
@@ -147,5 +148,4 @@ def _report_text(campaign, missing: list[str], results_md: str, size_md: str, ha
 
 
 def _write(path: Path, text: str) -> Path:
-    path.write_text(text)
-    return path
+    return atomic_write(path, text)

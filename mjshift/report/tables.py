@@ -7,11 +7,13 @@ Each table is built as typed rows, then written as CSV (numbers, "n/a" where a c
 from __future__ import annotations
 
 import csv
+import io
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
+from mjshift.records.atomic import atomic_write
 from mjshift.records.layout import INTACT
 from mjshift.report.load import Campaign
 from mjshift.report.stats import ALPHA, N_RESAMPLES, Comparison, MeanCI, compare, mean_ci
@@ -155,12 +157,12 @@ def size_effect_records(groups: list[SizeGroup], comparisons: list[Comparison]) 
 def write_csv(records: list[dict[str, object]], path: Path) -> Path:
     """Writes records as CSV: the union of their keys as columns, floats to 6 significant digits, NaN as "n/a"."""
     columns = list(dict.fromkeys(key for record in records for key in record))
-    with open(path, "w", newline="") as file:
-        writer = csv.DictWriter(file, fieldnames=columns, restval="")
-        writer.writeheader()
-        for record in records:
-            writer.writerow({key: _csv_value(value) for key, value in record.items()})
-    return Path(path)
+    file = io.StringIO(newline="")
+    writer = csv.DictWriter(file, fieldnames=columns, restval="")
+    writer.writeheader()
+    for record in records:
+        writer.writerow({key: _csv_value(value) for key, value in record.items()})
+    return atomic_write(Path(path), file.getvalue())
 
 
 def _csv_value(value):
