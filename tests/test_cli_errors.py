@@ -12,7 +12,7 @@ from dataclasses import replace
 
 import pytest
 
-from mjshift.campaign import DEMO, SMOKE
+from mjshift.campaign import DEMO, PRESETS, SMOKE
 from mjshift.campaign.design import FALLBACK_SPEED, Speed, measure_speed
 from mjshift.campaign.runner import open_campaign
 from mjshift.cli import main, parser
@@ -195,16 +195,22 @@ def test_ctrl_c_during_start_up_is_one_line_and_130(tmp_path, capsys, monkeypatc
 
 # -- the estimate -----------------------------------------------------------------------------------------------
 
-def test_the_plan_is_priced_here_when_the_campaign_runs_and_instantly_otherwise(finished, capsys, no_measurement):
+def test_the_plan_is_priced_here_unless_nothing_runs_here(finished, capsys, monkeypatch):
     directory, printed = finished
-    assert "s per voxel-step, measured here just now (" in printed and "2-core machine" not in printed
+    assert "s per voxel-step, measured here just now (" in printed and "stored" not in printed
+    measured = []
+    monkeypatch.setattr(DESIGN, "measure_speed", lambda preset, nthread=0: measured.append(preset.name) or Speed(
+        1e-6, "measured here just now (test)", 1e-7, "the compiled reference measured here just now (test)"))
     assert main(["campaign", str(directory), *ARGS]) == 0  # finished: nothing is measured
     out = capsys.readouterr().out
-    assert "measured on a 2-core machine with one core busy elsewhere; every run is done already" in out
+    assert "stored, measured on a 2-core machine with one core busy elsewhere; every run is done already" in out
+    assert measured == []
     assert main(["campaign", str(directory / "new"), *ARGS, "--plan"]) == 0
-    assert "measured on a 2-core machine with one core busy elsewhere; evaluations" in capsys.readouterr().out
+    assert "(MuJoCo at 1e-06 s per voxel-step, measured here just now (test); " in capsys.readouterr().out
     assert main(["presets"]) == 0
-    assert capsys.readouterr().out.count("measured on a 2-core machine") == 4
+    out = capsys.readouterr().out
+    assert out.count("measured here just now (test)") == 2 * len(PRESETS) - 1  # smoke confirms nothing
+    assert measured == ["smoke", "quick"]  # once for the plan, once for every preset
 
 
 def test_the_speed_is_measured_in_well_under_two_seconds():
@@ -213,14 +219,18 @@ def test_the_speed_is_measured_in_well_under_two_seconds():
     assert time.perf_counter() - start < 2.0
     assert 1e-9 < speed.seconds_per_voxel_step < 1e-3
     assert speed.source.startswith("measured here just now (2 quadrupeds on 2 threads: ")
+    confirming = measure_speed(DEMO, nthread=2)  # its confirmations are timed too, on the path that runs them
+    assert confirming.reference_source.startswith("the compiled reference measured here just now (2 quadrupeds: ")
+    assert 1e-10 < confirming.reference_seconds_per_voxel_step < 1e-3
 
 
 def test_the_estimate_scales_with_the_speed():
     from mjshift.campaign.design import cost_table, estimate
 
-    twice = Speed(2 * FALLBACK_SPEED.seconds_per_voxel_step, "measured here just now (test)")
+    twice = Speed(2 * FALLBACK_SPEED.seconds_per_voxel_step, "measured here just now (test)",
+                  2 * FALLBACK_SPEED.reference_seconds_per_voxel_step, "twice the stored (test)")
     assert estimate(DEMO, twice)[-1].hours == pytest.approx(2 * estimate(DEMO)[-1].hours)
-    assert "(hours at 1.8e-06 s per voxel-step, measured here just now (test); " in cost_table(DEMO, twice)
+    assert "(MuJoCo at 1.8e-06 s per voxel-step, measured here just now (test); " in cost_table(DEMO, twice)
 
 
 # -- help -------------------------------------------------------------------------------------------------------

@@ -23,97 +23,146 @@ from mjshift.structure import QUADRUPED, Structure, damage
 
 
 SECONDS_PER_VOXEL_STEP = 9.0e-7
-"""Wall seconds per voxel per MuJoCo step on this 2-core machine (2 simulation threads), everything included.
+"""Wall seconds per voxel per MuJoCo step on a 2-core machine (2 simulation threads), everything included, for
+plans made without measuring (FALLBACK_SPEED).
 
 Measured over a whole `mjshift demo` campaign (344 evaluations of 140 and 108 voxels, 4.4 s each: 413 s for
-4.6e8 voxel-steps) while another engineer's simulation job held one of the two cores. Batches alone on an idle
-machine run at 5.2e-7 s and under moderate load at 6.5e-7 s (experiments/time_evaluation.py), so estimates are
-upper bounds there. A 4.4 s quadruped evaluation is 140 voxels x 11001 steps.
+4.6e8 voxel-steps) while another simulation job held one of the two cores. A 4.4 s quadruped evaluation is 140
+voxels x 8801 steps."""
 
-The documented fallback: `mjshift presets` and `--plan` use it (they must be instant); a campaign that is about to
-run measures the machine at hand instead (``measure_speed``)."""
+REFERENCE_SECONDS_PER_VOXEL_STEP = 1.0e-7
+"""Wall seconds per voxel per step of the reference beam model's compiled path (mjshift.simulate.beam_fast) on
+one core, for plans made without measuring: benchmarks/beam_speed.py's quadrupeds at batch 2 on a loaded 2-core
+machine."""
 
-BEAM_SECONDS_PER_STEP = 3.6e-4
-"""Wall seconds per step of one reference beam-model batch, whatever its size (numpy's per-call overhead), on one
-core of this machine: the fixed part of the beam model's cost, which dominates the small batches of a
-transfer-aware run's confirmations."""
-BEAM_SECONDS_PER_VOXEL_STEP = 8.6e-7
-"""Wall seconds per voxel per step of the reference beam model on one core, on top of BEAM_SECONDS_PER_STEP.
-
-Measured with benchmarks/beam_speed.py (quadrupeds, DtFrac 0.9, batches of 1, 2, 8 and 25 for 1-2 s) on this
-2-core machine while other jobs kept it loaded (load average 2.5): a batch of n quadrupeds takes 0.48, 0.61, 1.36
-and 3.4 ms per step for n = 1, 2, 8 and 25, i.e. 3.6e-4 s + 8.6e-7 s x 140 n. A batch of 50 is thus 0.91 us per
-voxel-step (the README: 0.94); a 4.4 s quadruped alone costs 4.6 s at DtFrac 0.9 (9714 steps) and 14 s at the
-shape physics' DtFrac 0.3 (29142 steps), against about 1.1 s in MuJoCo."""
+NUMPY_REFERENCE_SECONDS_PER_VOXEL_STEP = 1.7e-6
+"""The same for the numpy beam model (where numba is missing) at batch 2, which its per-call overhead dominates:
+0.48 ms per step for one quadruped and 0.61 ms for two on a loaded 2-core machine (benchmarks/beam_speed.py)."""
 
 CALIBRATION_TIME = 0.3
-"""Simulated seconds of ``measure_speed``'s batch, s (the drive on from CALIBRATION_DRIVE_START)."""
+"""Simulated seconds of ``measure_speed``'s MuJoCo batch, s (the drive on from CALIBRATION_DRIVE_START)."""
 CALIBRATION_DRIVE_START = 0.1
-"""When the drive starts in ``measure_speed``'s batch, s: early, so that most of its steps are driven ones."""
+"""When the drive starts in ``measure_speed``'s batches, s: early, so that most of their steps are driven ones."""
+REFERENCE_CALIBRATION_TIME = 0.2
+"""Simulated seconds of ``measure_speed``'s reference batch, s."""
 
 
 @dataclass(frozen=True)
 class Speed:
-    """What the estimates charge for MuJoCo: wall seconds per voxel per step, and where that number comes from.
+    """What the estimates charge: wall seconds per voxel per step in MuJoCo and in the reference, and where those
+    numbers come from.
 
     Attributes:
-      seconds_per_voxel_step: wall s per voxel-step of a campaign's evaluations, everything included.
+      seconds_per_voxel_step: wall s per voxel-step of a campaign's MuJoCo evaluations, everything included.
       source: how it was found, for the printed plan, e.g. "measured here just now (...)".
+      reference_seconds_per_voxel_step: wall s per voxel-step of a generation's confirmations in the reference
+        beam model (one batch of the confirmed robots, on one core).
+      reference_source: how that was found.
     """
 
     seconds_per_voxel_step: float
     source: str
+    reference_seconds_per_voxel_step: float = REFERENCE_SECONDS_PER_VOXEL_STEP
+    reference_source: str = "the compiled reference's speed on a loaded 2-core machine"
 
 
-FALLBACK_SPEED = Speed(SECONDS_PER_VOXEL_STEP, "measured on a 2-core machine with one core busy elsewhere")
-"""The speed of plans made without measuring (``mjshift presets``, ``--plan``): SECONDS_PER_VOXEL_STEP."""
+def _reference_fallback() -> tuple[float, str]:
+    """The stored reference speed of the path that will run: compiled, or numpy where numba is missing."""
+    from mjshift.simulate import beam_fast
+
+    if beam_fast.AVAILABLE:
+        return REFERENCE_SECONDS_PER_VOXEL_STEP, "the compiled reference's speed on a loaded 2-core machine"
+    return NUMPY_REFERENCE_SECONDS_PER_VOXEL_STEP, "the numpy reference's speed on a loaded 2-core machine"
+
+
+def fallback_speed() -> Speed:
+    """The speed of plans made without measuring: the stored constants, for the reference path that will run."""
+    reference, source = _reference_fallback()
+    return Speed(SECONDS_PER_VOXEL_STEP, "stored, measured on a 2-core machine with one core busy elsewhere",
+                 reference, source)
+
+
+FALLBACK_SPEED = Speed(SECONDS_PER_VOXEL_STEP, "stored, measured on a 2-core machine with one core busy elsewhere")
+"""The stored speed with the compiled reference's (``fallback_speed`` picks the reference path that will run)."""
+
+
+def _load() -> str:
+    try:
+        return f", load average {os.getloadavg()[0]:.1f}"
+    except OSError:  # no load average on this platform
+        return ""
+
+
+def _calibration_robots(n: int) -> list:
+    """n quadrupeds with random phases and rest sizes within 0.1 % of 1 cm (distinct, so every one is stepped)."""
+    from mjshift.robot import Robot
+    from mjshift.structure import QUADRUPED
+
+    rng = np.random.default_rng(0)
+    voxels = QUADRUPED.n_voxels
+    return [Robot(QUADRUPED, rest_size=0.01 * (1 + 1e-3 * rng.random(voxels)), phase=rng.uniform(-1, 1, voxels))
+            for _ in range(n)]
+
+
+def measure_reference_speed(preset: CampaignPreset) -> tuple[float, str]:
+    """Times one batch of ``preset.transfer_aware`` quadrupeds in the reference beam model (the path confirmations
+    run, compiled or numpy), now: (wall s per voxel-step, where it comes from). A first tiny run loads or compiles
+    the compiled path and is not timed."""
+    from mjshift.simulate import beam, beam_fast
+
+    physics = preset.physics("pretrain")
+    physics = replace(physics, actuation=replace(physics.actuation, start_time=CALIBRATION_DRIVE_START))
+    n = max(1, preset.transfer_aware)
+    robots = _calibration_robots(n)
+    beam.evaluate(robots[:1], replace(physics, duration=CALIBRATION_DRIVE_START + 0.01))
+    timed = replace(physics, duration=REFERENCE_CALIBRATION_TIME)
+    start = time.perf_counter()
+    beam.evaluate(robots, timed)
+    seconds = time.perf_counter() - start
+    steps = steps_after(timed.duration, timed.beam_timestep)
+    path = "compiled" if beam_fast.AVAILABLE else "numpy"
+    return (seconds / (n * robots[0].structure.n_voxels * steps),
+            f"the {path} reference measured here just now ({n} quadruped{'s' * (n > 1)}: {seconds:.2g} s{_load()})")
 
 
 def measure_speed(preset: CampaignPreset, nthread: int = 0) -> Speed:
-    """Times one MuJoCo batch of quadrupeds on this machine, now, with the campaign's physics and threads.
+    """Times one MuJoCo batch of quadrupeds on this machine, now, with the campaign's physics and threads, and,
+    for a confirming preset, one reference batch of its confirmations (``measure_reference_speed``).
 
     It times MuJoCo C whatever ``preset.engine`` is (``mjshift campaign --engine warp`` does not call it: Warp's
     first batch compiles its kernels, and its speed on a GPU is unmeasured).
 
-    One quadruped per thread (at most population + immigrants, a generation's batch) with random phases and rest
-    sizes within 0.1 % of 1 cm (distinct shapes, so that every robot is stepped), simulated for CALIBRATION_TIME
-    with the drive on from CALIBRATION_DRIVE_START: about 0.2 s of wall time on an idle 2-core machine, and
-    proportionally more when other work slows it down, which is the point. Compiling the model is not timed.
-    It is a snapshot of the machine's load: a reduced demo campaign (4 + 3 generations, 270 s on this 2-core
-    machine at load average 4) took 0.76 times the estimate measured just before it (its evaluations are an upper
-    bound: the fitness cache skips repeated phenotypes), and a load that changes during a campaign moves the rest.
+    The MuJoCo batch is one quadruped per thread (at most population + immigrants, a generation's batch)
+    simulated for CALIBRATION_TIME with the drive on from CALIBRATION_DRIVE_START: about 0.2 s of wall time on an
+    idle 2-core machine, and proportionally more when other work slows it down, which is the point. Compiling the
+    model is not timed. It is a snapshot of the machine's load: a load that changes during a campaign moves the
+    rest, and evaluations are an upper bound (the fitness cache skips repeated phenotypes).
 
     Args:
       preset: the campaign; its pretraining physics (lattice and --set values included) is simulated.
       nthread: simulation threads, as the campaign will use them (0: all CPUs).
 
     Returns:
-      Speed: the measured wall s per voxel-step, with a source naming the batch, the threads and the load average.
+      Speed: the measured wall s per voxel-step of both, with sources naming the batches and the load average.
     """
-    from mjshift.robot import Robot
     from mjshift.simulate.mujoco import compiled, simulate
-    from mjshift.structure import QUADRUPED
 
     physics = preset.physics("pretrain")
     physics = replace(physics, duration=CALIBRATION_TIME,
                       actuation=replace(physics.actuation, start_time=CALIBRATION_DRIVE_START))
     threads = nthread or os.cpu_count() or 1
     n = max(1, min(threads, preset.population + preset.immigrants))
-    rng = np.random.default_rng(0)
-    voxels = QUADRUPED.n_voxels
-    robots = [Robot(QUADRUPED, rest_size=0.01 * (1 + 1e-3 * rng.random(voxels)), phase=rng.uniform(-1, 1, voxels))
-              for _ in range(n)]
-    model, _ = compiled(QUADRUPED, physics)
+    robots = _calibration_robots(n)
+    voxels = robots[0].structure.n_voxels
+    model, _ = compiled(robots[0].structure, physics)
     start = time.perf_counter()
     simulate(robots, physics, nthread)
     seconds = time.perf_counter() - start
-    try:
-        load = f", load average {os.getloadavg()[0]:.1f}"
-    except OSError:  # no load average on this platform
-        load = ""
-    return Speed(seconds / (n * voxels * steps_after(physics.duration, model.opt.timestep)),
-                 f"measured here just now ({n} quadruped{'s' * (n > 1)} on {threads} thread{'s' * (threads > 1)}: "
-                 f"{seconds:.2g} s{load})")
+    mujoco = (seconds / (n * voxels * steps_after(physics.duration, model.opt.timestep)),
+              f"measured here just now ({n} quadruped{'s' * (n > 1)} on {threads} thread{'s' * (threads > 1)}: "
+              f"{seconds:.2g} s{_load()})")
+    reference = measure_reference_speed(preset) if preset.transfer_aware else _reference_fallback()
+    return Speed(*mujoco, *reference)
 
 
 @dataclass(frozen=True)
@@ -187,28 +236,30 @@ def max_reference_evaluations(preset: CampaignPreset, generations: int) -> int:
     return min(k, preset.population) + generations * min(k, preset.population + preset.immigrants)
 
 
-def reference_seconds(preset: CampaignPreset, spec: RunSpec) -> float:
-    """Estimated wall seconds of one run's beam-model confirmations: per generation, one batch of the top
-    ``preset.transfer_aware`` robots for the beam's steps (duration / physics.beam_timestep) at
-    BEAM_SECONDS_PER_STEP + BEAM_SECONDS_PER_VOXEL_STEP per voxel; 0 when not transfer-aware."""
+def reference_seconds(preset: CampaignPreset, spec: RunSpec, speed: Speed = FALLBACK_SPEED) -> float:
+    """Estimated wall seconds of one run's confirmations in the reference: per generation, one batch of the top
+    ``preset.transfer_aware`` robots for the reference's steps (duration / physics.beam_timestep: the shape
+    physics' DtFrac 0.3 takes three times the steps of the others') at ``speed.reference_seconds_per_voxel_step``;
+    0 when not transfer-aware."""
     if preset.transfer_aware == 0:
         return 0.0
     physics = preset.physics(spec.option)
     steps = steps_after(physics.duration, physics.beam_timestep)
-    voxels = spec.structure.n_voxels
-    start = min(preset.transfer_aware, preset.population)
-    batch = min(preset.transfer_aware, preset.population + preset.immigrants)
-    per_step = [BEAM_SECONDS_PER_STEP + n * voxels * BEAM_SECONDS_PER_VOXEL_STEP for n in (start, batch)]
-    return steps * (per_step[0] + spec.generations * per_step[1])
+    return (max_reference_evaluations(preset, spec.generations) * spec.structure.n_voxels * steps
+            * speed.reference_seconds_per_voxel_step)
 
 
-def run_seconds(preset: CampaignPreset, spec: RunSpec, speed: Speed = FALLBACK_SPEED) -> float:
-    """Estimated wall seconds of one run: its MuJoCo voxel-steps at ``speed`` (default SECONDS_PER_VOXEL_STEP),
-    plus its beam-model confirmations (``reference_seconds``) when the preset is transfer-aware."""
+def mujoco_seconds(preset: CampaignPreset, spec: RunSpec, speed: Speed = FALLBACK_SPEED) -> float:
+    """Estimated wall seconds of one run's MuJoCo evaluations at ``speed``."""
     physics = preset.physics(spec.option)
     steps = steps_after(physics.duration, physics.mujoco.timestep)
     voxel_steps = max_evaluations(preset, spec.generations) * spec.structure.n_voxels * steps
-    return voxel_steps * speed.seconds_per_voxel_step + reference_seconds(preset, spec)
+    return voxel_steps * speed.seconds_per_voxel_step
+
+
+def run_seconds(preset: CampaignPreset, spec: RunSpec, speed: Speed = FALLBACK_SPEED) -> float:
+    """Estimated wall seconds of one run: its MuJoCo evaluations plus its confirmations in the reference."""
+    return mujoco_seconds(preset, spec, speed) + reference_seconds(preset, spec, speed)
 
 
 @dataclass(frozen=True)
@@ -237,7 +288,7 @@ def estimate(preset: CampaignPreset, speed: Speed = FALLBACK_SPEED) -> tuple[Cos
         costs.append(Cost(experiment, len(specs), sum(max_evaluations(preset, s.generations) for s in specs),
                           sum(run_seconds(preset, s, speed) for s in specs) / 3600,
                           sum(max_reference_evaluations(preset, s.generations) for s in specs),
-                          sum(reference_seconds(preset, s) for s in specs) / 3600))
+                          sum(reference_seconds(preset, s, speed) for s in specs) / 3600))
     costs.append(Cost("total", sum(c.runs for c in costs), sum(c.evaluations for c in costs),
                       sum(c.hours for c in costs), sum(c.reference_evaluations for c in costs),
                       sum(c.reference_hours for c in costs)))
@@ -250,8 +301,9 @@ def lattice_name(lattice) -> str:
 
 
 def cost_table(preset: CampaignPreset, speed: Speed = FALLBACK_SPEED) -> str:
-    """A text table of ``estimate(preset, speed)`` with a heading naming the design and a line saying where the
-    speed comes from (FALLBACK_SPEED: the constant measured on a 2-core machine; or ``measure_speed``'s)."""
+    """A text table of ``estimate(preset, speed)`` with a heading naming the design and lines saying where the
+    speeds come from (``measure_speed``'s measurement, or the stored constants of ``fallback_speed``) and, for a
+    confirming preset, what the confirmations add."""
     lines = [
         f"preset {preset.name}: {len(preset.scenarios)} scenarios x {len(preset.options)} options "
         f"({', '.join(preset.options)}) x {preset.n_controllers} controllers, {preset.n_pretrain} pretraining and "
@@ -261,24 +313,27 @@ def cost_table(preset: CampaignPreset, speed: Speed = FALLBACK_SPEED) -> str:
         + ("" if preset.lattice is None else f", MuJoCo lattice {lattice_name(preset.lattice)}")
         + ("" if preset.engine == "mujoco" else f", engine {preset.engine}")
         + ("" if not preset.physics_settings else
-           ", physics set: " + " ".join(f"{target}={value}" for target, value in preset.physics_settings)),
-        f"{'':>12} {'runs':>6} {'evaluations':>12} {'hours here':>11}",
+           ", physics set: " + " ".join(f"{target}={value}" for target, value in preset.physics_settings))
+        + ("" if not preset.pretrained else f", recovering from {len(preset.pretrained)} released champions"),
+        f"{'':>12} {'runs':>6} {'evaluations':>12} {'hours':>11}",
     ]
-    for cost in estimate(preset, speed):
+    costs = estimate(preset, speed)
+    for cost in costs:
         lines.append(f"{cost.label:>12} {cost.runs:6d} {cost.evaluations:12d} {cost.hours:11.3g}")
-    lines.append(f"(hours at {speed.seconds_per_voxel_step:.2g} s per voxel-step, {speed.source}; evaluations are "
+    lines.append(f"(MuJoCo at {speed.seconds_per_voxel_step:.2g} s per voxel-step, {speed.source}; evaluations are "
                  "an upper bound)")
+    total = costs[-1]
     if preset.transfer_aware:
-        total = estimate(preset, speed)[-1]
         penalty = f", overshoot penalty {preset.transfer_penalty:g}" if preset.transfer_penalty else ""
-        lines.append(f"reference confirmations (transfer-aware, top {preset.transfer_aware} per generation in the "
-                     f"beam model{penalty}): {total.reference_evaluations} evaluations, +{total.reference_hours:.3g} h "
-                     f"(included in the hours above; {BEAM_SECONDS_PER_STEP:.2g} s per step + "
-                     f"{BEAM_SECONDS_PER_VOXEL_STEP:.2g} s per voxel-step on one core)")
+        mujoco = total.hours - total.reference_hours
+        share = f", {total.reference_hours / mujoco:.0%} of MuJoCo's" if mujoco > 0 else ""
+        lines.append(f"reference confirmations (top {preset.transfer_aware} new robots per generation in the beam "
+                     f"model{penalty}): {total.reference_evaluations} evaluations, +{total.reference_hours:.3g} h "
+                     f"(included above{share}; {speed.reference_seconds_per_voxel_step:.2g} s per voxel-step, "
+                     f"{speed.reference_source})")
     else:
-        aware = estimate(replace(preset, transfer_aware=1), speed)[-1]
-        lines.append(f"transfer-aware (--transfer-aware 1: the best new robot of each generation confirmed in the "
-                     f"beam model): +{aware.reference_evaluations} reference evaluations, +{aware.reference_hours:.3g} h")
+        lines.append("MuJoCo alone (--transfer-aware 0): nothing is confirmed in the reference; `mjshift transfer "
+                     "DIR` measures afterwards how much of it holds")
     if preset.engine == "warp":
         lines.append("engine warp: the hours are at MuJoCo C's speed; MuJoCo Warp's on a GPU is unmeasured, and on "
                      "Warp's CPU device it runs about 18x slower than MuJoCo C")

@@ -1,10 +1,9 @@
 """Commands on campaigns: demo, campaign, presets, report, transfer.
 
-A campaign that is about to run first measures this machine's MuJoCo speed (``measure_speed``, well under 2 s)
-and prints its plan with the hours that speed gives; ``--plan`` and ``presets`` print the plan at once, at the
-speed measured on a 2-core machine (SECONDS_PER_VOXEL_STEP). ``campaign --engine warp`` evolves on MuJoCo Warp;
-its plan is priced at that MuJoCo C speed and says so (Warp's speed on a GPU is unmeasured). ``transfer``
-re-simulates in the engine the campaign ran, or in ``--engine``.
+A campaign that is about to run, ``--plan`` and ``presets`` first measure this machine's MuJoCo and reference
+speeds (``measure_speed``, about a second) and print the plan with the hours those speeds give; a finished
+campaign, the Dask backend and the warp engine (whose speed on a GPU is unmeasured) are priced at the stored
+speeds instead, and say so. ``transfer`` re-simulates in the engine the campaign ran, or in ``--engine``.
 """
 
 from __future__ import annotations
@@ -47,17 +46,18 @@ def _backend(args):
     return make_backend("local")
 
 
-def _speed(preset, args, finished: bool):
+def _speed(preset, args, finished: bool = False):
     """The speed the plan is priced at: measured here, now, unless nothing will be simulated here."""
-    from mjshift.campaign.design import FALLBACK_SPEED, measure_speed
+    from mjshift.campaign.design import fallback_speed, measure_speed
 
+    stored = fallback_speed()
     if finished:  # nothing to measure for
-        return replace(FALLBACK_SPEED, source=FALLBACK_SPEED.source + "; every run is done already")
+        return replace(stored, source=stored.source + "; every run is done already")
     if preset.engine == "warp":  # measure_speed times MuJoCo C; timing Warp would compile its kernels first
-        return replace(FALLBACK_SPEED, source=FALLBACK_SPEED.source + "; not measured here for the warp engine")
-    if args.backend == "dask":
-        return replace(FALLBACK_SPEED, source=FALLBACK_SPEED.source + "; the evaluations run on the Dask cluster")
-    return measure_speed(preset, args.nthread)
+        return replace(stored, source=stored.source + "; not measured here for the warp engine")
+    if getattr(args, "backend", "local") == "dask":
+        return replace(stored, source=stored.source + "; the evaluations run on the Dask cluster")
+    return measure_speed(preset, getattr(args, "nthread", 0))
 
 
 def _run_campaign(directory, preset, args, pretrained=()) -> int:
@@ -156,7 +156,7 @@ def cmd_campaign(args) -> int:
         files = pretrained_files(args.pretrained)
         chosen = with_pretrained(chosen, files)
     if args.plan:
-        print(cost_table(chosen))
+        print(cost_table(chosen, _speed(chosen, args)))
         return 0
     require_engine(chosen.engine)  # without the gpu extra: one line naming it, before anything is written
     return _run_campaign(args.directory, chosen, args, files)
@@ -166,7 +166,8 @@ def cmd_presets(args) -> int:
     from mjshift.campaign import PRESETS
     from mjshift.campaign.design import cost_table
 
-    print("\n\n".join(cost_table(p) for p in PRESETS.values()))
+    speed = _speed(PRESETS["quick"], args)  # one measurement prices every preset (same batches and threads)
+    print("\n\n".join(cost_table(p, speed) for p in PRESETS.values()))
     return 0
 
 
@@ -244,8 +245,7 @@ def add_commands(sub) -> None:
                                "becomes a pretraining run, so the preset's controllers must fit 4 quarter-turns "
                                "of each; recorded by sha256 in campaign.json")
     campaign.add_argument("--plan", action="store_true",
-                          help="print the design and its cost (at the speed measured on a 2-core machine), run "
-                               "nothing")
+                          help="print the design and its cost (at the speeds measured here), run nothing")
     add_run_arguments(campaign)
     campaign.set_defaults(func=cmd_campaign)
 

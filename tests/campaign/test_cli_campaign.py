@@ -17,7 +17,7 @@ def test_campaign_prints_its_cost_runs_then_skips_on_a_second_call(tmp_path, cap
     assert main(["campaign", directory, *ARGS]) == 0
     out = capsys.readouterr().out
     assert out.startswith("preset smoke: 1 scenarios x 1 options (shape) x 2 controllers")
-    assert "hours here" in out and "recovery/three_quarter_body/shape/controller_1: best" in out
+    assert "       hours" in out and "recovery/three_quarter_body/shape/controller_1: best" in out
     assert "three_quarter_body    shape     2" in out and "4 runs done now, 0 already done" in out
     assert main(["campaign", directory, *ARGS]) == 0
     out = capsys.readouterr().out

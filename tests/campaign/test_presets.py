@@ -7,8 +7,9 @@ import pytest
 from mjshift.fitness import steps_after
 from mjshift.physics import PRETRAIN
 
-from mjshift.campaign import DEMO, OPTIONS, PAPER, PRESETS, QUICK, SMOKE, design, estimate, preset
-from mjshift.campaign.design import SECONDS_PER_VOXEL_STEP, max_evaluations
+from mjshift.campaign import DEMO, OPTIONS, PAPER, PRESETS, QUICK, SMOKE, STUDY, design, estimate, preset
+from mjshift.campaign.design import REFERENCE_SECONDS_PER_VOXEL_STEP, SECONDS_PER_VOXEL_STEP, max_evaluations
+from mjshift.campaign.presets import CONFIRM_PENALTY, CONFIRM_TOP
 from mjshift.cli import parser
 from mjshift.structure import DAMAGES
 
@@ -25,12 +26,31 @@ def test_the_paper_preset_has_the_papers_design():
     assert PAPER.physics("shape").duration == 4.4
 
 
-def test_quick_covers_the_papers_design_and_fits_in_two_hours_here():
+def test_quick_covers_the_papers_design_and_fits_in_two_hours_at_the_stored_speeds():
     assert QUICK.scenarios == tuple(DAMAGES) and set(QUICK.options) == {"control", "shape"}
     assert QUICK.duration is None
     total = estimate(QUICK)[-1]
     assert total.label == "total" and total.hours <= 2.0
     assert total.runs == len(design(QUICK))
+
+
+def test_the_presets_a_user_runs_confirm_and_smoke_does_not():
+    for chosen in (DEMO, QUICK, STUDY, PAPER):
+        assert (chosen.transfer_aware, chosen.transfer_penalty) == (CONFIRM_TOP, CONFIRM_PENALTY) == (2, 1.0)
+        total = estimate(chosen)[-1]
+        assert 0 < total.reference_hours <= 0.25 * (total.hours - total.reference_hours)  # the stored speeds
+    assert (SMOKE.transfer_aware, SMOKE.transfer_penalty) == (0, 0.0)
+    assert (preset("quick", transfer_aware=0).transfer_aware, preset("quick", transfer_aware=0).transfer_penalty) == (
+        0, 0.0)  # opting out drops the penalty with it
+
+
+def test_the_study_preset_can_decide_on_this_machine():
+    assert STUDY.scenarios == tuple(DAMAGES) and STUDY.options == ("control", "shape")
+    assert STUDY.n_controllers >= 12 and STUDY.size_effect_runs >= 2
+    assert STUDY.population >= QUICK.population and STUDY.pretrain_generations >= QUICK.pretrain_generations
+    assert STUDY.recovery_generations >= QUICK.recovery_generations
+    assert STUDY.seed not in (0, 2026, 2029, 2030, 2031, 2032)  # no earlier study's seed
+    assert 5 <= estimate(STUDY)[-1].hours <= 15
 
 
 def test_smoke_covers_every_scenario_and_option_and_demo_the_all_legs_cut():
@@ -48,12 +68,17 @@ def test_the_estimate_counts_evaluations_and_voxel_steps():
     steps = steps_after(PRETRAIN.duration, PRETRAIN.mujoco.timestep)  # 4.4 s / dt, plus the state after the last
     assert steps == 8801  # at the default 5e-4 s
     quadruped_hours = 5 * (50 + 1500 * 51) * 140 * steps * SECONDS_PER_VOXEL_STEP / 3600
-    assert pretrain.hours == pytest.approx(quadruped_hours, rel=0.01)
+    assert pretrain.hours - pretrain.reference_hours == pytest.approx(quadruped_hours, rel=0.01)
+    beam_steps = steps_after(PRETRAIN.duration, PRETRAIN.beam_timestep)
+    confirmations = 5 * (2 + 1500 * 2)  # the top 2 of the random start and of every generation
+    assert pretrain.reference_evaluations == confirmations
+    assert pretrain.reference_hours == pytest.approx(
+        confirmations * 140 * beam_steps * REFERENCE_SECONDS_PER_VOXEL_STEP / 3600, rel=1e-9)
     assert total.evaluations == pretrain.evaluations + recovery.evaluations + size_effect.evaluations
 
 
 def test_bad_names_and_sizes_are_refused_with_the_choices():
-    with pytest.raises(ValueError, match="unknown campaign preset 'huge'; choose one of: smoke, demo, quick, paper"):
+    with pytest.raises(ValueError, match="unknown campaign preset 'huge'; choose one of: smoke, demo, quick, study, paper"):
         preset("huge")
     with pytest.raises(ValueError, match="scenarios must be distinct names out of half_leg, one_leg"):
         preset("smoke", scenarios=("legs",))

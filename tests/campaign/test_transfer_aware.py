@@ -11,7 +11,7 @@ import pytest
 import mjshift.cli.campaigns as cli_campaigns
 from mjshift.cli import main
 from mjshift.campaign import DEMO, QUICK, SMOKE, BodyFitness, CampaignError, cost_table, estimate, preset, run_campaign
-from mjshift.campaign.design import design, max_reference_evaluations
+from mjshift.campaign.design import FALLBACK_SPEED, Speed, design, max_reference_evaluations
 from mjshift.campaign.evaluation import _digest
 from mjshift.campaign.recovery import confirmation
 from mjshift.campaign.runner import CAMPAIGN_FILE, configuration, open_campaign
@@ -84,8 +84,8 @@ def test_a_campaign_recorded_before_the_option_existed_opens_as_not_transfer_awa
 
 
 def test_the_cost_grows_with_the_confirmations():
-    costs = [estimate(replace(QUICK, transfer_aware=k)) for k in range(4)]
-    assert costs[0] == estimate(QUICK) and all(c.reference_evaluations == 0 == c.reference_hours for c in costs[0])
+    costs = [estimate(replace(QUICK, transfer_aware=k, transfer_penalty=0.0)) for k in range(4)]
+    assert all(c.reference_evaluations == 0 == c.reference_hours for c in costs[0])
     totals = [c[-1] for c in costs]
     assert all(a.hours < b.hours for a, b in zip(totals, totals[1:]))
     assert all(t.evaluations == totals[0].evaluations for t in totals)  # MuJoCo's share does not change
@@ -93,34 +93,46 @@ def test_the_cost_grows_with_the_confirmations():
         assert total.hours == pytest.approx(totals[0].hours + total.reference_hours)
         assert total.reference_evaluations == sum(k * (s.generations + 1) for s in design(QUICK))
     assert max_reference_evaluations(replace(SMOKE, transfer_aware=4), 2) == 3 + 2 * 4  # 3 robots at the start
-    plain, aware = cost_table(QUICK), cost_table(replace(QUICK, transfer_aware=2))
+    slower = Speed(FALLBACK_SPEED.seconds_per_voxel_step, "test", 3 * FALLBACK_SPEED.reference_seconds_per_voxel_step,
+                   "thrice the stored reference speed (test)")
+    assert estimate(QUICK, slower)[-1].reference_hours == pytest.approx(3 * estimate(QUICK)[-1].reference_hours)
+    plain, aware = cost_table(replace(QUICK, transfer_aware=0, transfer_penalty=0.0)), cost_table(QUICK)
     assert "reference confirmations" not in plain
+    assert plain.splitlines()[-1].startswith("MuJoCo alone (--transfer-aware 0): nothing is confirmed")
+    total = estimate(QUICK)[-1]
     last = aware.splitlines()[-1]
-    assert last.startswith(f"reference confirmations (transfer-aware, top 2 per generation in the beam model): "
-                           f"{totals[2].reference_evaluations} evaluations, +{totals[2].reference_hours:.3g} h")
+    assert last.startswith(f"reference confirmations (top 2 new robots per generation in the beam model, overshoot "
+                           f"penalty 1): {total.reference_evaluations} evaluations, +{total.reference_hours:.3g} h "
+                           "(included above, ")
+    assert "thrice the stored reference speed (test))" in cost_table(QUICK, slower)
     assert aware.splitlines()[0] == plain.splitlines()[0] and len(aware.splitlines()) == len(plain.splitlines())
-    assert plain.splitlines()[-1].startswith(
-        f"transfer-aware (--transfer-aware 1: the best new robot of each generation confirmed in the beam model): "
-        f"+{totals[1].reference_evaluations} reference evaluations, +{totals[1].reference_hours:.3g} h")
 
 
 def test_the_command_line_passes_transfer_aware_to_the_preset(tmp_path, capsys, monkeypatch):
     assert main(["campaign", str(tmp_path / "p"), "--preset", "quick", "--transfer-aware", "2", "--plan"]) == 0
-    assert "reference confirmations (transfer-aware, top 2" in capsys.readouterr().out
+    assert "reference confirmations (top 2" in capsys.readouterr().out
     assert main(["campaign", str(tmp_path / "p"), "--preset", "quick", "--transfer-aware", "-1", "--plan"]) == 2
     assert "transfer_aware must lie in 0..9" in capsys.readouterr().err
     seen = []
-    monkeypatch.setattr(cli_campaigns, "_run_campaign", lambda directory, chosen, args: seen.append(chosen) or 0)
+    monkeypatch.setattr(cli_campaigns, "_run_campaign", lambda directory, chosen, args, files=(): seen.append(chosen)
+                        or 0)
     monkeypatch.setattr(cli_campaigns, "_transfer", lambda directory, args: 0)  # the demo's closing transfer
-    assert main(["demo", "--out", str(tmp_path / "d"), "--transfer-aware", "2"]) == 0
+    assert main(["demo", "--out", str(tmp_path / "d"), "--transfer-aware", "0"]) == 0
     assert main(["demo", "--out", str(tmp_path / "d")]) == 0
     assert main(["campaign", str(tmp_path / "c"), "--preset", "smoke", "--transfer-aware", "1"]) == 0
     assert main(["campaign", str(tmp_path / "c"), "--preset", "smoke", "--transfer-aware", "1",
                      "--transfer-penalty", "1"]) == 0
-    assert seen == [replace(DEMO, transfer_aware=2), DEMO, replace(SMOKE, transfer_aware=1),
+    assert seen == [replace(DEMO, transfer_aware=0, transfer_penalty=0.0), DEMO, replace(SMOKE, transfer_aware=1),
                     replace(SMOKE, transfer_aware=1, transfer_penalty=1.0)]
     assert main(["campaign", str(tmp_path / "c"), "--preset", "smoke", "--transfer-penalty", "1"]) == 2
     assert "transfer_penalty needs transfer_aware > 0" in capsys.readouterr().err
+    # a campaign made under other defaults (MuJoCo alone) resumes as it was made when not told otherwise
+    old = replace(DEMO, transfer_aware=0, transfer_penalty=0.0)
+    open_campaign(tmp_path / "old", old, "old code")
+    seen.clear()
+    assert main(["demo", "--out", str(tmp_path / "old")]) == 0
+    assert main(["campaign", str(tmp_path / "old"), "--preset", "demo"]) == 0
+    assert seen == [old, old]
 
 
 @pytest.fixture(scope="module")
