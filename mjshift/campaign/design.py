@@ -30,10 +30,10 @@ Measured over a whole `mjshift demo` campaign (344 evaluations of 140 and 108 vo
 4.6e8 voxel-steps) while another simulation job held one of the two cores. A 4.4 s quadruped evaluation is 140
 voxels x 8801 steps."""
 
-REFERENCE_SECONDS_PER_VOXEL_STEP = 1.0e-7
+REFERENCE_SECONDS_PER_VOXEL_STEP = 3.1e-7
 """Wall seconds per voxel per step of the reference beam model's compiled path (mjshift.simulate.beam_fast) on
-one core, for plans made without measuring: benchmarks/beam_speed.py's quadrupeds at batch 2 on a loaded 2-core
-machine."""
+one core, for plans made without measuring: ``measure_reference_speed``'s two quadrupeds on a 2-core machine at
+load average 2.2."""
 
 NUMPY_REFERENCE_SECONDS_PER_VOXEL_STEP = 1.7e-6
 """The same for the numpy beam model (where numba is missing) at batch 2, which its per-call overhead dominates:
