@@ -192,3 +192,36 @@ def test_a_symlinked_report_folder_is_refused(campaign_copy, tmp_path, capsys):
     code, err = one_line(["report", str(campaign_copy), "--resamples", "50"], capsys)
     assert code == 2 and f"refusing to write in {campaign_copy / 'report'}: it is a symbolic link" in err
     assert list(elsewhere.iterdir()) == []
+
+
+# -- 3. user files are not replaced --------------------------------------------------------------------------------
+
+def test_a_campaign_into_a_non_empty_folder_that_is_not_a_campaign_is_refused(tmp_path, capsys):
+    directory = tmp_path / "mine"
+    directory.mkdir()
+    (directory / "curves.csv").write_text("my own table\n")
+    code, err = one_line(["campaign", str(directory), *CAMPAIGN], capsys)
+    assert code == 2 and err == (f"mjshift campaign: {directory} is not empty (1 entries, e.g. 'curves.csv') and holds "
+                                 "no campaign.json, so it is not a campaign: give a new or empty directory")
+    assert sorted(p.name for p in directory.iterdir()) == [".mjshift.lock", "curves.csv"]
+    assert (directory / "curves.csv").read_text() == "my own table\n"
+
+
+@pytest.mark.parametrize("command", [["campaign", "", *CAMPAIGN], ["transfer", ""], ["report", ""], ["campaign", " "]])
+def test_an_empty_directory_argument_is_refused(tmp_path, capsys, monkeypatch, command):
+    monkeypatch.chdir(tmp_path)
+    code, err = one_line(command, capsys)
+    assert code == 2 and "the campaign directory is empty text" in err
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_export_onto_its_own_design_is_refused(tmp_path, capsys):
+    from mjshift.records.vxa import write_vxa
+
+    robot = Robot(QUADRUPED, np.full(QUADRUPED.n_voxels, 0.01), QUADRUPED.coords[:, 0] / 6.0)
+    design = write_vxa(robot, PRETRAIN, tmp_path / "x" / "design.vxa")
+    before = design.read_bytes()
+    code, err = one_line(["export", str(design), "--out", str(tmp_path / "x")], capsys)
+    assert code == 2 and err == (f"mjshift export: --out {tmp_path / 'x'} would replace the design {design} itself; "
+                                 "give another output folder")
+    assert design.read_bytes() == before

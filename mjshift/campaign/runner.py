@@ -46,7 +46,8 @@ from mjshift.records.campaign_file import (
     write_record,
 )
 from mjshift.records.curves import write_curves
-from mjshift.records.layout import CAMPAIGN_FILE, CURVES_FILE
+from mjshift.records.layout import CAMPAIGN_FILE, CURVES_FILE, campaign_directory
+from mjshift.records.lock import LOCK_NAME
 from mjshift.simulate import MUJOCO_ENGINES
 from mjshift.simulate import require as require_engine
 from mjshift.errors import MjshiftError
@@ -246,10 +247,26 @@ def _check_record(directory: Path, preset: CampaignPreset, wanted: dict) -> dict
     return record
 
 
-def _check_directory(directory: Path) -> None:
+def _check_directory(directory: str | Path) -> Path:
+    """``directory`` as a Path, refused if it is empty text or a file."""
+    directory = campaign_directory(directory)
     if directory.exists() and not directory.is_dir():
         raise CampaignError(f"{directory} is a file, not a campaign directory: give a directory (a new one starts a "
                             "campaign, an existing one is resumed)")
+    return directory
+
+
+def _check_not_campaign(directory: Path) -> None:
+    """Refuses a directory without campaign.json that holds run folders or anything else but its lock file: it is
+    not a campaign, and starting one there would replace or mix with its files."""
+    if any((directory / name).exists() for name in ("pretrain", "recovery", "size_effect")):
+        raise CampaignError(f"{directory} holds run folders but no {CAMPAIGN_FILE}; refusing to guess their "
+                            "configuration. Use a new directory.")
+    if directory.is_dir():
+        others = sorted(entry.name for entry in directory.iterdir() if entry.name != LOCK_NAME)
+        if others:
+            raise CampaignError(f"{directory} is not empty ({len(others)} entries, e.g. {others[0]!r}) and holds no "
+                                f"{CAMPAIGN_FILE}, so it is not a campaign: give a new or empty directory")
 
 
 def runs_done(directory: Path, preset: CampaignPreset) -> int:
@@ -264,16 +281,14 @@ def runs_done(directory: Path, preset: CampaignPreset) -> int:
         folders without one.
       LockError: if another process is using the directory.
     """
-    directory = Path(directory)
-    _check_directory(directory)
+    directory = _check_directory(directory)
     if directory.is_dir():
         with DirectoryLock(directory):
             pass
     if (directory / CAMPAIGN_FILE).exists():
         _check_record(directory, preset, configuration(preset))
-    elif any((directory / name).exists() for name in ("pretrain", "recovery", "size_effect")):
-        raise CampaignError(f"{directory} holds run folders but no {CAMPAIGN_FILE}; refusing to guess their "
-                            "configuration. Use a new directory.")
+    else:
+        _check_not_campaign(directory)
     return sum((directory / spec.path / CHAMPION_NAME).exists() for spec in design(preset))
 
 
@@ -289,16 +304,14 @@ def open_campaign(directory: Path, preset: CampaignPreset, version: str) -> dict
     Raises:
       CampaignError: if ``directory`` is a file, the directory's campaign has another configuration (the message's
         first line says so; its details list the decisive differences first: preset, scenarios, options, counts,
-        seed), its campaign.json is unreadable, or it holds run folders without a campaign.json.
+        seed), its campaign.json is unreadable, or it holds run folders or any other file without a campaign.json.
+      ConfigurationError: if ``directory`` is empty text.
     """
-    directory = Path(directory)
-    _check_directory(directory)
+    directory = _check_directory(directory)
     wanted = configuration(preset)
     if (directory / CAMPAIGN_FILE).exists():
         return _check_record(directory, preset, wanted)
-    if any((directory / name).exists() for name in ("pretrain", "recovery", "size_effect")):
-        raise CampaignError(f"{directory} holds run folders but no {CAMPAIGN_FILE}; refusing to guess their "
-                            "configuration. Use a new directory.")
+    _check_not_campaign(directory)
     directory.mkdir(parents=True, exist_ok=True)
     record = new_record(preset.name, wanted, version, expected_design(preset))
     write_record(directory, record)
@@ -423,8 +436,7 @@ def run_campaign(
       PretrainedError: if a released champion the preset names is neither in the directory nor given.
       KeyboardInterrupt: passed on after curves.csv is rebuilt; every run can then be resumed.
     """
-    directory = Path(directory)
-    _check_directory(directory)
+    directory = _check_directory(directory)
     require_engine(preset.engine)  # the warp engine without its extra: one line naming it, nothing written
     directory.mkdir(parents=True, exist_ok=True)
     with DirectoryLock(directory):  # a second campaign or a transfer on this directory: LockError, nothing written

@@ -37,7 +37,7 @@ from mjshift.records.campaign_file import (
     recorded_runs,
 )
 from mjshift.records import DirectoryLock
-from mjshift.records.layout import CAMPAIGN_FILE, TRANSFER_FILE, RunKey
+from mjshift.records.layout import CAMPAIGN_FILE, TRANSFER_FILE, RunKey, campaign_directory
 from mjshift.records.transfer_table import (
     TransferError,
     TransferRow,
@@ -206,7 +206,7 @@ def transfer_campaign(
     """
     if chunk_size < 1:
         raise ValueError(f"chunk_size must be at least 1, got {chunk_size}")
-    directory = Path(directory)
+    directory = campaign_directory(directory)
     runs, record = _campaign_record(directory)
     if engine is None:
         try:

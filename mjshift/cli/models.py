@@ -40,9 +40,13 @@ def writable_folder(path: str | Path) -> Path:
 
 
 def cmd_export(args) -> int:
-    from mjshift.export.command import cli_export
+    from mjshift.export.command import DESIGN_FILES, GROUPED_FILES, cli_export
 
-    writable_folder(args.out)
+    out = writable_folder(args.out)
+    design = Path(args.vxa)
+    replaced = [out / name for name in DESIGN_FILES + GROUPED_FILES]
+    if design.exists() and any(path.exists() and os.path.samefile(path, design) for path in replaced):
+        raise ExportError(f"--out {out} would replace the design {design} itself; give another output folder")
     return cli_export(args)
 
 

@@ -23,6 +23,12 @@ from mjshift.physics import Physics
 from mjshift.robot import Robot
 
 
+DESIGN_FILES = ("design.vxa", "design_pressures.csv", "design_pressures.json")
+"""The files export_design writes for the design, in its output folder."""
+GROUPED_FILES = ("grouped.vxa", "grouped_pressures.csv", "grouped_pressures.json")
+"""The files export_design writes for the grouped design."""
+
+
 @dataclass(frozen=True)
 class ExportReport:
     """Everything export_design computed and wrote.
@@ -86,8 +92,8 @@ def export_design(robot: Robot, physics: Physics, out_dir: str | Path, membrane:
     out = Path(out_dir)
     progress(f"pressures and .vxa of the design in {out}")
     plan = plan_pressures(robot, membrane, voxel_size=physics.voxel_size)
-    files = [write_vxa(robot, physics, out / "design.vxa"), write_csv(plan, out / "design_pressures.csv"),
-             write_json(plan, out / "design_pressures.json")]
+    vxa_path, csv_path, json_path = (out / name for name in DESIGN_FILES)
+    files = [write_vxa(robot, physics, vxa_path), write_csv(plan, csv_path), write_json(plan, json_path)]
     grouping = grouped_plan = cost = None
     if inlet_count is not None:
         grouping = largest_on_one_inlet(robot, inlet_count, voxel_size=physics.voxel_size, punctured=punctured)
@@ -97,9 +103,9 @@ def export_design(robot: Robot, physics: Physics, out_dir: str | Path, membrane:
         progress(f"grouped onto {grouping.n_inlets} inlet(s): simulating it in MuJoCo, then its pressures and .vxa")
         (cost,) = grouping_costs([grouping], physics, nthread=nthread)
         grouped_plan = plan_pressures(grouping.robot, membrane, inlet=grouping.inlet, voxel_size=physics.voxel_size)
-        files += [write_vxa(grouping.robot, physics, out / "grouped.vxa"),
-                  write_csv(grouped_plan, out / "grouped_pressures.csv"),
-                  write_json(grouped_plan, out / "grouped_pressures.json")]
+        vxa_path, csv_path, json_path = (out / name for name in GROUPED_FILES)
+        files += [write_vxa(grouping.robot, physics, vxa_path), write_csv(grouped_plan, csv_path),
+                  write_json(grouped_plan, json_path)]
     progress("done")
     return ExportReport(check, plan, grouping, grouped_plan, cost, tuple(files))
 

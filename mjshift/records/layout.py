@@ -20,6 +20,8 @@ import enum
 from pathlib import Path, PurePosixPath
 from typing import NamedTuple
 
+from mjshift.errors import ConfigurationError
+
 CAMPAIGN_FILE = "campaign.json"
 CURVES_FILE = "curves.csv"
 TRANSFER_FILE = "transfer.csv"
@@ -31,6 +33,19 @@ PRETRAIN_OPTION = "pretrain"
 """The option name of pretraining runs."""
 SIZE_EFFECT_OPTION = "big"
 """The option name of size-effect runs (the enlarged quadruped)."""
+
+
+def campaign_directory(directory: str | Path) -> Path:
+    """A campaign directory as given (a command's argument) made a Path; empty or blank text, which Path would
+    read as the working directory, is refused.
+
+    Raises:
+      ConfigurationError: for empty text, in one line.
+    """
+    if not str(directory).strip():
+        raise ConfigurationError(f"the campaign directory is empty text ({str(directory)!r}); give a folder's "
+                                 "name (\".\" for the working directory)")
+    return Path(directory)
 
 
 class Experiment(enum.StrEnum):

@@ -13,7 +13,7 @@ import numpy as np
 
 from mjshift.records.curves import RunCurve, read_curves
 from mjshift.records.campaign_file import Design, read_design
-from mjshift.records.layout import CURVES_FILE, RunKey
+from mjshift.records.layout import CURVES_FILE, RunKey, campaign_directory
 from mjshift.structure import DAMAGES
 
 
@@ -62,7 +62,7 @@ def load_campaign(campaign_dir: Path) -> Campaign:
     Raises:
       CampaignFileError: if there is no readable campaign.json (mjshift.records.campaign_file).
     """
-    campaign_dir = Path(campaign_dir)
+    campaign_dir = campaign_directory(campaign_dir)
     design = read_design(campaign_dir)
     curves_path = campaign_dir / CURVES_FILE
     if curves_path.is_file():
