@@ -134,6 +134,9 @@ class MujocoLattice:
         if self.friction_damping < 0 or (self.friction_damping > 0 and self.cone != "elliptic"):
             raise ConfigurationError("MujocoLattice.friction_damping must be >= 0, and > 0 only with cone='elliptic'; got "
                              f"{self.friction_damping} with cone {self.cone!r}")
+        if not (type(self.solver_iterations) is int and 1 <= self.solver_iterations <= MAX_SOLVER_ITERATIONS):
+            raise ConfigurationError(f"MujocoLattice.solver_iterations must be a whole number in "
+                                     f"1..{MAX_SOLVER_ITERATIONS}, got {self.solver_iterations!r}")
 
 
 @dataclass(frozen=True)
@@ -158,6 +161,9 @@ class Physics:
     beam: BeamSolver = field(default_factory=BeamSolver)
 
     def __post_init__(self):
+        for name, value in _floats(self):
+            if not math.isfinite(value):
+                raise ConfigurationError(f"Physics {name} must be a finite number, got {value!r}")
         positive = {"voxel_size": self.voxel_size, "duration": self.duration,
                     "material.youngs_modulus": self.material.youngs_modulus, "material.density": self.material.density,
                     "actuation.frequency": self.actuation.frequency, "actuation.min_scale": self.actuation.min_scale,
@@ -171,12 +177,22 @@ class Physics:
         for name, value in positive.items():
             if not value > 0:
                 raise ConfigurationError(f"Physics {name} must be positive, got {value}")
+        for name, (low, high, unit) in SCALES.items():
+            value = self.voxel_size if name == "voxel_size" else getattr(self.material, name.split(".")[1])
+            if not low <= value <= high:
+                raise ConfigurationError(f"Physics {name} must lie in [{low:g}, {high:g}] {unit} (orders of magnitude a "
+                                         f"voxel lattice can hold), got {value:g}")
         for name, value in at_least_zero.items():
             if not value >= 0:
                 raise ConfigurationError(f"Physics {name} must be >= 0, got {value}")
         if not self.actuation.max_scale >= self.actuation.min_scale:
             raise ConfigurationError(f"Physics actuation.max_scale must be >= min_scale {self.actuation.min_scale}, got "
                              f"{self.actuation.max_scale}")
+        for engine, timestep in (("MuJoCo", self.mujoco.timestep), ("beam model", self.beam_timestep)):
+            steps = self.duration / timestep
+            if not steps <= MAX_STEPS:
+                raise ConfigurationError(f"Physics duration {self.duration:g} s at the {engine} timestep {timestep:.3g} s "
+                                         f"is {steps:.3g} steps, more than the {MAX_STEPS:.0e} a simulation may take")
 
     @property
     def voxel_mass(self) -> float:
@@ -216,7 +232,78 @@ class Physics:
         return self.beam.dt_frac / (2.0 * 3.1415926 * math.sqrt(self.spring_stiffness / self.voxel_mass))
 
 
+def _floats(instance, prefix: str = ""):
+    """(dotted name, value) of every float field of a physics dataclass, nested sections included."""
+    for f in fields(instance):
+        value = getattr(instance, f.name)
+        if is_dataclass(value):
+            yield from _floats(value, f"{prefix}{f.name}.")
+        elif isinstance(value, float):
+            yield prefix + f.name, value
+
+
+SCALES = {"voxel_size": (1e-4, 1.0, "m"), "material.youngs_modulus": (1e3, 1e12, "Pa"),
+          "material.density": (1.0, 1e9, "kg/m^3")}
+"""Ranges of the lattice's scales: 0.1 mm to 1 m voxels, 1 kPa (gel) to 1 TPa (diamond), a gas's density to
+1000 x osmium's (the paper's nominal density, 1e6, makes a 1 cm voxel 1 kg). Outside them a voxel's mass or
+stiffness under- or overflows what a timestep can resolve."""
+MAX_STEPS = 10**8
+"""Most timesteps one simulation may take, in either engine (duration / timestep): about a day of one core."""
+MAX_SOLVER_ITERATIONS = 10**4
+"""Most Newton iterations of MuJoCo's contact solve per step (the presets use 4)."""
+STABLE_TIMESTEP = {"euler": 5.5e-4, "implicitfast": 1e-3}
+"""The largest MuJoCo timestep, s, at which every body tried ran, by integrator, for the paper's voxel (k / m =
+E L / (rho L^3) = 1e5 1/s^2). euler: experiments/results/stability_scan_default_lattice.txt (random and uniform
+0.25-2 cm bodies run at 5.5e-4 s; uniform 0.25 cm bodies diverge from 5.9e-4 s); implicitfast:
+experiments/results/transfer/timestep_study_seed0.txt (every random robot ran at 1e-3 s). An explicit spring's
+limit scales with sqrt(m / k): ``stable_timestep`` scales these to a physics' material and voxel size."""
+MAX_STEPS_PER_CYCLE = 10
+"""Fewest MuJoCo steps in one drive cycle: a faster drive is not resolved (its frequency is aliased)."""
+
+
+def stable_timestep(physics: Physics) -> float:
+    """The largest MuJoCo timestep measured to run for ``physics``' integrator (STABLE_TIMESTEP), scaled to its
+    spring-mass ratio by sqrt((m / k) / (m / k of the paper's voxel)), s."""
+    settings = physics.mujoco
+    stiffest = physics.spring_stiffness * max(settings.axial_stiffness, settings.diagonal_stiffness)
+    return STABLE_TIMESTEP[settings.integrator] * math.sqrt(PAPER_STIFFNESS_PER_MASS / (stiffest / physics.voxel_mass))
+
+
+def check_runnable(physics: Physics, where: str = "physics") -> Physics:
+    """``physics``, checked for what a simulation can run, beyond the dataclasses' own checks (finite values, at
+    most MAX_STEPS steps in either engine, 1..MAX_SOLVER_ITERATIONS solver iterations): a MuJoCo timestep at most
+    ``stable_timestep`` (the measured stable bound, printed in the refusal), at least MAX_STEPS_PER_CYCLE steps per
+    drive cycle, and a duration past the drive start (the displacement is measured from there). Every physics read
+    from a user or a file goes through this: ``--set``, ``--lattice``, champion files, campaign.json, .vxa.
+
+    Args:
+      physics: the physics to check.
+      where: what it came from, for the message (e.g. a file name).
+
+    Raises:
+      ConfigurationError: one line naming the value, the bound and ``where``.
+    """
+    dt, bound = physics.mujoco.timestep, stable_timestep(physics)
+    if dt > bound:
+        raise ConfigurationError(
+            f"{where}: mujoco.timestep {dt:.3g} s is above the stable bound {bound:.3g} s of the {physics.mujoco.integrator} "
+            f"integrator for this material and voxel size (measured by experiments/stability_scan.py): use a smaller "
+            "timestep")
+    cycle = 1.0 / physics.actuation.frequency
+    if cycle < MAX_STEPS_PER_CYCLE * dt:
+        raise ConfigurationError(
+            f"{where}: actuation.frequency {physics.actuation.frequency:.3g} Hz leaves {cycle / dt:.3g} MuJoCo steps "
+            f"per drive cycle, fewer than {MAX_STEPS_PER_CYCLE}: at most {1.0 / (MAX_STEPS_PER_CYCLE * dt):.3g} Hz at "
+            f"the timestep {dt:g} s")
+    if not physics.duration > physics.actuation.start_time:
+        raise ConfigurationError(f"{where}: duration {physics.duration:g} s must exceed the drive start "
+                                 f"actuation.start_time {physics.actuation.start_time:g} s")
+    return physics
+
+
 PRETRAIN = Physics()
+PAPER_STIFFNESS_PER_MASS = PRETRAIN.spring_stiffness / PRETRAIN.voxel_mass
+"""k / m of the paper's voxel, 1/s^2 (1e5), at which STABLE_TIMESTEP was measured."""
 """Predamage training (quadrupeds.py): DtFrac 0.9, MinTempFact 0.1."""
 
 CONTROL_RECOVERY = Physics(actuation=Actuation(min_scale=0.25))
@@ -329,7 +416,7 @@ def physics_from_dict(data: dict) -> Physics:
 
     Raises:
       ConfigurationError (a ValueError): for an unknown, missing or mistyped key, naming it (e.g. "mujoco.timestep"), or a value the
-        dataclass itself refuses.
+        dataclass itself refuses, or a physics that cannot run (``check_runnable``).
     """
     data = {key: value for key, value in with_added_fields(_mapping(data, "physics")).items() if key != "preset"}
     for section, removed in REMOVED_FIELDS.items():
@@ -339,7 +426,7 @@ def physics_from_dict(data: dict) -> Physics:
                     f"physics key '{section}.{name}' = {data[section][name]!r} differs from its derivation "
                     f"{words} = {_removed_value(data, name)!r}: an older release let it differ, this one derives it "
                     f"from {source}; set that instead")
-    return _from_dict(Physics, data, "")
+    return check_runnable(_from_dict(Physics, data, ""), "recorded physics")
 
 
 def _mapping(data, where: str) -> dict:
@@ -408,18 +495,19 @@ def with_settings(physics: Physics, settings) -> Physics:
     friction_damping 0). A name given twice keeps its last value.
 
     Raises:
-      ConfigurationError: as ``with_setting``.
+      ConfigurationError: as ``with_setting``, and for a result that cannot run (``check_runnable``).
     """
     changes: dict[str | None, dict] = {}  # section (None: Physics itself) -> {field: parsed value}
     for name, value in settings:
         parts = name.split(".")
         changes.setdefault(None if len(parts) == 1 else parts[0], {})[parts[-1]] = setting_value(name, value)
+    shown = ", ".join(f"{name}={value!r}" for name, value in settings)
     try:
         sections = {name: replace(getattr(physics, name), **values) for name, values in changes.items() if name}
-        return replace(physics, **changes.get(None, {}), **sections)
+        changed = replace(physics, **changes.get(None, {}), **sections)
     except (TypeError, ValueError) as error:
-        shown = ", ".join(f"{name}={value!r}" for name, value in settings)
         raise ConfigurationError(f"physics setting{'s' * (len(settings) > 1)} {shown}: {error}") from None
+    return check_runnable(changed, f"physics setting{'s' * (len(settings) > 1)} {shown}") if settings else changed
 
 
 def setting_value(name: str, value):

@@ -225,3 +225,219 @@ def test_export_onto_its_own_design_is_refused(tmp_path, capsys):
     assert code == 2 and err == (f"mjshift export: --out {tmp_path / 'x'} would replace the design {design} itself; "
                                  "give another output folder")
     assert design.read_bytes() == before
+
+
+# -- 4, 5. physics that cannot run, unbounded reads, bad data: one line and status 2 each ------------------------
+
+def champion_file(path: Path, physics_edit=None, metadata_json: str | None = None, **arrays) -> Path:
+    """A champion file as save_champion writes it, with its physics values edited by ``physics_edit(dict)``, its
+    metadata_json replaced, or arrays replaced; written by hand, so nothing checks it on the way out."""
+    good = hostile_champion(path.parent / "good", "quadruped")
+    with np.load(good) as data:
+        contents = {name: data[name] for name in data.files}
+    metadata = json.loads(str(contents["metadata_json"]))
+    if physics_edit is not None:
+        physics_edit(metadata["physics_values"])
+    contents["metadata_json"] = np.str_(metadata_json if metadata_json is not None else json.dumps(metadata))
+    contents.update(arrays)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    np.savez(path, **contents)
+    return path
+
+
+def forged_shape(path: Path, name: str = "rest_size", shape=(10**12,)) -> Path:
+    """``path``, an npz, with the header of one array rewritten to declare ``shape`` (its data left as it is)."""
+    with zipfile.ZipFile(path) as archive:
+        members = {info.filename: archive.read(info) for info in archive.infolist()}
+    data = members[f"{name}.npy"]
+    header_length = int.from_bytes(data[8:10], "little")
+    header = repr({"descr": "<f8", "fortran_order": False, "shape": shape}).encode()
+    header = header + b" " * (header_length - len(header) - 1) + b"\n"
+    members[f"{name}.npy"] = data[:10] + header + data[10 + header_length:]
+    with zipfile.ZipFile(path, "w") as archive:
+        for member, payload in members.items():
+            archive.writestr(member, payload)
+    return path
+
+
+def vxa_file(path: Path, edit) -> Path:
+    from mjshift.records.vxa import vxa_text
+
+    robot = Robot(QUADRUPED, np.full(QUADRUPED.n_voxels, 0.01), QUADRUPED.coords[:, 0] / 6.0)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(edit(vxa_text(robot, PRETRAIN)), encoding="iso-8859-1")
+    return path
+
+
+def tag(name: str, value: str):
+    """An edit of a .vxa text that sets the first <name> element to value."""
+    import re
+
+    return lambda text: re.sub(f"<{name}>[^<]*</{name}>", f"<{name}>{value}</{name}>", text, count=1)
+
+
+def nested(depth: int) -> str:
+    return "[" * depth + "]" * depth
+
+
+def physics_set(section: str, name: str, value):
+    def edit(values):
+        (values if section is None else values[section])[name] = value
+    return edit
+
+
+def export_mjcf(champion) -> callable:
+    """A setup: ``champion(tmp)`` makes a file; the command exports it."""
+    return lambda t, copy: ["export-mjcf", str(champion(t / "champion.npz")), "--out", str(t / "out")]
+
+
+def export_vxa(edit) -> callable:
+    return lambda t, copy: ["export", str(vxa_file(t / "design.vxa", edit)), "--out", str(t / "out")]
+
+
+def campaign_set(setting: str) -> callable:
+    return lambda t, copy: ["campaign", str(t / "new"), *CAMPAIGN, "--set", setting]
+
+
+def special_champion(make) -> callable:
+    def setup(t, copy):
+        make(t / "champion.npz")
+        return ["export-mjcf", str(t / "champion.npz"), "--out", str(t / "out")]
+    return setup
+
+
+def resume_with_checkpoint(make) -> callable:
+    """A setup: the campaign copy's run RUN unfinished, its checkpoint replaced by ``make(path)``."""
+    def setup(t, copy):
+        directory = copy()
+        (directory / RUN / "champion.npz").unlink()
+        (directory / RUN / "checkpoint.npz").unlink()
+        make(directory / RUN / "checkpoint.npz")
+        return ["campaign", str(directory), *CAMPAIGN]
+    return setup
+
+
+def forged_checkpoint(path: Path) -> None:
+    import shutil
+
+    shutil.copy(path.parent / ".." / "controller_1" / "checkpoint.npz", path)
+    forged_shape(path, "phase")
+
+
+def campaign_json(edit) -> callable:
+    """A setup: the campaign copy's campaign.json edited (``edit(text) -> text``); then `transfer` reads it."""
+    def setup(t, copy):
+        directory = copy()
+        path = directory / "campaign.json"
+        path.write_text(edit(path.read_text()))
+        return ["transfer", str(directory)]
+    return setup
+
+
+def report_with_curves(data: bytes) -> callable:
+    def setup(t, copy):
+        directory = copy()
+        (directory / "curves.csv").write_bytes(data)
+        return ["report", str(directory), "--resamples", "50"]
+    return setup
+
+
+CASES = {
+    # physics that cannot run, from --set (campaign: before anything is written)
+    "set timestep 1e-300": (campaign_set("mujoco.timestep=1e-300"), "more than the 1e+08 a simulation may take"),
+    "set timestep above the stable bound": (campaign_set("mujoco.timestep=6e-4"),
+                                            "is above the stable bound 0.00055 s of the euler integrator"),
+    "set duration 0.3": (campaign_set("duration=0.3"), "must exceed the drive start actuation.start_time 0.4 s"),
+    "set duration 1e308": (campaign_set("duration=1e308"), "more than the 1e+08 a simulation may take"),
+    "set duration inf": (campaign_set("duration=inf"), "must be a finite number"),
+    "set frequency 1e308": (campaign_set("actuation.frequency=1e308"), "fewer than 10"),
+    "set solver_iterations 1e11": (campaign_set("mujoco.solver_iterations=100000000000"), "in 1..10000"),
+    "set solver_iterations -1": (campaign_set("mujoco.solver_iterations=-1"), "in 1..10000"),
+    "set youngs_modulus 1e300": (campaign_set("material.youngs_modulus=1e300"), "must lie in [1000, 1e+12] Pa"),
+    "set voxel_size 1e-300": (campaign_set("voxel_size=1e-300"), "must lie in [0.0001, 1] m"),
+    # champion files
+    "champion timestep 1e-300": (export_mjcf(lambda p: champion_file(p, physics_set("mujoco", "timestep", 1e-300))),
+                                 "its physics cannot be read"),
+    "champion solver_iterations -1": (
+        export_mjcf(lambda p: champion_file(p, physics_set("mujoco", "solver_iterations", -1))), "in 1..10000"),
+    "champion voxel_size inf": (export_mjcf(lambda p: champion_file(p, physics_set(None, "voxel_size", float("inf")))),
+                                "voxel_size must be a finite number"),
+    "champion duration Infinity": (
+        export_mjcf(lambda p: champion_file(p, physics_set(None, "duration", float("inf")))), "must be a finite number"),
+    "champion duration 1e308": (export_mjcf(lambda p: champion_file(p, physics_set(None, "duration", 1e308))),
+                                "more than the 1e+08"),
+    "champion youngs_modulus 1e300": (
+        export_mjcf(lambda p: champion_file(p, physics_set("material", "youngs_modulus", 1e300))), "must lie in"),
+    "champion metadata nested 100000 deep": (export_mjcf(lambda p: champion_file(p, metadata_json=nested(100_000))),
+                                             "nested too deeply"),
+    "champion declares shape 1e12": (export_mjcf(lambda p: forged_shape(champion_file(p))), "declare more than"),
+    "champion is a plain .npy": (special_champion(lambda p: p.write_bytes(_npy())), "a single .npy array"),
+    "champion is a FIFO": (special_champion(os.mkfifo), "it is a FIFO"),
+    "champion symlinked to /dev/zero": (special_champion(lambda p: os.symlink("/dev/zero", p)), "it is a device"),
+    "champion symlinked to /etc/passwd": (special_champion(lambda p: os.symlink("/etc/passwd", p)),
+                                          "not an .npz archive (no zip header)"),
+    # .vxa designs
+    "vxa StopConditionValue 1e300": (export_vxa(tag("StopConditionValue", "1e300")), "more than the 1e+08"),
+    "vxa DtFrac 1e-300": (export_vxa(tag("DtFrac", "1e-300")), "beam model timestep"),
+    "vxa Elastic_Mod 1e300": (export_vxa(lambda text: text.replace("<Elastic_Mod>10000000.0</Elastic_Mod>",
+                                                                   "<Elastic_Mod>1e300</Elastic_Mod>")),
+                              "must lie in [1000, 1e+12] Pa"),
+    "vxa X_Voxels 1e6": (export_vxa(tag("X_Voxels", "1e6")), "at most 64"),
+    "vxa X_Voxels 1e300": (export_vxa(tag("X_Voxels", "1e300")), "at most 64"),
+    "vxa Data non-ASCII digit": (export_vxa(lambda text: text.replace("<Layer><![CDATA[9", "<Layer><![CDATA[\u00b2", 1)),
+                                 "must hold one material digit per cell"),
+    "export --duration 1e308": (lambda t, copy: export_vxa(lambda text: text)(t, copy) + ["--duration", "1e308"],
+                                "more than the 1e+08"),
+    # checkpoints on resume
+    "checkpoint is a FIFO": (resume_with_checkpoint(os.mkfifo), "it is a FIFO"),
+    "checkpoint symlinked to /dev/zero": (resume_with_checkpoint(lambda p: os.symlink("/dev/zero", p)),
+                                          "it is a device"),
+    "checkpoint declares shape 1e12": (resume_with_checkpoint(forged_checkpoint), "declare more than"),
+    # campaign.json
+    "campaign.json nested 100000 deep": (campaign_json(lambda text: nested(100_000)), "nested too deeply"),
+    "campaign.json timestep 1e-300": (campaign_json(lambda text: text.replace('"timestep": 0.0005', '"timestep": 1e-300')),
+                                      "more than the 1e+08"),
+    # report
+    "binary curves.csv": (report_with_curves(bytes(range(256)) * 4), "is not a text table"),
+    "curves.csv with NUL": (report_with_curves(b"experiment,scenario\x00,option\n"), "curves.csv: missing columns"),
+    # arguments
+    "simulate --seed -1": (lambda t, copy: ["simulate", "--phase", "random", "--seed", "-1"], "must be >= 0, got -1"),
+}
+
+
+def _npy() -> bytes:
+    buffer = io.BytesIO()
+    np.save(buffer, np.zeros(3))
+    return buffer.getvalue()
+
+
+@pytest.mark.parametrize("case", list(CASES))
+def test_a_hostile_input_is_one_line_with_status_2(case, finished, tmp_path, capsys, refused):
+    import shutil
+    import time
+
+    setup, message = CASES[case]
+
+    def copy():
+        shutil.copytree(finished, tmp_path / "c", symlinks=True)
+        return tmp_path / "c"
+
+    argv = setup(tmp_path, copy)
+    before = sorted(str(p.relative_to(tmp_path)) for p in tmp_path.rglob("*"))
+    result = {}
+    worker = threading.Thread(target=lambda: result.update(line=_refusal(refused, argv, capsys)), daemon=True)
+    start = time.perf_counter()
+    worker.start()
+    worker.join(timeout=10)
+    assert not worker.is_alive(), f"{case}: still running after 10 s"
+    assert message in result["line"], result["line"]
+    assert time.perf_counter() - start < 10
+    after = sorted(str(p.relative_to(tmp_path)) for p in tmp_path.rglob("*"))
+    assert [p for p in after if p not in before and not p.endswith(".mjshift.lock")] == [], "wrote files"
+
+
+def _refusal(refused, argv, capsys) -> str:
+    try:
+        return refused(argv, capsys)
+    except BaseException as error:  # noqa: BLE001 - reported by the test
+        return f"error {type(error).__name__}: {error}"

@@ -24,6 +24,7 @@ from mjshift.cli.options import (
     DefaultsShown,
     UsageError,
     integer,
+    nonnegative_int,
     number,
     positive_int,
     require,
@@ -421,7 +422,8 @@ def add_commands(sub) -> None:
                              help=f"every voxel's rest size, cm, in [{MIN_REST_SIZE / CM:g}, {MAX_REST_SIZE / CM:g}]")
         pattern.add_argument("--physics", default="pretrain", choices=list(PRESETS), action=_PatternOption,
                              help="physics preset")
-        pattern.add_argument("--seed", type=int, default=0, action=_PatternOption, help="for --phase random")
+        pattern.add_argument("--seed", type=nonnegative_int, default=0, action=_PatternOption,
+                             help="for --phase random")
         command.set_defaults(pattern_options=[])
 
     sim = sub.add_parser("simulate", help="simulate one robot: a named pattern, a champion or a .vxa design",
@@ -461,7 +463,7 @@ def add_commands(sub) -> None:
     check.add_argument("--phase", default="x-wave", choices=list(PHASE_PATTERNS), help="controller for --vary shape")
     check.add_argument("--robots", type=positive_int, default=10, metavar="N", help="how many random robots (>= 1)")
     check.add_argument("--physics", default="pretrain", choices=list(PRESETS), help="physics preset")
-    check.add_argument("--seed", type=int, default=0, help="seed of the random robots")
+    check.add_argument("--seed", type=nonnegative_int, default=0, help="seed of the random robots")
     check.add_argument("--engine", default="mujoco", choices=MUJOCO_ENGINES, help=MUJOCO_ENGINE_HELP)
     check.add_argument("--nthread", type=threads, default=0, help="MuJoCo threads (0: all CPUs)")
     check.add_argument("--csv", help="also write the table to this CSV file")

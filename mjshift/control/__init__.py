@@ -52,8 +52,8 @@ def make(body="quadruped", rest_size=None, physics: Physics = PRETRAIN, episode_
     robot = checked_robot(body_structure(body), rest_size)
     dt = physics.mujoco.timestep
     control_timestep = dt if control_timestep is None else float(control_timestep)
-    n_sub = round(control_timestep / dt)
-    if not (math.isfinite(control_timestep) and n_sub >= 1 and abs(control_timestep / dt - n_sub) < 1e-8):
+    n_sub = round(control_timestep / dt) if math.isfinite(control_timestep) else 0
+    if not (n_sub >= 1 and abs(control_timestep / dt - n_sub) < 1e-8):
         raise ControlError(f"control_timestep must be a whole number of physics steps of {dt:g} s, got "
                            f"{control_timestep:g}")
     task = WalkTask(robot, physics, episode_length, direction, observations, random=random_state)

@@ -48,7 +48,7 @@ from mjshift.errors import MjshiftError
 from mjshift.fitness import displacement as fitness_displacement
 from mjshift.fitness import measurement_window, steps_after
 from mjshift.mjcf import FLOOR, voxel_geoms
-from mjshift.physics import PRETRAIN, Physics
+from mjshift.physics import MAX_STEPS, PRETRAIN, Physics
 from mjshift.robot import Robot, RobotError
 from mjshift.simulate.mujoco import CHECK_EVERY, ScaleWriter
 from mjshift.structure import DAMAGES, GRID_SHAPE, QUADRUPED, Structure, StructureError
@@ -235,6 +235,9 @@ class WalkTask(base.Task):
             raise ControlError(f"physics must be a mjshift.physics.Physics, got {type(physics).__name__}")
         self.config = physics
         self.episode_length = physics.duration if episode_length is None else float(episode_length)
+        if not (math.isfinite(self.episode_length) and self.episode_length / physics.mujoco.timestep <= MAX_STEPS):
+            raise ControlError(f"episode_length must be a finite time of at most {MAX_STEPS:.0e} steps of "
+                               f"{physics.mujoco.timestep:g} s, got {self.episode_length!r}")
         try:
             self.start_step, self.end_step = measurement_window(physics.actuation.start_time, self.episode_length,
                                                                 physics.mujoco.timestep)

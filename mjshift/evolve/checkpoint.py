@@ -39,6 +39,8 @@ import numpy as np
 from mjshift.evolve.afpo import AfpoState, Individual
 from mjshift.evolve.genome import FIELDS, GenomeError, Phenotype, genome_from_json, genome_to_json
 from mjshift.records import atomic_write
+from mjshift.records.atomic import FileRefused, read_file
+from mjshift.records.npz import check_declared
 from mjshift.errors import MjshiftError
 
 FORMAT = "mjshift-checkpoint 2"
@@ -347,6 +349,7 @@ def _read_arrays(data: bytes, path: Path) -> dict[str, np.ndarray]:
     if not data.startswith(_ZIP_MAGIC):
         raise CheckpointError(f"{path} is not an mjshift checkpoint (not an npz archive); {RESTART}")
     try:
+        check_declared(data, MAX_BYTES)  # before np.load allocates what a forged header declares
         with np.load(io.BytesIO(data), allow_pickle=False) as npz:
             names = set(npz.files)
             if names != set(ARRAYS):
@@ -397,7 +400,9 @@ def load_checkpoint(path: Path) -> Checkpoint:
     """
     path = Path(path)
     try:
-        data = path.read_bytes()
+        data = read_file(path, MAX_BYTES)
+    except FileRefused as error:
+        raise CheckpointError(str(error)) from None
     except OSError as error:
         raise CheckpointError(f"cannot read checkpoint {path}: {error}") from None
     arrays = _read_arrays(data, path)

@@ -91,7 +91,8 @@ def fsync_directory(directory: Path | int) -> None:
 
 def _refuse_unless_regular(path: Path, mode: int, verb: str) -> None:
     if not stat.S_ISREG(mode):
-        raise FileRefused(f"refusing to {verb} {path}: it is {_kind(mode)}; remove it or use another directory")
+        hint = "not a regular file" if verb == "read" else "remove it or use another directory"
+        raise FileRefused(f"refusing to {verb} {path}: it is {_kind(mode)}; {hint}")
 
 
 def writable_file(path: Path) -> Path:

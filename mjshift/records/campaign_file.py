@@ -25,7 +25,7 @@ from pathlib import Path
 
 from mjshift.physics import Physics, physics_from_dict
 from mjshift.simulate import MUJOCO_ENGINES
-from mjshift.records.atomic import atomic_write
+from mjshift.records.atomic import FileRefused, atomic_write, read_file
 from mjshift.records.layout import CAMPAIGN_FILE, EXPERIMENTS, RunKey
 from mjshift.errors import MjshiftError
 
@@ -64,9 +64,12 @@ def read_record(directory: Path) -> dict:
     if not path.is_file():
         raise CampaignFileError(f"{directory} is not a campaign directory: no {CAMPAIGN_FILE}")
     try:
-        record = json.loads(path.read_text())
-    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as error:
-        raise CampaignFileError(f"{path} is not a readable campaign record (not JSON: {error}); it must come from "
+        record = json.loads(read_file(path).decode())
+    except FileRefused as error:
+        raise CampaignFileError(str(error)) from None
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError, RecursionError) as error:
+        reason = "nested too deeply" if isinstance(error, RecursionError) else f"not JSON: {error}"
+        raise CampaignFileError(f"{path} is not a readable campaign record ({reason}); it must come from "
                                 "`mjshift campaign`, use a new directory") from None
     if not isinstance(record, dict):
         raise CampaignFileError(f"{path}: expected a JSON object, got {type(record).__name__}")

@@ -21,20 +21,22 @@ from __future__ import annotations
 import dataclasses
 import io
 import json
-import zipfile
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
 from mjshift.physics import LEGACY_PRESETS, Physics, physics_from_dict
-from mjshift.records.atomic import atomic_write
+from mjshift.records.atomic import FileRefused, atomic_write, read_file
+from mjshift.records.npz import NpzError, read_npz
 from mjshift.records.layout import CHAMPION_FILE
 from mjshift.robot import Robot
 from mjshift.structure import GRID_SHAPE, Structure
 from mjshift.errors import MjshiftError
 
 CHAMPION_NAME = CHAMPION_FILE
+MAX_CHAMPION_BYTES = 64 << 20
+"""Largest champion file read, and most bytes its arrays may declare (one is a few kB and its genome)."""
 ARRAYS = ("occupied", "rest_size", "phase", "fitness", "metadata_json")
 """The arrays of a champion file."""
 METADATA_KEYS = ("experiment", "scenario", "option", "controller", "generation", "physics", "seed", "code_version",
@@ -128,16 +130,20 @@ def load_champion(path: Path) -> Champion:
     """
     path = Path(path)
     hint = "delete it and run the campaign again to recompute that run"
-    if not path.is_file():
-        raise ChampionError(f"champion file {path} does not exist")
     try:
-        with np.load(path, allow_pickle=False) as data:
-            missing = [name for name in ARRAYS if name not in data.files]
-            if missing:
-                raise ChampionError(f"{path} is not a champion file: it has no array {', '.join(missing)}; {hint}")
-            arrays = {name: data[name] for name in ARRAYS}
-    except (OSError, ValueError, EOFError, zipfile.BadZipFile) as error:
+        data = read_npz(read_file(path, MAX_CHAMPION_BYTES), MAX_CHAMPION_BYTES)
+    except FileNotFoundError:
+        raise ChampionError(f"champion file {path} does not exist") from None
+    except FileRefused as error:
+        raise ChampionError(str(error)) from None
+    except OSError as error:
+        raise ChampionError(f"cannot read champion file {path} ({error.strerror or error})") from None
+    except NpzError as error:
         raise ChampionError(f"{path} is not a readable champion file ({error}); {hint}") from None
+    missing = [name for name in ARRAYS if name not in data]
+    if missing:
+        raise ChampionError(f"{path} is not a champion file: it has no array {', '.join(missing)}; {hint}")
+    arrays = {name: data[name] for name in ARRAYS}
     for name in ("occupied", "rest_size", "phase"):
         if arrays[name].shape != GRID_SHAPE:
             raise ChampionError(f"{path}: {name} must have shape {GRID_SHAPE}, got {arrays[name].shape}; {hint}")
@@ -152,6 +158,8 @@ def load_champion(path: Path) -> Champion:
         metadata = json.loads(str(arrays["metadata_json"]))
     except json.JSONDecodeError as error:
         raise ChampionError(f"{path}: metadata_json is not JSON ({error}); {hint}") from None
+    except RecursionError:
+        raise ChampionError(f"{path}: metadata_json is nested too deeply to read; {hint}") from None
     if not isinstance(metadata, dict):
         raise ChampionError(f"{path}: metadata_json must be a JSON object; {hint}")
     missing = [key for key in METADATA_KEYS if key not in metadata]
@@ -161,6 +169,6 @@ def load_champion(path: Path) -> Champion:
                         float(arrays["fitness"]), metadata)
     try:
         champion.physics
-    except (ValueError, KeyError, TypeError) as error:
-        raise ChampionError(f"{path}: its physics cannot be read ({str(error).splitlines()[0]}); {hint}") from None
+    except (ValueError, KeyError, TypeError, OverflowError, ZeroDivisionError, RecursionError) as error:
+        raise ChampionError(f"{path}: its physics cannot be read ({(str(error).splitlines() or [type(error).__name__])[0]}); {hint}") from None
     return champion

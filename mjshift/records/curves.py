@@ -24,7 +24,7 @@ from pathlib import Path
 import numpy as np
 
 from mjshift.errors import MjshiftError
-from mjshift.records.atomic import atomic_write
+from mjshift.records.atomic import FileRefused, atomic_write, read_file
 from mjshift.records.layout import RunKey
 
 _HINT = "delete it: the next `mjshift campaign` on the directory rebuilds it from the run logs"
@@ -103,12 +103,20 @@ def read_curves(path: Path) -> tuple[dict[RunKey, RunCurve], tuple[str, ...]]:
     Raises:
       CurvesError: if a column is missing or a row other than the last does not parse; the message names the line.
     """
-    with open(path, newline="") as file:
-        reader = csv.DictReader(file)
+    try:
+        text = read_file(path).decode()
+    except FileRefused as error:
+        raise CurvesError(f"{error}; {_HINT}") from None
+    except UnicodeDecodeError as error:
+        raise CurvesError(f"{path} is not a text table (byte {error.start} is not UTF-8); {_HINT}") from None
+    try:
+        reader = csv.DictReader(io.StringIO(text, newline=""))
         absent = [column for column in CURVE_COLUMNS if column not in (reader.fieldnames or ())]
         if absent:
             raise CurvesError(f"{path}: missing columns {absent}; expected {list(CURVE_COLUMNS)}; {_HINT}")
         table = list(reader)
+    except csv.Error as error:
+        raise CurvesError(f"{path} is not a readable table ({error}); {_HINT}") from None
     rows: dict[RunKey, dict[int, tuple[float, float]]] = {}
     problems = []
     for line, row in enumerate(table, start=2):

@@ -37,7 +37,7 @@ from pathlib import Path
 
 import numpy as np
 
-from mjshift.records.atomic import atomic_write
+from mjshift.records.atomic import atomic_write, read_file
 from mjshift.records.layout import RunKey
 from mjshift.errors import MjshiftError
 from mjshift.simulate import MUJOCO_ENGINES
@@ -212,9 +212,11 @@ def read_transfer(path: Path) -> TransferTable:
     path = Path(path)
     hint = f"delete it and run `mjshift transfer {path.parent}` to recompute it"
     try:
-        text = path.read_text()
+        text = read_file(path).decode()
     except (OSError, UnicodeDecodeError) as error:
         raise TransferError(f"cannot read {path} ({error})") from None
+    if "\0" in text:
+        raise TransferError(f"{path} is not a text table (it holds NUL bytes); {hint}")
     reader = csv.reader(io.StringIO(text, newline=""))
     header = next(reader, None)
     if header is None or tuple(header) not in (COLUMNS, OLD_COLUMNS):
@@ -278,4 +280,4 @@ def write_transfer(path: Path, table: TransferTable) -> Path:
 
 def champion_digest(path: Path) -> str:
     """The first 16 hex digits of the sha256 of a file's bytes."""
-    return hashlib.sha256(Path(path).read_bytes()).hexdigest()[:16]
+    return hashlib.sha256(read_file(Path(path))).hexdigest()[:16]

@@ -38,8 +38,9 @@ from xml.sax.saxutils import escape
 
 import numpy as np
 
-from mjshift.physics import PRETRAIN, Damping, Physics
-from mjshift.records.atomic import atomic_write
+from mjshift.errors import ConfigurationError
+from mjshift.physics import PRETRAIN, Damping, Physics, check_runnable
+from mjshift.records.atomic import atomic_write, read_file
 from mjshift.robot import Robot
 from mjshift.structure import Structure
 from mjshift.errors import MjshiftError
@@ -295,10 +296,14 @@ def _require(value: float, expected: float, tag: str, meaning: str) -> None:
         raise VxaError(f"<{tag}> is {value:g}; mjshift models only {expected:g} ({meaning})")
 
 
+MAX_CELLS = 64
+"""Most cells along one axis of a .vxa structure read (the paper's robots have 6 x 6 x 5)."""
+
+
 def _count(structure: ElementTree.Element, tag: str) -> int:
     value = _number(structure, tag)
-    if value != int(value) or value < 1:
-        raise VxaError(f"<{tag}> must be a positive whole number of cells, got {value:g}")
+    if not 1 <= value <= MAX_CELLS or value != int(value):
+        raise VxaError(f"<{tag}> must be a positive whole number of cells, at most {MAX_CELLS}, got {value:g}")
     return int(value)
 
 
@@ -316,8 +321,8 @@ def _read_materials(structure: ElementTree.Element, shape: tuple[int, int, int])
     for z, text in enumerate(_layer_texts(structure, "Data", nz)):
         if len(text) != nx * ny:
             raise VxaError(f"<Data> layer z={z} has {len(text)} cells, expected X_Voxels * Y_Voxels = {nx * ny}")
-        if not text.isdigit():
-            bad = next(c for c in text if not c.isdigit())
+        if not (text.isascii() and text.isdigit()):
+            bad = next(c for c in text if not (c.isascii() and c.isdigit()))
             raise VxaError(f"<Data> layer z={z} must hold one material digit per cell, found {bad!r}")
         grid[:, :, z] = np.array([int(c) for c in text]).reshape(ny, nx).T
     return grid
@@ -419,7 +424,17 @@ def parse_vxa(text: str, base: Physics = PRETRAIN, name: str = "vxa") -> VxaDesi
     init_time = _number(sim, "StopCondition/InitCmTime")
     temperature = _number(env, "Thermal/TempAmp") - _number(env, "Thermal/TempBase")
     gravity = -_number(env, "Gravity/GravAcc") if _number(env, "Gravity/GravEnabled") else 0.0
-    physics = replace(
+    try:
+        return VxaDesign(robot, check_runnable(_physics(base, sim, env, mechanical, voxel_size, gravity, period,
+                                                        temperature, init_time, min_scale), name))
+    except (ConfigurationError, OverflowError, ZeroDivisionError) as error:
+        raise VxaError(f"its physics cannot run: {error}") from None
+
+
+def _physics(base: Physics, sim, env, mechanical, voxel_size: float, gravity: float, period: float,
+             temperature: float, init_time: float, min_scale: float) -> Physics:
+    """The Physics a .vxa file's sections give, on ``base`` (parse_vxa)."""
+    return replace(
         base,
         voxel_size=voxel_size,
         gravity=gravity,
@@ -435,7 +450,6 @@ def parse_vxa(text: str, base: Physics = PRETRAIN, name: str = "vxa") -> VxaDesi
                           growth_time=0.5 * init_time, start_time=init_time, min_scale=min_scale),
         beam=replace(base.beam, dt_frac=_number(sim, "Integration/DtFrac")),
     )
-    return VxaDesign(robot, physics)
 
 
 def _significant(value: float) -> float:
@@ -446,4 +460,4 @@ def _significant(value: float) -> float:
 def read_vxa(path: str | Path, base: Physics = PRETRAIN) -> VxaDesign:
     """Reads a .vxa file (see parse_vxa); the structure is named after the file."""
     path = Path(path)
-    return parse_vxa(path.read_text(encoding="iso-8859-1"), base=base, name=path.stem)
+    return parse_vxa(read_file(path).decode("iso-8859-1"), base=base, name=path.stem)
