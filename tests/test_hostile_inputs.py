@@ -441,3 +441,38 @@ def _refusal(refused, argv, capsys) -> str:
         return refused(argv, capsys)
     except BaseException as error:  # noqa: BLE001 - reported by the test
         return f"error {type(error).__name__}: {error}"
+
+
+# -- 6. outcomes said clearly ------------------------------------------------------------------------------------
+
+def test_a_full_disk_names_the_file_and_leaves_no_empty_one(campaign_copy, capsys, monkeypatch):
+    def full_disk(descriptor):
+        raise OSError(28, "No space left on device")
+
+    monkeypatch.setattr(os, "fsync", full_disk)
+    code = main(["report", str(campaign_copy), "--resamples", "50"])
+    err = capsys.readouterr().err  # the stages as they start, then the refusal
+    assert "Traceback" not in err and code == 2
+    assert err.splitlines()[-1] == f"mjshift report: No space left on device: {campaign_copy / 'report' / 'results.csv'}"
+    assert list((campaign_copy / "report").iterdir()) == []
+
+
+def test_an_action_just_out_of_range_is_named_exactly():
+    import mjshift.control as mc
+    from mjshift.control import ControlError
+
+    env = mc.make("quadruped", physics=replace(PRETRAIN, duration=0.5))
+    env.reset()
+    action = np.zeros(env.action_spec().shape)
+    action[0] = 1.0000000001
+    with pytest.raises(ControlError, match=r"voxel 0 is 1\.0000000001$"):
+        env.step(action)
+
+
+def test_a_run_where_every_robot_diverged_marks_its_champion(tmp_path, capsys):
+    from mjshift.records.champion import load_champion
+
+    directory = tmp_path / "c"
+    assert main(["campaign", str(directory), *CAMPAIGN, "--set", "mujoco.divergence_strain=1e-9"]) == 0
+    champion = load_champion(directory / "pretrain" / "run_0" / "champion.npz")
+    assert champion.fitness == -1e7 and champion.metadata["diverged"] is True

@@ -36,6 +36,7 @@ from mjshift.campaign.evaluation import BodyFitness
 from mjshift.campaign.presets import OPTIONS, PHYSICS_OF, CampaignPreset
 from mjshift.evolve import Afpo, AfpoConfig, Backend, Confirmation, Encoding, GenerationStatus, Genome, run
 from mjshift.evolve.genome import genome_from_json, genome_to_json
+from mjshift.fitness import WORST_FITNESS
 from mjshift.robot import MAX_REST_SIZE
 from mjshift.structure import rotate_quarter_turns
 
@@ -75,6 +76,8 @@ def _evolve(
         if preset.transfer_penalty:
             metadata["transfer_penalty"] = preset.transfer_penalty
     best = result.champion
+    if best.fitness <= WORST_FITNESS:  # every evaluation of the run failed: say so in the file
+        metadata = {**metadata, "diverged": True}
     champion = champion_from_robot(fitness.robot(best.phenotype), best.fitness, {
         "experiment": spec.experiment, "scenario": spec.scenario, "option": spec.option, "controller": spec.index,
         "generation": result.state.generation, "physics": PHYSICS_OF[spec.option], "seed": seed,

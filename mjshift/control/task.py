@@ -323,7 +323,7 @@ class WalkTask(base.Task):
         out = np.abs(action) > 1.0
         if out.any():
             i = int(np.flatnonzero(out)[0])
-            raise ControlError(f"action must lie in [-1, 1]; voxel {i} is {action[i]:g}")
+            raise ControlError(f"action must lie in [-1, 1]; voxel {i} is {float(action[i])!r}")
         physics.schedule.command[:] = action
 
     def after_step(self, physics: VoxelPhysics) -> None:
