@@ -74,6 +74,15 @@ class ScaleSchedule:
         view.flags.writeable = False
         return view
 
+    @property
+    def coefficients(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, float, float]:
+        """(rest_size, amp_cos, amp_sin, low, high): what target() and the clamps use, for a compiled copy.
+
+        rest_size, amp_cos, amp_sin: (..., n_voxels) b_i, m, and xi_i A cos(2 pi phi_i), xi_i A sin(2 pi phi_i), m
+        (the factors of sin(2 pi f t) and cos(2 pi f t)); low, high: the clamps min_scale L and max_scale L, m.
+        """
+        return self._rest, self._amp_cos, self._amp_sin, self._low, self._high
+
     def target(self, t: float) -> np.ndarray:
         """(..., n_voxels) unclamped scale b_i(t) + xi_i u_i(t) at time t, m."""
         grown = self._size + growth_fraction(t, self._act.growth_time) * (self._rest - self._size)

@@ -6,7 +6,8 @@ Every engine has the same contract, ``evaluate(robots, physics, nthread=0)``: a 
 centres of mass in m; a diverged robot gets ``Outcome.failed``).
 
   mujoco  mjshift.simulate.mujoco: MuJoCo C's threaded batch, float64; what evolution runs on by default
-  beam    mjshift.simulate.beam: the reference beam model (Voxelyze's algorithm in numpy), one thread
+  beam    mjshift.simulate.beam: the reference beam model (Voxelyze's algorithm), one thread; compiled with numba
+          (mjshift.simulate.beam_fast, the same numbers as its numpy form), in numpy where numba is missing
   warp    mjshift.simulate.warp: MuJoCo Warp, float32, the same MJCF as "mujoco"; needs the gpu extra
           (pip install -e ".[gpu]") and runs on a GPU if there is one, else on Warp's CPU device
 
@@ -76,7 +77,7 @@ def evaluator(name: str) -> Evaluate:
     def evaluate(robots, physics, nthread: int = 0) -> list:
         module = importlib.import_module(module_name)
         if name == "beam":
-            return module.evaluate(robots, physics)  # numpy on one thread: no thread count
+            return module.evaluate(robots, physics)  # one thread: no thread count
         return module.evaluate(robots, physics, nthread=nthread)
 
     evaluate.__name__ = evaluate.__qualname__ = f"evaluate_{name}"

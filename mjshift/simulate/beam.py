@@ -22,7 +22,9 @@ Public API: :func:`evaluate` (fitness of many robots) and :func:`simulate` (a re
 
 from __future__ import annotations
 
+import functools
 import math
+import sys
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -374,6 +376,11 @@ def _bond_loads(state: BeamState, batch: _Batch, c: BeamConstants) -> tuple[np.n
     return force, moment, bonds.pos2[0] / c.voxel_size
 
 
+def _contact_range2(voxel_size: float) -> float:
+    """m^2: a contact list holds only pairs closer than this squared distance (3 L: horizon times 1.5 L)."""
+    return (CONTACT_HORIZON * 1.5 * voxel_size) ** 2
+
+
 class _Contacts:
     """Voxel-voxel contact lists of each robot, rebuilt by the original's collision-horizon rule (spec 3a step 2).
 
@@ -401,7 +408,7 @@ class _Contacts:
         gap = state.position[:, second] - state.position[:, first]
         distance2 = gap[0] ** 2 + gap[1] ** 2 + gap[2] ** 2
         reach = CONTACT_HORIZON * state.scale[first]
-        near = (distance2 < (CONTACT_HORIZON * 1.5 * size) ** 2) & (distance2 < reach * reach)
+        near = (distance2 < _contact_range2(size)) & (distance2 < reach * reach)
         for row, robot in enumerate(due):
             self._lists[robot] = (first[row, near[row]], second[row, near[row]])
         self._moved[due] = 0.0
@@ -548,7 +555,6 @@ def _run(
     max_speed = np.zeros(n_robots)
     reasons = [""] * n_robots
     com, voxels, scales, energies = [], [], [], []
-    gravity = np.array([0.0, 0.0, -c.mass * c.gravity])[:, None]
     recorded, last = set(record_steps.tolist()), int(record_steps[-1])
     for k in range(last + 1):
         if k in recorded:
@@ -560,30 +566,74 @@ def _run(
                 energies.append(_energy(state, batch, contacts, c))
         if k == last:
             break
-        contacts.update(state, max_speed)
-        bond_force, moment, strain = _bond_loads(state, batch, c)
-        _check_divergence(strain.reshape(n_robots, -1), k * c.dt, c.divergence_strain, reasons)
-        force = bond_force + contacts.forces(state) - c.drag * state.momentum / c.mass + gravity
-        _add_floor(force, state, c)
-        _integrate(state, force, moment, c)
-        if held is not None:
-            _hold_fixed(state, held, batch.nominal)
-        state.scale = schedule(k * c.dt)
-        speed2 = batch.per_robot(np.sum(state.momentum**2, axis=0)).max(axis=1)
-        max_speed = np.sqrt(speed2) / c.mass
+        max_speed = _step(state, batch, contacts, schedule, c, k, max_speed, reasons, held)
+    return _trajectory(record_steps, c.dt, com, voxels if positions else None, scales, energies if energy else None,
+                       reasons)
+
+
+def _trajectory(
+    record_steps: np.ndarray,
+    dt: float,
+    com: list[np.ndarray],
+    voxels: list[np.ndarray] | None,
+    scales: list[np.ndarray],
+    energies: list[np.ndarray] | None,
+    reasons: list[str],
+) -> BeamTrajectory:
+    """The BeamTrajectory of a run's records, one list entry per recorded state (T of them).
+
+    Args:
+      com: (B, 3) centres of mass, m; voxels: (B, n_voxels, 3) positions, m, with scales (B, n_voxels) m, or None;
+        energies: (B,) J, or None.
+      reasons: (B,) divergence reasons; robots whose recorded centre of mass is not finite are marked too.
+    """
     com = np.stack(com, axis=1)
+    reasons = list(reasons)
     for robot in np.flatnonzero(~np.isfinite(com).all(axis=(1, 2))):
         reasons[robot] = reasons[robot] or "non-finite state"
     return BeamTrajectory(
         steps=np.asarray(record_steps),
-        time=np.asarray(record_steps) * c.dt,
+        time=np.asarray(record_steps) * dt,
         com=com,
-        positions=np.stack(voxels, axis=1) if positions else None,
-        scales=np.stack(scales, axis=1) if positions else None,
-        energy=np.stack(energies, axis=1) if energy else None,
+        positions=None if voxels is None else np.stack(voxels, axis=1),
+        scales=None if voxels is None else np.stack(scales, axis=1),
+        energy=None if energies is None else np.stack(energies, axis=1),
         diverged=np.array([bool(r) for r in reasons]),
         reasons=tuple(reasons),
     )
+
+
+def _step(
+    state: BeamState,
+    batch: _Batch,
+    contacts: _Contacts,
+    schedule: ScaleSchedule,
+    c: BeamConstants,
+    k: int,
+    max_speed: np.ndarray,
+    reasons: list[str],
+    held: np.ndarray | None,
+) -> np.ndarray:
+    """Advances state (in place) from state k to state k + 1; returns the (B,) fastest voxel speed of each robot, m/s.
+
+    Args:
+      contacts, schedule: the run's contact lists and scale schedule, advanced too.
+      max_speed: (B,) the previous step's return value (zeros before the first step).
+      reasons: (B,) divergence reasons so far, filled in for robots that diverge now.
+      held: (N,) bool, voxels held at their nominal pose, or None.
+    """
+    contacts.update(state, max_speed)
+    bond_force, moment, strain = _bond_loads(state, batch, c)
+    _check_divergence(strain.reshape(batch.n_robots, -1), k * c.dt, c.divergence_strain, reasons)
+    gravity = np.array([0.0, 0.0, -c.mass * c.gravity])[:, None]
+    force = bond_force + contacts.forces(state) - c.drag * state.momentum / c.mass + gravity
+    _add_floor(force, state, c)
+    _integrate(state, force, moment, c)
+    if held is not None:
+        _hold_fixed(state, held, batch.nominal)
+    state.scale = schedule(k * c.dt)
+    speed2 = batch.per_robot(np.sum(state.momentum**2, axis=0)).max(axis=1)
+    return np.sqrt(speed2) / c.mass
 
 
 def _check_divergence(strain: np.ndarray, t: float, limit: float, reasons: list[str]) -> None:
@@ -593,7 +643,12 @@ def _check_divergence(strain: np.ndarray, t: float, limit: float, reasons: list[
     worst = strain.max(axis=1)
     for robot in np.flatnonzero(~(worst <= limit)):
         if not reasons[robot]:
-            reasons[robot] = f"bond strain {worst[robot]:.3g} exceeds {limit:g} at t = {t:.4f} s"
+            reasons[robot] = divergence_reason(worst[robot], t, limit)
+
+
+def divergence_reason(worst: float, t: float, limit: float) -> str:
+    """Why a robot diverged: its worst bond strain worst (or nan) passed limit at time t, s."""
+    return f"bond strain {worst:.3g} exceeds {limit:g} at t = {t:.4f} s"
 
 
 def _stack_robots(robots: Sequence[Robot]) -> tuple[Structure, np.ndarray, np.ndarray]:
@@ -609,6 +664,22 @@ def _stack_robots(robots: Sequence[Robot]) -> tuple[Structure, np.ndarray, np.nd
     return structure, np.stack([r.rest_size for r in robots]), np.stack([r.phase for r in robots])
 
 
+def _runner(fast: bool):
+    """beam_fast.run (the compiled model) if fast and numba imports, else _run (numpy)."""
+    if fast:
+        from mjshift.simulate import beam_fast
+
+        if beam_fast.AVAILABLE:
+            return beam_fast.run
+        _say_no_numba()
+    return _run
+
+
+@functools.cache
+def _say_no_numba() -> None:
+    print("mjshift: numba not installed; the reference beam model runs in numpy (slower)", file=sys.stderr)
+
+
 def simulate(
     robots: Sequence[Robot],
     physics: Physics,
@@ -617,6 +688,7 @@ def simulate(
     fixed: np.ndarray | None = None,
     positions: bool = True,
     energy: bool = False,
+    fast: bool = True,
 ) -> BeamTrajectory:
     """Simulates robots of one structure for physics.duration and records every record_every-th state.
 
@@ -629,7 +701,9 @@ def simulate(
       record_every: steps between recorded states (>= 1).
       fixed: (n_voxels,) bool, voxels clamped at their initial pose (e.g. a cantilever's root), or None.
       positions: record the voxel positions (B, T, n_voxels, 3) and scales (B, T, n_voxels).
-      energy: record the total mechanical energy (B, T).
+      energy: record the total mechanical energy (B, T) (the numpy model does; the compiled one cannot).
+      fast: run the compiled model (mjshift.simulate.beam_fast) where numba imports and energy is not asked for;
+        False runs this module's numpy model. Both give the same states to about 1e-15 relative.
 
     Raises:
       ValueError: if the robots do not share a structure, or record_every or fixed are malformed.
@@ -642,15 +716,20 @@ def simulate(
     last = steps_after(physics.duration, physics.beam_timestep)
     steps = np.unique(np.append(np.arange(0, last, record_every), last))
     with np.errstate(all="ignore"):
-        return _run(structure, rest_size, phase, physics, steps, fixed=fixed, positions=positions, energy=energy)
+        run = _runner(fast and not energy)
+        return run(structure, rest_size, phase, physics, steps, fixed=fixed, positions=positions, energy=energy)
 
 
-def evaluate(robots: Sequence[Robot], physics: Physics, *, batch_size: int = 50) -> list[Outcome]:
+def evaluate(
+    robots: Sequence[Robot], physics: Physics, *, batch_size: int = 50, fast: bool = True
+) -> list[Outcome]:
     """The displacement of each robot (reference-spec section 5), in input order.
 
     Robots are grouped by structure and simulated batch_size at a time; the result of a robot does not depend on
     the others. The displacement is |CM(end) - CM(start)| / L between the first states after
-    Actuation.start_time and after physics.duration; a diverged robot gets Outcome.failed.
+    Actuation.start_time and after physics.duration; a diverged robot gets Outcome.failed. With fast (the
+    default) the robots run in the compiled model (mjshift.simulate.beam_fast) where numba imports; fast=False runs
+    this module's numpy model.
     """
     if batch_size < 1:
         raise ValueError(f"batch_size must be >= 1, got {batch_size}")
@@ -659,12 +738,13 @@ def evaluate(robots: Sequence[Robot], physics: Physics, *, batch_size: int = 50)
     for index, robot in enumerate(robots):
         groups.setdefault(robot.structure, []).append(index)
     outcomes: list[Outcome | None] = [None] * len(robots)
+    run_batch = _runner(fast)
     for indices in groups.values():
         for first in range(0, len(indices), batch_size):
             chunk = indices[first : first + batch_size]
             structure, rest_size, phase = _stack_robots([robots[i] for i in chunk])
             with np.errstate(all="ignore"):
-                run = _run(structure, rest_size, phase, physics, np.array([start, end]))
+                run = run_batch(structure, rest_size, phase, physics, np.array([start, end]))
             for row, index in enumerate(chunk):
                 outcomes[index] = _outcome(run, row, physics.voxel_size)
     return outcomes

@@ -10,6 +10,9 @@ from __future__ import annotations
 
 import numpy as np
 
+ANTIPARALLEL = 1e-7
+"""align_to_x: a vector within about this angle (rad) of -x counts as antiparallel (turned half a circle about +y)."""
+
 
 def cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """(3, ...) a x b of two (3, ...) vector fields."""
@@ -64,7 +67,7 @@ def align_to_x(v: np.ndarray) -> np.ndarray:
     n = v / norm(v)
     w = 1.0 + n[0]
     length = np.sqrt(w * w + n[1] * n[1] + n[2] * n[2])
-    antiparallel = length < 1e-7  # within 1e-7 rad of -x
+    antiparallel = length < ANTIPARALLEL
     safe = np.where(antiparallel, 1.0, length)
     zero = np.zeros_like(w)
     half_turn = np.stack((zero, zero, np.ones_like(w), zero))

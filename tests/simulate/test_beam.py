@@ -1,6 +1,10 @@
-"""The reference beam model: beam theory, growth, floor, energy, contacts, batching, divergence, and Voxelyze."""
+"""The reference beam model: beam theory, growth, floor, energy, contacts, batching, divergence, and Voxelyze.
+
+These test the numpy model (fast=False); test_beam_fast.py checks that the compiled one reproduces it.
+"""
 
 from dataclasses import replace
+from functools import partial
 
 import numpy as np
 import pytest
@@ -10,11 +14,14 @@ from mjshift.physics import PRETRAIN
 from mjshift.reference import DEFAULT_PATH, load_reference
 from mjshift.robot import Robot
 from mjshift.simulate import beam_quat as quat
-from mjshift.simulate.beam import BeamConstants, BeamState, _Batch, _bond_loads, evaluate, simulate
+from mjshift.simulate import beam
+from mjshift.simulate.beam import BeamConstants, BeamState, _Batch, _bond_loads
 from mjshift.simulate.beam_lattice import NEARBY_HOPS, _hops, lattice
 from mjshift.structure import QUADRUPED, Structure, damage
 from mjshift.units import CM
 
+evaluate = partial(beam.evaluate, fast=False)
+simulate = partial(beam.simulate, fast=False)
 STILL = replace(PRETRAIN, actuation=replace(PRETRAIN.actuation, amplitude=0.0))
 """The paper's physics with the drive off (growth still on)."""
 E, L = PRETRAIN.material.youngs_modulus, PRETRAIN.voxel_size
