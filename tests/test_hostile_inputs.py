@@ -476,3 +476,14 @@ def test_a_run_where_every_robot_diverged_marks_its_champion(tmp_path, capsys):
     assert main(["campaign", str(directory), *CAMPAIGN, "--set", "mujoco.divergence_strain=1e-9"]) == 0
     champion = load_champion(directory / "pretrain" / "run_0" / "champion.npz")
     assert champion.fitness == -1e7 and champion.metadata["diverged"] is True
+
+
+@pytest.mark.parametrize("design", ['"garbage"', '{"runs": "x"}', '{"runs": ["../../etc"]}'])
+def test_a_campaign_json_with_a_garbled_design_is_refused_by_campaign_as_by_transfer(campaign_copy, capsys, design):
+    path = campaign_copy / "campaign.json"
+    record = json.loads(path.read_text())
+    record["design"] = json.loads(design)
+    path.write_text(json.dumps(record))
+    for command in (["campaign", str(campaign_copy), *CAMPAIGN], ["transfer", str(campaign_copy)]):
+        code, err = one_line(command, capsys)
+        assert code == 2 and "design.runs" in err, err

@@ -43,6 +43,7 @@ from mjshift.records.campaign_file import (
     CampaignFileError,
     new_record,
     read_record,
+    recorded_runs,
     write_record,
 )
 from mjshift.records.curves import write_curves
@@ -217,6 +218,7 @@ def _check_record(directory: Path, preset: CampaignPreset, wanted: dict) -> dict
     path = directory / CAMPAIGN_FILE
     try:
         record = read_record(directory)
+        recorded_runs(record, path)  # a garbled design is refused here as transfer refuses it
         existing = _with_added_fields(record["configuration"])
     except CampaignFileError as error:
         raise CampaignError(str(error)) from None

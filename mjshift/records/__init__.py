@@ -9,7 +9,9 @@ layer owns its run's checkpoint.npz and log.csv, written with the same atomic wr
   champion        champion.npz: the best robot of a run with its exact physics; one validated Champion
   transfer_table  transfer.csv: every champion in both engines
   vxa             VoxCAD / Voxelyze .vxa files, in and out
-  atomic          atomic_write: temporary file, fsync, rename, directory fsync
+  atomic          safe file access: atomic_write (temporary file, fsync, rename; never through a symbolic link),
+                  read_file (regular files only, capped), open_log, output_directory, inner_directory
+  npz             read_npz: .npz arrays without pickles, declared shapes capped before anything is allocated
   lock            DirectoryLock: one writer per campaign or run directory (flock; a killed holder's lock is free)
 """
 
