@@ -78,10 +78,13 @@ _Constants = namedtuple(
 beam module's thresholds and the scale schedule's settings, each computed as the numpy model computes it."""
 
 _Layout = namedtuple(
-    "_Layout", "n_robots n_voxels n_bonds v1 v2 gather1 gather2 gather_q1 gather_q2 sign scatter pair_i pair_j"
+    "_Layout",
+    "n_robots n_voxels n_bonds v1 v2 gather1 gather2 gather_q1 gather_q2 sign pair_i pair_j "
+    "term_start term_bond term_force term_moment term_sign term_force_sign",
 )
-"""The index arrays of a batch (see beam._Batch): gather* and scatter index the raveled (3, N) / (4, N) state;
-pair_i, pair_j: (n_pairs,) the lattice's contact candidates, per-robot voxel indices."""
+"""The index arrays of a batch (see beam._Batch): gather* index the raveled (3, N) / (4, N) state; pair_i, pair_j:
+(n_pairs,) the lattice's contact candidates, per-robot voxel indices; term_*: the per-voxel sums of bond loads
+(:func:`_sum_terms`)."""
 
 _State = namedtuple(
     "_State",
@@ -140,6 +143,25 @@ def _probe_arguments() -> tuple[np.ndarray, np.ndarray]:
     return y, x
 
 
+def _sum_terms(batch: beam._Batch) -> tuple[np.ndarray, ...]:
+    """The terms of the per-voxel sums of bond loads, in the order np.bincount adds them in _Batch.sum_at_voxels.
+
+    Returns (start (3 N + 1,), bond, force_row, moment_row (6 M,) int, sign, force_sign (6 M,)): sum i of the raveled
+    (3, N) force (or moment) adds, from 0, the terms start[i]:start[i + 1]; term t is row force_row[t] (moment_row[t])
+    of the bond-local loads (Force1; Moment1; Moment2: the rows of _bond_loads' local) of bond[t] times force_sign[t]
+    (sign[t]). The force at voxel 2 is -Force1, so force_sign holds the minus: (-a) s = a (-s) exactly for s = +-1.
+    """
+    m = len(batch.v1)
+    flat = batch.scatter.ravel()  # (3, 2 M): component k of every bond's load at voxel 1, then at voxel 2
+    order = np.argsort(flat, kind="stable")
+    k, column = np.divmod(order, 2 * m)
+    at_v2 = column >= m
+    bond = np.where(at_v2, column - m, column)
+    start = np.searchsorted(flat[order], np.arange(3 * batch.n_voxels + 1))
+    force_sign = batch.sign[k, bond] * np.where(at_v2, -1.0, 1.0)
+    return start, bond, k, np.where(at_v2, 6 + k, 3 + k), batch.sign[k, bond], force_sign
+
+
 def _constants(c: beam.BeamConstants, schedule: ScaleSchedule, physics: Physics) -> _Constants:
     """The scalars of a run; every derived value is formed with the numpy model's expression."""
     _, _, _, low, high = schedule.coefficients
@@ -193,49 +215,62 @@ def _rotate(qw, qx, qy, qz, vx, vy, vz):
     )
 
 
-def _atan2(y, x, c):
-    """atan2(y, x) as np.arctan2 computes it: numpy's SVML routine for _SvmlConstants c, else the C library's."""
-    return np.arctan2(y, x)
+LANES = 8
+"""SVML_ATAN2 takes 8 arguments at once; atan2 argument buffers are padded to a multiple of this."""
+
+
+def _atan2_all(y, x, out, count, c):
+    """out[:count] = atan2(y[:count], x[:count]) as np.arctan2 computes it: by numpy's SVML routine for
+    _SvmlConstants c, else by the C library's atan2. y, x, out: (n,) with n >= count rounded up to LANES."""
+    out[:count] = np.arctan2(y[:count], x[:count])
 
 
 if AVAILABLE:
 
     @intrinsic
-    def _svml_atan2(typingctx, y, x):
-        """atan2(y, x) by SVML_ATAN2 (lane 0 of an 8-lane call)."""
+    def _svml_atan2_lanes(typingctx, y, x, out, first):
+        """out[first:first + LANES] = SVML_ATAN2(y[first:first + LANES], x[...]) (unchecked bounds)."""
 
         def codegen(context, builder, signature, args):
-            lanes = ir.VectorType(ir.DoubleType(), 8)
-            routine = cgutils.get_or_insert_function(builder.module, ir.FunctionType(lanes, [lanes, lanes]), SVML_ATAN2)
-            first = ir.Constant(ir.IntType(32), 0)
-            vy = builder.insert_element(ir.Constant(lanes, [0.0] * 8), args[0], first)
-            vx = builder.insert_element(ir.Constant(lanes, [1.0] * 8), args[1], first)
-            return builder.extract_element(builder.call(routine, [vy, vx]), first)
+            lanes = ir.VectorType(ir.DoubleType(), LANES)
+            routine = cgutils.get_or_insert_function(
+                builder.module, ir.FunctionType(lanes, [lanes, lanes]), SVML_ATAN2
+            )
+            pointers = []
+            for array_type, array in zip(signature.args[:3], args[:3]):
+                data = context.make_array(array_type)(context, builder, array).data
+                pointers.append(builder.bitcast(builder.gep(data, [args[3]]), lanes.as_pointer()))
+            result = builder.call(routine, [builder.load(pointers[0], align=8), builder.load(pointers[1], align=8)])
+            builder.store(result, pointers[2], align=8)
+            return context.get_dummy_value()
 
-        return types.float64(types.float64, types.float64), codegen
+        return types.void(y, x, out, first), codegen
 
-    @overload(_atan2)
-    def _atan2_overload(y, x, c):
+    @overload(_atan2_all)
+    def _atan2_all_overload(y, x, out, count, c):
         if getattr(c, "instance_class", None) is _SvmlConstants:
-            return lambda y, x, c: _svml_atan2(y, x)
-        return lambda y, x, c: np.arctan2(y, x)
 
+            def svml(y, x, out, count, c):
+                for first in range(0, count, LANES):
+                    _svml_atan2_lanes(y, x, out, first)
 
-@_jit
-def _rotation_vector(qw, qx, qy, qz, c):
-    """Axis times angle, rad, of a unit quaternion (beam_quat.rotation_vector)."""
-    s = np.sqrt(qx * qx + qy * qy + qz * qz)
-    factor = 2.0 * _atan2(s, qw, c) / s if s > 0.0 else 2.0
-    return qx * factor, qy * factor, qz * factor
+            return svml
+
+        def libm(y, x, out, count, c):
+            for i in range(count):
+                out[i] = np.arctan2(y[i], x[i])
+
+        return libm
 
 
 @_jit
 def _atan2_many(y, x, c):
-    """(n,) _atan2 of (n,) arguments."""
-    out = np.empty(len(y))
-    for i in range(len(y)):
-        out[i] = _atan2(y[i], x[i], c)
-    return out
+    """(n,) _atan2_all of (n,) arguments."""
+    padded = (len(y) + LANES - 1) // LANES * LANES
+    ys, xs, out = np.zeros(padded), np.ones(padded), np.empty(padded)
+    ys[: len(y)], xs[: len(x)] = y, x
+    _atan2_all(ys, xs, out, len(y), c)
+    return out[: len(y)]
 
 
 _numpy_atan2_result = None
@@ -325,15 +360,18 @@ def _contact_forces(c, lay, s, out, on_j):
 
 
 @_jit
-def _bond_loads(c, lay, s, step, force, moment, local):
+def _bond_loads(c, lay, s, step, force, moment, scratch):
     """beam._bond_loads and beam._check_divergence at state index step.
 
     Advances the bond modes and damping memory, marks robots whose worst bond strain is above the limit (or
     non-finite), and writes the bonds' per-voxel sums into force and moment ((3 N,), N and N m).
-    local: (10, M) scratch, the bond-local Force1, Moment1, Moment2 and strain of every bond.
+    scratch: _bond_scratch(M). Three passes over the bonds: their frames and modes; every nonzero rotation's
+    atan2, LANES at a time; the loads.
     """
     m = len(lay.v1)
     pos, o, sign = s.position, s.orientation, lay.sign
+    frames, which, atan_y, atan_x, atan, local = scratch
+    count = 0
     for b in range(m):
         rest = 0.5 * (s.scale[lay.v1[b]] + s.scale[lay.v2[b]])
         dx = (pos[lay.gather2[0, b]] - pos[lay.gather1[0, b]]) * sign[0, b]
@@ -353,7 +391,8 @@ def _bond_loads(c, lay, s, step, force, moment, local):
         enter = (not was_small) and rw > c.small_w and turn < c.small_turn and extension < c.small_extension
         leave = was_small and ((not rw > c.smallish_w) or turn > c.turn_leave or extension > c.extension_leave)
         small = (was_small or enter) and not leave
-        damped = not (enter or leave)
+        s.small[b] = small
+        which[b, 2] = 0 if enter or leave else 1  # damped
 
         if small:
             aw, ax, ay, az = 1.0, 0.0, 0.0, 0.0
@@ -362,9 +401,33 @@ def _bond_loads(c, lay, s, step, force, moment, local):
             aw, ax, ay, az = _align_to_x(px, py, pz, c.antiparallel)
             x, y, z = np.sqrt(px * px + py * py + pz * pz) - rest, 0.0, 0.0
         fw, fx, fy, fz = _mul(aw, ax, ay, az, iw, ix, iy, iz)  # the bond frame
-        a1x, a1y, a1z = _rotation_vector(aw, ax, ay, az, c)
-        tw, tx, ty, tz = _mul(aw, ax, ay, az, rw, rx, ry, rz)
-        a2x, a2y, a2z = _rotation_vector(tw, tx, ty, tz, c)
+        tw, tx, ty, tz = _mul(aw, ax, ay, az, rw, rx, ry, rz)  # voxel 2 in the bond frame
+        s1 = np.sqrt(ax * ax + ay * ay + az * az)
+        s2 = np.sqrt(tx * tx + ty * ty + tz * tz)
+        which[b, 0], which[b, 1] = -1, -1
+        if s1 > 0.0:  # beam_quat.rotation_vector's atan2 arguments, queued
+            atan_y[count], atan_x[count], which[b, 0] = s1, aw, count
+            count += 1
+        if s2 > 0.0:
+            atan_y[count], atan_x[count], which[b, 1] = s2, tw, count
+            count += 1
+        frames[b, 0], frames[b, 1], frames[b, 2] = x, y, z
+        frames[b, 3], frames[b, 4], frames[b, 5], frames[b, 6] = fw, fx, fy, fz
+        frames[b, 7], frames[b, 8], frames[b, 9], frames[b, 10] = ax, ay, az, s1
+        frames[b, 11], frames[b, 12], frames[b, 13], frames[b, 14] = tx, ty, tz, s2
+    for i in range(count, (count + LANES - 1) // LANES * LANES):
+        atan_y[i], atan_x[i] = 0.0, 1.0
+    _atan2_all(atan_y, atan_x, atan, count, c)
+
+    for b in range(m):
+        x, y, z = frames[b, 0], frames[b, 1], frames[b, 2]
+        fw, fx, fy, fz = frames[b, 3], frames[b, 4], frames[b, 5], frames[b, 6]
+        ax, ay, az, s1 = frames[b, 7], frames[b, 8], frames[b, 9], frames[b, 10]
+        tx, ty, tz, s2 = frames[b, 11], frames[b, 12], frames[b, 13], frames[b, 14]
+        factor = 2.0 * atan[which[b, 0]] / s1 if s1 > 0.0 else 2.0  # beam_quat.rotation_vector
+        a1x, a1y, a1z = ax * factor, ay * factor, az * factor
+        factor = 2.0 * atan[which[b, 1]] / s2 if s2 > 0.0 else 2.0
+        a2x, a2y, a2z = tx * factor, ty * factor, tz * factor
 
         f1x = c.axial_stress * x
         f1y = c.b1 * y - c.b2 * (a1z + a2z)
@@ -375,7 +438,7 @@ def _bond_loads(c, lay, s, step, force, moment, local):
         m2x = c.a2 * (a2x - a1x)
         m2y = c.b2 * z + c.b3 * (a1y + 2 * a2y)
         m2z = -c.b2 * y + c.b3 * (a1z + 2 * a2z)
-        if damped:
+        if which[b, 2]:
             vx = (x - s.last_pos2[b]) / c.dt
             vy = (y - s.last_pos2[m + b]) / c.dt
             vz = (z - s.last_pos2[2 * m + b]) / c.dt
@@ -401,7 +464,6 @@ def _bond_loads(c, lay, s, step, force, moment, local):
             f1x, f1y, f1z = f1x + 0.0, f1y + 0.0, f1z + 0.0
             m1x, m1y, m1z = m1x + 0.0, m1y + 0.0, m1z + 0.0
             m2x, m2y, m2z = m2x + 0.0, m2y + 0.0, m2z + 0.0
-        s.small[b] = small
 
         local[0, b], local[1, b], local[2, b] = _rotate(fw, -fx, -fy, -fz, f1x, f1y, f1z)
         local[3, b], local[4, b], local[5, b] = _rotate(fw, -fx, -fy, -fz, m1x, m1y, m1z)
@@ -415,20 +477,22 @@ def _bond_loads(c, lay, s, step, force, moment, local):
                 s.diverged_at[r] = step
                 s.worst[r] = worst
 
-    force[:] = 0.0
-    moment[:] = 0.0
-    for k in range(3):  # np.bincount's order: component k at every bond's voxel 1, then at every bond's voxel 2
-        for b in range(m):
-            force[lay.scatter[k, b]] += local[k, b] * sign[k, b]
-        for b in range(m):
-            force[lay.scatter[k, m + b]] += -local[k, b] * sign[k, b]
-    for k in range(3):
-        for b in range(m):
-            moment[lay.scatter[k, b]] += local[3 + k, b] * sign[k, b]
-        for b in range(m):
-            moment[lay.scatter[k, m + b]] += local[6 + k, b] * sign[k, b]
-    for i in range(len(moment)):
-        moment[i] = -moment[i]
+    for i in range(len(force)):  # _Batch.sum_at_voxels, term by term in np.bincount's order
+        total_force, total_moment = 0.0, 0.0
+        for t in range(lay.term_start[i], lay.term_start[i + 1]):
+            b = lay.term_bond[t]
+            total_force += local[lay.term_force[t], b] * lay.term_force_sign[t]
+            total_moment += local[lay.term_moment[t], b] * lay.term_sign[t]
+        force[i], moment[i] = total_force, -total_moment
+
+
+@_jit
+def _bond_scratch(m):
+    """Work arrays of _bond_loads for m bonds: (frames (m, 15), which (m, 3) int, atan_y, atan_x, atan (2 m + LANES,),
+    local (10, m)): each bond's deformation and frames; its two queued atan2 indices (-1: none) and whether it is
+    damped; the queued atan2 arguments and results; its bond-local Force1, Moment1, Moment2 and strain."""
+    n = 2 * m + LANES
+    return np.empty((m, 15)), np.empty((m, 3), dtype=np.int64), np.empty(n), np.empty(n), np.empty(n), np.empty((10, m))
 
 
 @_jit
@@ -447,23 +511,25 @@ def _move_voxels(c, lay, s, force, moment, contact, held, nominal, has_held):
 
         vx, vy, vz = mom[ix] / c.mass, mom[iy] / c.mass, mom[iz] / c.mass
         penetration = 0.5 * s.scale[i] - pos[iz]
-        touching = penetration > 0.0
-        normal = c.floor_stiffness * penetration if touching else 0.0
-        lateral_speed = np.hypot(vx, vy)
-        lateral_force = np.hypot(fx, fy)
-        at_rest = vx == 0.0 and vy == 0.0
-        stuck = touching and at_rest and lateral_force < c.friction_static * normal
-        sliding = touching and not at_rest
-        slows = sliding and c.friction_dynamic * normal * c.dt < c.mass * lateral_speed
-        stops = sliding and not slows
-        friction = c.friction_dynamic * normal / lateral_speed if slows else 0.0
-        fz += normal - c.floor_damping * vz if touching else 0.0
-        fx -= friction * vx
-        fy -= friction * vy
-        if stuck or stops:
-            fx, fy = 0.0, 0.0
-        if stops:
-            mom[ix], mom[iy] = 0.0, 0.0
+        if penetration > 0.0:  # touching the floor (beam._add_floor)
+            normal = c.floor_stiffness * penetration
+            at_rest = vx == 0.0 and vy == 0.0
+            stuck = at_rest and np.hypot(fx, fy) < c.friction_static * normal
+            lateral_speed = np.hypot(vx, vy)
+            slows = not at_rest and c.friction_dynamic * normal * c.dt < c.mass * lateral_speed
+            stops = not at_rest and not slows
+            friction = c.friction_dynamic * normal / lateral_speed if slows else 0.0
+            fz += normal - c.floor_damping * vz
+            fx -= friction * vx
+            fy -= friction * vy
+            if stuck or stops:
+                fx, fy = 0.0, 0.0
+            if stops:
+                mom[ix], mom[iy] = 0.0, 0.0
+        else:  # the numpy model adds zero normal and friction forces
+            fz += 0.0
+            fx -= 0.0 * vx
+            fy -= 0.0 * vy
 
         mom[ix] += fx * c.dt
         mom[iy] += fy * c.dt
@@ -536,7 +602,7 @@ def _advance(c, lay, s, k, record_steps, rec_position, rec_scale, held, nominal,
     """
     big = lay.n_robots * lay.n_voxels
     force, moment, contact = np.empty(3 * big), np.empty(3 * big), np.empty(3 * big)
-    local = np.empty((10, len(lay.v1)))
+    scratch = _bond_scratch(len(lay.v1))
     on_j = np.empty((3, max(1, len(lay.pair_i))))
     has_held = held.any()
     row = 0
@@ -548,7 +614,7 @@ def _advance(c, lay, s, k, record_steps, rec_position, rec_scale, held, nominal,
         if row == len(record_steps):
             return
         _update_contacts(c, lay, s)
-        _bond_loads(c, lay, s, k, force, moment, local)
+        _bond_loads(c, lay, s, k, force, moment, scratch)
         _contact_forces(c, lay, s, contact, on_j)
         _move_voxels(c, lay, s, force, moment, contact, held, nominal, has_held)
         _schedule(c, k * c.dt, s.scale, rest, amp_cos, amp_sin)
@@ -601,9 +667,9 @@ class Simulation:
             batch.gather_q1,
             batch.gather_q2,
             batch.sign,
-            batch.scatter,
             np.ascontiguousarray(lat.pair_i, dtype=np.int64),
             np.ascontiguousarray(lat.pair_j, dtype=np.int64),
+            *_sum_terms(batch),
         )
         self._state = _State(
             state.position.reshape(-1),
