@@ -209,7 +209,7 @@ it on the machine at hand)."""
 
 STUDY = CampaignPreset(
     name="study", population=8, pretrain_generations=60, recovery_generations=12, n_pretrain=3, n_controllers=12,
-    size_effect_runs=3, size_effect_generations=60, seed=2027, transfer_aware=CONFIRM_TOP,
+    size_effect_runs=3, size_effect_generations=60, seed=2033, transfer_aware=CONFIRM_TOP,
     transfer_penalty=CONFIRM_PENALTY,
 )
 """The reproduction study (experiments/results/study/): 3 pretraining runs x 4 quarter-turns = 12 controllers

@@ -49,7 +49,7 @@ def test_the_study_preset_can_decide_on_this_machine():
     assert STUDY.n_controllers >= 12 and STUDY.size_effect_runs >= 2
     assert STUDY.population >= QUICK.population and STUDY.pretrain_generations >= QUICK.pretrain_generations
     assert STUDY.recovery_generations >= QUICK.recovery_generations
-    assert STUDY.seed not in (0, 2026, 2029, 2030, 2031, 2032)  # no earlier study's seed
+    assert STUDY.seed not in (0, *range(2026, 2033))  # no earlier study's seed
     assert 5 <= estimate(STUDY)[-1].hours <= 15
 
 
