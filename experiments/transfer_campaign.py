@@ -1,11 +1,12 @@
 """A fresh campaign over every scenario and both options, then its transfer to the reference (issue 12's check).
 
-    python experiments/transfer_campaign.py runs/heldout --seed 2030                      # plain MuJoCo evolution
-    python experiments/transfer_campaign.py runs/heldout_ta --seed 2031 --transfer-aware 1 --transfer-penalty 1
-    python experiments/transfer_campaign.py runs/heldout_soft --seed 2032 --lattice soft_floor  # mjshift 0.1's lattice
+    python experiments/transfer_campaign.py runs/plain_seed2030 --seed 2030            # plain MuJoCo evolution
+    python experiments/transfer_campaign.py runs/confirmed_seed2031 --seed 2031 --transfer-aware 1 --transfer-penalty 1
+    python experiments/transfer_campaign.py runs/soft_floor_seed2032 --seed 2032 --lattice soft_floor   # 0.1's lattice
 
 (The studies in experiments/results/transfer/ ran lattices that were named differently then; each campaign.json
-there records its exact physics.)
+there records its exact physics, and experiments/results/README.md gives the command, code version and outcome of
+each.)
 
 The design is the quick preset's sizes (population 8, 20 predamage and 7 recovery generations) with two
 pretraining runs and one controller per scenario and option: 2 + 9 x 2 = 20 champions. Give it a seed that no
