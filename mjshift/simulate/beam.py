@@ -17,7 +17,10 @@ one flat set of N = n_robots * n_voxels voxels and M = n_robots * n_bonds bonds,
 state arrays are (3, N) or (4, N) (components first, see :mod:`beam_quat`); per-bond arrays are (3, M).
 Robots never interact, so a robot's result does not depend on the batch it was run in.
 
-Public API: :func:`evaluate` (fitness of many robots) and :func:`simulate` (a recorded trajectory).
+Public API: :func:`evaluate` (fitness of many robots) and :func:`simulate` (a recorded trajectory). By default they
+run the compiled copy of this model, :mod:`mjshift.simulate.beam_fast` (numba; the same numbers, tested state by
+state against this module), and fall back to this module's numpy code, which stays the reference, where numba is
+missing; ``fast=False`` runs the numpy code.
 """
 
 from __future__ import annotations

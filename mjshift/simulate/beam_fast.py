@@ -100,8 +100,8 @@ the bond strain of the step each robot diverged at, diverged_at (B,) int that st
 
 
 class _SvmlConstants(_Constants):
-    """_Constants of a run whose atan2 is numpy's own (see :func:`_atan2`): a distinct type to numba, so that each
-    atan2 gets its own compiled (and cached) kernels."""
+    """_Constants of a run whose atan2 is numpy's own (see :func:`_atan2_all`): a distinct type to numba, so that
+    each atan2 gets its own compiled (and cached) kernels."""
 
     __slots__ = ()
 
@@ -112,11 +112,8 @@ exported by numpy's _multiarray_umath."""
 
 
 def _numpy_atan2_symbol() -> bool:
-    """Whether numpy's arctan2 runs SVML_ATAN2 here; if so, registers its address for compiled code to call.
-
-    True only where numpy exports it, the CPU has AVX-512 (numpy's condition for calling it), and compiled calls
-    of it reproduce np.arctan2 bit for bit on probe arguments (:func:`_probe_atan2`).
-    """
+    """Whether numpy exports SVML_ATAN2 and the CPU has AVX-512 (numpy's condition for running it in arctan2); if
+    so, registers its address for compiled code to call. :func:`_numpy_atan2` then checks that it is numpy's."""
     try:
         import ctypes
 
@@ -229,7 +226,11 @@ if AVAILABLE:
 
     @intrinsic
     def _svml_atan2_lanes(typingctx, y, x, out, first):
-        """out[first:first + LANES] = SVML_ATAN2(y[first:first + LANES], x[...]) (unchecked bounds)."""
+        """out[first:first + LANES] = SVML_ATAN2(y[first:first + LANES], x[...]) for contiguous (n,) float64 arrays
+        (unchecked bounds)."""
+        if not all(isinstance(a, types.Array) and a.dtype == types.float64 and a.ndim == 1 and a.layout == "C"
+                   for a in (y, x, out)):
+            return None
 
         def codegen(context, builder, signature, args):
             lanes = ir.VectorType(ir.DoubleType(), LANES)
