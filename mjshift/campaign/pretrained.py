@@ -29,6 +29,9 @@ from mjshift.records.layout import RunKey
 from mjshift.units import CM
 from mjshift.structure import QUADRUPED
 
+RELEASED = Path(__file__).resolve().parents[1] / "data" / "pretrained"
+"""The predamage champions released with the package (their README.md says where each came from): what
+``mjshift demo`` recovers from."""
 MAX_PRETRAINED = 64
 """Pretrained champions one campaign may start from (each is a pretraining run of the design)."""
 MAX_FILE_BYTES = 16 * 2**20
@@ -71,6 +74,19 @@ def pretrained_files(paths: Sequence[str | Path]) -> list[Path]:
     if len(files) > MAX_PRETRAINED:
         raise PretrainedError(f"{len(files)} pretrained champions given; a campaign starts from at most "
                               f"{MAX_PRETRAINED}")
+    return files
+
+
+def released_champions() -> list[Path]:
+    """The champion files released with the package (RELEASED/*.npz, sorted).
+
+    Raises:
+      PretrainedError: if the package holds none (an installation without its data files).
+    """
+    files = sorted(RELEASED.glob("*.npz"))
+    if not files:
+        raise PretrainedError(f"this installation has no released champions in {RELEASED}; reinstall mjshift, or "
+                              "train one here (mjshift demo --train)")
     return files
 
 

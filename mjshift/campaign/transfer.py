@@ -272,3 +272,31 @@ def _transfer(directory: Path, runs: list[str], record: dict, engine: str, nthre
     where = "" if engine == "mujoco" else f" (in {LABELS[engine]} and the {LABELS[REFERENCE]})"
     report(f"transfer: {total} champions simulated now{where}, {kept} unchanged since the last call; written {path}")
     return result
+
+
+def champion_table(directory: Path, table: TransferTable) -> str:
+    """A text table of every champion of a campaign: its MuJoCo and reference displacement (cm), the transfer
+    (reference / MuJoCo) and, for recovery runs, the relative performance in each engine (a champion's
+    displacement over its paired predamage champion's in the same engine), with a line on how to read it.
+
+    Raises:
+      TransferError: for a missing or unreadable campaign.json.
+    """
+    _, record = _campaign_record(Path(directory))
+    n_pretrain = int(record.get("design", {}).get("n_pretrain") or 1)
+    relative = {row.run: row for row in relative_performance(table, n_pretrain)}
+    width = max([len("run"), *(len(row.run) for row in table.rows)])
+    lines = [f"{'run':<{width}} {'MuJoCo cm':>9} {'reference cm':>12} {'transfer':>8} {'relative MuJoCo':>15} "
+             f"{'relative reference':>18}"]
+    for row in table.rows:
+        paired = relative.get(row.run)
+        columns = ["-", "-"] if paired is None else [_shown(paired.mujoco), _shown(paired.reference)]
+        lines.append(f"{row.run:<{width}} {_shown(row.mujoco_cm):>9} {_shown(row.reference_cm):>12} "
+                     f"{_shown(row.transfer):>8} {columns[0]:>15} {columns[1]:>18}")
+    lines.append("transfer = reference cm / MuJoCo cm (1: the result holds in the reference); relative = a recovered "
+                 "champion's displacement over its predamage champion's, in the same engine (the paper's measure)")
+    return "\n".join(lines)
+
+
+def _shown(value: float) -> str:
+    return "n/a" if math.isnan(value) else f"{value:.3g}"

@@ -127,18 +127,50 @@ def _confirmation(directory, args) -> dict:
     return given
 
 
+DEMO_INTRO = """\
+mjshift demo: the paper's experiment in miniature. A quadruped that learned to walk (a released champion,
+trained with confirmation in the reference beam model; --train trains one here instead) loses all four legs.
+The legless body then recovers for 10 generations in two ways: by re-evolving its controller from scratch
+(control), and by keeping the old controller and evolving every voxel's resting size (shape). Every
+generation's two best new robots are re-simulated in the reference, and evolution runs on the fitness it
+confirms. "relative" is a champion's displacement divided by the intact quadruped's: below 1, damage cost
+speed that recovery did not win back."""
+
+
+def _trained_here(directory) -> bool:
+    """Whether ``directory`` holds a demo campaign that pretrained itself (made with --train, or before demos
+    recovered from released champions), which resumes as it was made."""
+    from mjshift.records.campaign_file import CampaignFileError, read_record
+
+    try:
+        recorded = read_record(directory)["configuration"]["preset"]
+    except (CampaignFileError, KeyError, TypeError):
+        return False
+    return isinstance(recorded, dict) and not recorded.get("pretrained")
+
+
 def cmd_demo(args) -> int:
-    """The default end-to-end job: train briefly, cut all four legs, recover by control and by shape, compare."""
+    """The default end-to-end job: recover a released quadruped (or one trained here) from losing its legs, by
+    control and by shape, and show how much of each result holds in the reference."""
     from mjshift.campaign import preset
+    from mjshift.campaign.pretrained import PretrainedError, released_champions, with_pretrained
 
     check_run_arguments(args)
-    status = _run_campaign(args.out, preset("demo", **_confirmation(args.out, args), lattice=_lattice(args),
-                                            physics_settings=_settings(args)), args)
+    chosen = preset("demo", **_confirmation(args.out, args), lattice=_lattice(args), physics_settings=_settings(args))
+    files = ()
+    if not args.train and not _trained_here(args.out):
+        files = released_champions()
+        try:
+            chosen = with_pretrained(chosen, files)
+        except PretrainedError as error:
+            raise UsageError(f"{error}; or add --train to train a quadruped here with these settings") from None
+    print(DEMO_INTRO, flush=True)
+    status = _run_campaign(args.out, chosen, args, files)
     if status != 0:
         return status
-    print("How much of it holds in the reference beam model (each champion re-simulated in both engines):",
+    print("\nHow much of it holds in the reference beam model (each champion re-simulated in both engines):",
           flush=True)
-    return _transfer(args.out, args)
+    return _transfer(args.out, args, champions=True)
 
 
 def cmd_campaign(args) -> int:
@@ -189,8 +221,10 @@ def cmd_transfer(args) -> int:
     return _transfer(args.directory, args)
 
 
-def _transfer(directory, args) -> int:
-    from mjshift.campaign.transfer import transfer_campaign
+def _transfer(directory, args, champions: bool = False) -> int:
+    """Runs ``mjshift transfer`` on ``directory`` and prints its summary: per champion with ``champions``, else
+    per kind of run."""
+    from mjshift.campaign.transfer import champion_table, transfer_campaign
     from mjshift.records.layout import TRANSFER_FILE
 
     try:
@@ -201,17 +235,19 @@ def _transfer(directory, args) -> int:
               f"{directory}` to finish it", file=sys.stderr)
         return 130
     print(table.summary())
-    print(table.kind_table())
+    print(champion_table(directory, table) if champions else table.kind_table())
     return 0
 
 
 def add_commands(sub) -> None:
     """Adds demo, campaign, presets, report and transfer to the subparsers ``sub``."""
     demo = sub.add_parser("demo", formatter_class=DefaultsShown,
-                          help="train briefly, cut the legs, recover by shape and by control, compare (its plan "
-                               "and the time it takes on this machine are printed first; a second call reuses "
-                               "the finished runs)")
+                          help="cut the legs off a released quadruped, recover by shape and by control, compare "
+                               "in MuJoCo and in the reference (its plan and the time it takes on this machine are "
+                               "printed first; a second call reuses the finished runs)")
     demo.add_argument("--out", default="runs/demo", help="campaign directory")
+    demo.add_argument("--train", action="store_true",
+                      help="train the quadruped here (16 generations) instead of recovering the released one")
     demo.add_argument("--transfer-aware", type=int, metavar="K", help=TRANSFER_AWARE_HELP)
     demo.add_argument("--transfer-penalty", type=nonnegative_float, metavar="P", help=TRANSFER_PENALTY_HELP)
     demo.add_argument("--lattice", choices=sorted(LATTICES), help=LATTICE_HELP)

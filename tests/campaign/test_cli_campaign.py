@@ -99,11 +99,13 @@ def test_a_campaign_on_a_named_lattice_records_it_and_its_champions_use_it(tmp_p
     assert main(["campaign", str(directory), *ARGS]) == 2
 
 
-def test_the_demo_ends_by_saying_how_much_holds_in_the_reference(tmp_path, capsys, monkeypatch):
-    """After its campaign the demo runs the transfer of its champions (the campaign itself is stubbed here; the
-    transfer is tested on real campaigns in tests/campaign/test_transfer.py)."""
+def test_the_demo_recovers_the_released_quadruped_and_ends_by_saying_how_much_holds(tmp_path, capsys, monkeypatch):
+    """The demo starts recovery from the released champion and, after its campaign, runs the transfer of its
+    champions and prints them one by one (the campaign and the transfer are stubbed here; both are tested on real
+    campaigns in tests/campaign/test_pretrained.py and tests/campaign/test_transfer.py)."""
     import mjshift.campaign.transfer as transfer
     import mjshift.cli.campaigns as cli
+    from mjshift.campaign.pretrained import digest, released_champions
 
     calls = []
 
@@ -111,15 +113,37 @@ def test_the_demo_ends_by_saying_how_much_holds_in_the_reference(tmp_path, capsy
         def summary(self):
             return "3 champions: median transfer 0.5"
 
-        def kind_table(self):
-            return "per kind"
+    def campaign(directory, preset, args, files=()):
+        calls.append(("campaign", preset.name, preset.pretrained, tuple(files)))
+        return 0
 
-    monkeypatch.setattr(cli, "_run_campaign", lambda directory, preset, args: calls.append(("campaign", preset.name)) or 0)
+    monkeypatch.setattr(cli, "_run_campaign", campaign)
     monkeypatch.setattr(transfer, "transfer_campaign", lambda directory, **kw: calls.append(("transfer", directory)) or Table())
+    monkeypatch.setattr(transfer, "champion_table", lambda directory, table: "per champion")
     assert main(["demo", "--out", str(tmp_path / "d"), "--no-progress"]) == 0
-    assert calls == [("campaign", "demo"), ("transfer", str(tmp_path / "d"))]
+    released = released_champions()
+    assert calls == [("campaign", "demo", tuple(digest(f.read_bytes()) for f in released), tuple(released)),
+                     ("transfer", str(tmp_path / "d"))]
     out = capsys.readouterr().out
-    assert "How much of it holds in the reference" in out and "median transfer 0.5" in out
+    assert out.startswith("mjshift demo: the paper's experiment in miniature.")
+    assert "How much of it holds in the reference" in out and "median transfer 0.5" in out and "per champion" in out
+    calls.clear()
+    assert main(["demo", "--out", str(tmp_path / "t"), "--no-progress", "--train"]) == 0
+    assert calls[0] == ("campaign", "demo", (), ())  # --train: pretraining here, as before
+
+
+def test_the_released_champion_fits_the_demo_and_a_changed_physics_says_to_train(tmp_path, capsys):
+    from mjshift.campaign import preset
+    from mjshift.campaign.pretrained import released_champions, with_pretrained
+
+    chosen = with_pretrained(preset("demo"), released_champions())
+    assert chosen.n_pretrain == len(released_champions()) >= 1
+    code = main(["demo", "--out", str(tmp_path / "d"), "--set", "mujoco.solver_iterations=8"])
+    err = capsys.readouterr().err
+    assert code == 2 and err.count("\n") == 1 and err.rstrip().endswith(
+        "or add --train to train a quadruped here with these settings")
+    assert "mujoco.solver_iterations 4 there, 8 here" in err
+    assert not (tmp_path / "d").exists()
 
 
 def test_a_campaign_directory_in_use_by_another_process_fails_with_one_line(tmp_path, capsys, lock_holder):

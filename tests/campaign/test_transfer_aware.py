@@ -116,9 +116,9 @@ def test_the_command_line_passes_transfer_aware_to_the_preset(tmp_path, capsys, 
     seen = []
     monkeypatch.setattr(cli_campaigns, "_run_campaign", lambda directory, chosen, args, files=(): seen.append(chosen)
                         or 0)
-    monkeypatch.setattr(cli_campaigns, "_transfer", lambda directory, args: 0)  # the demo's closing transfer
-    assert main(["demo", "--out", str(tmp_path / "d"), "--transfer-aware", "0"]) == 0
-    assert main(["demo", "--out", str(tmp_path / "d")]) == 0
+    monkeypatch.setattr(cli_campaigns, "_transfer", lambda directory, args, **options: 0)  # the demo's closing transfer
+    assert main(["demo", "--out", str(tmp_path / "d"), "--transfer-aware", "0", "--train"]) == 0
+    assert main(["demo", "--out", str(tmp_path / "d"), "--train"]) == 0
     assert main(["campaign", str(tmp_path / "c"), "--preset", "smoke", "--transfer-aware", "1"]) == 0
     assert main(["campaign", str(tmp_path / "c"), "--preset", "smoke", "--transfer-aware", "1",
                      "--transfer-penalty", "1"]) == 0
@@ -130,7 +130,7 @@ def test_the_command_line_passes_transfer_aware_to_the_preset(tmp_path, capsys, 
     old = replace(DEMO, transfer_aware=0, transfer_penalty=0.0)
     open_campaign(tmp_path / "old", old, "old code")
     seen.clear()
-    assert main(["demo", "--out", str(tmp_path / "old")]) == 0
+    assert main(["demo", "--out", str(tmp_path / "old")]) == 0  # it pretrained itself: resumed so, not released
     assert main(["campaign", str(tmp_path / "old"), "--preset", "demo"]) == 0
     assert seen == [old, old]
 
