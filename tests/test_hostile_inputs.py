@@ -469,13 +469,59 @@ def test_an_action_just_out_of_range_is_named_exactly():
         env.step(action)
 
 
-def test_a_run_where_every_robot_diverged_marks_its_champion(tmp_path, capsys):
+DIVERGED = "every robot diverged (-1e+07 cm is the failed-evaluation fitness)"
+
+
+def test_a_campaign_where_every_robot_diverged_says_so_and_exits_2(tmp_path, capsys):
+    import time
+
     from mjshift.records.champion import load_champion
 
     directory = tmp_path / "c"
-    assert main(["campaign", str(directory), *CAMPAIGN, "--set", "mujoco.divergence_strain=1e-9"]) == 0
-    champion = load_champion(directory / "pretrain" / "run_0" / "champion.npz")
-    assert champion.fitness == -1e7 and champion.metadata["diverged"] is True
+    argv = ["campaign", str(directory), *CAMPAIGN, "--set", "mujoco.divergence_strain=1e-9"]
+    start = time.perf_counter()
+    code = main(argv)
+    out, err = capsys.readouterr()
+    assert code == 2 and "Traceback" not in err and err.count("\n") == 1, err
+    assert err.startswith(f"mjshift campaign: every run of {directory} diverged entirely (4 of 4): no robot could be "
+                          "simulated") and err.strip().endswith("check the physics (--set mujoco.divergence_strain=1e-09)")
+    said = [line for line in out.splitlines() if DIVERGED in line]
+    assert len(said) == 4 and all(line.endswith("its champion is marked diverged") for line in said), out
+    assert "best -1e+07" not in out
+    for path in ("pretrain/run_0", RUN, "size_effect/big/run_0"):
+        champion = load_champion(directory / path / "champion.npz")
+        assert champion.fitness == -1e7 and champion.metadata["diverged"] is True
+    assert time.perf_counter() - start < 10
+    code, err = one_line(argv, capsys)  # finished: every run skipped, still refused
+    assert code == 2 and "diverged entirely (4 of 4)" in err
+    # the report shows the runs as diverged, not as -1e7 cm in means
+    assert main(["report", str(directory), "--resamples", "50"]) == 0
+    capsys.readouterr()
+    text = (directory / "report" / "report.md").read_text()
+    assert "4 of them diverged entirely" in text and "every robot diverged in runs 0-1" in text
+    assert "-10000000" not in text and "e+07" not in text.replace("-1e+07 cm", "")
+    results = (directory / "report" / "results.csv").read_text().splitlines()
+    assert results[1].startswith("three_quarter_body,0,n/a"), results
+
+
+def test_a_campaign_where_some_runs_diverged_counts_them_and_leaves_them_out_of_the_means(tmp_path, capsys):
+    directory = tmp_path / "c"
+    code = main(["campaign", str(directory), *CAMPAIGN, "--set", "shape:mujoco.divergence_strain=1e-9"])
+    out, err = capsys.readouterr()
+    assert code == 0 and err == "", err
+    assert sum(DIVERGED in line for line in out.splitlines()) == 2
+    assert ("2 of 4 runs diverged entirely: check the physics (--set shape:mujoco.divergence_strain=1e-09) before "
+            "using these champions") in out
+    table = out[out.index("best (cm)") - 50:].splitlines()
+    assert any(row.split() == ["three_quarter_body", "shape", "2", "-", "-", "2"] for row in table), table
+    assert any(row.split()[:3] == ["intact", "pretrain", "1"] and row.split()[-1] == "0" for row in table), table
+    curves = (directory / "curves.csv").read_text().splitlines()
+    assert curves[0] == "experiment,scenario,option,controller,generation,best_fitness,relative"  # format unchanged
+    from mjshift.report.load import load_campaign
+
+    campaign = load_campaign(directory)
+    assert [run.key.controller for run in campaign.diverged] == [0, 1]
+    assert campaign.cell("recovery", "three_quarter_body", "shape") == []
 
 
 @pytest.mark.parametrize("design", ['"garbage"', '{"runs": "x"}', '{"runs": ["../../etc"]}'])

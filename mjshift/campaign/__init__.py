@@ -16,6 +16,7 @@ from mjshift.campaign.evaluation import BodyFitness
 from mjshift.campaign.presets import DEMO, OPTIONS, PAPER, PRESETS, QUICK, SMOKE, STUDY, CampaignPreset, preset
 from mjshift.campaign.recovery import pretrain, recover, size_effect
 from mjshift.campaign.runner import (
+    CampaignDiverged,
     CampaignError,
     CampaignSummary,
     comparison_table,
@@ -40,6 +41,7 @@ __all__ = [
     "SMOKE",
     "TRANSFER_FILE",
     "BodyFitness",
+    "CampaignDiverged",
     "CampaignError",
     "CampaignPreset",
     "CampaignSummary",

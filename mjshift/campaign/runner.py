@@ -10,6 +10,10 @@ its checkpoint (a Ctrl-C at any moment leaves every run resumable: each generati
 checkpointed atomically by mjshift.evolve). ``curves.csv`` is rebuilt from the run logs on disk after every run
 and on an interruption (``rebuild_curves``), so a partial campaign has a partial table and a rerun that stops
 early never drops the runs already finished.
+
+A run in which every robot diverged (its champion holds the failed-evaluation fitness WORST_FITNESS, and its file
+says "diverged") is said to be so in one line, not as a displacement; the campaign ends with a count of the
+diverged runs, and with a CampaignDiverged error (after every file is written) when every run diverged.
 """
 
 from __future__ import annotations
@@ -35,6 +39,7 @@ from mjshift.campaign.pretrained import install_pretrained, pretrained_to_instal
 from mjshift.campaign.recovery import pretrain, recover, size_effect
 from mjshift.evolve import AfpoConfig, Backend, GenerationStatus, ProgressBar
 from mjshift.evolve.loop import LOG_NAME
+from mjshift.fitness import WORST_FITNESS
 from mjshift.physics import LATTICES, SOFT_FLOOR, MujocoLattice, with_added_fields
 from mjshift.records import DirectoryLock
 from mjshift.records.atomic import inner_directory
@@ -320,6 +325,13 @@ def open_campaign(directory: Path, preset: CampaignPreset, version: str) -> dict
     return record
 
 
+def champion_diverged(champion: Champion) -> bool:
+    """Whether every robot of the run that made ``champion`` diverged: its file says ``"diverged": true``
+    (mjshift.campaign.recovery), or its fitness is the failed-evaluation fitness WORST_FITNESS (a file written
+    before the mark existed)."""
+    return champion.metadata.get("diverged") is True or champion.fitness <= WORST_FITNESS
+
+
 @dataclass(frozen=True)
 class CampaignSummary:
     """What a call of ``run_campaign`` did.
@@ -340,6 +352,35 @@ class CampaignSummary:
     evaluations: int
     champions: dict[PurePosixPath, Champion]
 
+    @property
+    def diverged(self) -> tuple[PurePosixPath, ...]:
+        """The finished runs in which every robot diverged (``champion_diverged``), in design order."""
+        return tuple(path for path, champion in self.champions.items() if champion_diverged(champion))
+
+
+class CampaignDiverged(CampaignError):
+    """Every run of a campaign diverged entirely: its files are written, but no robot of it could be simulated.
+
+    Attributes:
+      summary: the CampaignSummary ``run_campaign`` would have returned.
+    """
+
+    def __init__(self, message: str, summary: CampaignSummary):
+        super().__init__(message)
+        self.summary = summary
+
+
+def _settings_hint(preset: CampaignPreset) -> str:
+    """" (--set a=1 b=2)" naming the campaign's physics settings, or "" without any."""
+    if not preset.physics_settings:
+        return ""
+    return " (--set " + " ".join(f"{target}={value}" for target, value in preset.physics_settings) + ")"
+
+
+def _diverged_line(prefix: str, evaluations: int, seconds: float) -> str:
+    return (f"{prefix}: every robot diverged ({WORST_FITNESS:.4g} cm is the failed-evaluation fitness), "
+            f"{evaluations} evaluations, {seconds:.0f} s; its champion is marked diverged")
+
 
 class _EvaluationCounter:
     """A run hook that adds up the evaluations it sees."""
@@ -355,14 +396,15 @@ def denominator(spec: RunSpec, preset: CampaignPreset, champions: dict) -> float
     """The displacement a run's relative performance is divided by, cm; None while unknown (or not positive).
 
     Recovery: the paired pretraining run's champion. Pretrain and size effect: the mean over all pretraining
-    champions, once every one is done.
+    champions, once every one is done, those in which every robot diverged left out (None if that is all).
     """
     if spec.experiment == "recovery":
         paired = champions.get(pretrain_path(spec.pretrain_run))
         value = None if paired is None else paired.fitness
     else:
         done = [champions.get(pretrain_path(k)) for k in range(preset.n_pretrain)]
-        value = None if any(c is None for c in done) else float(np.mean([c.fitness for c in done]))
+        scored = [c.fitness for c in done if c is not None and not champion_diverged(c)]
+        value = None if any(c is None for c in done) or not scored else float(np.mean(scored))
     return value if value is not None and value > 0 else None
 
 
@@ -464,16 +506,21 @@ def run_campaign(
                     champions[spec.path] = load_champion(run_dir / CHAMPION_NAME)
                     skipped += 1
                     continue
-                report(f"[{number}/{len(specs)}] {spec.path}: {spec.generations} generations")
+                prefix = f"[{number}/{len(specs)}] {spec.path}"
+                report(f"{prefix}: {spec.generations} generations")
                 start, before = time.perf_counter(), counter.evaluations
                 champion = _execute(spec, preset, run_dir, champions, backend=backend, nthread=nthread,
                                     hooks=run_hooks, code_version=version)
                 champions[spec.path] = champion
                 ran += 1
-                relative = denominator(spec, preset, champions)
-                relative_text = "" if relative is None else f" (relative {champion.fitness / relative:.3g})"
-                report(f"[{number}/{len(specs)}] {spec.path}: best {champion.fitness:.4g} cm{relative_text}, "
-                       f"{counter.evaluations - before} evaluations, {time.perf_counter() - start:.0f} s")
+                evaluations, seconds = counter.evaluations - before, time.perf_counter() - start
+                if champion_diverged(champion):
+                    report(_diverged_line(prefix, evaluations, seconds))
+                else:
+                    relative = denominator(spec, preset, champions)
+                    relative_text = "" if relative is None else f" (relative {champion.fitness / relative:.3g})"
+                    report(f"{prefix}: best {champion.fitness:.4g} cm{relative_text}, {evaluations} evaluations, "
+                           f"{seconds:.0f} s")
                 rebuild_curves(directory, preset)
         except BaseException:
             try:
@@ -484,23 +531,38 @@ def run_campaign(
         rebuild_curves(directory, preset)
         if skipped:
             report(f"{skipped} of {len(specs)} runs were already done")
-        return CampaignSummary(directory, preset, ran, skipped, counter.evaluations, champions)
+        summary = CampaignSummary(directory, preset, ran, skipped, counter.evaluations, champions)
+        diverged = summary.diverged
+        if diverged and len(diverged) == len(champions):
+            raise CampaignDiverged(
+                f"every run of {directory} diverged entirely ({len(diverged)} of {len(specs)}): no robot could be "
+                f"simulated, and its champions (each marked diverged) and curves.csv hold only the failed-evaluation "
+                f"fitness {WORST_FITNESS:.4g} cm; check the physics{_settings_hint(preset)}", summary)
+        if diverged:
+            report(f"{len(diverged)} of {len(specs)} runs diverged entirely: check the physics"
+                   f"{_settings_hint(preset)} before using these champions")
+        return summary
 
 
 def comparison_table(summary: CampaignSummary) -> str:
     """Per scenario and option: controllers done, mean champion displacement (cm) and mean relative performance;
-    then the predamage and size-effect champions."""
+    then the predamage and size-effect champions. Runs in which every robot diverged are counted in a last
+    column, "diverged", and left out of the means ("-" where no other run is done)."""
     preset, champions = summary.preset, summary.champions
-    lines = [f"{'scenario':>20} {'option':>8} {'runs':>5} {'best (cm)':>10} {'relative':>9}"]
+    diverged = set(summary.diverged)
+    header = f"{'scenario':>20} {'option':>8} {'runs':>5} {'best (cm)':>10} {'relative':>9}"
+    lines = [header + (f" {'diverged':>8}" if diverged else "")]
 
     def line(scenario, option, specs):
         done = [(s, champions[s.path]) for s in specs if s.path in champions]
         if not done:
             return
-        relatives = [c.fitness / d for s, c in done if (d := denominator(s, preset, champions)) is not None]
+        scored = [(s, c) for s, c in done if s.path not in diverged]
+        relatives = [c.fitness / d for s, c in scored if (d := denominator(s, preset, champions)) is not None]
         relative = f"{np.mean(relatives):9.3f}" if relatives else f"{'-':>9}"
-        mean = np.mean([c.fitness for _, c in done])
-        lines.append(f"{scenario:>20} {option:>8} {len(done):5d} {mean:10.3f} {relative}")
+        mean = f"{np.mean([c.fitness for _, c in scored]):10.3f}" if scored else f"{'-':>10}"
+        count = f" {len(done) - len(scored):8d}" if diverged else ""
+        lines.append(f"{scenario:>20} {option:>8} {len(done):5d} {mean} {relative}{count}")
 
     specs = design(preset)
     line("intact", "pretrain", [s for s in specs if s.experiment == "pretrain"])

@@ -10,6 +10,11 @@ Columns:
   relative      best_fitness / the paired predamage champion's displacement (recovery), or / the mean of all
                 predamage champions' displacements (pretrain, size_effect); nan while that is not known yet
 
+A run whose best_fitness is still WORST_FITNESS (-1e7, mjshift.fitness) at its last generation is one in which
+every robot diverged (or could not be simulated): that value is its mark here (``RunCurve.diverged``; its champion
+file says ``"diverged": true``), not a displacement, and the report leaves such runs out of its statistics. The
+table has no column of its own for it, so files written before the mark was read stay readable as they are.
+
 The campaign layer derives the rows from the runs' logs (mjshift.campaign.curves) and writes them here; the
 report layer reads them back as one RunCurve per run. Floats are written as their shortest exact repr.
 """
@@ -24,6 +29,7 @@ from pathlib import Path
 import numpy as np
 
 from mjshift.errors import MjshiftError
+from mjshift.fitness import WORST_FITNESS
 from mjshift.records.atomic import FileRefused, atomic_write, read_file
 from mjshift.records.layout import RunKey
 
@@ -74,6 +80,12 @@ class RunCurve:
     def final_fitness(self) -> float:
         """best_fitness at the last logged generation, cm."""
         return float(self.best_fitness[-1])
+
+    @property
+    def diverged(self) -> bool:
+        """Whether every robot of the run so far diverged: its best is the failed-evaluation fitness WORST_FITNESS
+        at its last logged generation (best_fitness then is no displacement)."""
+        return bool(self.best_fitness[-1] <= WORST_FITNESS)
 
 
 def write_curves(path: Path, rows: list[tuple]) -> Path:

@@ -3,7 +3,8 @@
 Expected cells: pretrain (scenario "intact", option "pretrain") with n_pretrain runs, recovery with n_controllers
 runs per scenario and option, and size_effect ("intact", "big") with size_effect_runs runs. Controllers and runs
 are numbered from 0. A run is finished when its last logged generation reaches the design's generation count for
-its experiment (generations run 0..G) and its relative value is known.
+its experiment (generations run 0..G) and its relative value is known; a run in which every robot diverged is
+present but said so, and left out of the statistics.
 """
 
 from __future__ import annotations
@@ -12,6 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from mjshift.fitness import WORST_FITNESS
 from mjshift.records.layout import INTACT
 from mjshift.report.load import Campaign
 
@@ -28,6 +30,8 @@ class CellStatus:
       short: (controller, last logged generation) of present runs that have not reached target_generation.
       unscored: controllers whose last relative value is NaN (their predamage reference is not known yet); they
         are left out of the statistics on relative displacement.
+      diverged: controllers in which every robot diverged (RunCurve.diverged: best -1e7, the failed-evaluation
+        fitness); they are present, and left out of every statistic and figure.
     """
 
     experiment: str
@@ -38,6 +42,7 @@ class CellStatus:
     target_generation: int | None
     short: tuple[tuple[int, int], ...]
     unscored: tuple[int, ...]
+    diverged: tuple[int, ...] = ()
 
     @property
     def name(self) -> str:
@@ -47,7 +52,8 @@ class CellStatus:
     def complete(self) -> bool:
         """True only if the expected count and generations are known and met."""
         return (self.expected is not None and self.target_generation is not None
-                and len(self.present) >= self.expected and not self.short and not self.unscored)
+                and len(self.present) >= self.expected and not self.short and not self.unscored
+                and not self.diverged)
 
     def describe(self) -> list[str]:
         """Lines saying what is missing; empty when complete."""
@@ -64,6 +70,10 @@ class CellStatus:
             lines.append(f"{self.name}: run {controller} at generation {last} of {self.target_generation}")
         if self.unscored:
             lines.append(f"{self.name}: no relative value yet for runs {_ranges(list(self.unscored))}")
+        if self.diverged:
+            lines.append(f"{self.name}: every robot diverged in run{'s' * (len(self.diverged) > 1)} "
+                         f"{_ranges(list(self.diverged))} (best {WORST_FITNESS:.4g} cm, the failed-evaluation "
+                         "fitness); left out of the statistics, champions marked diverged")
         return lines
 
 
@@ -82,12 +92,13 @@ def completeness(campaign: Campaign) -> list[CellStatus]:
     statuses = []
     for experiment, scenario, option, expected in expected_cells(campaign):
         target = campaign.design.generations.get(experiment)
-        runs = campaign.cell(experiment, scenario, option)
+        runs = campaign.cell(experiment, scenario, option, diverged=True)
         short = tuple((run.controller, run.last_generation) for run in runs
                       if target is not None and run.last_generation < target)
-        unscored = tuple(run.controller for run in runs if np.isnan(run.final_relative))
+        unscored = tuple(run.controller for run in runs if np.isnan(run.final_relative) and not run.diverged)
+        diverged = tuple(run.controller for run in runs if run.diverged)
         statuses.append(CellStatus(experiment, scenario, option, expected,
-                                   tuple(run.controller for run in runs), target, short, unscored))
+                                   tuple(run.controller for run in runs), target, short, unscored, diverged))
     return statuses
 
 

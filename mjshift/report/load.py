@@ -24,7 +24,8 @@ class Campaign:
     Attributes:
       path: the directory.
       design: what was meant to run.
-      runs: every run found in curves.csv, by key (experiment, scenario, option, controller).
+      runs: every run found in curves.csv, by key (experiment, scenario, option, controller), diverged ones
+        included (``cell`` leaves them out).
       problems: lines about unreadable or absent files (e.g. no curves.csv yet).
     """
 
@@ -33,10 +34,18 @@ class Campaign:
     runs: dict[tuple[str, str, str, int], RunCurve]
     problems: tuple[str, ...]
 
-    def cell(self, experiment: str, scenario: str, option: str) -> list[RunCurve]:
-        """The runs of one experiment, scenario and option, by controller index (empty if none)."""
-        found = [run for key, run in self.runs.items() if key[:3] == (experiment, scenario, option)]
+    def cell(self, experiment: str, scenario: str, option: str, diverged: bool = False) -> list[RunCurve]:
+        """The runs of one experiment, scenario and option that the statistics use, by controller index (empty if
+        none): those in which every robot diverged (RunCurve.diverged, best_fitness -1e7) are left out, unless
+        ``diverged`` is True (then every run of the cell is given)."""
+        found = [run for key, run in self.runs.items() if key[:3] == (experiment, scenario, option)
+                 and (diverged or not run.diverged)]
         return sorted(found, key=lambda run: run.controller)
+
+    @property
+    def diverged(self) -> list[RunCurve]:
+        """The runs in which every robot diverged (RunCurve.diverged), in curves.csv order."""
+        return [run for run in self.runs.values() if run.diverged]
 
 
 def champion_path(campaign_dir: Path, key: tuple[str, str, str, int]) -> Path:

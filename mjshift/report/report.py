@@ -119,7 +119,7 @@ def _report_text(campaign, missing: list[str], results_md: str, size_md: str, ha
         f"# Campaign report: {design.preset}",
         "",
         (f"Campaign `{campaign.path}`, code version {design.code_version}; {len(campaign.runs)} runs in "
-         f"curves.csv. Statistic per run: its relative displacement (best displacement / the predamage "
+         f"curves.csv{_diverged_note(campaign)}. Statistic per run: its relative displacement (best displacement / the predamage "
          f"reference, as in curves.csv) at its last logged generation. CIs: {CONFIDENCE:.0%} percentile bootstrap of the mean "
          f"({n_resamples} resamples, seed {seed}). Tests: two-sided Mann-Whitney U, Bonferroni-corrected, "
          f"alpha = {alpha:g}."),
@@ -145,6 +145,15 @@ def _report_text(campaign, missing: list[str], results_md: str, size_md: str, ha
         ("![best shapes](best_shapes.png)" if has_shapes else "No shape runs with champions yet."),
         "",
     ])
+
+
+def _diverged_note(campaign) -> str:
+    """", of which N diverged entirely (...)" for a campaign with runs in which every robot diverged; else ""."""
+    diverged = len(campaign.diverged)
+    if not diverged:
+        return ""
+    return (f", {diverged} of them diverged entirely (every robot failed: best -1e+07 cm, the failed-evaluation "
+            "fitness) and left out of every table and figure (see What is missing)")
 
 
 def _write(path: Path, text: str) -> Path:
