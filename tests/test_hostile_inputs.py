@@ -524,6 +524,42 @@ def test_a_campaign_where_some_runs_diverged_counts_them_and_leaves_them_out_of_
     assert campaign.cell("recovery", "three_quarter_body", "shape") == []
 
 
+def test_mujoco_warnings_are_counted_not_printed(tmp_path, capfd, monkeypatch):
+    """A spring damping that MuJoCo's explicit integration cannot hold: every simulation ends in a warning (bad
+    QACC), which MuJoCo itself would print to stderr (two lines each) and append to MUJOCO_LOG.TXT in the working
+    directory."""
+    monkeypatch.chdir(tmp_path)
+    code = main(["campaign", str(tmp_path / "c"), *CAMPAIGN, "--set", "mujoco.spring_damping_ratio=50"])
+    out, err = capfd.readouterr()  # file descriptors: MuJoCo prints from C
+    assert code == 2 and err.count("\n") == 1 and "diverged entirely (4 of 4)" in err, err
+    assert "WARNING" not in err + out
+    warned = [line for line in out.splitlines() if "MuJoCo warned" in line]
+    assert len(warned) == 4 and all("times (Nan, Inf or huge value in QACC)" in line and DIVERGED in line
+                                    for line in warned), out
+    assert not (tmp_path / "MUJOCO_LOG.TXT").exists()
+
+
+def test_a_diverging_control_task_prints_no_mujoco_warning(tmp_path, capfd, caplog, monkeypatch):
+    """dm-control's own handler would log each warning ("WARNING:absl:Nan, Inf or huge value in QACC ...")."""
+    import mujoco
+
+    import mjshift.control as mc
+
+    monkeypatch.chdir(tmp_path)
+    physics = replace(PRETRAIN, duration=0.5, mujoco=replace(PRETRAIN.mujoco, spring_damping_ratio=50.0))
+    env = mc.make("quadruped", physics=physics)
+    env.reset()
+    handler = mujoco.get_mju_user_warning()  # dm-control's, installed on its import
+    step = env.step(np.zeros(env.action_spec().shape))
+    while not step.last():
+        step = env.step(np.zeros(env.action_spec().shape))
+    out, err = capfd.readouterr()
+    assert env.task.diverged and "mjWARN_BADQACC" in env.task.reason
+    assert "WARNING" not in out + err and not (tmp_path / "MUJOCO_LOG.TXT").exists()
+    assert not [record for record in caplog.records if "QACC" in record.getMessage()]
+    assert mujoco.get_mju_user_warning() is handler  # the handler before is back
+
+
 @pytest.mark.parametrize("design", ['"garbage"', '{"runs": "x"}', '{"runs": ["../../etc"]}'])
 def test_a_campaign_json_with_a_garbled_design_is_refused_by_campaign_as_by_transfer(campaign_copy, capsys, design):
     path = campaign_copy / "campaign.json"

@@ -12,7 +12,8 @@ and on an interruption (``rebuild_curves``), so a partial campaign has a partial
 early never drops the runs already finished.
 
 A run in which every robot diverged (its champion holds the failed-evaluation fitness WORST_FITNESS, and its file
-says "diverged") is said to be so in one line, not as a displacement; the campaign ends with a count of the
+says "diverged") is said to be so in one line, not as a displacement; the runs' MuJoCo warnings are counted
+(mjshift.simulate.mujoco.quiet_warnings), one line per run that had any; the campaign ends with a count of the
 diverged runs, and with a CampaignDiverged error (after every file is written) when every run diverged.
 """
 
@@ -56,6 +57,7 @@ from mjshift.records.layout import CAMPAIGN_FILE, CURVES_FILE, campaign_director
 from mjshift.records.lock import LOCK_NAME
 from mjshift.simulate import MUJOCO_ENGINES
 from mjshift.simulate import require as require_engine
+from mjshift.simulate.mujoco import describe_warnings, warning_counts, warnings_between
 from mjshift.errors import MjshiftError
 
 
@@ -377,9 +379,10 @@ def _settings_hint(preset: CampaignPreset) -> str:
     return " (--set " + " ".join(f"{target}={value}" for target, value in preset.physics_settings) + ")"
 
 
-def _diverged_line(prefix: str, evaluations: int, seconds: float) -> str:
+def _diverged_line(prefix: str, evaluations: int, seconds: float, warnings: str) -> str:
     return (f"{prefix}: every robot diverged ({WORST_FITNESS:.4g} cm is the failed-evaluation fitness), "
-            f"{evaluations} evaluations, {seconds:.0f} s; its champion is marked diverged")
+            f"{evaluations} evaluations, {seconds:.0f} s{'; ' + warnings if warnings else ''}; its champion is "
+            "marked diverged")
 
 
 class _EvaluationCounter:
@@ -508,19 +511,23 @@ def run_campaign(
                     continue
                 prefix = f"[{number}/{len(specs)}] {spec.path}"
                 report(f"{prefix}: {spec.generations} generations")
-                start, before = time.perf_counter(), counter.evaluations
+                start, before, warned = time.perf_counter(), counter.evaluations, warning_counts()
                 champion = _execute(spec, preset, run_dir, champions, backend=backend, nthread=nthread,
                                     hooks=run_hooks, code_version=version)
                 champions[spec.path] = champion
                 ran += 1
                 evaluations, seconds = counter.evaluations - before, time.perf_counter() - start
+                warnings = describe_warnings(warnings_between(warned, warning_counts()))
                 if champion_diverged(champion):
-                    report(_diverged_line(prefix, evaluations, seconds))
+                    report(_diverged_line(prefix, evaluations, seconds, warnings))
                 else:
                     relative = denominator(spec, preset, champions)
                     relative_text = "" if relative is None else f" (relative {champion.fitness / relative:.3g})"
                     report(f"{prefix}: best {champion.fitness:.4g} cm{relative_text}, {evaluations} evaluations, "
                            f"{seconds:.0f} s")
+                    if warnings:
+                        report(f"{prefix}: {warnings}; each of those simulations stopped there and counts as a "
+                               f"failed evaluation ({WORST_FITNESS:.4g} cm)")
                 rebuild_curves(directory, preset)
         except BaseException:
             try:

@@ -28,7 +28,8 @@ evaluator's Outcome.displacement (the 3-D norm |com_end - com_start| / L).
 Divergence (a MuJoCo warning or error, checked after every physics step; a non-finite state, after every control
 step; a spring strain above MujocoLattice.divergence_strain, at the states the evaluator checks: every CHECK_EVERY
 physics steps and the start and end states, or the first control step reaching one) ends the episode with discount 0,
-reward 0 and the last finite observation, and sets ``task.diverged`` and ``task.reason``.
+reward 0 and the last finite observation, and sets ``task.diverged`` and ``task.reason``. MuJoCo's own warning is
+counted (mjshift.simulate.mujoco.quiet_warnings), not printed: ``task.reason`` names it.
 """
 
 from __future__ import annotations
@@ -50,7 +51,7 @@ from mjshift.fitness import measurement_window, steps_after
 from mjshift.mjcf import FLOOR, voxel_geoms
 from mjshift.physics import MAX_STEPS, PRETRAIN, Physics
 from mjshift.robot import Robot, RobotError
-from mjshift.simulate.mujoco import CHECK_EVERY, ScaleWriter
+from mjshift.simulate.mujoco import CHECK_EVERY, ScaleWriter, quiet_warnings
 from mjshift.structure import DAMAGES, GRID_SHAPE, QUADRUPED, Structure, StructureError
 
 OBSERVATIONS = ("com_position", "com_velocity", "voxel_positions", "voxel_velocities", "floor_contact", "phase_clock")
@@ -179,23 +180,24 @@ class VoxelPhysics(MujocoPhysics):
             self._bind(data)
         dt = model.opt.timestep
         write, schedule, qvel, warnings = self.writer.write, self.schedule, self._qvel_row, self._warnings
-        for _ in range(nstep):
-            if self.failure:
-                return
-            write(schedule.current()[None], qvel)
-            try:
-                mujoco.mj_step(model, data)
-            except Exception as error:  # MuJoCo's mjError, raised as a Python exception
-                self.failure = f"MuJoCo error: {error}"
-                return
-            if np.count_nonzero(warnings):
-                kinds = [mujoco.mjtWarning(w).name for w in np.flatnonzero(warnings)]
-                self.failure = f"MuJoCo warning {', '.join(kinds)}"
-                return
-            schedule(self.steps * dt)
-            self.steps += 1
-            if self.steps == self.start_step:
-                self.com_start = centre_of_mass(self.positions())
+        with quiet_warnings():  # counted, not printed: a warning is reported as task.reason
+            for _ in range(nstep):
+                if self.failure:
+                    return
+                write(schedule.current()[None], qvel)
+                try:
+                    mujoco.mj_step(model, data)
+                except Exception as error:  # MuJoCo's mjError, raised as a Python exception
+                    self.failure = f"MuJoCo error: {error}"
+                    return
+                if np.count_nonzero(warnings):
+                    kinds = [mujoco.mjtWarning(w).name for w in np.flatnonzero(warnings)]
+                    self.failure = f"MuJoCo warning {', '.join(kinds)}"
+                    return
+                schedule(self.steps * dt)
+                self.steps += 1
+                if self.steps == self.start_step:
+                    self.com_start = centre_of_mass(self.positions())
 
     def floor_contact(self) -> np.ndarray:
         """(n_voxels,) 1.0 where the voxel's floor sphere had a floor contact in the latest step, else 0.0."""

@@ -9,6 +9,12 @@ A robot whose simulation diverges (MuJoCo error or warning, non-finite state, a 
 ``MujocoLattice.divergence_strain``) stops there and gets a failed Outcome; the rest of its batch runs on
 unaffected. Results are bit-identical for the same input at any thread count.
 
+MuJoCo's own warnings (e.g. "Nan, Inf or huge value in QACC", once per diverging simulation) are counted, not
+printed: while a simulation runs (``quiet_warnings``) MuJoCo's default handler, which prints each to stderr and
+appends it to MUJOCO_LOG.TXT in the working directory, is replaced by one that counts them by kind
+(``warning_counts``). The divergence they signal is already in each robot's Outcome (``reason``); a campaign says
+how many there were once per run (mjshift.campaign.runner).
+
 Until the drive starts (Actuation.start_time, 9 % of the paper's 4.4 s) a robot's motion depends on its shape
 alone, so robots of one shape (all of a controller-evolution batch) share those steps: one of them is simulated
 and its state copied to the rest. The outcome is bit-identical to simulating each on its own.
@@ -16,9 +22,12 @@ and its state copied to the rest. The outcome is bit-identical to simulating eac
 
 from __future__ import annotations
 
-from collections import defaultdict
+from collections import Counter, defaultdict
+import contextlib
 import functools
-from typing import Sequence
+import re
+import threading
+from typing import Iterator, Sequence
 
 import mujoco
 from mujoco import batch as mj_batch
@@ -39,6 +48,76 @@ CHECK_EVERY = 50
 STATE_FIELDS = ("time", "qpos", "qvel", "act", "qacc_warmstart")
 """The MjData fields that carry a simulation from one step to the next (MuJoCo's integration state here: the
 models have no plugins, mocap bodies or delays)."""
+
+
+_TALLY_LOCK = threading.Lock()
+_TALLY: Counter = Counter()
+_QUIET_LOCK = threading.Lock()
+_quiet_depth = 0
+_previous_handler = None
+
+
+def _warning_kind(message: str) -> str:
+    """A MuJoCo warning's kind: its first sentence without the DOF or object number, e.g. "Nan, Inf or huge value
+    in QACC" of "Nan, Inf or huge value in QACC at DOF 2. The simulation is unstable. Time = 0.0035."."""
+    kind = re.split(r" at DOF \d+|\. ", str(message).strip(), maxsplit=1)[0].rstrip(".")
+    return kind[:80] or "(empty warning)"
+
+
+def _count_warning(message) -> None:
+    """The handler ``quiet_warnings`` installs: counts the warning by kind (called from the batch's threads)."""
+    try:
+        kind = _warning_kind(message)
+    except Exception:  # noqa: BLE001 - a handler must not raise into MuJoCo
+        kind = "(unreadable warning)"
+    with _TALLY_LOCK:
+        _TALLY[kind] += 1
+
+
+@contextlib.contextmanager
+def quiet_warnings() -> Iterator[None]:
+    """MuJoCo's warnings counted (``warning_counts``) instead of printed, while the block runs.
+
+    MuJoCo's handler is process-wide: this one is installed when the first block (of any thread) enters and the
+    previous handler restored when the last one leaves. Warnings still set MjData's counters (data.warning), which
+    the divergence checks read, so no result changes.
+    """
+    global _quiet_depth, _previous_handler
+    with _QUIET_LOCK:
+        if _quiet_depth == 0:
+            _previous_handler = mujoco.get_mju_user_warning()
+            mujoco.set_mju_user_warning(_count_warning)
+        _quiet_depth += 1
+    try:
+        yield
+    finally:
+        with _QUIET_LOCK:
+            _quiet_depth -= 1
+            if _quiet_depth == 0:
+                mujoco.set_mju_user_warning(_previous_handler)
+                _previous_handler = None
+
+
+def warning_counts() -> dict[str, int]:
+    """{kind: times} of the MuJoCo warnings counted in this process so far (cumulative: a caller that wants the
+    warnings of one stretch of work takes the difference of two calls)."""
+    with _TALLY_LOCK:
+        return dict(_TALLY)
+
+
+def warnings_between(before: dict[str, int], after: dict[str, int]) -> dict[str, int]:
+    """The warnings counted between two ``warning_counts``, by kind (kinds with none left out)."""
+    return {kind: after[kind] - before.get(kind, 0) for kind in after if after[kind] > before.get(kind, 0)}
+
+
+def describe_warnings(counts: dict[str, int]) -> str:
+    """e.g. "MuJoCo warned 1,287 times (Nan, Inf or huge value in QACC)"; "" for none."""
+    total = sum(counts.values())
+    if not total:
+        return ""
+    kinds = sorted(counts, key=lambda kind: (-counts[kind], kind))
+    shown = ", ".join(kinds[:2]) + (f" and {len(kinds) - 2} other kinds" if len(kinds) > 2 else "")
+    return f"MuJoCo warned {total:,} time{'s' * (total != 1)} ({shown})"
 
 
 def shape_leaders(rest_size: np.ndarray) -> np.ndarray:
@@ -230,30 +309,31 @@ def simulate(
 
     if record_every:
         record(0.0)
-    for k in range(end_step):
-        writer.write(scale, qvel)
-        rest = writer.rest
-        running = alive & stepping
-        if not running.any():
-            break
-        try:
-            batch.step(ids=None if running.all() else np.flatnonzero(running))
-        except mj_batch.SimulationError as error:
-            for sim in error.ids:
-                kill(int(sim), f"MuJoCo error: {batch.error(int(sim))}")
-        t = k * dt
-        scale = schedule(t)  # drives step k + 1
-        if not stepping.all() and (drive_on(t, physics.actuation.start_time) or k + 1 >= start_step):
-            followers = np.flatnonzero(alive & ~stepping)
-            for field in state:
-                field[followers] = field[leader[followers]]
-            stepping[:] = True
-        if (k + 1) % CHECK_EVERY == 0 or k + 1 in (start_step, end_step):
-            check(rest)
-        if k + 1 == start_step:
-            com_start = positions().mean(axis=1)
-        if record_every and (k + 1) % record_every == 0:
-            record((k + 1) * dt)
+    with quiet_warnings():  # MuJoCo's warnings counted, not printed: check() turns one into a failed Outcome
+        for k in range(end_step):
+            writer.write(scale, qvel)
+            rest = writer.rest
+            running = alive & stepping
+            if not running.any():
+                break
+            try:
+                batch.step(ids=None if running.all() else np.flatnonzero(running))
+            except mj_batch.SimulationError as error:
+                for sim in error.ids:
+                    kill(int(sim), f"MuJoCo error: {batch.error(int(sim))}")
+            t = k * dt
+            scale = schedule(t)  # drives step k + 1
+            if not stepping.all() and (drive_on(t, physics.actuation.start_time) or k + 1 >= start_step):
+                followers = np.flatnonzero(alive & ~stepping)
+                for field in state:
+                    field[followers] = field[leader[followers]]
+                stepping[:] = True
+            if (k + 1) % CHECK_EVERY == 0 or k + 1 in (start_step, end_step):
+                check(rest)
+            if k + 1 == start_step:
+                com_start = positions().mean(axis=1)
+            if record_every and (k + 1) % record_every == 0:
+                record((k + 1) * dt)
 
     com_end = positions().mean(axis=1)
     outcomes = batch_outcomes(alive, reasons, com_start, com_end, physics.voxel_size)
