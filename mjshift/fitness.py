@@ -12,7 +12,18 @@ import numpy as np
 WORST_FITNESS = -1e7
 """The fitness of a robot whose simulation diverged or could not be run (the original code's value)."""
 
+MAX_COORDINATE = 1e10
+"""MuJoCo's mjMAXVAL, m: a position coordinate beyond it is a divergence (mjWARN_BADQPOS), so no robot that MuJoCo
+scores has moved further than 2 MAX_COORDINATE along any axis."""
+
 _EPS = 1e-9  # steps: absorbs floating-point error in duration / dt
+
+
+def max_displacement(voxel_size: float) -> float:
+    """The largest displacement, in voxel lengths, that a robot can be scored with: the diagonal of the cube of side
+    2 MAX_COORDINATE, sqrt(3) 2e10 m (a bound for telling a forged fitness, e.g. 1e300, from a simulated one; an
+    honest run stays below it by ten orders of magnitude)."""
+    return 2 * math.sqrt(3) * MAX_COORDINATE / voxel_size
 
 
 def steps_after(t: float, timestep: float) -> int:

@@ -324,6 +324,56 @@ def forged_checkpoint(path: Path) -> None:
     forged_shape(path, "phase")
 
 
+def forged_fitness(value: float = 1e300, log: bool = False, cache: bool = False) -> callable:
+    """A setup: the campaign copy's run RUN unfinished, its checkpoint's champion given fitness ``value`` (or, with
+    ``cache``, one fitness cache value) and its sha256 recomputed, as a forger would; with ``log``, the log's row
+    of that individual edited to match."""
+    from mjshift.evolve.checkpoint import _digest
+
+    def setup(t, copy):
+        directory = copy()
+        run = directory / RUN
+        (run / "champion.npz").unlink()
+        with np.load(run / "checkpoint.npz") as data:
+            arrays = {name: data[name] for name in data.files}
+        document = json.loads(str(arrays["state_json"]))
+        state = document["state"]
+        if cache:
+            values = arrays["cache_values"].copy()
+            values[0] = value
+            arrays["cache_values"] = values
+        else:
+            champion = next(i for i in state["individuals"] if i["id"] == state["champion_id"])
+            old = champion["fitness"]
+            champion["fitness"] = value
+            arrays["state_json"] = np.array(json.dumps(document))
+            if log:
+                lines = (run / "log.csv").read_text().splitlines(keepends=True)
+                for k, line in enumerate(lines):
+                    cells = line.split(",")
+                    if cells[1] == str(champion["id"]) and cells[5] == repr(old):
+                        cells[5] = repr(value)
+                        lines[k] = ",".join(cells)
+                (run / "log.csv").write_text("".join(lines))
+                document["log_bytes"] = (run / "log.csv").stat().st_size
+                arrays["state_json"] = np.array(json.dumps(document))
+        arrays["sha256"] = np.array(_digest(arrays))
+        np.savez(run / "checkpoint.npz", **arrays)
+        return ["campaign", str(directory), *CAMPAIGN]
+    return setup
+
+
+def forged_champion(t, copy) -> list[str]:
+    """A setup: the campaign copy's champion of RUN rewritten with fitness 1e300 (a valid file, as a forger or
+    another tool would write it)."""
+    from mjshift.records.champion import load_champion
+
+    directory = copy()
+    path = directory / RUN / "champion.npz"
+    save_champion(path, replace(load_champion(path), fitness=1e300))
+    return ["campaign", str(directory), *CAMPAIGN]
+
+
 def campaign_json(edit) -> callable:
     """A setup: the campaign copy's campaign.json edited (``edit(text) -> text``); then `transfer` reads it."""
     def setup(t, copy):
@@ -393,6 +443,14 @@ CASES = {
     "checkpoint symlinked to /dev/zero": (resume_with_checkpoint(lambda p: os.symlink("/dev/zero", p)),
                                           "it is a device"),
     "checkpoint declares shape 1e12": (resume_with_checkpoint(forged_checkpoint), "declare more than"),
+    "checkpoint forged to fitness 1e300, digest recomputed": (
+        forged_fitness(), "does not agree with its run's log"),
+    "checkpoint and log forged to fitness 1e300": (
+        forged_fitness(log=True), "has fitness 1e+300, outside the [-1e+07, 3.4641e+12] its evaluation can give"),
+    "checkpoint fitness cache forged to 1e300": (
+        forged_fitness(cache=True), "its fitness cache holds 1e+300 for phenotype"),
+    "champion forged to fitness 1e300 in a finished run": (
+        forged_champion, "records fitness 1e+300, but its run's log"),
     # campaign.json
     "campaign.json nested 100000 deep": (campaign_json(lambda text: nested(100_000)), "nested too deeply"),
     "campaign.json timestep 1e-300": (campaign_json(lambda text: text.replace('"timestep": 0.0005', '"timestep": 1e-300')),

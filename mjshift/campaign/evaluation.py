@@ -19,7 +19,7 @@ from typing import Sequence
 import numpy as np
 
 from mjshift.evolve import EVOLVE, Phenotype
-from mjshift.fitness import WORST_FITNESS
+from mjshift.fitness import WORST_FITNESS, max_displacement
 from mjshift.physics import Physics
 from mjshift.robot import Robot
 from mjshift.simulate import ENGINES, check, evaluator
@@ -100,6 +100,13 @@ class BodyFitness:
             f"rest_size={_digest(self.rest_size)}, phase={_digest(self.phase)}"
             + ("" if self.engine == "mujoco" else f", engine={self.engine!r}") + ")"
         )
+
+    @property
+    def fitness_bounds(self) -> tuple[float, float]:
+        """(lowest, highest) fitness a call can return, cm: WORST_FITNESS, and the largest displacement MuJoCo can
+        score (mjshift.fitness.max_displacement). A resumed run checks its checkpoint against these
+        (mjshift.evolve.loop.check_against_log)."""
+        return WORST_FITNESS, max_displacement(self.physics.voxel_size)
 
     def robot(self, phenotype: Phenotype) -> Robot:
         """The robot of one phenotype: its evolved grids plus the frozen ones.

@@ -443,6 +443,32 @@ def rebuild_curves(directory: Path, preset: CampaignPreset) -> Path:
     return write_curves(directory / CURVES_FILE, rows)
 
 
+def _logged_champion(run_dir: Path) -> Champion:
+    """The champion of a finished run, refused unless its fitness is the best its run's log holds (the value
+    curves.csv shows); a champion without a log (a released one, mjshift.campaign.pretrained) is taken as it is.
+
+    Raises:
+      ChampionError: for a corrupt champion file.
+      CampaignError: for a champion whose fitness the log does not hold, or an unreadable log.
+    """
+    path, log = run_dir / CHAMPION_NAME, run_dir / LOG_NAME
+    champion = load_champion(path)
+    if not log.exists():
+        return champion
+    try:
+        curve = best_so_far(log)
+    except (ValueError, KeyError, TypeError, csv.Error) as error:
+        detail = " ".join(str(error).split())[:120]
+        raise CampaignError(f"{log} is not a readable run log ({type(error).__name__}: {detail}); move that run's "
+                            f"folder {run_dir} away to run it again") from None
+    if not curve or curve[-1][1] != champion.fitness:
+        held = f"its best is {curve[-1][1]:.6g}" if curve else "it holds no generation"
+        raise CampaignError(f"{path} records fitness {champion.fitness:.6g}, but its run's log {log} does not hold "
+                            f"it ({held}); refusing an edited or mismatched champion: move that run's folder {run_dir} "
+                            "away to run it again")
+    return champion
+
+
 def _execute(spec: RunSpec, preset, run_dir: Path, champions, **options) -> Champion:
     if spec.experiment == "pretrain":
         return pretrain(spec, preset, run_dir, **options)
@@ -506,7 +532,7 @@ def run_campaign(
             for number, spec in enumerate(specs, 1):
                 run_dir = inner_directory(directory, spec.path)  # no folder on the way is a link out of directory
                 if (run_dir / CHAMPION_NAME).exists():
-                    champions[spec.path] = load_champion(run_dir / CHAMPION_NAME)
+                    champions[spec.path] = _logged_champion(run_dir)
                     skipped += 1
                     continue
                 prefix = f"[{number}/{len(specs)}] {spec.path}"

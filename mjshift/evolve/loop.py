@@ -8,6 +8,13 @@ uninterrupted one would. A checkpoint of generation -1 (before the random start)
 exists without one. The ``checkpoint.pkl`` of an older release (a pickle, which can run code when loaded) is
 refused, never read.
 
+A checkpoint must also agree with the log it vouches for before anything is cut or run (``check_against_log``):
+the log's last rows are exactly the rows of the checkpoint's generation (its selection pool: ids, ages,
+fitnesses), and the best fitness the log holds is the checkpoint's champion's. An evaluation function with a
+``fitness_bounds`` attribute (low, high), as BodyFitness has, also bounds every fitness of the checkpoint and the
+log. So an edited checkpoint whose digest was recomputed cannot resume to a champion that the log (and the
+curves.csv made from it) does not show.
+
 With ``confirm`` (mjshift.evolve.confirm), each generation's best new phenotypes are also evaluated in a
 reference model and evolution runs on the confirmed fitness: transfer-aware evolution. It happens here, once per
 generation, not inside the evaluator, so the backend's chunking of a batch cannot change which robots are
@@ -16,6 +23,7 @@ confirmed.
 
 from __future__ import annotations
 
+import csv
 import functools
 import time
 from dataclasses import dataclass
@@ -37,7 +45,7 @@ from mjshift.evolve.checkpoint import (
 from mjshift.evolve.confirm import Confirmation, confirmed_fitness
 from mjshift.evolve.genome import Encoding
 from mjshift.evolve.hooks import GenerationStatus
-from mjshift.evolve.runlog import append_rows, generation_rows, truncate_log
+from mjshift.evolve.runlog import append_rows, generation_rows, logged_fitnesses, read_prefix, truncate_log
 from mjshift.physics import ADDED_FIELDS
 from mjshift.records import DirectoryLock
 
@@ -89,6 +97,17 @@ def describe_run(afpo: Afpo, evaluate: Callable, seed: int, confirm: Confirmatio
         text += f"\nconfirm=Confirmation(reference={describe_callable(confirm.reference)}, top={confirm.top!r}"
         text += f", overshoot={confirm.overshoot!r})" if confirm.overshoot else ")"
     return text
+
+
+def fitness_bounds(evaluate: Callable) -> tuple[float, float] | None:
+    """(low, high) of the fitnesses ``evaluate`` can return, from its ``fitness_bounds`` attribute; None when it
+    has none (or not a pair of numbers low <= high)."""
+    bounds = getattr(evaluate, "fitness_bounds", None)
+    try:
+        low, high = (float(value) for value in bounds)
+    except (TypeError, ValueError):
+        return None
+    return (low, high) if low <= high else None
 
 
 def _uncached(phenotypes: Sequence, cache: dict) -> dict:
@@ -150,6 +169,70 @@ def _check_fits(state: AfpoState, encoding: Encoding, path: Path) -> None:
             )
 
 
+def _shown(value: float) -> str:
+    return f"{value:.6g}"
+
+
+def _out_of_bounds(checkpoint: Checkpoint, logged: list[tuple[int, float]],
+                   bounds: tuple[float, float]) -> str | None:
+    """What in a checkpoint or its log is not a fitness the run's evaluation can give, or None."""
+    low, high = bounds
+    for individual in (*checkpoint.state.population, *checkpoint.state.ranked):
+        if not low <= individual.fitness <= high:
+            return f"individual {individual.id} has fitness {_shown(individual.fitness)}"
+    for key, value in checkpoint.cache.items():
+        if np.isfinite(value) and not low <= value <= high:  # nan and inf count as the worst (clean_fitness)
+            return f"its fitness cache holds {_shown(value)} for phenotype {key[:16]}"
+    for generation, value in logged:
+        if not (np.isfinite(value) and low <= value <= high):
+            return f"the log's generation {generation} holds fitness {_shown(value)}"
+    return None
+
+
+def check_against_log(checkpoint: Checkpoint, prefix: bytes, bounds: tuple[float, float] | None = None) -> str | None:
+    """Why a checkpoint disagrees with the log it vouches for (its first ``checkpoint.log_bytes`` bytes,
+    ``prefix``), or None when they agree.
+
+    They agree when the log's rows end with exactly the rows of the checkpoint's generation (``generation_rows``;
+    none before generation 0), the rows before them end with the generation before, the best fitness the log holds
+    is the checkpoint champion's, and, with ``bounds`` (low, high), every fitness of the checkpoint's individuals,
+    its finite cache values and the log lies in [low, high].
+    """
+    state = checkpoint.state
+    if state.generation < 0:
+        return None if not prefix else f"it is of the run's start (no generation yet) but vouches for {len(prefix)} " \
+                                       "bytes of log"
+    try:
+        text = prefix.decode()
+        logged = logged_fitnesses(text)
+    except (UnicodeDecodeError, ValueError, KeyError, TypeError, csv.Error) as error:
+        detail = " ".join(str(error).split())[:120]  # one line, whatever the log holds
+        return f"the log's first {len(prefix)} bytes are not a readable log ({type(error).__name__}: {detail})"
+    mine = [(int(i.id), i.fitness) for i in state.ranked]
+    rows = [(g, f) for g, f in logged if g == state.generation]
+    if not rows:
+        return f"the log holds no rows of its generation {state.generation}"
+    best_logged, best_mine = max(f for _, f in rows), max(f for _, f in mine)
+    if best_logged != best_mine:
+        return (f"the log's generation {state.generation} has best fitness {_shown(best_logged)}, the checkpoint "
+                f"{_shown(best_mine)}")
+    expected = generation_rows(state)
+    if not text.endswith(expected) or not text[:len(text) - len(expected)].endswith("\n"):
+        return f"the log's rows of generation {state.generation} are not the checkpoint's (ids, ages or fitnesses differ)"
+    earlier = [g for g, _ in logged[:len(logged) - len(mine)]]
+    if (earlier[-1:] or [-1])[0] != state.generation - 1 or len(logged) < len(mine):
+        return f"the log's rows before generation {state.generation} do not end with generation {state.generation - 1}"
+    champion = state.champion.fitness
+    best_ever = max(f for _, f in logged)
+    if best_ever != champion:
+        return f"its champion has fitness {_shown(champion)}, but the best the log holds is {_shown(best_ever)}"
+    if bounds is not None:
+        found = _out_of_bounds(checkpoint, logged, bounds)
+        if found is not None:
+            return f"{found}, outside the [{_shown(bounds[0])}, {_shown(bounds[1])}] its evaluation can give"
+    return None
+
+
 def _without_added_fields(configuration: str) -> str:
     """A run's configuration text with every physics field of mjshift.physics.ADDED_FIELDS dropped where it holds
     the value that a text written before the field existed means."""
@@ -176,12 +259,13 @@ class _RunFiles:
         self.configuration = configuration
         self.fingerprint = fingerprint(configuration)
 
-    def resume(self, encoding: Encoding) -> Checkpoint | None:
+    def resume(self, encoding: Encoding, bounds: tuple[float, float] | None = None) -> Checkpoint | None:
         """The checkpoint to continue from (with the log repaired to match it), or None for a fresh run.
 
         Raises:
           CheckpointError: for a corrupt checkpoint, one from another configuration or an older release, one
-            whose individuals do not fit ``encoding``, or a log without one.
+            whose individuals do not fit ``encoding``, one that disagrees with its log (``check_against_log``,
+            with ``bounds``), or a log without one. Nothing is cut from the log before these checks pass.
         """
         if not self.checkpoint_path.exists():
             legacy = self.dir / LEGACY_CHECKPOINT_NAME
@@ -205,6 +289,16 @@ class _RunFiles:
                 f"checkpoint:\n{checkpoint.configuration}\nthis run:\n{self.configuration}"
             )
         _check_fits(checkpoint.state, encoding, self.checkpoint_path)
+        try:
+            prefix = read_prefix(self.log_path, checkpoint.log_bytes)
+        except (OSError, ValueError) as error:
+            raise CheckpointError(f"cannot resume from {self.checkpoint_path}: {error}; {RESTART}") from None
+        if prefix is not None:  # else truncate_log refuses the log (a link, missing, short) in its own words
+            disagreement = check_against_log(checkpoint, prefix, bounds)
+            if disagreement is not None:
+                raise CheckpointError(
+                    f"{self.checkpoint_path} does not agree with its run's log {self.log_path}: {disagreement}; "
+                    f"refusing to resume from an edited or mismatched file; {RESTART}")
         try:
             truncate_log(self.log_path, checkpoint.log_bytes)
         except (OSError, ValueError) as error:
@@ -272,7 +366,7 @@ def _evolve(afpo: Afpo, evaluate: Callable, generations: int, seed: int, backend
     files = None
     if run_dir is not None:
         files = _RunFiles(run_dir, describe_run(afpo, evaluate, seed, confirm))
-        checkpoint = files.resume(afpo.encoding)
+        checkpoint = files.resume(afpo.encoding, fitness_bounds(evaluate))
         if checkpoint is None:
             files.save(state, rng, cache, 0, evaluations, references)
         else:

@@ -20,6 +20,7 @@ from __future__ import annotations
 import csv
 import io
 import os
+import stat
 from pathlib import Path
 
 from mjshift.evolve.afpo import AfpoState
@@ -45,6 +46,45 @@ def best_per_generation(path: Path) -> dict[int, float]:
         generation, fitness = int(row["gen"]), float(row["fitness"])
         best[generation] = max(fitness, best.get(generation, fitness))
     return best
+
+
+def read_prefix(path: Path, size: int) -> bytes | None:
+    """The first ``size`` bytes of a log (the part its checkpoint vouches for), read without following a symbolic
+    link; None when the log is a link, not a regular file, missing or shorter than ``size`` (``truncate_log``
+    refuses each of those in its own words).
+
+    Raises:
+      ValueError: if ``size`` is more than MAX_LOG_BYTES (nothing read).
+    """
+    if size > MAX_LOG_BYTES:
+        raise ValueError(f"it names a log of {size} bytes, more than the {MAX_LOG_BYTES} a run's log can have")
+    try:
+        descriptor = os.open(path, os.O_RDONLY | os.O_NOFOLLOW | os.O_NONBLOCK | getattr(os, "O_CLOEXEC", 0))
+    except OSError:
+        return None
+    try:
+        info = os.fstat(descriptor)
+        if not stat.S_ISREG(info.st_mode) or info.st_size < size:
+            return None
+        chunks, total = [], 0
+        while total < size and (chunk := os.read(descriptor, min(1 << 20, size - total))):
+            chunks.append(chunk)
+            total += len(chunk)
+        return b"".join(chunks) if total == size else None
+    finally:
+        os.close(descriptor)
+
+
+def logged_fitnesses(text: str) -> list[tuple[int, float]]:
+    """(generation, fitness) of every row of a log's text, in file order.
+
+    Raises:
+      ValueError, KeyError: if the header is not LOG_COLUMNS or a row does not parse.
+    """
+    reader = csv.DictReader(io.StringIO(text, newline=""))
+    if tuple(reader.fieldnames or ()) != LOG_COLUMNS:
+        raise ValueError(f"its header is not {','.join(LOG_COLUMNS)}")
+    return [(int(row["gen"]), float(row["fitness"])) for row in reader]
 
 
 def generation_rows(state: AfpoState) -> str:
