@@ -15,7 +15,8 @@ from typing import Callable
 
 from mjshift.export.inlets import (PUNCTURED_SIZES, GroupingCost, InletGrouping, cluster_inlets, grouping_costs,
                                    largest_on_one_inlet)
-from mjshift.export.pressure import MEMBRANES, PURPLE, Membrane, PressurePlan, plan_pressures, write_csv, write_json
+from mjshift.export.pressure import (MEMBRANES, PURPLE, Membrane, PressurePlan, action_legend, plan_pressures,
+                                     write_csv, write_json)
 from mjshift.export.transfer import (DEFAULT_THRESHOLD, TransferCheck, TransferRefused, require_transfer,
                                      transfer_check)
 from mjshift.records.vxa import read_vxa, write_vxa
@@ -50,10 +51,13 @@ class ExportReport:
     files: tuple[Path, ...]
 
     def summary(self) -> str:
+        """The cross-check, the voxels of each build action (inflate / atmospheric / deflate) in the design and the
+        grouped design, what those actions mean, the cost of grouping and the files written."""
         lines = [self.check.summary(), "design: " + self.plan.summary()]
         if self.grouping is not None:
             lines += ["grouped: " + self.grouping.summary(), "grouped: " + self.grouped_plan.summary(),
                       "cost of grouping: " + self.cost.summary()]
+        lines.append("actions: " + action_legend(self.plan.voxel_size))
         return "\n".join(lines + [f"written {path}" for path in self.files])
 
 
@@ -73,7 +77,9 @@ def export_design(robot: Robot, physics: Physics, out_dir: str | Path, membrane:
       membrane: the physical voxel wall (pressure.MEMBRANES).
       n_inlets: air lines for the grouped version by k-means of rest sizes (inlets.cluster_inlets); 0: no grouping.
       inlet_count: if given, group instead by the paper's rule: this many largest voxels on one inlet.
-      punctured: rest size of punctured voxels in the grouped version, one of inlets.PUNCTURED_SIZES.
+      punctured: rest size of the punctured voxels (on no inlet) in the grouped version, one of
+        inlets.PUNCTURED_SIZES: "nominal" (all atmospheric) or "deflated" (those designed below nominal kept so,
+        to deflate).
       threshold: the smallest beam / MuJoCo displacement ratio that may be exported.
       force: export even if the cross-check fails (the report still says it failed).
       nthread: MuJoCo threads (0: all CPUs).
@@ -122,7 +128,9 @@ def add_export_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--inlet-count", type=int,
                         help="instead: put this many largest voxels on one inlet (the paper used 44)")
     parser.add_argument("--punctured", default="nominal", choices=list(PUNCTURED_SIZES),
-                        help="rest size of punctured voxels: nominal 1 cm, or keep sizes below 1 cm")
+                        help="rest size, in the grouped design, of the voxels on no inlet (punctured: open to the "
+                             "air): nominal 1 cm (atmospheric, what a punctured voxel does), or deflated: keep "
+                             "designed sizes below 1 cm (to deflate, the paper's stand-in for contraction)")
     parser.add_argument("--threshold", type=float, default=DEFAULT_THRESHOLD,
                         help="refuse export below this beam/MuJoCo displacement ratio")
     parser.add_argument("--force", action="store_true", help="export even if the cross-check fails")

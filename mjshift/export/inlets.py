@@ -12,10 +12,15 @@ other voxel was punctured. Here:
 
 A line holds one pressure, so each inlet's voxels get one rest size: the mean of their sizes (the k-means centre).
 A voxel at or below nominal size cannot be held above atmospheric pressure, so one that lands in an inlet's group
-is punctured instead. A punctured voxel has no pressure difference across its wall: it rests at the nominal size L
-(``punctured="nominal"``, the default: what the silicone cube does unloaded). With ``punctured="deflated"`` voxels
-designed smaller than L keep their size, min(b, L), which mimics the paper's intent that punctured voxels stand in
-for contraction. Phase offsets are kept: the cost measured is that of the shape alone.
+is punctured instead. A punctured voxel (pierced, open to the air, on no inlet) has no pressure difference across
+its wall: it rests at the nominal size L (``punctured="nominal"``, the default: what the silicone cube does
+unloaded). With ``punctured="deflated"`` voxels designed smaller than L keep their size, min(b, L), which mimics
+the paper's intent that punctured voxels stand in for contraction. Phase offsets are kept: the cost measured is
+that of the shape alone.
+
+In the build actions of mjshift.export.pressure (inflate / atmospheric / deflate) the voxels on an inlet are
+"inflate", the punctured ones at L "atmospheric" and the punctured ones kept below L "deflate"; the grouping's
+summary counts them so.
 """
 
 from __future__ import annotations
@@ -26,6 +31,7 @@ from typing import Sequence
 
 import numpy as np
 
+from mjshift.export.pressure import ATMOSPHERIC_TOLERANCE
 from mjshift.physics import Physics
 from mjshift.robot import Robot
 from mjshift.simulate import mujoco
@@ -33,7 +39,7 @@ from mjshift.simulate.outcome import Outcome, displacement_ratio
 from mjshift.units import CM
 
 PUNCTURED_SIZES = ("nominal", "deflated")
-"""What a punctured voxel's rest size becomes: L, or min(b, L)."""
+"""What a punctured voxel's (one on no inlet) rest size becomes in the grouped design: L, or min(b, L)."""
 
 
 @dataclass(frozen=True, eq=False)
@@ -46,6 +52,7 @@ class InletGrouping:
       inlet: (n_voxels,) air line of each voxel, 1..n_inlets (1: largest size); 0 for punctured voxels.
       sizes: rest size of inlet k at index k - 1, m.
       punctured: what punctured voxels rest at, one of PUNCTURED_SIZES.
+      voxel_size: the nominal edge L, m.
     """
 
     original: Robot
@@ -53,16 +60,23 @@ class InletGrouping:
     inlet: np.ndarray
     sizes: tuple[float, ...]
     punctured: str
+    voxel_size: float = CM
 
     @property
     def n_inlets(self) -> int:
         return len(self.sizes)
 
     def summary(self) -> str:
+        """One line: each inlet's voxels and size, then the punctured voxels (on no inlet) in the build actions'
+        words, "atmospheric" (resting at the nominal size) and "to deflate" (kept below it), and how far the rest
+        sizes moved."""
         lines = ", ".join(f"inlet {k + 1}: {int(np.sum(self.inlet == k + 1))} voxels at {size / CM:.3f} cm"
                           for k, size in enumerate(self.sizes))
-        return (f"{lines or 'no inlet'}; {int(np.sum(self.inlet == 0))} punctured "
-                f"({self.punctured}); rms change of rest size "
+        off = self.inlet == 0
+        below = off & (self.robot.rest_size / self.voxel_size - 1.0 < -ATMOSPHERIC_TOLERANCE)  # as plan_pressures
+        kept = "" if self.punctured == "nominal" else " (designed sizes below nominal kept)"
+        return (f"{lines or 'no inlet'}; {int(np.sum(off & ~below))} atmospheric, {int(np.sum(below))} to deflate"
+                f"{kept}; rms change of rest size "
                 f"{np.sqrt(np.mean((self.robot.rest_size - self.original.rest_size) ** 2)) / CM:.3f} cm")
 
 
@@ -165,7 +179,7 @@ def _grouped(robot: Robot, groups: np.ndarray, voxel_size: float, punctured: str
         grouped[members] = sizes[-1]
     label = f"{robot.label} ({len(sizes)} inlet{'s' if len(sizes) != 1 else ''})".strip()
     return InletGrouping(robot, Robot(robot.structure, grouped, robot.phase, label=label), groups, tuple(sizes),
-                         punctured)
+                         punctured, voxel_size)
 
 
 @dataclass(frozen=True)

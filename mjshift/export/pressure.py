@@ -26,9 +26,16 @@ limit point. A voxel designed beyond eps* cannot be held at that size by a press
 through), so such voxels are flagged ``beyond_peak``. Like Eq. 1, the model uses the uniaxial E eps as the wall
 stress; the equibiaxial plane-stress value E eps / (1 - nu) would be twice as large for nu = 0.5.
 
-Voxels smaller than nominal (eps < 0) would need a pressure below atmospheric; they are marked "deflate" (punctured,
-as in the paper) with gauge pressure 0 instead of a negative pressure. Pressures above the membrane's maximum
-operating pressure (the paper stayed below 20 kPa) are flagged ``over_max``, never clipped.
+Every voxel gets one of three build actions (ACTIONS; the files' ``action`` column, the printed counts):
+
+    inflate       larger than nominal (eps > 0): on an inlet (air line), held at its resting pressure
+    atmospheric   nominal size: on no inlet, punctured (pierced, open to the air), gauge pressure 0; it rests at L
+    deflate       smaller than nominal (eps < 0): no pressure holds a voxel below atmospheric, so it is punctured
+                  as well (gauge pressure 0, never negative) and rests at L, not at its designed size
+
+"Punctured" is how the paper built every voxel without an inlet: pierced, so that no pressure difference acts on
+its wall. Pressures above the membrane's maximum operating pressure (the paper stayed below 20 kPa) are flagged
+``over_max``, never clipped.
 
 All pressures are gauge pressures in Pa; files write kPa and cm (conversion at the edge).
 """
@@ -62,6 +69,32 @@ here (0 < eps < 1, rest sizes 1 to 2 cm); the low-strain tangent modulus of the 
 
 ATMOSPHERIC_TOLERANCE = 1e-9
 """|eps| below this counts as nominal size: no pressure, no air line."""
+
+ACTIONS = ("inflate", "atmospheric", "deflate")
+"""The build actions of a voxel, in the order they are counted (module docstring)."""
+
+
+def action_meanings(voxel_size: float = CM) -> dict[str, str]:
+    """{action: what it means for the build}, for a nominal edge voxel_size (m): the legend that ``mjshift export``
+    prints and the JSON files carry."""
+    nominal = f"{voxel_size / CM:g} cm"
+    return {
+        "inflate": f"larger than the nominal {nominal}: on an inlet, held at the pressure given",
+        "atmospheric": f"the nominal {nominal}: on no inlet, punctured (pierced, open to the air), resting at "
+                       f"{nominal}",
+        "deflate": f"designed below {nominal}: no pressure holds it there, so it is punctured too and rests at "
+                   f"{nominal}",
+    }
+
+
+def action_legend(voxel_size: float = CM) -> str:
+    """The three actions and their meanings on one line."""
+    return "; ".join(f"{action} = {meaning}" for action, meaning in action_meanings(voxel_size).items())
+
+
+def counted(n: int, noun: str) -> str:
+    """"1 inlet", "2 inlets"."""
+    return f"{n} {noun}{'' if n == 1 else 's'}"
 
 
 @dataclass(frozen=True)
@@ -187,7 +220,8 @@ class PressurePlan:
       rest_size: (n_voxels,) designed rest sizes b, m.
       strain: (n_voxels,) eps = b / L - 1.
       pressure: (n_voxels,) resting gauge pressure, Pa; 0 for "atmospheric" and "deflate" voxels.
-      action: (n_voxels,) "inflate" (eps > 0), "atmospheric" (nominal size) or "deflate" (eps < 0: puncture it).
+      action: (n_voxels,) "inflate" (eps > 0), "atmospheric" (nominal size) or "deflate" (eps < 0); the last two
+        are punctured (module docstring, ACTIONS).
       inlet: (n_voxels,) air line of each voxel, 1..n_inlets; 0 for voxels without a line.
       over_max: (n_voxels,) pressure above membrane.max_pressure.
       beyond_peak: (n_voxels,) strain beyond membrane.peak_strain: the size is not stable under pressure control.
@@ -213,12 +247,17 @@ class PressurePlan:
         return [(k, float(self.pressure[self.inlet == k][0]), int(np.sum(self.inlet == k)))
                 for k in range(1, self.n_inlets + 1)]
 
+    def counts(self) -> dict[str, int]:
+        """{action: number of voxels} for each of ACTIONS."""
+        return {a: int(np.sum(self.action == a)) for a in ACTIONS}
+
     def summary(self) -> str:
-        counts = {a: int(np.sum(self.action == a)) for a in ("inflate", "atmospheric", "deflate")}
+        """One line: the voxels of each action (ACTIONS; action_legend says what they mean) and the flags."""
+        counts = self.counts()
         top = float(self.pressure.max(initial=0.0))
-        text = (f"{self.membrane.name}: {counts['inflate']} voxels inflated (max {top / 1e3:.2f} kPa) on "
-                f"{self.n_inlets} air line(s), {counts['atmospheric']} at atmospheric pressure, "
-                f"{counts['deflate']} to deflate (puncture)")
+        text = (f"{self.membrane.name}: {counts['inflate']} to inflate (max {top / 1e3:.2f} kPa) on "
+                f"{counted(self.n_inlets, 'inlet')}, {counts['atmospheric']} atmospheric, "
+                f"{counts['deflate']} to deflate")
         if self.over_max.any():
             text += (f"; {int(self.over_max.sum())} above the {self.membrane.max_pressure / 1e3:g} kPa maximum "
                      "operating pressure")
@@ -323,7 +362,8 @@ def write_csv(plan: PressurePlan, path: str | Path) -> Path:
 
 
 def write_json(plan: PressurePlan, path: str | Path) -> Path:
-    """The membrane (with its sources), the model, the air lines and one record per voxel, in cm and kPa."""
+    """The membrane (with its sources), the model, the summary, what each action means (``actions``), the air
+    lines and one record per voxel, in cm and kPa."""
     path = Path(path)
     output_directory(path.parent)
     membrane = plan.membrane
@@ -333,6 +373,7 @@ def write_json(plan: PressurePlan, path: str | Path) -> Path:
                      "peak_pressure_kpa": _finite_or_none(membrane.peak_pressure / 1e3)},
         "nominal_voxel_size_cm": plan.voxel_size / CM,
         "summary": plan.summary(),
+        "actions": action_meanings(plan.voxel_size),
         "inlets": [{"inlet": k, "pressure_kpa": p / 1e3, "n_voxels": n} for k, p, n in plan.inlet_pressures()],
         "voxels": plan.rows(),
     }

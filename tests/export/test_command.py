@@ -42,6 +42,20 @@ def test_export_writes_design_and_grouped_files(robot, tmp_path):
     assert design["membrane"]["name"] == BLUE.name and len(design["voxels"]) == robot.n_voxels
     text = report.summary()
     assert "transfer ratio" in text and "cost of grouping" in text and "inlet 1: 44 voxels" in text
+    # one vocabulary: the grouping and the grouped design's pressures count the same voxels with the same words
+    counts = report.grouped_plan.counts()
+    assert counts["inflate"] == 44 and counts["atmospheric"] == robot.n_voxels - 44 and counts["deflate"] == 0
+    both = f"{counts['atmospheric']} atmospheric, {counts['deflate']} to deflate"
+    grouping_line, grouped_plan_line = [line for line in text.splitlines() if line.startswith("grouped: ")]
+    assert both in grouping_line and both in grouped_plan_line and "on 1 inlet," in grouped_plan_line
+    assert "punctured (nominal)" not in text and "air line(s)" not in text
+    legend = [line for line in text.splitlines() if line.startswith("actions: ")]
+    assert legend == ["actions: inflate = larger than the nominal 1 cm: on an inlet, held at the pressure given; "
+                      "atmospheric = the nominal 1 cm: on no inlet, punctured (pierced, open to the air), resting at "
+                      "1 cm; deflate = designed below 1 cm: no pressure holds it there, so it is punctured too and "
+                      "rests at 1 cm"]
+    assert json.loads((tmp_path / "grouped_pressures.json").read_text())["actions"]["atmospheric"].startswith(
+        "the nominal 1 cm: on no inlet, punctured")
 
 
 def test_refused_export_writes_nothing(robot, tmp_path):

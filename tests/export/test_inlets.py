@@ -59,7 +59,12 @@ def test_paper_rule_largest_voxels_on_one_inlet():
     np.testing.assert_array_equal(g.robot.phase, robot.phase)
     deflated = largest_on_one_inlet(robot, 3, punctured="deflated")
     np.testing.assert_allclose(deflated.robot.rest_size / CM, [0.5, 1.8, 1.0, 1.8, 1.8, 1.0])
-    assert "inlet 1: 3 voxels at 1.800 cm; 3 punctured (nominal)" in g.summary()
+    assert "inlet 1: 3 voxels at 1.800 cm; 3 atmospheric, 0 to deflate; rms change" in g.summary()
+    assert "2 atmospheric, 1 to deflate (designed sizes below" in deflated.summary()  # 0.5 cm kept, 1.2 cm at 1 cm
+    for grouping in (g, deflated):  # the grouping's counts are the grouped design's build actions
+        counts = plan_pressures(grouping.robot, PURPLE, inlet=grouping.inlet).counts()
+        assert f"{counts['atmospheric']} atmospheric, {counts['deflate']} to deflate" in grouping.summary()
+        assert "punctured" not in grouping.summary()
 
 
 def test_paper_rule_ties_and_limits():

@@ -6,8 +6,9 @@ import math
 import numpy as np
 import pytest
 
-from mjshift.export.pressure import (BLUE, DRAGON_SKIN_10_MODULUS, MEMBRANES, PSI, PURPLE, Membrane, plan_pressures,
-                                     vessel_pressure, write_csv, write_json)
+from mjshift.export.pressure import (ACTIONS, BLUE, DRAGON_SKIN_10_MODULUS, MEMBRANES, PSI, PURPLE, Membrane,
+                                     action_legend, action_meanings, plan_pressures, vessel_pressure, write_csv,
+                                     write_json)
 from mjshift.robot import Robot
 from mjshift.structure import Structure
 from mjshift.units import CM
@@ -91,8 +92,22 @@ def test_plan_actions_flags_and_default_lines(row_robot):
     assert list(plan.inlet) == [0, 0, 1, 2, 3, 4]
     assert [n for _, _, n in plan.inlet_pressures()] == [1, 1, 1, 1]
     text = plan.summary()
-    assert "4 voxels inflated" in text and "1 to deflate" in text and "above the 6 kPa" in text
-    assert "2 beyond the pressure peak" in text
+    assert "4 to inflate (max " in text and "on 4 inlets, 1 atmospheric, 1 to deflate;" in text
+    assert "above the 6 kPa" in text and "2 beyond the pressure peak" in text
+    assert plan.counts() == {"inflate": 4, "atmospheric": 1, "deflate": 1}
+
+
+def test_one_vocabulary_inflate_atmospheric_deflate_with_punctured_explained():
+    """The build actions are the only words for a voxel's state; "punctured" appears only inside their meanings."""
+    assert ACTIONS == ("inflate", "atmospheric", "deflate")
+    meanings = action_meanings(CM)
+    assert list(meanings) == list(ACTIONS)
+    assert "punctured (pierced, open to the air)" in meanings["atmospheric"]
+    assert "punctured too and rests at 1 cm" in meanings["deflate"] and "on an inlet" in meanings["inflate"]
+    assert action_legend(CM).startswith("inflate = larger than the nominal 1 cm")
+    assert "2 cm" in action_legend(2 * CM)
+    one = plan_pressures(Robot(ROW, np.array([1.0, 1.5, 1.0, 1.0, 1.0, 1.0]) * CM), BLUE)
+    assert "on 1 inlet, 5 atmospheric, 0 to deflate" in one.summary()
 
 
 def test_plan_with_given_lines_checks_them(row_robot):
@@ -128,6 +143,8 @@ def test_csv_and_json_carry_coordinates_sizes_pressures_and_lines(row_robot, tmp
     assert document["membrane"]["name"] == PURPLE.name and "22 psi" in document["membrane"]["source"]
     assert document["membrane"]["peak_strain"] == pytest.approx(0.5)
     assert document["summary"] == plan.summary()
+    assert document["actions"] == action_meanings(plan.voxel_size)
+    assert {v["action"] for v in document["voxels"]} <= set(document["actions"])
     assert [v["pressure_kpa"] for v in document["voxels"]] == pytest.approx(plan.pressure / 1e3)
     assert [line["inlet"] for line in document["inlets"]] == [1, 2, 3, 4]
 
