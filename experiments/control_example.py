@@ -3,7 +3,8 @@
     python3 experiments/control_example.py [--body all_legs] [--duration 1.0] [--video build/control.mp4]
 
 The paper's controller is the open-loop x-wave (phase = x cell / 6 cycles) at one physics step per action, which
-reproduces mjshift.simulate.mujoco.evaluate (printed beside it); the random policy draws uniform drive commands in
+reproduces mjshift.simulate.mujoco.evaluate (printed beside it): the return (the summed reward) is the paper's
+fitness, the displacement from the start state in any direction; the random policy draws uniform drive commands in
 [-1, 1] every 10 ms. With --video (and a working offscreen OpenGL back-end) it writes the paper controller's
 episode as a short video with mjshift.render.write_video.
 """
@@ -45,9 +46,9 @@ def main() -> None:
             frames.append(env.physics.render(240, 320))
     (outcome,) = evaluate([robot], physics, nthread=1)
     print(f"{args.body}, {args.duration:g} s")
-    print(f"  paper controller: return {total:+.6f} cm along x, displacement {env.task.displacement():.6f} cm "
-          f"(evaluate: {(outcome.com_end[0] - outcome.com_start[0]) / physics.voxel_size:+.6f} cm along x, "
-          f"{outcome.displacement:.6f} cm)")
+    print(f"  paper controller: return {total:.6f} cm, the fitness so far {env.task.displacement():.6f} cm "
+          f"(evaluate: displacement {outcome.displacement:.6f} cm, "
+          f"{(outcome.com_end[0] - outcome.com_start[0]) / physics.voxel_size:+.6f} cm along x)")
 
     env = mc.load(args.body, "walk", physics=physics, control_timestep=0.01, random_state=args.seed)
     spec = env.action_spec()
@@ -55,7 +56,7 @@ def main() -> None:
     while not step.last():
         step = env.step(env.task.random.uniform(spec.minimum, spec.maximum))
         total += step.reward
-    print(f"  random policy:    return {total:+.6f} cm along x, displacement {env.task.displacement():.6f} cm"
+    print(f"  random policy:    return {total:.6f} cm, the fitness so far {env.task.displacement():.6f} cm"
           + (f" (diverged: {env.task.reason})" if env.task.diverged else ""))
     if args.video and frames:
         from mjshift.render import write_video

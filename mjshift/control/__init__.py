@@ -2,13 +2,17 @@
 
     env = mjshift.control.load("all_legs", "walk")          # or make(body, rest_size, physics, ...)
     policy = mjshift.control.paper_policy(env, phase)        # the evaluator's open-loop drive
-    step = env.reset()
+    step, ret = env.reset(), 0.0
     while not step.last():
         step = env.step(policy(step))
+        ret += step.reward                                   # the growth of the fitness in the step, cm
+    print(ret, env.task.displacement())                      # the return is the fitness: the same number
 
 The model is the evaluator's (mjshift.simulate.mujoco.compiled, copied), and each physics step makes the evaluator's
 writes (mjshift.control.voxels), so the paper's controller through the environment, one physics step per action,
-reproduces ``evaluate``'s displacement. Units, timing, observations and reward: mjshift.control.task.
+reproduces ``evaluate``'s displacement. The reward is paid so that the return is the paper's fitness (the centre of
+mass's straight-line distance from its start state, in any direction); ``make(..., direction=(1, 0, 0))`` rewards
+the signed advance along +x instead. Units, timing, observations and reward: mjshift.control.task.
 """
 
 from __future__ import annotations
@@ -33,7 +37,7 @@ __all__ = ["BODIES", "OBSERVATIONS", "TASKS", "ControlError", "OpenLoopPolicy", 
 
 def make(body="quadruped", rest_size=None, physics: Physics = PRETRAIN, episode_length: float | None = None,
          control_timestep: float | None = None, random_state=None, observations=OBSERVATIONS,
-         direction=(1.0, 0.0, 0.0)) -> control.Environment:
+         direction=None) -> control.Environment:
     """A walking environment for one robot.
 
     Args:
@@ -45,7 +49,9 @@ def make(body="quadruped", rest_size=None, physics: Physics = PRETRAIN, episode_
         the only one at which the paper's controller is the evaluator's drive exactly (a longer one holds it).
       random_state: dm-control's task seed (int, RandomState or None).
       observations: names from OBSERVATIONS.
-      direction: (3,) direction of the rewarded motion.
+      direction: None: the reward is the growth of the paper's fitness (its distance from the start state, in any
+        direction), so the return is ``evaluate``'s displacement; a (3,) vector: the reward is the advance along
+        it, and the return signed (mjshift.control.task).
     """
     if not isinstance(physics, Physics):
         raise ControlError(f"physics must be a mjshift.physics.Physics, got {type(physics).__name__}")

@@ -19,11 +19,18 @@ Observations (float64): ``com_position`` (3,) m; ``com_velocity`` (3,) m/s; ``vo
 to the centre of mass; ``voxel_velocities`` (n, 3) m/s; ``floor_contact`` (n,) 1.0 where the voxel's floor sphere
 had a contact in the latest physics step, else 0.0; ``phase_clock`` (2,) (sin, cos) of 2 pi f t, t = k dt.
 
-Reward: the centre of mass's advance along ``direction`` (a unit vector, default +x) in the control step, in voxel
-lengths (cm), counted from the first state after the drive starts (the evaluator's start state); 0 before. The
-episode ends at the first control step at or after the evaluator's end state (fitness.measurement_window), so the
-return is (com_end - com_start) . direction / L for the evaluator's com_start and com_end; ``displacement`` is the
-evaluator's Outcome.displacement (the 3-D norm |com_end - com_start| / L).
+Reward: by default the paper's fitness, paid as it grows. The fitness (the evaluator's Outcome.displacement) is the
+straight-line distance of the centre of mass from where it stood at the evaluator's start state (the first state
+after the drive starts), |com - com_start| / L in voxel lengths (cm), in any direction, vertical motion included.
+Each control step's reward is how much that distance grew in the step (negative where the body comes back towards
+its start); 0 before the start state. The episode ends at the first control step at or after the evaluator's end
+state (fitness.measurement_window), so the return (the sum of the rewards) telescopes to the distance at the last
+state: at one physics step per action, the evaluator's fitness of the robot, to rounding (1e-15 relative, never a
+sign apart). ``task.displacement()`` is that fitness at the current state, computed as the evaluator does.
+
+With a ``direction`` (a (3,) vector, normalised) the reward is instead the centre of mass's advance along it in the
+step, cm, from the same start state: the return is then (com_end - com_start) . direction / L, signed (the
+x-wave on the legless body returns -11.25 cm with direction +x: it walks towards -x, 11.25 cm from its start).
 
 Divergence (a MuJoCo warning or error, checked after every physics step; a non-finite state, after every control
 step; a spring strain above MujocoLattice.divergence_strain, at the states the evaluator checks: every CHECK_EVERY
@@ -209,6 +216,18 @@ class VoxelPhysics(MujocoPhysics):
         return contact[:n]
 
 
+def _unit(direction) -> np.ndarray:
+    """direction as a (3,) unit vector; ControlError for another shape, a zero or a non-finite vector."""
+    try:
+        vector = np.asarray(direction, dtype=float)
+    except (TypeError, ValueError):
+        raise ControlError(f"direction must be None or a non-zero finite (3,) vector, got {direction!r}") from None
+    norm = np.linalg.norm(vector) if vector.shape == (3,) else float("nan")
+    if not (np.isfinite(norm) and norm > 0):
+        raise ControlError(f"direction must be None or a non-zero finite (3,) vector, got {vector.tolist()}")
+    return vector / norm
+
+
 def _means(weights: np.ndarray, state: np.ndarray) -> np.ndarray:
     """(6,) the centre of mass, m, and the mean velocity, m/s, of a (n_voxels, 6) VoxelPhysics.state: one
     matrix-vector product with the (n_voxels,) weights 1 / n_voxels (every voxel weighs the same). It rounds
@@ -218,20 +237,23 @@ def _means(weights: np.ndarray, state: np.ndarray) -> np.ndarray:
 
 
 class WalkTask(base.Task):
-    """Walk along ``direction``: reward the centre of mass's advance, cm per control step (module docstring).
+    """Walk away from the start: reward the growth of the paper's fitness (the centre of mass's distance from its
+    start state), cm per control step, so that the return is the fitness; or, with a direction, the advance along
+    it (module docstring).
 
     Args:
       robot: structure and rest sizes (its phases are not used: the policy drives).
       physics: the physics configuration (a mjshift.physics.Physics).
       episode_length: simulated time, s; the episode ends at the first control step at or after the evaluator's
         end state for this duration.
-      direction: (3,) direction of the rewarded motion, normalised here.
+      direction: None (the paper's fitness, in any direction), or a (3,) direction of the rewarded motion,
+        normalised here (``self.direction``: None or the unit vector).
       observations: the observation names to return, a subset of OBSERVATIONS.
       random: dm-control's random_state (an int seed, a RandomState or None); the start state is deterministic.
     """
 
     def __init__(self, robot: Robot, physics: Physics = PRETRAIN, episode_length: float | None = None,
-                 direction=(1.0, 0.0, 0.0), observations=OBSERVATIONS, random=None):
+                 direction=None, observations=OBSERVATIONS, random=None):
         super().__init__(random=random)
         if not isinstance(physics, Physics):
             raise ControlError(f"physics must be a mjshift.physics.Physics, got {type(physics).__name__}")
@@ -245,11 +267,7 @@ class WalkTask(base.Task):
                                                                 physics.mujoco.timestep)
         except ValueError as error:
             raise ControlError(f"episode_length: {error}") from None
-        direction = np.asarray(direction, dtype=float)
-        norm = np.linalg.norm(direction) if direction.shape == (3,) else float("nan")
-        if not (np.isfinite(norm) and norm > 0):
-            raise ControlError(f"direction must be a non-zero finite (3,) vector, got {direction.tolist()}")
-        self.direction = direction / norm
+        self.direction = None if direction is None else _unit(direction)
         unknown = [name for name in observations if name not in OBSERVATIONS]
         if unknown or not observations:
             raise ControlError(f"unknown observations {unknown}; choose from {', '.join(OBSERVATIONS)}")
@@ -288,7 +306,7 @@ class WalkTask(base.Task):
             physics.reset()
         self._physics = physics
         self.diverged, self.reason, self.last_reward = False, "", 0.0
-        self._progress = 0.0  # CM . direction at the latest state counted for reward, m
+        self._progress = 0.0  # at the latest state counted for reward: |CM - com_start|, or CM . direction, m
         self._last_steps = 0  # physics steps at the end of the previous control step
         self._observation = self._state = self._means = None
         self._buffer = np.empty((self.robot.n_voxels, 6))
@@ -349,13 +367,20 @@ class WalkTask(base.Task):
         reward = 0.0
         if physics.steps >= self.start_step:
             if self._last_steps < self.start_step:  # the start state lies in this control step
-                self._progress = float(physics.com_start @ self.direction)
-            progress = float(com @ self.direction)
+                self._progress = self._measure(physics.com_start, physics.com_start)
+            progress = self._measure(com, physics.com_start)
             reward = (progress - self._progress) / self.config.voxel_size
             self._progress = progress
         self._last_steps = physics.steps
         self.last_reward = reward
         self._observation = None
+
+    def _measure(self, com: np.ndarray, com_start: np.ndarray) -> float:
+        """The rewarded quantity at a state, m: the fitness's distance |com - com_start| (the evaluator's norm),
+        or the position along direction."""
+        if self.direction is None:
+            return math.sqrt(sum(x * x for x in (com - com_start).tolist()))
+        return float(com @ self.direction)
 
     def _strain_due(self, steps: int) -> bool:
         """Whether this control step reached a state the evaluator checks strain at: every CHECK_EVERY steps, the
@@ -405,8 +430,9 @@ class WalkTask(base.Task):
 
     # Measurements ----------------------------------------------------------------------------------------------
     def displacement(self, physics: VoxelPhysics | None = None) -> float:
-        """The evaluator's Outcome.displacement so far: |CM now - CM at the start state| / L, cm (0 before the
-        start state, nan once diverged)."""
+        """The paper's fitness so far, as the evaluator computes it (Outcome.displacement): |CM now - CM at the
+        start state| / L, cm (0 before the start state, nan once diverged). After the last step of an episode it
+        is the robot's fitness; with the default reward, the episode's return equals it to rounding."""
         physics = physics or self._physics
         if self.diverged:
             return float("nan")

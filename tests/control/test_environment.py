@@ -52,6 +52,8 @@ def run_episode(env, policy):
 
 @pytest.mark.parametrize("body", ["quadruped", "all_legs"])
 def test_paper_controller_reproduces_the_evaluator(body):
+    """The default return is the evaluator's fitness (its displacement, in any direction); with direction +x it is
+    the signed advance along x. The all-legs body walks towards -x: the two differ in sign there."""
     structure = mc.body_structure(body)
     sizes = np.random.default_rng(3).uniform(0.8 * CM, 1.3 * CM, structure.n_voxels)
     for rest_size in (None, sizes):
@@ -59,11 +61,41 @@ def test_paper_controller_reproduces_the_evaluator(body):
         (outcome,) = evaluate([robot], SHORT, nthread=1)
         env = mc.make(body, rest_size=rest_size, physics=SHORT)
         total, last = run_episode(env, mc.paper_policy(env, robot.phase))
-        along_x = (outcome.com_end[0] - outcome.com_start[0]) / SHORT.voxel_size
-        assert not env.task.diverged and last.discount == 1.0
-        assert abs(total - along_x) <= REPRODUCTION_TOLERANCE * abs(along_x)
+        assert not env.task.diverged and last.discount == 1.0 and env.task.direction is None
+        assert abs(total - outcome.displacement) <= REPRODUCTION_TOLERANCE * outcome.displacement
         assert env.task.displacement() == pytest.approx(outcome.displacement, rel=REPRODUCTION_TOLERANCE)
         assert env.physics.steps == 1201  # the evaluator's end state for 0.6 s at 0.5 ms
+        along = mc.make(body, rest_size=rest_size, physics=SHORT, direction=(2.0, 0.0, 0.0))  # normalised
+        signed, _ = run_episode(along, mc.paper_policy(along, robot.phase))
+        along_x = (outcome.com_end[0] - outcome.com_start[0]) / SHORT.voxel_size
+        assert abs(signed - along_x) <= REPRODUCTION_TOLERANCE * abs(along_x)
+        assert along.task.displacement() == env.task.displacement()  # the fitness, whatever is rewarded
+        if body == "all_legs":
+            assert signed < 0 < total
+
+
+def test_the_default_reward_is_the_fitness_growing_in_any_direction():
+    """Each reward is the growth of |CM - CM at the start| in the step: the running return is the evaluator's
+    displacement so far at every step, and positive for a wave either way along the body, though the two walk
+    opposite ways along x."""
+    coords = DAMAGES["all_legs"].coords[:, 0]
+    returns = {}
+    for sign in (1, -1):
+        env = mc.make("all_legs", physics=SHORT, control_timestep=0.01)
+        policy = mc.paper_policy(env, sign * coords / 6)
+        step, total = env.reset(), 0.0
+        while not step.last():
+            step = env.step(policy(step))
+            total += step.reward
+            assert total == pytest.approx(env.task.displacement(), rel=1e-9, abs=1e-12)
+        along = mc.make("all_legs", physics=SHORT, control_timestep=0.01, direction=(1, 0, 0))
+        returns[sign] = total, run_episode(along, mc.paper_policy(along, sign * coords / 6))[0]
+    (forward, x_forward), (backward, x_backward) = returns[1], returns[-1]
+    assert forward > 0 and backward > 0 and x_forward < 0 < x_backward  # the x-wave walks towards -x
+    with pytest.raises(mc.ControlError, match="direction must be None or a non-zero finite"):
+        mc.make(physics=SHORT, direction=(0.0, 0.0, 0.0))
+    with pytest.raises(mc.ControlError, match="direction must be None or a non-zero finite"):
+        mc.make(physics=SHORT, direction="x")
 
 
 def test_robot_policy_and_held_actions():
@@ -74,7 +106,8 @@ def test_robot_policy_and_held_actions():
     total, last = run_episode(env, mc.paper_policy(env, robot.phase))
     (outcome,) = evaluate([robot], SHORT, nthread=1)
     assert env.physics.steps == 1210 and np.isfinite(total)  # first control step at or after state 1201
-    assert abs(total - (outcome.com_end[0] - outcome.com_start[0]) / CM) < 0.2  # a held drive: close, not equal
+    assert total == pytest.approx(env.task.displacement(), rel=1e-9)  # the fitness at the last state
+    assert abs(total - outcome.displacement) < 0.2  # a held drive: close, not equal
 
 
 def test_observations_have_documented_shapes():
