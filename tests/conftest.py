@@ -76,3 +76,47 @@ def refused():
         return err.strip()
 
     return run
+
+
+# A MuJoCo or numpy release may move a displacement in its last digits (mujoco 4.0.1 -> 4.1.0 moved the old
+# champion's 11.437879475777871 cm to ...866: 5e-16 relative); a change of the physics or of the code that drives
+# it moves one far more than this.
+RELEASE_RTOL = 1e-9
+
+
+def recorded_libraries(code_version: str) -> dict[str, str]:
+    """The library versions that a code_version (campaign.json, champion metadata) names, e.g.
+    "0.1.0+git.49ad716 (mujoco 4.0.1, numpy 2.4.6)" -> {"mujoco": "4.0.1", "numpy": "2.4.6"}; {} for a record
+    that names none (mjshift 0.1.0 wrote "0.1.0+git.e285c9b-dirty")."""
+    import re
+
+    found = re.search(r"\(([^()]*)\)\s*$", code_version)
+    if found is None:
+        return {}
+    return dict(part.strip().split(" ", 1) for part in found.group(1).split(",") if " " in part.strip())
+
+
+def installed_libraries(names) -> dict[str, str]:
+    """The installed versions of the named libraries, as code_version() writes them (``module.__version__``)."""
+    import importlib
+
+    return {name: getattr(importlib.import_module(name), "__version__", "unknown") for name in names}
+
+
+@pytest.fixture
+def same_displacement():
+    """check(actual, recorded, code_version) -> bool: asserts that a displacement re-simulated now equals the one a
+    record holds: bit for bit where the installed libraries are those the record names (True returned), else to
+    RELEASE_RTOL relative (False returned). A record that names no libraries is never compared bit for bit."""
+
+    def check(actual: float, recorded: float, code_version: str) -> bool:
+        libraries = recorded_libraries(code_version)
+        if libraries and installed_libraries(libraries) == libraries:
+            assert actual == recorded, f"{actual!r} != {recorded!r} under the recorded {libraries}"
+            return True
+        assert actual == pytest.approx(recorded, rel=RELEASE_RTOL), (
+            f"{actual!r} differs from {recorded!r} by more than a release moves it (recorded under {code_version!r}, "
+            f"installed {installed_libraries(libraries or ('mujoco', 'numpy'))})")
+        return False
+
+    return check

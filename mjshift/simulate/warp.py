@@ -65,7 +65,7 @@ in the first slice, 0.5-0.6 ms replaying the graph, 9.5-9.9 ms launching from Py
 load was alike); the CPU engine, from the 13 s below, about 3 ms a step for 8 quadrupeds on one thread. Python's
 launch overhead (hundreds of kernels a step) dominates small bodies; the replayed graph removes it.
 
-Checked in mujoco-warp 4.0.0 (``types.py``, ``io.put_model``, ``collision_driver.py``):
+Checked in mujoco-warp 4.0.0 and 4.1.0 (``types.py``, ``io.put_model``, ``collision_driver.py``):
 
 - ``tendon_lengthspring``, ``geom_size``, ``geom_rbound`` and ``pair_friction`` are batched model fields (their
   array spec starts with ``*``), so ``put_model(..., batch_sizes={name: rows})`` gives each world its own row;
@@ -466,7 +466,10 @@ def per_world_bytes(structure: Structure, physics: Physics, device_name: str) ->
     the collision workspace; its rows of the batched model fields and the engine's per-world arrays. The step's
     other temporaries (nv-sized arrays of the integrator) are left to MEMORY_FRACTION's margin."""
     require()
-    from mujoco_warp._src import collision_core, solver  # the step's own workspace factories (mujoco-warp 4.0.0)
+    from mujoco_warp._src import collision_core, solver  # the step's own workspace factories
+
+    # mujoco-warp 4.1 names it create_solver_context, 4.0 _create_solver_context (same arguments)
+    solver_context = getattr(solver, "create_solver_context", None) or solver._create_solver_context
 
     model, _ = compiled(structure, physics)
     nconmax, njmax = constraint_capacity(model)
@@ -475,7 +478,7 @@ def per_world_bytes(structure: Structure, physics: Physics, device_name: str) ->
         m = mjw.put_model(model)
         for nworld in (1, 2):
             d = mjw.make_data(model, nworld=nworld, nconmax=nconmax, njmax=njmax)
-            grown.append(_nbytes(d) + _nbytes(solver._create_solver_context(m, d, inplace_cholesky=True))
+            grown.append(_nbytes(d) + _nbytes(solver_context(m, d, inplace_cholesky=True))
                          + _nbytes(collision_core.create_collision_context(d.naconmax)))
     rows = {"tendon_lengthspring": 8 * model.ntendon, "geom_size": 12 * model.ngeom, "geom_rbound": 4 * model.ngeom,
             "pair_friction": 20 * model.npair}

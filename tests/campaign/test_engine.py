@@ -105,7 +105,7 @@ def test_the_cli_passes_the_engine_to_the_campaign_and_prices_it_honestly(tmp_pa
 
     chosen = []
     monkeypatch.setattr(warp_module, "_IMPORT_ERROR", None)  # as with the extra: the run itself is stubbed
-    monkeypatch.setattr(cli, "_run_campaign", lambda directory, preset, args: chosen.append(preset) or 0)
+    monkeypatch.setattr(cli, "_run_campaign", lambda directory, preset, args, files=(): chosen.append(preset) or 0)
     assert main(["campaign", str(tmp_path / "c"), *ARGS, "--engine", "warp"]) == 0
     assert [p.engine for p in chosen] == ["warp"]
     assert main(["campaign", str(tmp_path / "c"), *ARGS]) == 0 and chosen[-1].engine == "mujoco"

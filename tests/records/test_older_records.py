@@ -42,10 +42,31 @@ def test_the_old_campaign_record_ran_mujoco_c_and_refuses_another_engine(tmp_pat
         open_campaign(tmp_path, replace(QUICK_2026, engine="warp"), "new code")
 
 
-def test_the_old_champion_loads_with_its_preset_and_re_simulates_to_its_recorded_mujoco_fitness():
+# MuJoCo's own displacement of OLD_CHAMPION and the libraries it was measured under (0.1.0's code_version names
+# none): bit for bit under these, to conftest.RELEASE_RTOL under others (mujoco 4.1.0 gives 11.437879475777866).
+OLD_CHAMPION_MUJOCO_CM, MEASURED_UNDER = 11.437879475777871, "(mujoco 4.0.1, numpy 2.4.6)"
+
+
+def test_the_old_champion_loads_with_its_preset_and_re_simulates_to_its_recorded_mujoco_fitness(same_displacement):
     champion = load_champion(OLD_CHAMPION)
     assert not champion.exact_physics and champion.physics == LEGACY_PRESETS["shape"]
     (outcome,) = mujoco.evaluate([champion.robot()], champion.physics, nthread=1)
     # transfer-aware: its fitness is min(MuJoCo, beam) = the beam's 8.018 cm; MuJoCo's own is in its transfer.csv
     assert champion.fitness == 8.017995705357677
-    assert outcome.fitness == 11.437879475777871
+    same_displacement(outcome.fitness, OLD_CHAMPION_MUJOCO_CM, MEASURED_UNDER)
+
+
+def test_a_record_is_compared_bit_for_bit_only_under_the_libraries_it_names(same_displacement):
+    import mujoco as mujoco_library
+    import numpy as np
+
+    here = f"0.1.0+git.0000000 (mujoco {mujoco_library.__version__}, numpy {np.__version__})"
+    last_digit = 1.0 + 2.0 ** -52
+    assert same_displacement(1.0, 1.0, here) is True
+    with pytest.raises(AssertionError, match="under the recorded"):
+        same_displacement(last_digit, 1.0, here)
+    assert same_displacement(last_digit, 1.0, "0.1.0+git.e285c9b-dirty") is False  # names none: a release's move
+    assert same_displacement(last_digit, 1.0, here.replace(f"mujoco {mujoco_library.__version__}",
+                                                           "mujoco 3.0.0")) is False
+    with pytest.raises(AssertionError, match="more than a release moves it"):
+        same_displacement(1.0 + 1e-8, 1.0, "0.1.0+git.e285c9b-dirty")  # a real change
