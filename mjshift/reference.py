@@ -1,7 +1,9 @@
-"""The original simulator's measured displacements (shared/voxelyze-reference.json) as runnable cases.
+"""The original simulator's measured displacements (mjshift/data/voxelyze_reference.json) as runnable cases.
 
-Each case becomes a Robot and a Physics: the same body, phases, rest sizes, MinTempFact and timestep
-(DtFrac x the stable step, for either engine) that the original binary was run with.
+The file holds eleven cases measured with the original Voxelyze binary of the paper's code (its description
+says how); it ships with the package so that every checkout and installation checks against them. Each case
+becomes a Robot and a Physics: the same body, phases, rest sizes, MinTempFact and timestep (DtFrac x the stable
+step, for either engine) that the original binary was run with.
 """
 
 from __future__ import annotations
@@ -17,8 +19,8 @@ from mjshift.robot import Robot
 from mjshift.structure import QUADRUPED, damage
 from mjshift.units import CM
 
-DEFAULT_PATH = Path(__file__).resolve().parents[2] / "shared" / "voxelyze-reference.json"
-"""Where the reference file lies beside a checkout (../shared)."""
+DEFAULT_PATH = Path(__file__).resolve().parent / "data" / "voxelyze_reference.json"
+"""The reference cases shipped with the package."""
 
 
 @dataclass(frozen=True)

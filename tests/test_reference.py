@@ -4,8 +4,8 @@ from mjshift.reference import DEFAULT_PATH, load_reference
 from mjshift.units import CM
 
 
-@pytest.mark.skipif(not DEFAULT_PATH.exists(), reason="shared/voxelyze-reference.json is not beside this checkout")
-def test_reference_cases_match_the_file():
+def test_reference_cases_ship_with_the_package_and_match_the_file():
+    assert DEFAULT_PATH.is_file() and DEFAULT_PATH.parent.name == "data"
     cases = load_reference()
     assert len(cases) == 11
     wave = next(c for c in cases if c.name == "quadruped, phases x/6, DtFrac 0.9")

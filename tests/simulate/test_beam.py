@@ -11,7 +11,7 @@ import pytest
 
 from mjshift.fitness import WORST_FITNESS
 from mjshift.physics import PRETRAIN
-from mjshift.reference import DEFAULT_PATH, load_reference
+from mjshift.reference import load_reference
 from mjshift.robot import Robot
 from mjshift.simulate import beam_quat as quat
 from mjshift.simulate import beam
@@ -195,24 +195,16 @@ def test_diverged_robot_gets_the_worst_fitness():
 
 MOVING = 1.0
 """cm: reference cases that move further than this are walking gaits; the others barely move."""
-REFERENCE = load_reference() if DEFAULT_PATH.exists() else []
+REFERENCE = load_reference()  # shipped with the package (mjshift/data/voxelyze_reference.json)
 
 
 @pytest.fixture(scope="module")
-def voxelyze_runs():
-    """Beam-model outcomes of every reference case (full 4.4 s runs, batched per physics)."""
-    groups = {}
-    for index, case in enumerate(REFERENCE):
-        groups.setdefault(case.physics, []).append(index)
-    outcomes = {}
-    for physics, indices in groups.items():
-        for index, outcome in zip(indices, evaluate([REFERENCE[i].robot for i in indices], physics)):
-            outcomes[index] = outcome
-    return outcomes
+def voxelyze_runs(reference_outcomes):
+    """The numpy model's outcomes of every reference case (tests/simulate/conftest.py)."""
+    return reference_outcomes(fast=False)
 
 
 @pytest.mark.slow
-@pytest.mark.skipif(not REFERENCE, reason="shared/voxelyze-reference.json is not beside this checkout")
 @pytest.mark.parametrize("index", range(len(REFERENCE)), ids=[c.name for c in REFERENCE])
 def test_agrees_with_the_original_voxelyze(voxelyze_runs, index):
     """Within 15 % of the original binary for the walking gaits; within 0.02 cm for the ones that barely move."""

@@ -13,7 +13,7 @@ import pytest
 
 from mjshift.actuation import ScaleSchedule
 from mjshift.physics import PRETRAIN
-from mjshift.reference import DEFAULT_PATH, load_reference
+from mjshift.reference import load_reference
 from mjshift.robot import Robot
 from mjshift.simulate import beam, beam_fast
 from mjshift.structure import DAMAGES, QUADRUPED, Structure, damage
@@ -212,28 +212,14 @@ def test_without_numba_the_numpy_model_runs_and_says_so_once(monkeypatch, capsys
 
 MOVING = 1.0
 """cm: reference cases that move further than this are walking gaits (as in test_beam)."""
-REFERENCE = load_reference() if DEFAULT_PATH.exists() else []
-needs_reference = pytest.mark.skipif(not REFERENCE, reason="shared/voxelyze-reference.json is not beside this checkout")
-
-
-def reference_outcomes(fast: bool) -> list:
-    """Outcomes of every reference case (full 4.4 s), batched per physics, in file order."""
-    groups = {}
-    for index, case in enumerate(REFERENCE):
-        groups.setdefault(case.physics, []).append(index)
-    outcomes = [None] * len(REFERENCE)
-    for physics, indices in groups.items():
-        for index, outcome in zip(indices, beam.evaluate([REFERENCE[i].robot for i in indices], physics, fast=fast)):
-            outcomes[index] = outcome
-    return outcomes
+REFERENCE = load_reference()  # shipped with the package (mjshift/data/voxelyze_reference.json)
 
 
 @pytest.fixture(scope="module")
-def fast_reference():
+def fast_reference(reference_outcomes):
     return reference_outcomes(fast=True)
 
 
-@needs_reference
 @pytest.mark.parametrize("index", range(len(REFERENCE)), ids=[c.name for c in REFERENCE])
 def test_agrees_with_the_original_voxelyze(fast_reference, index):
     """As test_beam's bound for the numpy model: within 15 % for the gaits, 0.02 cm for those that barely move."""
@@ -246,10 +232,9 @@ def test_agrees_with_the_original_voxelyze(fast_reference, index):
 
 
 @pytest.mark.slow
-@needs_reference
-def test_agrees_with_voxelyze_at_least_as_closely_as_the_numpy_model(fast_reference):
+def test_agrees_with_voxelyze_at_least_as_closely_as_the_numpy_model(fast_reference, reference_outcomes):
     """Every reference case: the same verdict, and no further from the original than the numpy model (+1e-9)."""
-    slow = reference_outcomes(fast=False)
+    slow = reference_outcomes(fast=False)  # shared with test_beam's check of the numpy model
     for case, a, b in zip(REFERENCE, fast_reference, slow):
         assert a.diverged == b.diverged, case.name
         assert abs(a.displacement - case.displacement) <= abs(b.displacement - case.displacement) + 1e-9 * abs(
