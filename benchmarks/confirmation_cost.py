@@ -1,7 +1,7 @@
 """What confirmation costs: one confirmed campaign, with the time of its MuJoCo evaluations and of its reference
 confirmations measured apart (wall and CPU seconds of this process, MuJoCo's threads included).
 
-    python benchmarks/confirmation_cost.py --preset demo                    # the demo as a user runs it
+    python benchmarks/confirmation_cost.py --preset demo --released         # the demo as a user runs it
     python benchmarks/confirmation_cost.py --preset quick --controllers 1 --duration 1.5   # quick, shrunk
 
 The ratio printed is (MuJoCo + confirmations) / MuJoCo: the same design's cost with and without confirmation, per
@@ -20,6 +20,7 @@ from dataclasses import dataclass, replace
 
 from mjshift.campaign import preset, run_campaign
 from mjshift.campaign.design import estimate, measure_speed
+from mjshift.campaign.pretrained import released_champions, with_pretrained
 from mjshift.simulate import beam, mujoco
 
 
@@ -53,11 +54,17 @@ def main() -> None:
     parser.add_argument("--scenarios", nargs="+", help="scenarios (default: the preset's)")
     parser.add_argument("--duration", type=float, help="simulated seconds per evaluation (default: the preset's)")
     parser.add_argument("--threads", type=int, default=0, help="MuJoCo threads (0: every CPU)")
+    parser.add_argument("--released", action="store_true",
+                        help="recover from the released champions instead of pretraining (as mjshift demo does)")
     args = parser.parse_args()
     chosen = preset(args.preset, n_controllers=args.controllers, duration=args.duration,
                     scenarios=None if args.scenarios is None else tuple(args.scenarios))
     if args.controllers is not None:
         chosen = replace(chosen, size_effect_runs=min(chosen.size_effect_runs, 1))
+    files = ()
+    if args.released:
+        files = released_champions()
+        chosen = with_pretrained(chosen, files)
     if not chosen.transfer_aware:
         parser.error(f"preset {args.preset} does not confirm; nothing to measure")
     speed = measure_speed(chosen, args.threads)
@@ -74,7 +81,8 @@ def main() -> None:
     wall, cpu = time.perf_counter(), time.process_time()
     try:
         with tempfile.TemporaryDirectory() as directory:
-            summary = run_campaign(directory, chosen, nthread=args.threads, report=lambda line: None)
+            summary = run_campaign(directory, chosen, nthread=args.threads, report=lambda line: None,
+                                   pretrained=files)
     finally:
         mujoco.evaluate, beam.evaluate = original["mujoco"], original["beam"]
     wall, cpu = time.perf_counter() - wall, time.process_time() - cpu

@@ -45,7 +45,7 @@ def test_the_beam_engine_evaluates_in_the_reference_model_and_says_so_in_its_fin
 
 
 def test_the_preset_option_is_checked_and_recorded():
-    assert QUICK.transfer_aware == 0 and preset("quick", transfer_aware=None) == QUICK
+    assert QUICK.transfer_aware == 2 and preset("quick", transfer_aware=None) == QUICK
     assert preset("quick", transfer_aware=9).transfer_aware == 9  # population 8 + 1 immigrant
     with pytest.raises(ValueError, match=r"transfer_aware must lie in 0..9 \(population \+ immigrants"):
         preset("quick", transfer_aware=10)
@@ -60,7 +60,7 @@ def test_the_preset_option_is_checked_and_recorded():
         with pytest.raises(ValueError, match="transfer_penalty must be a finite number >= 0, got"):
             preset("quick", transfer_aware=1, transfer_penalty=bad)
     with pytest.raises(ValueError, match="transfer_penalty needs transfer_aware > 0"):
-        preset("quick", transfer_penalty=1.0)
+        preset("smoke", transfer_penalty=1.0)
 
 
 def test_runs_confirm_in_the_beam_model_only_when_asked():
