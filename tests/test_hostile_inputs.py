@@ -215,6 +215,31 @@ def test_an_empty_directory_argument_is_refused(tmp_path, capsys, monkeypatch, c
     assert list(tmp_path.iterdir()) == []
 
 
+@pytest.mark.parametrize("command, inside", [
+    (["campaign", "{}", *CAMPAIGN], "pretrain"),  # an existing run folder
+    (["campaign", "{}", *CAMPAIGN, "--plan"], "recovery/three_quarter_body"),
+    (["campaign", "{}", *CAMPAIGN], "new/deeper"),  # a folder that does not exist yet
+    (["demo", "--out", "{}", "--no-progress"], "pretrain"),
+    (["demo", "--out", "{}", "--no-progress"], "../link"),  # outside it, a symbolic link to one of its run folders
+    (["transfer", "{}"], "pretrain"),
+    (["report", "{}"], "pretrain/run_0"),
+])
+def test_a_campaign_inside_another_campaign_is_refused(campaign_copy, tmp_path, capsys, command, inside):
+    """Issue 26 item 7: `mjshift demo --out runs/demo/pretrain` started a new campaign inside runs/demo; now it and
+    every command given a campaign directory inside one stop in one line, status 2, before printing or writing."""
+    (tmp_path / "link").symlink_to(campaign_copy / "pretrain" / "run_0", target_is_directory=True)
+    before = sorted(str(p) for p in tmp_path.rglob("*"))
+    directory = tmp_path / "link" if inside == "../link" else campaign_copy / inside
+    code = main([part.format(directory) for part in command])
+    captured = capsys.readouterr()
+    assert code == 2 and captured.out == "" and captured.err.count("\n") == 1 and "Traceback" not in captured.err
+    outer = campaign_copy.resolve() if inside == "../link" else campaign_copy  # a link: named as resolved
+    assert captured.err == (f"mjshift {command[0]}: {directory} is inside the campaign {outer} (it holds "
+                            f"campaign.json), whose folders are its runs': give {outer} itself, or a directory "
+                            "outside it\n")
+    assert sorted(str(p) for p in tmp_path.rglob("*")) == before  # nothing written, not even a lock file
+
+
 def test_export_onto_its_own_design_is_refused(tmp_path, capsys):
     from mjshift.records.vxa import write_vxa
 
@@ -458,6 +483,12 @@ CASES = {
     # report
     "binary curves.csv": (report_with_curves(bytes(range(256)) * 4), "is not a text table"),
     "curves.csv with NUL": (report_with_curves(b"experiment,scenario\x00,option\n"), "curves.csv: missing columns"),
+    # a campaign directory inside a campaign (issue 26 item 7; more cases in
+    # test_a_campaign_inside_another_campaign_is_refused)
+    "campaign inside a campaign's run folder": (lambda t, copy: ["campaign", str(copy() / "pretrain"), *CAMPAIGN],
+                                                "is inside the campaign"),
+    "demo --out inside a campaign": (lambda t, copy: ["demo", "--out", str(copy() / "recovery"), "--no-progress"],
+                                     "is inside the campaign"),
     # arguments
     "simulate --seed -1": (lambda t, copy: ["simulate", "--phase", "random", "--seed", "-1"], "must be >= 0, got -1"),
 }

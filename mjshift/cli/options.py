@@ -128,11 +128,19 @@ def add_run_arguments(command) -> None:
 
 
 def check_run_arguments(args) -> None:
-    """Refuses Dask options without --backend dask (they would be ignored silently).
+    """Refuses Dask options without --backend dask (they would be ignored silently), and a campaign directory
+    (``campaign DIRECTORY``, ``demo --out``) that is empty text or inside another campaign
+    (mjshift.records.layout.campaign_directory), before the command prints anything.
 
     Raises:
       UsageError: for --scheduler or --chunk-size with the local backend.
+      ConfigurationError: for the directory.
     """
+    from mjshift.records.layout import campaign_directory
+
+    for name in ("directory", "out"):
+        if getattr(args, name, None) is not None:
+            campaign_directory(getattr(args, name))
     if args.backend != "dask":
         given = [name for name, value in (("--scheduler", args.scheduler), ("--chunk-size", args.chunk_size))
                  if value is not None]

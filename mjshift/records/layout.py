@@ -17,6 +17,7 @@ controller): the scenario is "intact" for pretraining and size-effect runs, the 
 from __future__ import annotations
 
 import enum
+import os
 from pathlib import Path, PurePosixPath
 from typing import NamedTuple
 
@@ -37,15 +38,47 @@ SIZE_EFFECT_OPTION = "big"
 
 def campaign_directory(directory: str | Path) -> Path:
     """A campaign directory as given (a command's argument) made a Path; empty or blank text, which Path would
-    read as the working directory, is refused.
+    read as the working directory, is refused, and so is a directory inside another campaign (``enclosing_campaign``:
+    e.g. ``runs/demo/pretrain`` where ``runs/demo`` holds campaign.json), whose run folders a campaign there would
+    mix with.
 
     Raises:
-      ConfigurationError: for empty text, in one line.
+      ConfigurationError: for empty text or a directory inside a campaign, in one line.
     """
     if not str(directory).strip():
         raise ConfigurationError(f"the campaign directory is empty text ({str(directory)!r}); give a folder's "
                                  "name (\".\" for the working directory)")
-    return Path(directory)
+    path = Path(directory)
+    outer = enclosing_campaign(path)
+    if outer is not None:
+        raise ConfigurationError(f"{path} is inside the campaign {outer} (it holds {CAMPAIGN_FILE}), whose folders are "
+                                 f"its runs': give {outer} itself, or a directory outside it")
+    return path
+
+
+def enclosing_campaign(directory: str | Path) -> Path | None:
+    """The nearest folder above ``directory`` (not the directory itself) that holds a campaign.json, or None.
+
+    The folders above the path as written are looked at first and named as written (``runs/demo`` for
+    ``runs/demo/pretrain``); then those above the path with its symbolic links resolved (named absolutely), so a
+    link into a campaign is found too. A folder that cannot be read counts as no campaign.
+    """
+    given = Path(directory)
+    absolute = Path(os.path.abspath(given))
+    named = list(given.parents)  # as written: runs/demo, runs, . for runs/demo/pretrain
+    candidates = [(parent, named[i] if i < len(named) and not given.is_absolute() else parent)
+                  for i, parent in enumerate(absolute.parents)]
+    try:
+        candidates += [(parent, parent) for parent in given.resolve().parents]
+    except (OSError, RuntimeError):  # a link loop: the folders as written were looked at
+        pass
+    for parent, name in candidates:
+        try:
+            if (parent / CAMPAIGN_FILE).is_file():
+                return name
+        except OSError:
+            continue
+    return None
 
 
 class Experiment(enum.StrEnum):

@@ -33,3 +33,22 @@ def test_runs_on_disk_lists_the_run_directories_with_files(tmp_path):
     (tmp_path / "pretrain/notes").mkdir()
     assert [str(k.path) for k in runs_on_disk(tmp_path)] == [
         "pretrain/run_0", "recovery/one_leg/shape/controller_1", "size_effect/big/run_0"]
+
+
+def test_a_directory_inside_a_campaign_is_found_and_refused(tmp_path, monkeypatch):
+    from mjshift.errors import ConfigurationError
+    from mjshift.records.layout import campaign_directory, enclosing_campaign
+
+    (tmp_path / "runs" / "demo" / "pretrain").mkdir(parents=True)
+    (tmp_path / "runs" / "demo" / "campaign.json").write_text("{}")
+    monkeypatch.chdir(tmp_path)
+    assert enclosing_campaign("runs/demo/pretrain") == PurePosixPath("runs/demo")  # named as written
+    assert enclosing_campaign("runs/demo/not/yet/made") == PurePosixPath("runs/demo")
+    assert enclosing_campaign(tmp_path / "runs" / "demo" / "pretrain") == tmp_path / "runs" / "demo"
+    assert enclosing_campaign("runs/demo") is None and enclosing_campaign("runs/other") is None  # itself: no
+    monkeypatch.chdir(tmp_path / "runs" / "demo" / "pretrain")
+    assert enclosing_campaign(".") == tmp_path / "runs" / "demo"  # the working directory's folders count too
+    assert enclosing_campaign("..") is None  # runs/demo itself
+    with pytest.raises(ConfigurationError, match=r"^\. is inside the campaign .*runs/demo \(it holds campaign.json\)"):
+        campaign_directory(".")
+    assert campaign_directory("..") == PurePosixPath("..")
