@@ -26,12 +26,14 @@ import mujoco
 import numpy as np
 
 from mjshift import mjcf
+from mjshift.fitness import displacement, steps_after
 from mjshift.physics import Physics
 from mjshift.records.atomic import atomic_write, output_directory, writable_file
 from mjshift.robot import MAX_REST_SIZE, MIN_REST_SIZE, Robot
 from mjshift.simulate.mujoco import compiled, simulate
 from mjshift.simulate.outcome import Outcome, Trajectory
 from mjshift.errors import ConfigurationError, MjshiftError
+from mjshift.units import CM
 
 BACKENDS = ("egl", "osmesa")
 """Offscreen OpenGL back-ends, in the order they are tried."""
@@ -102,29 +104,81 @@ class RenderSettings:
             raise ConfigurationError(f"fps must be a finite number > 0 frames per simulated second, got {self.fps!r}")
 
 
-def voxel_colors(robot: Robot, color_by: str) -> np.ndarray:
-    """(n_voxels, 4) RGBA: hue from the phase offset (cyclic), or blue-to-red from the rest size."""
+def color_scale(values: np.ndarray, color_by: str) -> np.ndarray:
+    """(n, 4) RGBA of n values: phase offsets, cycles (a cyclic hue: 0 and 1 cycle are the same colour), or rest
+    sizes, m (blue at MIN_REST_SIZE to red at MAX_REST_SIZE)."""
+    values = np.asarray(values, dtype=float)
     if color_by == "phase":
-        hue = np.mod(robot.phase, 1.0)
+        hue = np.mod(values, 1.0)
         rgb = 0.5 + 0.5 * np.cos(2 * np.pi * (hue[:, None] - np.array([0.0, 1 / 3, 2 / 3])))
     elif color_by == "rest_size":
-        t = (robot.rest_size - MIN_REST_SIZE) / (MAX_REST_SIZE - MIN_REST_SIZE)
+        t = (values - MIN_REST_SIZE) / (MAX_REST_SIZE - MIN_REST_SIZE)
         rgb = np.stack([t, 0.35 * np.ones_like(t), 1.0 - t], axis=1)
     else:
         raise ValueError(f"color_by must be 'phase' or 'rest_size', got {color_by!r}")
     return np.concatenate([0.15 + 0.8 * rgb, np.ones((len(rgb), 1))], axis=1)
 
 
+def voxel_colors(robot: Robot, color_by: str) -> np.ndarray:
+    """(n_voxels, 4) RGBA: hue from the phase offset (cyclic), or blue-to-red from the rest size (color_scale)."""
+    if color_by not in LEGENDS:
+        raise ValueError(f"color_by must be 'phase' or 'rest_size', got {color_by!r}")
+    return color_scale(robot.phase if color_by == "phase" else robot.rest_size, color_by)
+
+
+LEGENDS = {
+    "phase": ("colour: phase offset", 0.0, 1.0, ((0.0, "0"), (0.5, "0.5"), (1.0, "1 cycle"))),
+    "rest_size": ("colour: rest size", MIN_REST_SIZE, MAX_REST_SIZE,
+                  ((MIN_REST_SIZE, f"{MIN_REST_SIZE / CM:g}"), (CM, "1"), (MAX_REST_SIZE, f"{MAX_REST_SIZE / CM:g} cm"))),
+}
+"""The colour key drawn on each frame, per RenderSettings.color_by: (title, lowest value, highest value, ticks as
+(value, label)); phases in cycles, rest sizes in m."""
+MIN_LEGEND_WIDTH = 200
+"""Frames narrower than this (pixels) get one caption line (time and displacement) and no colour key."""
+
+
+def frame_status(t: float, positions: np.ndarray, physics: Physics, outcome: Outcome | None) -> str:
+    """What a frame's caption says of the run at time t: the displacement so far, as the fitness measures it.
+
+    Args:
+      t: the frame's time, s (a whole number of timesteps).
+      positions: (n_voxels, 3) voxel centres at t, m.
+      physics: the run's physics (timestep, drive start, voxel size).
+      outcome: the run's Outcome (its com_start is the fitness's start state); None: the time only.
+
+    Returns:
+      "t = 2.35 s" followed, two spaces apart, by "displacement 3.21 cm" (|CM(t) - CM(start state)| / L) from
+      the start state on, "drive starts at 0.40 s" before it, or "diverged" for a run that diverged.
+    """
+    text = f"t = {t:.2f} s"
+    if outcome is None:
+        return text
+    if outcome.diverged:
+        return f"{text}  diverged"
+    dt = physics.mujoco.timestep
+    start_step = steps_after(physics.actuation.start_time, dt)
+    if round(t / dt) < start_step:
+        return f"{text}  drive starts at {physics.actuation.start_time:.2f} s"
+    so_far = displacement(np.asarray(outcome.com_start), np.asarray(positions).mean(axis=0), physics.voxel_size)
+    return f"{text}  displacement {so_far:.2f} cm"
+
+
 def render_frames(robot: Robot, trajectory: Trajectory, physics: Physics, settings: RenderSettings = RenderSettings(),
-                  caption: str = "") -> np.ndarray:
-    """Draws each frame of a recorded trajectory of one robot.
+                  caption: str = "", outcome: Outcome | None = None) -> np.ndarray:
+    """Draws each frame of a recorded trajectory of one robot, with a caption and a colour key.
+
+    The caption bar on top holds ``caption`` (its own line) and the frame's time and, given the run's outcome,
+    its displacement so far (frame_status); the key at the bottom left names what the colours mean (LEGENDS).
+    Frames narrower than MIN_LEGEND_WIDTH get the time and displacement line only.
 
     Args:
       robot: the robot (for colours).
       trajectory: a one-robot Trajectory, positions (1, nframe, n_voxels, 3), from either engine.
       physics: the physics it was simulated with (selects the model).
       settings: image size, voxel shape, colours and camera.
-      caption: text drawn on every frame, followed by the time.
+      caption: text drawn on every frame, e.g. the robot's name.
+      outcome: the Outcome of the run the trajectory was recorded from (its start state): each frame from the
+        drive's start on shows the displacement so far; None: the time only.
 
     Returns:
       (nframe, height, width, 3) uint8 images.
@@ -152,7 +206,7 @@ def render_frames(robot: Robot, trajectory: Trajectory, physics: Physics, settin
             mujoco.mj_kinematics(model, data)
             camera.lookat[:] = positions.mean(axis=0)
             image = screen.render(data, camera)
-            frames.append(_caption(image, f"{caption}  t = {t:.2f} s" if caption else f"t = {t:.2f} s"))
+            frames.append(_annotate(image, caption, frame_status(t, positions, physics, outcome), settings.color_by))
     return np.stack(frames)
 
 
@@ -195,14 +249,73 @@ def _copy(model: mujoco.MjModel) -> mujoco.MjModel:
     return copy.deepcopy(model)
 
 
-def _caption(image: np.ndarray, text: str) -> np.ndarray:
+@functools.lru_cache(maxsize=8)
+def _font(size: int):
+    """Pillow's default font at size pixels (its scalable font where FreeType is present, else its bitmap font)."""
+    from PIL import ImageFont
+
+    try:
+        return ImageFont.load_default(size=size)
+    except (TypeError, ValueError, ImportError, OSError):  # an old Pillow, or no FreeType: the fixed bitmap font
+        return ImageFont.load_default()
+
+
+def _draw_fields(draw, xy: tuple[int, int], text: str, font, gap: int) -> None:
+    """Draws text's fields (separated by two spaces) one after another, gap pixels apart: the space between them
+    does not depend on the font's width of a space."""
+    x, y = xy
+    for field in text.split("  "):
+        draw.text((x, y), field, fill=(0, 0, 0), font=font)
+        x += int(math.ceil(draw.textlength(field, font=font))) + gap
+
+
+def _annotate(image: np.ndarray, caption: str, status: str, color_by: str) -> np.ndarray:
+    """The frame with a white caption bar on top (caption, then status) and the colour key at the bottom left."""
     from PIL import Image, ImageDraw
 
     picture = Image.fromarray(image)
     draw = ImageDraw.Draw(picture)
-    draw.rectangle([0, 0, picture.width, 18], fill=(255, 255, 255))
-    draw.text((6, 3), text, fill=(0, 0, 0))
+    width, height = picture.size
+    roomy = width >= MIN_LEGEND_WIDTH
+    size = max(8, min(16, round(height / 26)))
+    font, line, pad = _font(size), size + 4, max(2, size // 4)
+    if not roomy:  # one short line: "t = 0.80 s  1.17 cm"
+        status = status.replace("displacement ", "").replace("drive starts at ", "drive at ")
+    lines = [caption, status] if caption and roomy else [status]
+    draw.rectangle([0, 0, width, pad * 2 + line * len(lines)], fill=(255, 255, 255))
+    for i, text in enumerate(lines):
+        _draw_fields(draw, (pad * 2, pad + i * line), text, font, gap=2 * size if roomy else size)
+    if roomy:
+        _draw_legend(picture, draw, color_by, font, size, pad)
     return np.asarray(picture)
+
+
+def _draw_legend(picture, draw, color_by: str, font, size: int, pad: int) -> None:
+    """The colour key in the bottom left corner: its title, a colour bar over the values, and the tick labels."""
+    from PIL import Image
+
+    title, low, high, ticks = LEGENDS[color_by]
+    width, height = picture.size
+    bar_width, bar_height = max(60, width // 4), max(6, size * 2 // 3)
+
+    def centred(label: str) -> float:  # a label's number is centred on its tick; a unit after it runs on
+        return draw.textlength(label.split(" ")[0], font=font) / 2
+
+    before = math.ceil(centred(ticks[0][1]))  # the first label's overhang left of the bar
+    after = math.ceil(draw.textlength(ticks[-1][1], font=font) - centred(ticks[-1][1]))  # the last one's, right
+    box_width = max(before + bar_width + after, math.ceil(draw.textlength(title, font=font))) + 4 * pad
+    box_height = 3 * pad + 2 * (size + 4) + bar_height
+    left, top = pad, height - pad - box_height
+    draw.rectangle([left, top, left + box_width, top + box_height], fill=(255, 255, 255))
+    draw.text((left + 2 * pad, top + pad), title, fill=(0, 0, 0), font=font)
+    x0, y0 = left + 2 * pad + before, top + pad + size + 5
+    rgba = color_scale(np.linspace(low, high, bar_width), color_by)
+    strip = np.repeat((255 * rgba[None, :, :3]).round().astype(np.uint8), bar_height, axis=0)
+    picture.paste(Image.fromarray(strip), (x0, y0))
+    for value, label in ticks:
+        x = x0 + round((value - low) / (high - low) * (bar_width - 1))
+        draw.line([x, y0 + bar_height, x, y0 + bar_height + 2], fill=(0, 0, 0))
+        draw.text((x - centred(label), y0 + bar_height + 2), label, fill=(0, 0, 0), font=font)
 
 
 def ffmpeg_path() -> str | None:
@@ -370,15 +483,14 @@ def render_run(robot: Robot, physics: Physics, settings: RenderSettings = Render
       robot: the robot.
       physics: the physics to simulate it with (the fitness's own).
       settings: image size, frame rate, voxel shape, colours and camera.
-      caption: e.g. "all_legs, shape recovery"; the displacement is appended.
+      caption: e.g. "all_legs, shape recovery"; each frame adds its time and the displacement so far.
 
     Raises:
       RenderError: if no offscreen back-end works.
     """
     every = max(1, int(round(1.0 / (settings.fps * physics.mujoco.timestep))))
     (outcome,), trajectory = simulate([robot], physics, nthread=1, record_every=every)
-    result = "diverged" if outcome.diverged else f"displacement {outcome.displacement:.2f} cm"
-    frames = render_frames(robot, trajectory, physics, settings, f"{caption}  {result}".strip())
+    frames = render_frames(robot, trajectory, physics, settings, caption, outcome)
     return Rendering(outcome, frames, 1.0 / (every * physics.mujoco.timestep))
 
 
@@ -393,7 +505,7 @@ def render_robot(robot: Robot, physics: Physics, video: str | Path | None = None
       stills: a folder for PNG images of the first, middle and last frames, or None; written before the
         video, so that they are there even if the video cannot be written.
       settings: image size, frame rate, voxel shape, colours and camera.
-      caption: e.g. "all_legs, shape recovery"; the displacement is appended.
+      caption: e.g. "all_legs, shape recovery"; each frame adds its time and the displacement so far.
 
     Returns:
       (outcome, frames): the run's Outcome, from the same trajectory as the frames; (nframe, h, w, 3) uint8.

@@ -12,8 +12,8 @@ import pytest
 from mjshift.cli import main
 from mjshift.physics import PRETRAIN
 from mjshift.errors import ConfigurationError
-from mjshift.render import (BACKENDS, RenderSettings, choose_backend, contact_sheet, render_frames, render_robot,
-                            voxel_colors, write_video)
+from mjshift.render import (BACKENDS, LEGENDS, MIN_LEGEND_WIDTH, RenderSettings, choose_backend, color_scale,
+                            contact_sheet, frame_status, render_frames, render_robot, voxel_colors, write_video)
 from mjshift.robot import Robot
 from mjshift.simulate.mujoco import simulate
 from mjshift.structure import damage
@@ -121,3 +121,76 @@ def test_contact_sheet_puts_labelled_stills_in_a_grid(frames, tmp_path):
     assert sheet.shape[0] > 2 * 72 and sheet.shape[1] >= 2 * 96  # 2 x 2 cells, each a still above two text lines
     with pytest.raises(ValueError, match="label"):
         contact_sheet([images[0]], [], tmp_path / "t.png")
+
+
+# -- the caption and the colour key (issue 26 item 8) -------------------------------------------------------------
+
+@pytest.fixture(scope="module")
+def walk():
+    """A 0.5 s run recorded every 77 steps: its frames include the start state's neighbours and the end state
+    (1001 = 13 x 77), so the last frame's displacement is the fitness."""
+    body = damage("three_quarter_body")
+    robot = Robot(body, rest_size=np.full(body.n_voxels, 1.2 * CM), phase=body.coords[:, 0] / 6)
+    (outcome,), trajectory = simulate([robot], SHORT, nthread=1, record_every=77)
+    return robot, outcome, trajectory
+
+
+def test_the_caption_shows_the_displacement_so_far_with_a_space_and_units(walk):
+    robot, outcome, trajectory = walk
+    statuses = [frame_status(t, positions, SHORT, outcome)
+                for t, positions in zip(trajectory.time, trajectory.positions[0])]
+    assert statuses[0] == "t = 0.00 s  drive starts at 0.40 s"
+    assert trajectory.time[-1] == pytest.approx(0.5005) and statuses[-1] == (
+        f"t = 0.50 s  displacement {outcome.displacement:.2f} cm")  # the end state: the fitness
+    moving = [status for t, status in zip(trajectory.time, statuses) if t > SHORT.actuation.start_time]
+    assert all("  displacement " in status and status.endswith(" cm") for status in moving)
+    assert len(set(moving)) > 1  # so far, frame by frame, not the final value on every frame
+    assert frame_status(0.3, trajectory.positions[0][-1], SHORT, None) == "t = 0.30 s"
+    failed = type(outcome).failed("spring strain above 0.5")
+    assert frame_status(0.45, trajectory.positions[0][-1], SHORT, failed) == "t = 0.45 s  diverged"
+
+
+def _dark_columns(band: np.ndarray) -> np.ndarray:
+    """Column indices of a caption band (rows, width, 3) where any pixel is dark (text)."""
+    return np.flatnonzero((band.min(axis=2) < 128).any(axis=0))
+
+
+def test_a_frame_has_its_caption_lines_and_a_colour_key(walk):
+    robot, outcome, trajectory = walk
+    settings = RenderSettings(width=320, height=240)
+    images = {by: render_frames(robot, trajectory, SHORT, replace(settings, color_by=by), caption="a robot",
+                                outcome=outcome) for by in LEGENDS}
+    last = images["phase"][-1]
+    # the caption bar: white, two lines of dark text, the second with a gap of two font sizes between its fields
+    size = round(240 / 26)
+    line = size + 4
+    bar = last[:line * 2 + 2 * max(2, size // 4)]
+    assert (bar.reshape(-1, 3) == 255).all(axis=1).mean() > 0.8
+    pad = max(2, size // 4)
+    first, second = last[pad:pad + line], last[pad + line:pad + 2 * line]
+    assert len(_dark_columns(first)) > 0 and len(_dark_columns(second)) > len(_dark_columns(first))
+    gaps = np.diff(_dark_columns(second))
+    assert gaps.max() >= 2 * size  # "t = 0.50 s", then "displacement 0.xx cm" a clear gap after it
+    # the key: the colour bar's end colours, exactly, in the bottom left quarter; another key for rest sizes
+    for by, frames in images.items():
+        title, low, high, _ = LEGENDS[by]
+        corner = frames[-1][120:, :160].reshape(-1, 3)
+        for value in (low, high):
+            expected = (255 * color_scale(np.array([value]), by)[0, :3]).round().astype(np.uint8)
+            assert (corner == expected).all(axis=1).sum() >= 6, (by, value)
+    assert not np.array_equal(images["phase"][-1][200:], images["rest_size"][-1][200:])
+    narrow = render_frames(robot, trajectory, SHORT, RenderSettings(width=MIN_LEGEND_WIDTH - 1, height=120),
+                           caption="a robot", outcome=outcome)[-1]
+    low_colour = (255 * color_scale(np.array([0.0]), "phase")[0, :3]).round().astype(np.uint8)
+    assert (narrow[60:, :80].reshape(-1, 3) == low_colour).all(axis=1).sum() == 0  # no key on a narrow frame
+
+
+def test_render_run_draws_each_frame_at_its_own_displacement(tmp_path):
+    from mjshift.render import render_run
+
+    body = damage("three_quarter_body")
+    robot = Robot(body, phase=body.coords[:, 0] / 6)
+    rendering = render_run(robot, SHORT, RenderSettings(width=240, height=120, fps=10), caption="x-wave")
+    assert rendering.outcome.displacement > 0
+    bars = rendering.frames[:, :24]
+    assert not np.array_equal(bars[-1], bars[-2])  # the caption changes from frame to frame (time, displacement)
