@@ -1,9 +1,10 @@
 """Champion files: the best robot of a finished run, as a plain ``.npz`` that later steps and other tools load.
 
 Arrays (numpy ``.npz``, readable with ``np.load(path)``, no pickles):
-  occupied       (6, 6, 5) bool: the body, indexed [x, y, z], z up.
-  rest_size      (6, 6, 5) float: resting voxel edge lengths, m; 0 where empty.
-  phase          (6, 6, 5) float: phase offsets, cycles (the drive is sin(2 pi (f t + phase))); 0 where empty.
+  occupied       (nx, ny, nz) bool: the body, indexed [x, y, z], z up; the body's own grid, (6, 6, 5) for the
+                 paper's quadruped, up to mjshift.structure.bodies.MAX_SIDE cells per axis.
+  rest_size      (nx, ny, nz) float: resting voxel edge lengths, m; 0 where empty.
+  phase          (nx, ny, nz) float: phase offsets, cycles (the drive is sin(2 pi (f t + phase))); 0 where empty.
   fitness        () float: the champion's displacement in its run, cm.
   metadata_json  () str: a JSON object with at least experiment ("pretrain", "recovery" or "size_effect"),
                  scenario, option, controller, generation, physics (the physics preset's name), seed,
@@ -31,7 +32,8 @@ from mjshift.records.atomic import FileRefused, atomic_write, read_file
 from mjshift.records.npz import NpzError, read_npz
 from mjshift.records.layout import CHAMPION_FILE
 from mjshift.robot import Robot
-from mjshift.structure import GRID_SHAPE, Structure
+from mjshift.structure import Structure, StructureError
+from mjshift.structure.bodies import MAX_SIDE
 from mjshift.errors import MjshiftError
 
 CHAMPION_NAME = CHAMPION_FILE
@@ -89,7 +91,7 @@ class Champion:
 
 
 def champion_from_robot(robot: Robot, fitness: float, metadata: dict, physics: Physics | None = None) -> Champion:
-    """A Champion of a robot on the 6 x 6 x 5 grid, with empty cells 0 in both fields.
+    """A Champion of a robot on its body's grid, with empty cells 0 in both fields.
 
     Args:
       robot: the champion robot.
@@ -125,8 +127,8 @@ def load_champion(path: Path) -> Champion:
 
     Raises:
       ChampionError: one line saying what to do, if the file is missing, not an npz, lacks an array or a
-        metadata key, or has wrong shapes, types or non-finite values, or physics_values that do not make a
-        Physics.
+        metadata key, or has wrong shapes, types or non-finite values, a body that is empty or in pieces, or
+        physics_values that do not make a Physics.
     """
     path = Path(path)
     hint = "delete it and run the campaign again to recompute that run"
@@ -144,9 +146,14 @@ def load_champion(path: Path) -> Champion:
     if missing:
         raise ChampionError(f"{path} is not a champion file: it has no array {', '.join(missing)}; {hint}")
     arrays = {name: data[name] for name in ARRAYS}
-    for name in ("occupied", "rest_size", "phase"):
-        if arrays[name].shape != GRID_SHAPE:
-            raise ChampionError(f"{path}: {name} must have shape {GRID_SHAPE}, got {arrays[name].shape}; {hint}")
+    shape = arrays["occupied"].shape
+    if len(shape) != 3 or not all(1 <= n <= MAX_SIDE for n in shape):
+        raise ChampionError(f"{path}: occupied must be an (nx, ny, nz) grid of 1 to {MAX_SIDE} cells per axis, got "
+                            f"shape {shape}; {hint}")
+    for name in ("rest_size", "phase"):
+        if arrays[name].shape != shape:
+            raise ChampionError(f"{path}: {name} must have the shape of occupied {shape}, got {arrays[name].shape}; "
+                                f"{hint}")
     if arrays["occupied"].dtype != bool or arrays["fitness"].shape != ():
         raise ChampionError(f"{path}: occupied must be bool and fitness a scalar; {hint}")
     for name in ("rest_size", "phase", "fitness"):
@@ -167,6 +174,10 @@ def load_champion(path: Path) -> Champion:
         raise ChampionError(f"{path}: metadata lacks {missing}; {hint}")
     champion = Champion(arrays["occupied"], arrays["rest_size"].astype(float), arrays["phase"].astype(float),
                         float(arrays["fitness"]), metadata)
+    try:
+        Structure(champion.occupied)
+    except StructureError as error:
+        raise ChampionError(f"{path}: its body cannot be simulated ({error}); {hint}") from None
     try:
         champion.physics
     except (ValueError, KeyError, TypeError, OverflowError, ZeroDivisionError, RecursionError) as error:

@@ -461,3 +461,33 @@ def read_vxa(path: str | Path, base: Physics = PRETRAIN) -> VxaDesign:
     """Reads a .vxa file (see parse_vxa); the structure is named after the file."""
     path = Path(path)
     return parse_vxa(read_file(path).decode("iso-8859-1"), base=base, name=path.stem)
+
+
+def read_vxa_cells(path: str | Path) -> np.ndarray:
+    """The cells of the structure of a .vxa file, or of a VoxCAD .vxc file (root ``<VXC>``), alone: (nx, ny, nz)
+    bool, True where ``<Data>`` holds a material id other than 0 (of any material: a body read this way is
+    simulated with the campaign's physics, not the file's, so its simulator sections may be absent). Whether the
+    cells make a body (connected, small enough) is mjshift.structure.bodies' to check.
+
+    Raises:
+      VxaError: for malformed XML, a missing <Structure> or size tag, a size outside 1..MAX_CELLS (nan
+        included), compressed data, or a layer of the wrong size or with a character that is not a digit.
+      FileRefused, OSError: for a file that cannot be read (records.atomic.read_file).
+    """
+    path = Path(path)
+    try:
+        root = ElementTree.fromstring(read_file(path).decode("iso-8859-1"))
+    except ElementTree.ParseError as e:
+        raise VxaError(f"{path} is not well-formed XML: {e}") from None
+    if root.tag not in ("VXA", "VXC"):
+        raise VxaError(f"{path}: the root element must be <VXA> or <VXC>, got <{root.tag}>")
+    vxc = root if root.tag == "VXC" else _element(root, "VXC")
+    structure = _element(vxc, "Structure")
+    compression = structure.get("Compression")
+    if compression != "ASCII_READABLE":
+        raise VxaError(f'{path}: <Structure Compression="{compression}">: only ASCII_READABLE data can be read')
+    try:
+        shape = tuple(_count(structure, tag) for tag in ("X_Voxels", "Y_Voxels", "Z_Voxels"))
+        return _read_materials(structure, shape) != 0
+    except VxaError as error:
+        raise VxaError(f"{path}: {error}") from None

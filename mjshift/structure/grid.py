@@ -42,10 +42,11 @@ class Structure:
             grid = grid.astype(bool)
         if not grid.any():
             raise StructureError(f"structure {self.name!r} has no voxels")
-        _, n_parts = ndimage.label(grid, structure=ndimage.generate_binary_structure(3, 1))
-        if n_parts != 1:
+        sizes = piece_sizes(grid)
+        if len(sizes) != 1:
             raise StructureError(
-                f"structure {self.name!r} is not face-connected: it falls apart into {n_parts} pieces"
+                f"structure {self.name!r} is not face-connected: it falls apart into {len(sizes)} pieces of "
+                f"{', '.join(map(str, sizes))} voxels"
             )
         grid = grid.copy()
         grid.flags.writeable = False
@@ -96,6 +97,12 @@ class Structure:
 
     def __hash__(self) -> int:
         return hash((self.shape, np.packbits(self.occupied).tobytes()))
+
+
+def piece_sizes(occupied: np.ndarray) -> list[int]:
+    """The voxel counts of the face-connected pieces of a (nx, ny, nz) bool grid, largest first ([] if empty)."""
+    labels, n_parts = ndimage.label(occupied, structure=ndimage.generate_binary_structure(3, 1))
+    return sorted(np.bincount(labels.ravel())[1:].tolist(), reverse=True) if n_parts else []
 
 
 def rotate_quarter_turns(field_grid: np.ndarray, k: int) -> np.ndarray:

@@ -110,10 +110,14 @@ def test_damaged_champion_files_are_refused_with_clear_messages(smoke, tmp_path)
     np.savez(tmp_path / "other.npz", occupied=good.occupied)
     with pytest.raises(ChampionError, match="other.npz is not a champion file: it has no array rest_size, phase, fitness, metadata_json"):
         load_champion(tmp_path / "other.npz")
-    flat = Champion(good.occupied[:, :, :2], good.rest_size[:, :, :2], good.phase[:, :, :2], 1.0, good.metadata)
+    flat = Champion(good.occupied, good.rest_size[:, :, :2], good.phase[:, :, :2], 1.0, good.metadata)
     save_champion(tmp_path / "flat.npz", flat)
-    with pytest.raises(ChampionError, match=r"occupied must have shape \(6, 6, 5\)"):
+    with pytest.raises(ChampionError, match=r"rest_size must have the shape of occupied \(6, 6, 5\)"):
         load_champion(tmp_path / "flat.npz")
+    legs = Champion(good.occupied[:, :, :2], good.rest_size[:, :, :2], good.phase[:, :, :2], 1.0, good.metadata)
+    save_champion(tmp_path / "legs.npz", legs)
+    with pytest.raises(ChampionError, match="falls apart into 4 pieces of 8, 8, 8, 8 voxels"):
+        load_champion(tmp_path / "legs.npz")
     save_champion(tmp_path / "bare.npz", Champion(good.occupied, good.rest_size, good.phase, 1.0, {"seed": 1}))
     with pytest.raises(ChampionError, match="metadata lacks"):
         load_champion(tmp_path / "bare.npz")
