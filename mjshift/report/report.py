@@ -12,6 +12,7 @@ from pathlib import Path
 from typing import Callable
 
 from mjshift.records.atomic import atomic_write, output_directory
+from mjshift.report.claims import claims_section
 from mjshift.report.completeness import missing_lines
 from mjshift.report.figures import recovery_figure, size_effect_figure
 from mjshift.report.load import load_campaign
@@ -62,7 +63,8 @@ def report_main(campaign_dir: Path, out_dir: Path | None = None, n_resamples: in
     relative displacement with 99 % CI, U of shape vs control, Bonferroni-corrected p, effect sizes, winner at
     alpha); size_effect.csv and size_effect.md; recovery.png/.svg; size_effect.png/.svg; best_shapes.png/.svg and
     shapes/<scenario>.png/.svg; when campaign_dir holds transfer.csv (``mjshift transfer``), transfer_summary.csv
-    and transfer.png/.svg, with report.md's section "How much holds in the reference" (else a hint to run it).
+    and transfer.png/.svg, with report.md's section "How much holds in the reference" (else a hint to run it);
+    claims.csv, with report.md's section "The paper's claims" (mjshift.report.claims).
 
     Args:
       campaign_dir: the campaign directory (campaign.json, curves.csv, champions).
@@ -107,7 +109,9 @@ def report_main(campaign_dir: Path, out_dir: Path | None = None, n_resamples: in
     transfer_md, transfer_files = transfer_section(campaign, out_dir)
     files += transfer_files
     text = _report_text(campaign, missing, results_md, size_md, bool(shape_files), n_resamples, seed, alpha)
-    text += transfer_md
+    claims_md, claims_files = claims_section(campaign, out_dir, alpha, n_resamples, seed)
+    files += claims_files
+    text += claims_md + "\n" + transfer_md
     report_path = _write(out_dir / "report.md", text)
     return Report(out_dir, (report_path, *files), tuple(missing))
 
