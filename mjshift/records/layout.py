@@ -40,7 +40,8 @@ def campaign_directory(directory: str | Path) -> Path:
     """A campaign directory as given (a command's argument) made a Path; empty or blank text, which Path would
     read as the working directory, is refused, and so is a directory inside another campaign (``enclosing_campaign``:
     e.g. ``runs/demo/pretrain`` where ``runs/demo`` holds campaign.json), whose run folders a campaign there would
-    mix with.
+    mix with; unless it holds a campaign.json itself (a campaign made there before this check, which may be read
+    and resumed).
 
     Raises:
       ConfigurationError: for empty text or a directory inside a campaign, in one line.
@@ -50,7 +51,7 @@ def campaign_directory(directory: str | Path) -> Path:
                                  "name (\".\" for the working directory)")
     path = Path(directory)
     outer = enclosing_campaign(path)
-    if outer is not None:
+    if outer is not None and not (path / CAMPAIGN_FILE).is_file():
         raise ConfigurationError(f"{path} is inside the campaign {outer} (it holds {CAMPAIGN_FILE}), whose folders are "
                                  f"its runs': give {outer} itself, or a directory outside it")
     return path

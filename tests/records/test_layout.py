@@ -52,3 +52,5 @@ def test_a_directory_inside_a_campaign_is_found_and_refused(tmp_path, monkeypatc
     with pytest.raises(ConfigurationError, match=r"^\. is inside the campaign .*runs/demo \(it holds campaign.json\)"):
         campaign_directory(".")
     assert campaign_directory("..") == PurePosixPath("..")
+    (tmp_path / "runs" / "demo" / "pretrain" / "campaign.json").write_text("{}")  # made before the check existed
+    assert campaign_directory(".") == PurePosixPath(".")  # a campaign itself: read and resumed as it is

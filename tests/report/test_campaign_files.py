@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 from mjshift.report.completeness import missing_lines
+from mjshift.errors import ConfigurationError
 from mjshift.records.campaign_file import CampaignFileError
 from mjshift.records.champion import load_champion
 from mjshift.report.load import load_campaign, stack_runs
@@ -96,7 +97,7 @@ def test_design_without_keys_is_reported_and_falls_back_to_the_curves(tmp_path):
         assert expected in lines
 
 
-def test_a_campaign_without_curves_or_json(tmp_path):
+def test_a_campaign_without_curves_or_json(tmp_path, tmp_path_factory):
     path = _campaign(tmp_path)
     (path / "curves.csv").unlink()
     campaign = load_campaign(path)
@@ -104,11 +105,14 @@ def test_a_campaign_without_curves_or_json(tmp_path):
     lines = missing_lines(campaign)
     assert "no curves.csv yet: no run has logged a generation" in lines
     assert "recovery/all_legs/control: 0 of 3 runs present (missing 0-2)" in lines
-    (tmp_path / "elsewhere").mkdir()
+    elsewhere = tmp_path_factory.mktemp("elsewhere")
     with pytest.raises(CampaignFileError, match="is not a campaign directory: no campaign.json"):
-        load_campaign(tmp_path / "elsewhere")
+        load_campaign(elsewhere)
     with pytest.raises(CampaignFileError, match="does not exist"):
-        load_campaign(tmp_path / "nowhere")
+        load_campaign(elsewhere / "nowhere")
+    (path / "elsewhere").mkdir()  # a folder inside the campaign: named for what it is
+    with pytest.raises(ConfigurationError, match=f"elsewhere is inside the campaign {path} "):
+        load_campaign(path / "elsewhere")
 
 
 def test_stack_runs_aligns_generations_with_nan(tmp_path):
