@@ -120,3 +120,41 @@ def same_displacement():
         return False
 
     return check
+
+
+def voxcad_text(grid) -> str:
+    """A .vxa file of a (nx, ny, nz) bool grid as VoxCAD saves a design (its VXC section: lattice, palette,
+    structure; the simulator sections left out), one material, one <Layer> per z of one digit per cell, x fastest."""
+    nx, ny, nz = grid.shape
+    layers = "\n".join("      <Layer><![CDATA[" + "".join("1" if grid[x, y, z] else "0" for y in range(ny)
+                                                          for x in range(nx)) + "]]></Layer>" for z in range(nz))
+    return f"""<?xml version="1.0" encoding="ISO-8859-1"?>
+<VXA Version="1.0">
+  <VXC Version="0.93">
+    <Lattice><Lattice_Dim>0.01</Lattice_Dim></Lattice>
+    <Palette>
+      <Material ID="1"><MatType>0</MatType><Name>Active_+</Name></Material>
+    </Palette>
+    <Structure Compression="ASCII_READABLE">
+      <X_Voxels>{nx}</X_Voxels>
+      <Y_Voxels>{ny}</Y_Voxels>
+      <Z_Voxels>{nz}</Z_Voxels>
+      <Data>
+{layers}
+      </Data>
+    </Structure>
+  </VXC>
+</VXA>
+"""
+
+
+@pytest.fixture
+def vxa_body():
+    """write(path, grid) -> path: writes ``voxcad_text(grid)`` to path (a user's body made in VoxCAD)."""
+
+    def write(path, grid):
+        path = Path(path)
+        path.write_text(voxcad_text(grid), encoding="iso-8859-1")
+        return path
+
+    return write

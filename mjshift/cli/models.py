@@ -51,7 +51,20 @@ def cmd_export(args) -> int:
 
 
 def cmd_export_mjcf(args) -> int:
+    from mjshift.cli.options import UsageError
+
+    if args.champion is not None and (args.body is not None or args.damage is not None):
+        raise UsageError(f"--body and --damage cannot be combined with the champion {args.champion}: its body comes "
+                         "from there")
+    structure = _body(args)  # a bad body or damage: one line, before the folder is made
     out = writable_folder(args.out)
+    if structure is not None:
+        from mjshift.mjcf import write_scene
+
+        files = write_scene(structure, PRESETS[args.physics], out / structure.name, name=structure.name)
+        print(files.robot)
+        print(files.scene)
+        return 0
     if args.champion is None:
         from mjshift.mjcf import write_paper_models
 
@@ -59,6 +72,16 @@ def cmd_export_mjcf(args) -> int:
             print(path)
         return 0
     return _export_champion(Path(args.champion), out)
+
+
+def _body(args):
+    """The body --body names (default the quadruped) cut by --damage, or None when neither is given."""
+    from mjshift.structure import apply_damage, load_body
+
+    if args.body is None and args.damage is None:
+        return None
+    body = load_body(args.body or "quadruped")
+    return body if args.damage is None else apply_damage(body, args.damage)
 
 
 def drive_start_state(robot, physics) -> tuple[float, np.ndarray, np.ndarray]:
@@ -102,6 +125,7 @@ def _export_champion(path: Path, out: Path) -> int:
 
 def add_commands(sub) -> None:
     """Adds export and export-mjcf to the subparsers ``sub``."""
+    from mjshift.cli.robots import BODY_HELP, DAMAGE_HELP
     from mjshift.export.command import add_export_arguments
 
     hardware = sub.add_parser("export", formatter_class=DefaultsShown,
@@ -113,13 +137,18 @@ def add_commands(sub) -> None:
     export = sub.add_parser("export-mjcf", formatter_class=DefaultsShown,
                             help="write the quadruped and the nine damaged bodies, or one champion, as MuJoCo scenes",
                             description="Without CHAMPION: OUT/<body>/<body>.xml and OUT/<body>/scene.xml for the "
-                                        "quadruped and the nine damaged bodies (models/README.md). With CHAMPION: "
+                                        "quadruped and the nine damaged bodies (models/README.md), or for --body "
+                                        "(cut by --damage). With CHAMPION: "
                                         "OUT/<body>.xml, OUT/scene.xml and OUT/drive.py, which drives it in MuJoCo's "
                                         "viewer.")
     export.add_argument("champion", nargs="?", metavar="CHAMPION",
                         help="a campaign's champion.npz to export with its rest sizes, rest shape and controller "
                              "(default: the paper's bodies at nominal sizes)")
     export.add_argument("--out", required=True, help="output folder (created; files in it are overwritten)")
+    export.add_argument("--body", metavar="FILE|NAME", help="instead of the paper's bodies, this one at nominal "
+                        "sizes, as OUT/<body>/<body>.xml and OUT/<body>/scene.xml: " + BODY_HELP)
+    export.add_argument("--damage", metavar="NAME|FILE|BOX", help="cut --body (default the quadruped) first, and "
+                        "name the files after the damage: " + DAMAGE_HELP)
     export.add_argument("--physics", default="pretrain", choices=list(PRESETS),
                         help="physics preset of the paper's bodies (a champion has its own)")
     export.set_defaults(func=cmd_export_mjcf)

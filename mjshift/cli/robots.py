@@ -1,10 +1,11 @@
 """Commands on single robots: simulate, gaits, render, crosscheck.
 
-A robot is either a named pattern (--structure, --phase, --rest-size, --physics, --seed) or a design file: a
-campaign's champion.npz (with the physics its run recorded) or a .vxa file; ``render`` also takes a campaign
-directory and renders every champion in it. ``simulate --engine`` picks any engine of mjshift.simulate.ENGINES,
-``crosscheck --engine`` the MuJoCo engine (C or Warp) compared with the beam model. Argument values are checked
-by argparse types; paths, formats and external programs are checked before any simulation starts.
+A robot is either a named pattern (--structure or --body and --damage, --phase, --rest-size, --physics,
+--seed) or a design file: a campaign's champion.npz (with the physics its run recorded) or a .vxa file; ``render``
+also takes a campaign directory and renders every champion in it. ``simulate --engine`` picks any engine of
+mjshift.simulate.ENGINES, ``crosscheck --engine`` the MuJoCo engine (C or Warp) compared with the beam model.
+Argument values are checked by argparse types; paths, formats and external programs are checked before any
+simulation starts.
 """
 
 from __future__ import annotations
@@ -35,16 +36,21 @@ from mjshift.records.atomic import output_directory
 from mjshift.robot import MAX_REST_SIZE, MIN_REST_SIZE, Robot
 from mjshift.simulate import ENGINES, LABELS, MUJOCO_ENGINES, evaluator
 from mjshift.simulate import require as require_engine
-from mjshift.structure import DAMAGES, QUADRUPED, Structure, damage
+from mjshift.structure import BODIES, DAMAGES, QUADRUPED, Structure, apply_damage, damage, load_body
 from mjshift.units import CM
 
 PHASE_PATTERNS = {
-    "zeros": lambda coords, rng: np.zeros(len(coords)),
-    "x-wave": lambda coords, rng: coords[:, 0] / 6.0,
-    "y-wave": lambda coords, rng: coords[:, 1] / 6.0,
-    "random": lambda coords, rng: rng.uniform(-1, 1, len(coords)),
+    "zeros": lambda structure, rng: np.zeros(structure.n_voxels),
+    "x-wave": lambda structure, rng: structure.coords[:, 0] / structure.shape[0],
+    "y-wave": lambda structure, rng: structure.coords[:, 1] / structure.shape[1],
+    "random": lambda structure, rng: rng.uniform(-1, 1, structure.n_voxels),
 }
-"""Named controllers: phase offsets (cycles) from cell coordinates; x-wave is the paper's phi = x / 6."""
+"""Named controllers: (n_voxels,) phase offsets (cycles) of a Structure's voxels; x-wave is phi = x / nx, the
+paper's x / 6 on the quadruped's grid."""
+BODY_HELP = (f"the body: one of {', '.join(BODIES)}, or a .vxa / .vxc file (its structure), an .npz holding a "
+             "boolean grid 'occupied' indexed [x, y, z] with z up, or a champion file")
+DAMAGE_HELP = (f"cut the body: a paper damage ({', '.join(DAMAGES)}; cuts of the 6 x 6 x 5 grid), a box "
+               "x0:x1,y0:y1,z0:z1 of cells to remove, or an .npz holding a boolean mask 'remove' of the body's grid")
 
 DESIGN_SUFFIXES = (".npz", ".vxa")
 """A design file is a campaign's champion.npz or a .vxa file."""
@@ -109,15 +115,27 @@ class _Chosen:
     fitness: float | None = None
 
 
-def _structure(name: str) -> Structure:
-    return QUADRUPED if name == "quadruped" else damage(name)
+def _structure(args) -> Structure:
+    """The body of a named pattern: --structure, or --body (default the quadruped) cut by --damage.
+
+    Raises:
+      UsageError: for --structure beside --body or --damage.
+      BodyError: for a body or damage that cannot be used (mjshift.structure).
+    """
+    if args.body is None and args.damage is None:
+        return QUADRUPED if args.structure == "quadruped" else damage(args.structure)
+    if args.structure != "quadruped" or "--structure" in getattr(args, "pattern_options", ()):
+        raise UsageError("--structure names one of the paper's bodies; with --body or --damage leave it out "
+                         "(--body quadruped --damage one_leg is --structure one_leg)")
+    body = load_body(args.body or "quadruped")
+    return body if args.damage is None else apply_damage(body, args.damage)
 
 
 def _robot(args) -> Robot:
-    structure = _structure(args.structure)
+    structure = _structure(args)
     rng = np.random.default_rng(args.seed)
     return Robot(structure, rest_size=np.full(structure.n_voxels, args.rest_size * CM),
-                 phase=PHASE_PATTERNS[args.phase](structure.coords, rng))
+                 phase=PHASE_PATTERNS[args.phase](structure, rng))
 
 
 def _run_name(metadata: dict) -> str | None:
@@ -203,7 +221,7 @@ def cmd_gaits(args) -> int:
 
     physics = PRESETS["pretrain"]
     cases = [(QUADRUPED, "zeros"), (QUADRUPED, "x-wave"), (damage("all_legs"), "x-wave")]
-    robots = [Robot(s, phase=PHASE_PATTERNS[p](s.coords, None)) for s, p in cases]
+    robots = [Robot(s, phase=PHASE_PATTERNS[p](s, None)) for s, p in cases]
     start = time.perf_counter()
     outcomes = evaluate(robots, physics, nthread=args.nthread)
     wall = time.perf_counter() - start
@@ -379,12 +397,12 @@ def cmd_crosscheck(args) -> int:
     if args.csv:
         _check_csv_path(Path(args.csv))
     require_engine(args.engine)  # without the gpu extra: one line naming it, before the beam model's minutes
-    structure = _structure(args.structure)
+    structure = _structure(args)
     rng = np.random.default_rng(args.seed)
     if args.vary == "phase":
         robots = random_controllers(structure, args.robots, rng)
     else:
-        robots = random_shapes(structure, args.robots, rng, PHASE_PATTERNS[args.phase](structure.coords, rng))
+        robots = random_shapes(structure, args.robots, rng, PHASE_PATTERNS[args.phase](structure, rng))
     start = time.perf_counter()
     with _CrosscheckBar(len(robots), disable=args.no_progress) as bar:
         check = crosscheck(robots, PRESETS[args.physics], nthread=args.nthread, progress=bar, engine=args.engine)
@@ -416,8 +434,11 @@ def add_commands(sub) -> None:
             "named pattern", "the robot when no DESIGN is given (refused beside one)")
         pattern.add_argument("--structure", default="quadruped", choices=["quadruped", *DAMAGES],
                              action=_PatternOption, help="the intact quadruped or one of the nine damages")
+        pattern.add_argument("--body", metavar="FILE|NAME", action=_PatternOption, help=BODY_HELP)
+        pattern.add_argument("--damage", metavar="NAME|FILE|BOX", action=_PatternOption, help=DAMAGE_HELP)
         pattern.add_argument("--phase", default="x-wave", choices=list(PHASE_PATTERNS), action=_PatternOption,
-                             help="controller: phase offsets from cell coordinates (x-wave: the paper's x / 6)")
+                             help="controller: phase offsets from cell coordinates (x-wave: x / nx, the paper's "
+                                  "x / 6)")
         pattern.add_argument("--rest-size", type=rest_size_cm, default=1.0, action=_PatternOption, metavar="CM",
                              help=f"every voxel's rest size, cm, in [{MIN_REST_SIZE / CM:g}, {MAX_REST_SIZE / CM:g}]")
         pattern.add_argument("--physics", default="pretrain", choices=list(PRESETS), action=_PatternOption,
@@ -457,7 +478,10 @@ def add_commands(sub) -> None:
     check = sub.add_parser("crosscheck", help="the same random robots in MuJoCo (C or Warp) and the reference beam "
                                               "model", formatter_class=formatter)
     check.add_argument("--structure", default="quadruped", choices=["quadruped", *DAMAGES],
-                       help="the intact quadruped or one of the nine damages")
+                       action=_PatternOption, help="the intact quadruped or one of the nine damages")
+    check.add_argument("--body", metavar="FILE|NAME", help=BODY_HELP)
+    check.add_argument("--damage", metavar="NAME|FILE|BOX", help=DAMAGE_HELP)
+    check.set_defaults(pattern_options=[])
     check.add_argument("--vary", default="phase", choices=["phase", "shape"],
                        help="random phase CPPNs, or random rest-size CPPNs with the --phase controller")
     check.add_argument("--phase", default="x-wave", choices=list(PHASE_PATTERNS), help="controller for --vary shape")

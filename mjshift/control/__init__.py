@@ -18,6 +18,7 @@ the signed advance along +x instead. Units, timing, observations and reward: mjs
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 from dm_control.rl import control
 import numpy as np
@@ -25,11 +26,14 @@ import numpy as np
 from mjshift.control.task import OBSERVATIONS, ControlError, VoxelPhysics, WalkTask, body_structure, checked_robot
 from mjshift.physics import PRETRAIN, Physics
 from mjshift.robot import Robot
-from mjshift.structure import DAMAGES
+from mjshift.structure import BODIES as BUILT_IN_BODIES
+from mjshift.structure import DAMAGES, Structure
+from mjshift.structure.bodies import BODY_SUFFIXES
 
-BODIES = ("quadruped", *DAMAGES)
+BODIES = (*BUILT_IN_BODIES, *DAMAGES)
 TASKS = tuple((body, "walk") for body in BODIES)
-"""Every registered (body, task) pair: the intact quadruped and the nine damage scenarios, each "walk"."""
+"""Every registered (body, task) pair: the built-in bodies (the quadruped, the hexapod and the worm) and the
+nine damage scenarios of the quadruped, each "walk"; ``load`` also takes a body file or a Structure."""
 
 __all__ = ["BODIES", "OBSERVATIONS", "TASKS", "ControlError", "OpenLoopPolicy", "VoxelPhysics", "WalkTask", "load",
            "make", "paper_policy"]
@@ -41,7 +45,9 @@ def make(body="quadruped", rest_size=None, physics: Physics = PRETRAIN, episode_
     """A walking environment for one robot.
 
     Args:
-      body: "quadruped", a key of DAMAGES, a Structure, or a bool GRID_SHAPE mask of cells cut from the quadruped.
+      body: a name of BODIES (a built-in body or a damaged quadruped), a body file (.vxa, .vxc or .npz, as
+        mjshift.structure.load_body reads it), a Structure, or a bool GRID_SHAPE mask of cells cut from the
+        quadruped.
       rest_size: (n_voxels,) rest edge lengths, m, in [0.25 cm, 2 cm]; None: 1 cm.
       physics: a mjshift.physics.Physics (default PRETRAIN).
       episode_length: simulated time, s; default physics.duration.
@@ -66,10 +72,14 @@ def make(body="quadruped", rest_size=None, physics: Physics = PRETRAIN, episode_
     return control.Environment(VoxelPhysics.build(robot, physics), task, n_sub_steps=n_sub, legacy_step=False)
 
 
-def load(body: str, task: str = "walk", **kwargs) -> control.Environment:
-    """A registered task (TASKS), as dm_control.suite.load: load("quadruped", "walk"); kwargs go to make."""
-    if (body, task) not in TASKS:
-        raise ControlError(f"unknown task ({body!r}, {task!r}); registered: body in {', '.join(BODIES)}, task 'walk'")
+def load(body, task: str = "walk", **kwargs) -> control.Environment:
+    """A registered task (TASKS), as dm_control.suite.load: load("quadruped", "walk"); or the walk task of any
+    body: a body file (load("my_robot.vxa", "walk"): mjshift.structure.load_body) or a Structure. kwargs go to
+    make."""
+    own = isinstance(body, Structure) or (isinstance(body, str) and Path(body).suffix.lower() in BODY_SUFFIXES)
+    if task != "walk" or not (own or (body, task) in TASKS):
+        raise ControlError(f"unknown task ({body!r}, {task!r}); registered: body in {', '.join(BODIES)}, or a body "
+                           f"file ({', '.join(BODY_SUFFIXES)}) or Structure; task 'walk'")
     return make(body, **kwargs)
 
 

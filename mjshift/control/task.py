@@ -43,6 +43,7 @@ from __future__ import annotations
 
 import collections
 import math
+from pathlib import Path
 
 from dm_control.mujoco import Physics as MujocoPhysics
 from dm_control.mujoco import wrapper
@@ -59,7 +60,8 @@ from mjshift.mjcf import FLOOR, voxel_geoms
 from mjshift.physics import MAX_STEPS, PRETRAIN, Physics
 from mjshift.robot import Robot, RobotError
 from mjshift.simulate.mujoco import CHECK_EVERY, ScaleWriter, quiet_warnings
-from mjshift.structure import DAMAGES, GRID_SHAPE, QUADRUPED, Structure, StructureError
+from mjshift.structure import BODIES, DAMAGES, GRID_SHAPE, QUADRUPED, BodyError, Structure, StructureError, load_body
+from mjshift.structure.bodies import BODY_SUFFIXES
 
 OBSERVATIONS = ("com_position", "com_velocity", "voxel_positions", "voxel_velocities", "floor_contact", "phase_clock")
 """The observation names, in the order of the observation dict."""
@@ -70,16 +72,21 @@ class ControlError(MjshiftError, ValueError):
 
 
 def body_structure(body) -> Structure:
-    """A Structure from "quadruped", a key of DAMAGES, a Structure, or a GRID_SHAPE bool mask of cells cut from the
-    quadruped."""
+    """A Structure from a built-in body's name (mjshift.structure.BODIES: "quadruped", "hexapod", "worm"), a key of
+    DAMAGES (the damaged quadruped), the path of a body file (.vxa, .vxc, .npz: mjshift.structure.load_body), a
+    Structure, or a GRID_SHAPE bool mask of cells cut from the quadruped."""
     if isinstance(body, Structure):
         return body
     if isinstance(body, str):
-        if body == "quadruped":
-            return QUADRUPED
         if body in DAMAGES:
             return DAMAGES[body]
-        raise ControlError(f"unknown body {body!r}; choose 'quadruped' or one of: {', '.join(DAMAGES)}")
+        if body in BODIES or Path(body).suffix.lower() in BODY_SUFFIXES:
+            try:
+                return load_body(body)
+            except BodyError as error:
+                raise ControlError(str(error)) from None
+        raise ControlError(f"unknown body {body!r}; choose one of {', '.join(BODIES)}, a damaged quadruped "
+                           f"({', '.join(DAMAGES)}), or a body file ({', '.join(BODY_SUFFIXES)})")
     mask = np.asarray(body)
     if mask.shape != GRID_SHAPE or mask.dtype != bool:
         raise ControlError(f"a damage mask must be a bool {GRID_SHAPE} array of cells to cut, got {mask.dtype} "
@@ -284,12 +291,15 @@ class WalkTask(base.Task):
 
     # Bodies between episodes -----------------------------------------------------------------------------------
     def damage(self, body) -> None:
-        """Switches the body for the next episode: "quadruped", a DAMAGES name, a Structure or a bool GRID_SHAPE mask
-        of cells to cut from the quadruped. Surviving voxels keep their rest sizes. A new structure is a new model,
-        compiled at the next env.reset(); the action and observation shapes change with the voxel count."""
+        """Switches the body for the next episode: any body of ``body_structure`` (a name, a body file, a Structure,
+        a bool GRID_SHAPE mask of cells to cut from the quadruped). Surviving voxels keep their rest sizes (on
+        another grid every voxel is at 1 cm). A new structure is a new model, compiled at the next env.reset();
+        the action and observation shapes change with the voxel count."""
         structure = body_structure(body)
         current = self._pending or self.robot
-        sizes = structure.from_grid(current.structure.to_grid(current.rest_size, fill=self.config.voxel_size))
+        sizes = None  # another grid: every voxel at 1 cm
+        if structure.shape == current.structure.shape:
+            sizes = structure.from_grid(current.structure.to_grid(current.rest_size, fill=self.config.voxel_size))
         self._pending = checked_robot(structure, sizes)
 
     def set_rest_size(self, rest_size) -> None:

@@ -38,6 +38,8 @@ MAX_VOXELS = 20_000
 """Most voxels of a body (the quadruped has 140); a simulation's memory and time grow with the voxels."""
 MAX_BODY_FILE_BYTES = 16 << 20
 """Largest .npz body file read, and most bytes its arrays may declare (a 64^3 bool grid is 262 kB)."""
+BODY_SUFFIXES = (".vxa", ".vxc", ".npz")
+"""The file types ``load_body`` reads."""
 SAFE_NAME = re.compile(r"[A-Za-z0-9_]+")
 """What a body's or a damage's name may hold: it names files and run folders (letters, digits, underscore)."""
 
@@ -46,9 +48,14 @@ class BodyError(StructureError):
     """A body or a damage that cannot be used: unknown, unreadable, empty, in pieces, too large, not boolean."""
 
 
+MAX_NAME = 40
+"""Most characters of a body's or a damage's name (a file's name made safe is cut there)."""
+
+
 def safe_name(text: str, default: str) -> str:
-    """``text`` with every character but letters, digits and "_" made "_" (``default`` if nothing is left)."""
-    name = re.sub(r"[^A-Za-z0-9_]", "_", text.strip())
+    """``text`` with every character but letters, digits and "_" made "_", at most MAX_NAME of them (``default`` if
+    nothing is left)."""
+    name = re.sub(r"[^A-Za-z0-9_]", "_", text.strip())[:MAX_NAME]
     return name if name.strip("_") else default
 
 
@@ -140,7 +147,7 @@ def load_body(spec: str) -> Structure:
     if spec in BODIES:
         return BODIES[spec]
     path = Path(spec)
-    if path.suffix.lower() not in (".vxa", ".vxc", ".npz"):
+    if path.suffix.lower() not in BODY_SUFFIXES:
         raise BodyError(f"unknown body {spec!r}: give one of {', '.join(BODIES)}, or a .vxa, .vxc or .npz file")
     if not path.is_file():
         raise BodyError(f"body file {path} does not exist" if not path.exists() else f"body {path} is not a file")

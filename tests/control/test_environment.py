@@ -74,6 +74,26 @@ def test_paper_controller_reproduces_the_evaluator(body):
             assert signed < 0 < total
 
 
+def test_a_users_body_file_loads_and_its_return_is_the_evaluators_fitness(tmp_path):
+    """A 10 x 4 x 3 body from an .npz (larger than the quadruped's grid), and a built-in body, under x / nx."""
+    grid = np.ones((10, 4, 3), dtype=bool)
+    grid[1:9, 1:3, 2] = False
+    np.savez(tmp_path / "tray.npz", occupied=grid)
+    for body in (str(tmp_path / "tray.npz"), "worm"):
+        structure = mc.body_structure(body)
+        robot = Robot(structure, phase=structure.coords[:, 0] / structure.shape[0])
+        (outcome,) = evaluate([robot], SHORT, nthread=1)
+        env = mc.load(body, "walk", physics=SHORT)
+        total, _ = run_episode(env, mc.paper_policy(env, robot.phase))
+        assert abs(total - outcome.displacement) <= REPRODUCTION_TOLERANCE * outcome.displacement
+    assert mc.body_structure(str(tmp_path / "tray.npz")).shape == (10, 4, 3)
+    env.task.damage("quadruped")  # another grid: every voxel at 1 cm
+    env.reset()
+    assert env.task.robot.n_voxels == 140
+    with pytest.raises(mc.ControlError, match="body file .*none.vxa does not exist"):
+        mc.load(str(tmp_path / "none.vxa"), "walk")
+
+
 def test_the_default_reward_is_the_fitness_growing_in_any_direction():
     """Each reward is the growth of |CM - CM at the start| in the step: the running return is the evaluator's
     displacement so far at every step, and positive for a wave either way along the body, though the two walk
@@ -130,7 +150,8 @@ def test_observations_have_documented_shapes():
 
 
 def test_every_registered_task_loads():
-    assert ("quadruped", "walk") in mc.TASKS and ("all_legs", "walk") in mc.TASKS and len(mc.TASKS) == 10
+    assert ("quadruped", "walk") in mc.TASKS and ("all_legs", "walk") in mc.TASKS and len(mc.TASKS) == 12
+    assert ("hexapod", "walk") in mc.TASKS and ("worm", "walk") in mc.TASKS
     for body, task in mc.TASKS:
         env = mc.load(body, task, physics=SHORT)
         n = mc.body_structure(body).n_voxels

@@ -20,32 +20,6 @@ from mjshift.structure.bodies import (
 )
 
 
-def voxcad_text(grid: np.ndarray) -> str:
-    """A .vxa file as VoxCAD saves one (its VXC section: lattice, palette, structure; simulator sections left out),
-    one material, one <Layer> per z of one digit per cell, x fastest."""
-    nx, ny, nz = grid.shape
-    layers = "\n".join("      <Layer><![CDATA[" + "".join("1" if grid[x, y, z] else "0" for y in range(ny)
-                                                          for x in range(nx)) + "]]></Layer>" for z in range(nz))
-    return f"""<?xml version="1.0" encoding="ISO-8859-1"?>
-<VXA Version="1.0">
-  <VXC Version="0.93">
-    <Lattice><Lattice_Dim>0.01</Lattice_Dim></Lattice>
-    <Palette>
-      <Material ID="1"><MatType>0</MatType><Name>Active_+</Name></Material>
-    </Palette>
-    <Structure Compression="ASCII_READABLE">
-      <X_Voxels>{nx}</X_Voxels>
-      <Y_Voxels>{ny}</Y_Voxels>
-      <Z_Voxels>{nz}</Z_Voxels>
-      <Data>
-{layers}
-      </Data>
-    </Structure>
-  </VXC>
-</VXA>
-"""
-
-
 def slab(shape=(10, 4, 3)) -> np.ndarray:
     return np.ones(shape, dtype=bool)
 
@@ -65,11 +39,11 @@ def test_the_built_in_bodies_walk_under_the_travelling_wave():
     assert moved["quadruped"] == pytest.approx(1.998, abs=0.01)
 
 
-def test_a_body_loads_by_name_and_from_vxa_npz_and_champion_files(tmp_path):
+def test_a_body_loads_by_name_and_from_vxa_npz_and_champion_files(tmp_path, vxa_body):
     assert load_body("quadruped") is QUADRUPED and load_body("worm") is BODIES["worm"]
     grid = slab()
     grid[1:9, 1:3, 2] = False  # a tray: 10 x 4 x 3 with a hollow on top
-    (tmp_path / "tray.vxa").write_text(voxcad_text(grid), encoding="iso-8859-1")
+    vxa_body(tmp_path / "tray.vxa", grid)
     from_vxa = load_body(str(tmp_path / "tray.vxa"))
     assert from_vxa.name == "tray" and from_vxa.shape == (10, 4, 3) and from_vxa.n_voxels == 120 - 16
     np.testing.assert_array_equal(from_vxa.occupied, grid)
@@ -107,7 +81,7 @@ def forged_npz(shape) -> bytes:
     return buffer.getvalue()
 
 
-def _bad_bodies(tmp_path):
+def _bad_bodies(tmp_path, vxa_body):
     two = np.zeros((6, 4, 3), bool)
     two[0:2] = two[3:6] = True
     nan = np.ones((4, 4, 3))
@@ -128,19 +102,20 @@ def _bad_bodies(tmp_path):
     cases.append((str(tmp_path / "forged.npz"), "declare more than"))
     np.savez(tmp_path / "other.npz", cells=np.ones((2, 2, 2), bool))
     cases.append((str(tmp_path / "other.npz"), "holds no array 'occupied' \\(it has cells\\)"))
-    (tmp_path / "nan.vxa").write_text(voxcad_text(slab()).replace("<X_Voxels>10", "<X_Voxels>nan"))
+    text = vxa_body(tmp_path / "slab.vxa", slab()).read_text()
+    (tmp_path / "nan.vxa").write_text(text.replace("<X_Voxels>10", "<X_Voxels>nan"))
     cases.append((str(tmp_path / "nan.vxa"), "X_Voxels.* must be finite, got 'nan'"))
-    (tmp_path / "big.vxa").write_text(voxcad_text(slab()).replace("<X_Voxels>10", "<X_Voxels>100000"))
+    (tmp_path / "big.vxa").write_text(text.replace("<X_Voxels>10", "<X_Voxels>100000"))
     cases.append((str(tmp_path / "big.vxa"), "at most 64, got 100000"))
-    (tmp_path / "empty.vxa").write_text(voxcad_text(np.zeros((3, 3, 3), bool)))
+    vxa_body(tmp_path / "empty.vxa", np.zeros((3, 3, 3), bool))
     cases.append((str(tmp_path / "empty.vxa"), "has no voxels"))
     cases += [("octopus", "unknown body 'octopus': give one of quadruped, hexapod, worm"),
               (str(tmp_path / "none.vxa"), "body file .*none.vxa does not exist")]
     return cases
 
 
-def test_a_bad_body_is_refused_in_one_line(tmp_path):
-    for spec, message in _bad_bodies(tmp_path):
+def test_a_bad_body_is_refused_in_one_line(tmp_path, vxa_body):
+    for spec, message in _bad_bodies(tmp_path, vxa_body):
         with pytest.raises(BodyError, match=message) as error:
             load_body(spec)
         assert "\n" not in str(error.value), spec
