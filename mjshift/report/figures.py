@@ -1,7 +1,8 @@
 """The paper's plots: recovery curves per damage scenario and the size-effect control, as PNG and SVG.
 
 Curves are means over runs with a shaded 99 % bootstrap CI at every generation; at each generation only the runs
-that have logged it count (a partial campaign's curves thin out where runs stopped). Figures are built with
+that have logged it count (a partial campaign's curves thin out where runs stopped). A curve of one run has no CI,
+and its legend and the figure's title say so (ci_title). Figures are built with
 matplotlib's object API (no pyplot, no display, no global state) and saved by the Agg and SVG canvases.
 """
 
@@ -45,30 +46,52 @@ def save_figure(figure: Figure, stem: Path) -> list[Path]:
 
 
 def plot_band(axes, runs: list[RunCurve], column: str, color: str, label: str, n_resamples: int,
-              seed: int) -> bool:
-    """Draws the runs' mean curve and its shaded CI on axes.
+              seed: int) -> int:
+    """Draws the runs' mean curve and its shaded CI on axes (a single run: its curve, no band).
 
     Args:
       axes: matplotlib axes.
       runs: the runs of one cell.
       column: "relative" or "best_fitness" (cm).
-      color, label: line colour and legend label (the label gets the number of runs appended).
+      color, label: line colour and legend label (the label gets the number of runs appended, and "no CI" for
+        one run).
       n_resamples, seed: bootstrap settings.
 
     Returns:
-      False (and draws nothing) when there are no runs.
+      The number of runs drawn: 0 (and nothing drawn) when there are none.
     """
     if not runs:
-        return False
+        return 0
     generation, values = stack_runs(runs, column)
     curve = mean_ci_columns(values, CONFIDENCE, n_resamples, seed)
-    axes.plot(generation, curve.mean, color=color, linewidth=1.5, label=f"{label} (n = {len(runs)})")
+    count = f"n = {len(runs)}" if len(runs) > 1 else "n = 1, no CI"
+    axes.plot(generation, curve.mean, color=color, linewidth=1.5, label=f"{label} ({count})")
     axes.fill_between(generation, curve.low, curve.high, color=color, alpha=0.25, linewidth=0)
-    return True
+    return len(runs)
+
+
+def ci_title(subject: str, counts, preset: str, prefix: str = "") -> str:
+    """A figure's title that says which curves have CIs, from the run counts of its curves (0: not drawn):
+    "Mean <subject> with 99% CIs (preset)"; "<Subject>, no CI (one run) (preset)" when every curve is one run;
+    "Mean <subject> with 99% CIs where n > 1 (preset)" when some are. A prefix ("Size effect: ") goes first, and
+    the text after it starts in lower case."""
+    counts = [n for n in counts if n]
+    if counts and max(counts) == 1:
+        body = f"{subject}, no CI (one run)"
+    else:
+        body = f"mean {subject} with {CONFIDENCE:.0%} CIs{' where n > 1' if counts and min(counts) == 1 else ''}"
+    return f"{prefix}{body if prefix else body[0].upper() + body[1:]} ({preset})"
+
+
+def scenarios_with_runs(campaign: Campaign) -> tuple[str, ...]:
+    """The design's scenarios (in design order) with a recovery run of any option: the recovery figure's panels."""
+    return tuple(scenario for scenario in campaign.design.scenarios
+                 if any(campaign.cell("recovery", scenario, option) for option in campaign.design.options))
 
 
 def recovery_figure(campaign: Campaign, stem: Path, n_resamples: int = N_RESAMPLES, seed: int = 0) -> list[Path]:
-    """The paper's recovery figure: relative displacement over postdamage generations, one panel per scenario.
+    """The paper's recovery figure: relative displacement over postdamage generations, one panel per scenario
+    with runs (scenarios_with_runs; the report draws no figure for a campaign without any).
 
     Args:
       campaign: the campaign as read.
@@ -78,18 +101,20 @@ def recovery_figure(campaign: Campaign, stem: Path, n_resamples: int = N_RESAMPL
     Returns:
       The written paths.
     """
-    scenarios = campaign.design.scenarios or ("(no scenarios)",)
+    scenarios = scenarios_with_runs(campaign) or ("(no runs yet)",)
     ncols = min(3, len(scenarios))
     nrows = math.ceil(len(scenarios) / ncols)
     figure = Figure(figsize=(3.6 * ncols, 2.8 * nrows))
     grid = figure.subplots(nrows, ncols, sharex=True, sharey=True, squeeze=False)
     for axes in grid.ravel()[len(scenarios):]:
         axes.set_visible(False)
+    counts = []
     for axes, scenario in zip(grid.ravel(), scenarios):
         drawn = [plot_band(axes, campaign.cell("recovery", scenario, option), "relative",
                            COLORS.get(option, "black"), option, n_resamples, seed)
                  for option in campaign.design.options]
         axes.axhline(1.0, color="black", linestyle=":", linewidth=0.8)
+        counts += drawn
         axes.set_title(scenario.replace("_", " "), fontsize=10)
         if any(drawn):
             axes.legend(fontsize=7, loc="best")
@@ -100,7 +125,7 @@ def recovery_figure(campaign: Campaign, stem: Path, n_resamples: int = N_RESAMPL
         axes.xaxis.set_major_locator(MaxNLocator(integer=True))
     for axes in grid[:, 0]:
         axes.set_ylabel("relative displacement")
-    figure.suptitle(f"Mean relative displacement with {CONFIDENCE:.0%} CIs ({campaign.design.preset})")
+    figure.suptitle(ci_title("relative displacement", counts, campaign.design.preset))
     figure.tight_layout()
     return save_figure(figure, stem)
 
@@ -122,19 +147,21 @@ def size_effect_figure(campaign: Campaign, stem: Path, n_resamples: int = N_RESA
     figure = Figure(figsize=(9, 3.4))
     relative_axes, cm_axes = figure.subplots(1, 2)
     original, big, shape = SIZE_GROUPS
-    drawn = False
+    counts = []
     for axes, column in ((relative_axes, "relative"), (cm_axes, "best_fitness")):
         for label, experiment, scenario, option in (big, shape):
             runs = campaign.cell(experiment, scenario, option)
-            drawn |= plot_band(axes, runs, column, COLORS[option], label, n_resamples, seed)
+            counts.append(plot_band(axes, runs, column, COLORS[option], label, n_resamples, seed))
         axes.set_xlabel("generation")
         axes.xaxis.set_major_locator(MaxNLocator(integer=True))
+    drawn = any(counts)
     relative_axes.axhline(1.0, color=COLORS["pretrain"], linestyle=":", linewidth=1, label=original[0])
     pretrain = campaign.cell(*original[1:])
     if pretrain:
         level = mean_ci([run.final_fitness for run in pretrain], CONFIDENCE, n_resamples, seed)
+        counts.append(level.n)
         cm_axes.axhline(level.mean, color=COLORS["pretrain"], linestyle=":", linewidth=1,
-                        label=f"{original[0]}, final (n = {level.n})")
+                        label=f"{original[0]}, final (n = {level.n}{', no CI' if level.n == 1 else ''})")
         if not math.isnan(level.low):
             cm_axes.axhspan(level.low, level.high, color=COLORS["pretrain"], alpha=0.15, linewidth=0)
     relative_axes.set_ylabel("relative displacement")
@@ -144,6 +171,6 @@ def size_effect_figure(campaign: Campaign, stem: Path, n_resamples: int = N_RESA
             axes.legend(fontsize=7, loc="best")
     if not drawn:
         relative_axes.text(0.5, 0.5, "no runs yet", transform=relative_axes.transAxes, ha="center", color="gray")
-    figure.suptitle(f"Size effect: mean with {CONFIDENCE:.0%} CIs ({campaign.design.preset})")
+    figure.suptitle(ci_title("displacement", counts, campaign.design.preset, prefix="Size effect: "))
     figure.tight_layout()
     return save_figure(figure, stem)

@@ -1,7 +1,9 @@
 """``mjshift report RUN_DIR``: every table and figure of a campaign, and a report.md that ties them together.
 
 Works on a finished, partial or smoke campaign: what is missing is listed first, everything else is computed from
-the runs present, and empty cells read "n/a".
+the runs present, and empty cells read "n/a". A section or a table row without runs is left out (the size-effect
+section of a design without enlarged-quadruped runs, e.g. the demo's, is absent; one whose runs have not logged
+yet says so in a line), and so are its files.
 """
 
 from __future__ import annotations
@@ -14,7 +16,7 @@ from typing import Callable
 from mjshift.records.atomic import atomic_write, output_directory
 from mjshift.report.claims import claims_section
 from mjshift.report.completeness import missing_lines
-from mjshift.report.figures import recovery_figure, size_effect_figure
+from mjshift.report.figures import FORMATS, recovery_figure, size_effect_figure
 from mjshift.report.load import load_campaign
 from mjshift.report.shapes import best_shapes_figures
 from mjshift.report.stats import ALPHA, CONFIDENCE, N_RESAMPLES
@@ -59,9 +61,11 @@ def report_main(campaign_dir: Path, out_dir: Path | None = None, n_resamples: in
                 alpha: float = ALPHA, progress: Callable[[str], None] | None = None) -> Report:
     """Writes the campaign's report.
 
-    Files in out_dir: report.md; results.csv and results.md (recovery per scenario: n per option, mean final
-    relative displacement with 99 % CI, U of shape vs control, Bonferroni-corrected p, effect sizes, winner at
-    alpha); size_effect.csv and size_effect.md; recovery.png/.svg; size_effect.png/.svg; best_shapes.png/.svg and
+    Files in out_dir: report.md; results.csv and results.md (recovery per scenario with runs: n per option, mean
+    final relative displacement with 99 % CI, U of shape vs control, Bonferroni-corrected p, effect sizes, winner
+    at alpha) and recovery.png/.svg, once a recovery run has logged; size_effect.csv, size_effect.md and
+    size_effect.png/.svg, once an enlarged-quadruped run has (else an earlier report's are removed, so that no
+    stale table or figure stays beside the new report.md); best_shapes.png/.svg and
     shapes/<scenario>.png/.svg; when campaign_dir holds transfer.csv (``mjshift transfer``), transfer_summary.csv
     and transfer.png/.svg, with report.md's section "How much holds in the reference" (else a hint to run it);
     claims.csv, with report.md's section "The paper's claims" (mjshift.report.claims).
@@ -91,17 +95,24 @@ def report_main(campaign_dir: Path, out_dir: Path | None = None, n_resamples: in
     output_directory(out_dir)
     missing = missing_lines(campaign)
     stage(f"recovery statistics ({len(campaign.design.scenarios)} scenarios, {n_resamples} bootstrap resamples)")
-    rows = recovery_rows(campaign, alpha, n_resamples, seed)
+    rows = [row for row in recovery_rows(campaign, alpha, n_resamples, seed) if row.has_runs]
     stage("size-effect statistics")
-    groups, comparisons = size_effect_rows(campaign, alpha, n_resamples, seed)
-    results_md, size_md = recovery_markdown(rows, alpha), size_effect_markdown(groups, comparisons, alpha)
-    files = [write_csv(recovery_records(rows), out_dir / "results.csv"),
-             _write(out_dir / "results.md", results_md),
-             write_csv(size_effect_records(groups, comparisons), out_dir / "size_effect.csv"),
-             _write(out_dir / "size_effect.md", size_md)]
+    groups, comparisons = size_effect_rows(campaign, alpha, n_resamples, seed)  # empty without enlarged runs
+    family = max(1, len(campaign.design.scenarios))  # recovery_rows' Bonferroni family: every design scenario
+    results_md = recovery_markdown(rows, alpha, family) if rows else ""
+    size_md = size_effect_markdown(groups, comparisons, alpha) if groups else ""
+    files = []
+    if rows:
+        files += [write_csv(recovery_records(rows), out_dir / "results.csv"),
+                  _write(out_dir / "results.md", results_md)]
+    if groups:
+        files += [write_csv(size_effect_records(groups, comparisons), out_dir / "size_effect.csv"),
+                  _write(out_dir / "size_effect.md", size_md)]
     stage("figures")
-    files += recovery_figure(campaign, out_dir / "recovery", n_resamples, seed)
-    files += size_effect_figure(campaign, out_dir / "size_effect", n_resamples, seed)
+    files += recovery_figure(campaign, out_dir / "recovery", n_resamples, seed) if rows else []
+    files += size_effect_figure(campaign, out_dir / "size_effect", n_resamples, seed) if groups else []
+    _remove_stale(out_dir, ([] if rows else ["results.csv", "results.md", *_figure_files("recovery")])
+                  + ([] if groups else ["size_effect.csv", "size_effect.md", *_figure_files("size_effect")]))
     shape_files, no_picture = best_shapes_figures(campaign, out_dir)
     files += shape_files
     missing += no_picture
@@ -118,7 +129,17 @@ def report_main(campaign_dir: Path, out_dir: Path | None = None, n_resamples: in
 
 def _report_text(campaign, missing: list[str], results_md: str, size_md: str, has_shapes: bool, n_resamples: int,
                  seed: int, alpha: float) -> str:
+    """report.md up to the transfer section; results_md or size_md empty: that section has no runs."""
     design = campaign.design
+    recovery = ([results_md, "![recovery curves](recovery.png)"] if results_md else
+                ["No recovery run has logged a generation yet (see What is missing)."])
+    size_effect = [] if design.size_effect_runs == 0 and not size_md else [  # the design has none: left out
+        "## Size effect: enlarged quadruped vs shape recovery after the all-legs cut",
+        "",
+        *([size_md, "![size effect](size_effect.png)"] if size_md else
+          ["No enlarged-quadruped run has logged a generation yet (see What is missing)."]),
+        "",
+    ]
     return "\n".join([
         f"# Campaign report: {design.preset}",
         "",
@@ -134,14 +155,9 @@ def _report_text(campaign, missing: list[str], results_md: str, size_md: str, ha
         "",
         "## Recovery per damage scenario (shape vs control)",
         "",
-        results_md,
-        "![recovery curves](recovery.png)",
+        *recovery,
         "",
-        "## Size effect: enlarged quadruped vs shape recovery after the all-legs cut",
-        "",
-        size_md,
-        "![size effect](size_effect.png)",
-        "",
+        *size_effect,
         "## Best shape per scenario",
         "",
         "Cubes at their cells, edges at their resting sizes, coloured by resting size (a schematic, not a pose).",
@@ -162,3 +178,15 @@ def _diverged_note(campaign) -> str:
 
 def _write(path: Path, text: str) -> Path:
     return atomic_write(path, text)
+
+
+def _figure_files(stem: str) -> list[str]:
+    return [f"{stem}.{extension}" for extension in FORMATS]
+
+
+def _remove_stale(out_dir: Path, names: list[str]) -> None:
+    """Removes an earlier report's files of a section this report leaves out (regular files only)."""
+    for name in names:
+        path = Path(out_dir) / name
+        if path.is_file() and not path.is_symlink():
+            path.unlink()

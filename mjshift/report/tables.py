@@ -39,6 +39,11 @@ class RecoveryRow:
     summaries: dict[str, MeanCI]
     comparison: Comparison
 
+    @property
+    def has_runs(self) -> bool:
+        """Whether any option of the scenario has a run with a final value (the report leaves the others out)."""
+        return any(summary.n for summary in self.summaries.values())
+
 
 def recovery_rows(campaign: Campaign, alpha: float = ALPHA, n_resamples: int = N_RESAMPLES,
                   seed: int = 0) -> list[RecoveryRow]:
@@ -99,24 +104,31 @@ def size_effect_rows(campaign: Campaign, alpha: float = ALPHA, n_resamples: int 
                      seed: int = 0) -> tuple[list[SizeGroup], list[Comparison]]:
     """The enlarged quadruped against the original and against shape recovery after the all-legs cut.
 
-    Tests compare final displacement in cm (the paper's "speed"), two-sided, Bonferroni-corrected for the
-    len(SIZE_COMPARISONS) comparisons.
+    Only groups with runs are given, and only the comparisons between two of them. Tests compare final
+    displacement in cm (the paper's "speed"), two-sided, Bonferroni-corrected for the comparisons given (the
+    len(SIZE_COMPARISONS) of a campaign with every group).
 
     Returns:
-      (groups, comparisons): one SizeGroup per SIZE_GROUPS entry; one Comparison per SIZE_COMPARISONS pair,
-      named by the groups' labels.
+      (groups, comparisons): one SizeGroup per SIZE_GROUPS entry with runs, in that order; one Comparison per
+      SIZE_COMPARISONS pair of two such groups, named by the groups' labels. Both empty for a campaign without
+      enlarged-quadruped runs: the section is about them (SIZE_GROUPS[1]).
     """
-    groups, displacements = [], []
-    for label, experiment, scenario, option in SIZE_GROUPS:
+    groups, displacements = {}, {}
+    for index, (label, experiment, scenario, option) in enumerate(SIZE_GROUPS):
         displacement = _finals(campaign, experiment, scenario, option, "best_fitness")
+        if not len(displacement):
+            continue
         relative = _finals(campaign, experiment, scenario, option, "relative")
-        displacements.append(displacement)
-        groups.append(SizeGroup(label, experiment, scenario, option,
-                                mean_ci(displacement, n_resamples=n_resamples, seed=seed),
-                                mean_ci(relative, n_resamples=n_resamples, seed=seed)))
-    comparisons = [compare(displacements[a], displacements[b], (groups[a].label, groups[b].label),
-                           len(SIZE_COMPARISONS), alpha) for a, b in SIZE_COMPARISONS]
-    return groups, comparisons
+        displacements[index] = displacement
+        groups[index] = SizeGroup(label, experiment, scenario, option,
+                                  mean_ci(displacement, n_resamples=n_resamples, seed=seed),
+                                  mean_ci(relative, n_resamples=n_resamples, seed=seed))
+    if 1 not in groups:
+        return [], []
+    pairs = [(a, b) for a, b in SIZE_COMPARISONS if a in groups and b in groups]
+    comparisons = [compare(displacements[a], displacements[b], (groups[a].label, groups[b].label), len(pairs),
+                           alpha) for a, b in pairs]
+    return list(groups.values()), comparisons
 
 
 def _finals(campaign: Campaign, experiment: str, scenario: str, option: str, column: str) -> np.ndarray:
@@ -171,10 +183,13 @@ def _csv_value(value):
     return value
 
 
-def recovery_markdown(rows: list[RecoveryRow], alpha: float = ALPHA) -> str:
-    """The recovery table in Markdown: n, mean [99 % CI] per option, U, corrected p and the winner."""
+def recovery_markdown(rows: list[RecoveryRow], alpha: float = ALPHA, n_comparisons: int | None = None) -> str:
+    """The recovery table in Markdown: n, mean [99 % CI] per option, U, corrected p and the winner.
+
+    n_comparisons: the Bonferroni family the rows' p were corrected for (recovery_rows: the design's scenarios),
+    named in the header; default len(rows), for rows of every scenario."""
     options = list(rows[0].summaries) if rows else [TREATMENT, CONTROL]
-    n_comparisons = max(1, len(rows))
+    n_comparisons = max(1, len(rows)) if n_comparisons is None else n_comparisons
     header = (["scenario"] + [f"n {option}" for option in options] + [f"{option} mean [99% CI]" for option in options]
               + ["U (shape)", f"p (Bonferroni x{n_comparisons})", "rank-biserial r", f"winner (alpha = {alpha:g})"])
     lines = [_markdown_row(header), _markdown_row(["---"] * len(header))]
@@ -214,6 +229,8 @@ def _number(value: float, form: str) -> str:
 def _interval(summary: MeanCI, form: str = "{:.3f}") -> str:
     if np.isnan(summary.mean):
         return NOT_AVAILABLE
+    if summary.n == 1:
+        return f"{form.format(summary.mean)} (one run: no CI)"
     if np.isnan(summary.low):
         return f"{form.format(summary.mean)} [n/a]"
     return f"{form.format(summary.mean)} [{form.format(summary.low)}, {form.format(summary.high)}]"

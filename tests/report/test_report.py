@@ -109,8 +109,12 @@ def test_partial_campaign_reports_what_is_missing(tmp_path):
     text = (tmp_path / "out" / "report.md").read_text()
     assert "- recovery/half_leg/control: 0 of 4 runs present (missing 0-3)" in text
     assert "| half_leg | 4 | 0 | " in text
-    for stem in ("recovery", "size_effect", "best_shapes"):
+    for stem in ("recovery", "best_shapes"):
         assert (tmp_path / "out" / f"{stem}.png").stat().st_size > 0
+    # the size-effect runs the design asks for have not logged: one line instead of a table of zeros and n/a
+    assert "## Size effect" in text and "No enlarged-quadruped run has logged a generation yet" in text
+    assert "![size effect]" not in text and "| original quadruped (control) |" not in text
+    assert not any((tmp_path / "out" / name).exists() for name in ("size_effect.png", "size_effect.csv"))
 
 
 def test_smoke_sized_campaign_with_one_run_per_cell(tmp_path):
@@ -125,7 +129,8 @@ def test_smoke_sized_campaign_with_one_run_per_cell(tmp_path):
     assert list(rows) == ["all_legs", "one_leg"]
     assert rows["all_legs"]["ci_low_shape"] == "n/a" and rows["all_legs"]["winner"] == "neither"
     assert float(rows["all_legs"]["p_bonferroni"]) == 1.0  # p = 1 with one run each, times 2 scenarios, capped
-    assert "Bonferroni x2" in (report.out_dir / "results.md").read_text()
+    results = (report.out_dir / "results.md").read_text()
+    assert "Bonferroni x2" in results and "| 0.800 (one run: no CI) |" in results and "[n/a]" not in results
     assert (report.out_dir / "shapes" / "one_leg.svg").stat().st_size > 0
 
 
@@ -139,6 +144,72 @@ def test_campaign_before_any_run(tmp_path):
     report = report_main(path, n_resamples=RESAMPLES)
     assert "no curves.csv yet: no run has logged a generation" in report.missing
     assert "recovery/all_legs/shape: no scored runs, no picture" in report.missing
-    assert "| all_legs | 0 | 0 | n/a | n/a | n/a | n/a | n/a | n/a |" in (report.out_dir / "results.md").read_text()
-    assert (report.out_dir / "recovery.png").stat().st_size > 0
-    assert not (report.out_dir / "best_shapes.png").exists()
+    text = (report.out_dir / "report.md").read_text().split("## Best shape per scenario")[0]
+    assert "No recovery run has logged a generation yet (see What is missing)." in text
+    assert "| all_legs | 0 | 0 |" not in text and "n/a" not in text.split("## What is missing")[1]
+    for name in ("results.md", "results.csv", "recovery.png", "size_effect.md", "size_effect.png",
+                 "best_shapes.png"):
+        assert not (report.out_dir / name).exists(), name
+    assert not [path.name for path in report.files if path.stem in ("results", "recovery", "size_effect")]
+
+
+def _titles(monkeypatch):
+    """The figure titles ci_title gives while a report is written, in order (recovery, then size effect)."""
+    from mjshift.report import figures
+
+    titles, original = [], figures.ci_title
+    monkeypatch.setattr(figures, "ci_title", lambda *args, **kwargs: titles.append(original(*args, **kwargs))
+                        or titles[-1])
+    return titles
+
+
+def test_a_demo_sized_campaign_leaves_out_what_it_did_not_run(tmp_path, monkeypatch):
+    """The demo's design: one scenario, one run per option, one pretraining run, no size-effect runs. Its report
+    has no size-effect section (no "0 | n/a" rows), no size-effect files (an earlier report's are removed), and its
+    figure says it has no CI instead of claiming 99 % CIs."""
+    finals = {("all_legs", "shape"): [1.2], ("all_legs", "control"): [0.9]}
+    path = write_synthetic_campaign(tmp_path / "demo", finals, n_controllers=1, n_pretrain=1, preset="demo",
+                                    generations={"pretrain": 3, "recovery": 2, "size_effect": 0}, big_finals=[])
+    out = tmp_path / "demo" / "report"
+    out.mkdir()
+    for name in ("size_effect.png", "size_effect.svg", "size_effect.csv", "size_effect.md"):
+        (out / name).write_text("an earlier report's")
+    titles = _titles(monkeypatch)
+    report = report_main(path, n_resamples=RESAMPLES)
+    text = (out / "report.md").read_text().split("## Best shape per scenario")[0]  # the sections before shapes
+    assert report.missing == () and "Size effect" not in text and "size_effect" not in text
+    assert "| 0 |" not in text and "n/a" not in text.split("## What is missing")[1]
+    assert "| all_legs | 1 | 1 | 1.200 (one run: no CI) | 0.900 (one run: no CI) |" in text
+    assert not any((out / name).exists() for name in ("size_effect.png", "size_effect.svg", "size_effect.csv",
+                                                       "size_effect.md"))
+    assert titles == ["Relative displacement, no CI (one run) (demo)"]
+    assert (out / "recovery.png").stat().st_size > 0
+
+
+def test_figure_titles_and_legends_say_where_there_is_no_ci(monkeypatch, tmp_path):
+    from matplotlib.figure import Figure
+
+    from mjshift.report.figures import ci_title, plot_band
+
+    assert ci_title("relative displacement", [8, 8], "paper") == "Mean relative displacement with 99% CIs (paper)"
+    assert ci_title("relative displacement", [1, 0, 1], "demo") == "Relative displacement, no CI (one run) (demo)"
+    assert ci_title("displacement", [1, 3], "quick", prefix="Size effect: ") == (
+        "Size effect: mean displacement with 99% CIs where n > 1 (quick)")
+    assert ci_title("displacement", [1], "demo", prefix="Size effect: ") == (
+        "Size effect: displacement, no CI (one run) (demo)")
+    campaign = load_campaign(write_synthetic_campaign(
+        tmp_path / "c", {("all_legs", "shape"): [1.2, 1.3], ("all_legs", "control"): [0.9]}, n_controllers=2,
+        n_pretrain=1, generations={"pretrain": 2, "recovery": 2, "size_effect": 2}, big_finals=[1.0]))
+    axes = Figure().subplots()
+    assert plot_band(axes, campaign.cell("recovery", "all_legs", "control"), "relative", "blue", "control", 50, 0) == 1
+    assert plot_band(axes, campaign.cell("recovery", "all_legs", "shape"), "relative", "red", "shape", 50, 0) == 2
+    assert plot_band(axes, [], "relative", "red", "none", 50, 0) == 0
+    assert axes.get_legend_handles_labels()[1] == ["control (n = 1, no CI)", "shape (n = 2)"]
+    titles = _titles(monkeypatch)
+    report_main(campaign.path, n_resamples=RESAMPLES)
+    assert titles == ["Mean relative displacement with 99% CIs where n > 1 (synthetic)",
+                      "Size effect: mean displacement with 99% CIs where n > 1 (synthetic)"]
+    # the size-effect table: its one-run groups and the Bonferroni family of the comparisons it has
+    size = (campaign.path / "report" / "size_effect.md").read_text()
+    assert "| enlarged quadruped (control) | 1 |" in size and "(one run: no CI)" in size
+    assert "Bonferroni x3" in size

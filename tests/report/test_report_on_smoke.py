@@ -28,6 +28,10 @@ def test_the_smoke_campaign_reports_complete_with_every_figure(report):
                      *(f"shapes/{scenario}.png" for scenario in DAMAGES)}
     text = (report.out_dir / "report.md").read_text()
     assert "No transfer.csv yet: run `mjshift transfer" in text
+    # one size-effect run and one pretraining run: the table says they have no CI, and no row is empty
+    size = text.split("## Size effect")[1].split("## Best shape")[0]
+    assert "| enlarged quadruped (control) | 1 | " in size and "(one run: no CI)" in size
+    assert "| 0 |" not in size and "Bonferroni x3" in size
 
 
 def test_the_recovery_table_is_the_champions_relative_displacement(smoke, report):

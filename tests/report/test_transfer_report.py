@@ -42,7 +42,8 @@ def report(transferred):
 def test_the_section_shows_the_transfer_table_of_the_csv(report, transferred):
     text = (report.out_dir / "report.md").read_text()
     table = read_transfer(transferred / TRANSFER_FILE)
-    assert all(heading in text for heading in EARLIER_SECTIONS)
+    assert all(heading in text for heading in EARLIER_SECTIONS if "Size effect" not in heading)
+    assert "## Size effect" not in text  # the design has no size-effect runs: the section is left out
     section = text[text.index(TITLE):]
     assert text.index(TITLE) > text.index("## Best shape per scenario")
     assert table.summary() in section and "run `mjshift transfer" not in section
