@@ -1,5 +1,11 @@
 """Fixtures shared across the test folders: the smoke campaign (run once per session, used by the campaign and
-report tests) and another process that holds a directory lock."""
+report tests) and another process that holds a directory lock.
+
+The gpu extra's tests (MuJoCo Warp: tests/simulate/test_warp*.py, tests/campaign/test_warp_campaign.py and a few
+beside the CPU engine's) are skipped, with the reason, where mujoco-warp is not installed, so that
+``pip install -e ".[test]" && pytest`` passes on a CPU machine. Where the extra is installed on purpose (CI),
+``MJSHIFT_REQUIRE_GPU_EXTRA=1`` makes its absence stop the session instead of skipping them.
+"""
 
 import os
 import subprocess
@@ -9,6 +15,19 @@ from pathlib import Path
 import pytest
 
 from mjshift.campaign import SMOKE, run_campaign
+
+REQUIRE_GPU_EXTRA = "MJSHIFT_REQUIRE_GPU_EXTRA"
+"""Environment variable: "1" where the gpu extra must be installed (its tests may not be skipped for want of it)."""
+
+
+def pytest_sessionstart(session):
+    if os.environ.get(REQUIRE_GPU_EXTRA) == "1":
+        try:
+            import mujoco_warp  # noqa: F401
+            import warp  # noqa: F401
+        except ImportError as error:
+            raise pytest.UsageError(f"{REQUIRE_GPU_EXTRA}=1 but the gpu extra cannot be imported ({error}): install "
+                                    'it (pip install -e ".[gpu]") or unset the variable to skip its tests') from None
 
 ROOT = Path(__file__).resolve().parents[1]
 HOLDER = """
@@ -148,7 +167,7 @@ def voxcad_text(grid) -> str:
 """
 
 
-@pytest.fixture
+@pytest.fixture(scope="session")
 def vxa_body():
     """write(path, grid) -> path: writes ``voxcad_text(grid)`` to path (a user's body made in VoxCAD)."""
 

@@ -149,3 +149,25 @@ def test_without_the_extra_the_engine_names_it(monkeypatch):
         warp_engine.evaluate([Robot(BLOCK)], PHYSICS)
     message = str(caught.value)
     assert 'pip install -e ".[gpu]"' in message and "\n" not in message
+
+
+def test_where_the_extra_is_required_its_absence_stops_the_session_instead_of_skipping(tmp_path):
+    """CI installs the gpu extra and sets MJSHIFT_REQUIRE_GPU_EXTRA=1 (.ci/run): a broken install must not pass as
+    skipped tests. Here the extra is hidden from a child pytest (None in sys.modules, as if not installed)."""
+    import os
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[2]
+    hide = ("import sys; sys.modules['mujoco_warp'] = sys.modules['warp'] = None; import pytest; "
+            "sys.exit(pytest.main(['-q', '-p', 'no:cacheprovider', '-rs', sys.argv[1]]))")
+    target = str(root / "tests" / "simulate" / "test_warp_device.py")
+    env = {key: value for key, value in os.environ.items() if key != "MJSHIFT_REQUIRE_GPU_EXTRA"}
+    skipped = subprocess.run([sys.executable, "-c", hide, target], cwd=root, env=env, capture_output=True,
+                             text=True, timeout=300)
+    assert skipped.returncode == 0 and 'mujoco-warp is not installed (pip install -e ".[gpu]")' in skipped.stdout
+    required = subprocess.run([sys.executable, "-c", hide, target], cwd=root, capture_output=True, text=True,
+                              timeout=300, env={**env, "MJSHIFT_REQUIRE_GPU_EXTRA": "1"})
+    assert required.returncode == 4, required.stdout + required.stderr  # pytest's usage error
+    assert "MJSHIFT_REQUIRE_GPU_EXTRA=1 but the gpu extra cannot be imported" in required.stderr
