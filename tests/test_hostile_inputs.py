@@ -589,8 +589,9 @@ def test_a_campaign_where_every_robot_diverged_says_so_and_exits_2(tmp_path, cap
     text = (directory / "report" / "report.md").read_text()
     assert "4 of them diverged entirely" in text and "every robot diverged in runs 0-1" in text
     assert "-10000000" not in text and "e+07" not in text.replace("-1e+07 cm", "")
-    results = (directory / "report" / "results.csv").read_text().splitlines()
-    assert results[1].startswith("three_quarter_body,0,n/a"), results
+    assert "Every recovery run diverged entirely (see What is missing): none is in a statistic." in text
+    assert "Every enlarged-quadruped run diverged entirely" in text
+    assert not (directory / "report" / "results.csv").exists()  # no table of zeros (issue 26 item 6)
 
 
 def test_a_campaign_where_some_runs_diverged_counts_them_and_leaves_them_out_of_the_means(tmp_path, capsys):

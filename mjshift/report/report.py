@@ -132,12 +132,12 @@ def _report_text(campaign, missing: list[str], results_md: str, size_md: str, ha
     """report.md up to the transfer section; results_md or size_md empty: that section has no runs."""
     design = campaign.design
     recovery = ([results_md, "![recovery curves](recovery.png)"] if results_md else
-                ["No recovery run has logged a generation yet (see What is missing)."])
+                [_no_runs_line(campaign, "recovery", "recovery run")])
     size_effect = [] if design.size_effect_runs == 0 and not size_md else [  # the design has none: left out
         "## Size effect: enlarged quadruped vs shape recovery after the all-legs cut",
         "",
         *([size_md, "![size effect](size_effect.png)"] if size_md else
-          ["No enlarged-quadruped run has logged a generation yet (see What is missing)."]),
+          [_no_runs_line(campaign, "size_effect", "enlarged-quadruped run")]),
         "",
     ]
     return "\n".join([
@@ -165,6 +165,13 @@ def _report_text(campaign, missing: list[str], results_md: str, size_md: str, ha
         ("![best shapes](best_shapes.png)" if has_shapes else "No shape runs with champions yet."),
         "",
     ])
+
+
+def _no_runs_line(campaign, experiment: str, what: str) -> str:
+    """The line in place of a section without runs in its statistics: none logged yet, or every one diverged."""
+    if any(run.experiment == experiment for run in campaign.diverged):
+        return f"Every {what} diverged entirely (see What is missing): none is in a statistic."
+    return f"No {what} has logged a generation yet (see What is missing)."
 
 
 def _diverged_note(campaign) -> str:
