@@ -25,8 +25,9 @@ after the drive starts), |com - com_start| / L in voxel lengths (cm), in any dir
 Each control step's reward is how much that distance grew in the step (negative where the body comes back towards
 its start); 0 before the start state. The episode ends at the first control step at or after the evaluator's end
 state (fitness.measurement_window), so the return (the sum of the rewards) telescopes to the distance at the last
-state: at one physics step per action, the evaluator's fitness of the robot, to rounding (1e-15 relative, never a
-sign apart). ``task.displacement()`` is that fitness at the current state, computed as the evaluator does.
+state: at one physics step per action, the evaluator's fitness of the robot, to rounding (measured: 2e-15
+relative; never a sign apart). ``task.displacement()`` is that fitness at the current state, computed as
+the evaluator does.
 
 With a ``direction`` (a (3,) vector, normalised) the reward is instead the centre of mass's advance along it in the
 step, cm, from the same start state: the return is then (com_end - com_start) . direction / L, signed (the
