@@ -2,7 +2,8 @@
 
 Controllers (reference-spec section 2): recovery run c uses pretraining run c % n_pretrain and, for "shape" and
 "both" (and "control" started from the predamage controller), that run's controller turned c // n_pretrain
-quarter-turns about z. Its relative performance is divided by that pretraining run's champion displacement.
+quarter-turns about z (half turns on a body whose grid is not square: CampaignPreset.turn_step). Its relative
+performance is divided by that pretraining run's champion displacement.
 """
 
 from __future__ import annotations
@@ -93,27 +94,34 @@ def _load() -> str:
         return ""
 
 
-def _calibration_robots(n: int) -> list:
-    """n quadrupeds with random phases and rest sizes within 0.1 % of 1 cm (distinct, so every one is stepped)."""
+def _calibration_robots(n: int, body: Structure = QUADRUPED) -> list:
+    """n robots of ``body`` with random phases and rest sizes within 0.1 % of 1 cm (distinct, so every one is
+    stepped)."""
     from mjshift.robot import Robot
-    from mjshift.structure import QUADRUPED
 
     rng = np.random.default_rng(0)
-    voxels = QUADRUPED.n_voxels
-    return [Robot(QUADRUPED, rest_size=0.01 * (1 + 1e-3 * rng.random(voxels)), phase=rng.uniform(-1, 1, voxels))
+    voxels = body.n_voxels
+    return [Robot(body, rest_size=0.01 * (1 + 1e-3 * rng.random(voxels)), phase=rng.uniform(-1, 1, voxels))
             for _ in range(n)]
 
 
+def _robots_text(n: int, body: Structure) -> str:
+    """"2 quadrupeds", or "1 robot of the body 'tray'"."""
+    if body == QUADRUPED:
+        return f"{n} quadruped{'s' * (n > 1)}"
+    return f"{n} robot{'s' * (n > 1)} of the body {body.name!r}"
+
+
 def measure_reference_speed(preset: CampaignPreset) -> tuple[float, str]:
-    """Times one batch of ``preset.transfer_aware`` quadrupeds in the reference beam model (the path confirmations
-    run, compiled or numpy), now: (wall s per voxel-step, where it comes from). A first tiny run loads or compiles
-    the compiled path and is not timed."""
+    """Times one batch of ``preset.transfer_aware`` robots of the campaign's body in the reference beam model (the
+    path confirmations run, compiled or numpy), now: (wall s per voxel-step, where it comes from). A first tiny run
+    loads or compiles the compiled path and is not timed."""
     from mjshift.simulate import beam, beam_fast
 
     physics = preset.physics("pretrain")
     physics = replace(physics, actuation=replace(physics.actuation, start_time=CALIBRATION_DRIVE_START))
     n = max(1, preset.transfer_aware)
-    robots = _calibration_robots(n)
+    robots = _calibration_robots(n, preset.body)
     beam.evaluate(robots[:1], replace(physics, duration=CALIBRATION_DRIVE_START + 0.01))
     timed = replace(physics, duration=REFERENCE_CALIBRATION_TIME)
     start = time.perf_counter()
@@ -122,11 +130,11 @@ def measure_reference_speed(preset: CampaignPreset) -> tuple[float, str]:
     steps = steps_after(timed.duration, timed.beam_timestep)
     path = "compiled" if beam_fast.AVAILABLE else "numpy"
     return (seconds / (n * robots[0].structure.n_voxels * steps),
-            f"the {path} reference measured here just now ({n} quadruped{'s' * (n > 1)}: {seconds:.2g} s{_load()})")
+            f"the {path} reference measured here just now ({_robots_text(n, preset.body)}: {seconds:.2g} s{_load()})")
 
 
 def measure_speed(preset: CampaignPreset, nthread: int = 0) -> Speed:
-    """Times one MuJoCo batch of quadrupeds on this machine, now, with the campaign's physics and threads, and,
+    """Times one MuJoCo batch of the campaign's body on this machine, now, with the campaign's physics and threads, and,
     for a confirming preset, one reference batch of its confirmations (``measure_reference_speed``).
 
     It times MuJoCo C whatever ``preset.engine`` is (``mjshift campaign --engine warp`` does not call it: Warp's
@@ -152,14 +160,14 @@ def measure_speed(preset: CampaignPreset, nthread: int = 0) -> Speed:
                       actuation=replace(physics.actuation, start_time=CALIBRATION_DRIVE_START))
     threads = nthread or os.cpu_count() or 1
     n = max(1, min(threads, preset.population + preset.immigrants))
-    robots = _calibration_robots(n)
+    robots = _calibration_robots(n, preset.body)
     voxels = robots[0].structure.n_voxels
     model, _ = compiled(robots[0].structure, physics)
     start = time.perf_counter()
     simulate(robots, physics, nthread)
     seconds = time.perf_counter() - start
     mujoco = (seconds / (n * voxels * steps_after(physics.duration, model.opt.timestep)),
-              f"measured here just now ({n} quadruped{'s' * (n > 1)} on {threads} thread{'s' * (threads > 1)}: "
+              f"measured here just now ({_robots_text(n, preset.body)} on {threads} thread{'s' * (threads > 1)}: "
               f"{seconds:.2g} s{_load()})")
     reference = measure_reference_speed(preset) if preset.transfer_aware else _reference_fallback()
     return Speed(*mujoco, *reference)
@@ -176,7 +184,10 @@ class RunSpec:
       index: the pretraining run k, the recovery controller c, or the size-effect run k.
       generations: the last generation of the run.
       pretrain_run: the paired pretraining run (c % n_pretrain) of a recovery run; None otherwise.
-      quarter_turns: turns of the paired controller (c // n_pretrain) of a recovery run; 0 otherwise.
+      quarter_turns: quarter-turns of the paired controller of a recovery run (c // n_pretrain, times
+        CampaignPreset.turn_step); 0 otherwise.
+      body: the body the run evolves on (the intact body, or the scenario's damaged body); None: the paper's,
+        the quadruped or its damage named by ``scenario`` (``structure``).
     """
 
     experiment: str
@@ -186,6 +197,7 @@ class RunSpec:
     generations: int
     pretrain_run: int | None = None
     quarter_turns: int = 0
+    body: Structure | None = None
 
     @property
     def key(self) -> RunKey:
@@ -199,6 +211,9 @@ class RunSpec:
 
     @property
     def structure(self) -> Structure:
+        """The body the run evolves on: ``body``, else the quadruped or its paper damage ``scenario``."""
+        if self.body is not None:
+            return self.body
         return QUADRUPED if self.scenario == INTACT else damage(self.scenario)
 
     def seed(self, campaign_seed: int) -> int:
@@ -212,13 +227,17 @@ def pretrain_path(k: int) -> PurePosixPath:
 
 def design(preset: CampaignPreset) -> tuple[RunSpec, ...]:
     """Every run of a campaign in the order the runner does them: pretraining, recovery, size effect."""
-    runs = [RunSpec("pretrain", INTACT, "pretrain", k, preset.pretrain_generations) for k in range(preset.n_pretrain)]
+    body = preset.body
+    runs = [RunSpec("pretrain", INTACT, "pretrain", k, preset.pretrain_generations, body=body)
+            for k in range(preset.n_pretrain)]
     for scenario in preset.scenarios:
+        damaged = preset.damaged(scenario)
         for option in preset.options:
             for c in range(preset.n_controllers):
                 runs.append(RunSpec("recovery", scenario, option, c, preset.recovery_generations,
-                                    pretrain_run=c % preset.n_pretrain, quarter_turns=c // preset.n_pretrain))
-    runs += [RunSpec("size_effect", INTACT, "big", k, preset.size_effect_generations)
+                                    pretrain_run=c % preset.n_pretrain,
+                                    quarter_turns=c // preset.n_pretrain * preset.turn_step, body=damaged))
+    runs += [RunSpec("size_effect", INTACT, "big", k, preset.size_effect_generations, body=body)
              for k in range(preset.size_effect_runs)]
     return tuple(runs)
 
@@ -281,10 +300,15 @@ class Cost:
 
 
 def estimate(preset: CampaignPreset, speed: Speed = FALLBACK_SPEED) -> tuple[Cost, ...]:
-    """The cost of each experiment of a campaign at ``speed``, then the total (label "total")."""
+    """The cost of each experiment of a campaign at ``speed``, then the total (label "total"). The pretraining
+    runs of a campaign that recovers from released champions (``preset.pretrained``) cost nothing: they are copied,
+    not run."""
     costs = []
     for experiment in EXPERIMENTS:
         specs = [s for s in design(preset) if s.experiment == experiment]
+        if experiment == "pretrain" and preset.pretrained:
+            costs.append(Cost(experiment, len(specs), 0, 0.0))
+            continue
         costs.append(Cost(experiment, len(specs), sum(max_evaluations(preset, s.generations) for s in specs),
                           sum(run_seconds(preset, s, speed) for s in specs) / 3600,
                           sum(max_reference_evaluations(preset, s.generations) for s in specs),
@@ -310,11 +334,14 @@ def cost_table(preset: CampaignPreset, speed: Speed = FALLBACK_SPEED) -> str:
         f"{preset.size_effect_runs} size-effect runs; population {preset.population}, generations "
         f"{preset.pretrain_generations} / {preset.recovery_generations} / {preset.size_effect_generations} "
         f"(pretrain / recovery / size effect), {preset.physics('pretrain').duration:g} s simulations"
+        + ("" if preset.body == QUADRUPED else f", body {preset.body.name!r} ({preset.body.n_voxels} voxels on "
+                                              f"{' x '.join(map(str, preset.body.shape))})")
         + ("" if preset.lattice is None else f", MuJoCo lattice {lattice_name(preset.lattice)}")
         + ("" if preset.engine == "mujoco" else f", engine {preset.engine}")
         + ("" if not preset.physics_settings else
            ", physics set: " + " ".join(f"{target}={value}" for target, value in preset.physics_settings))
-        + ("" if not preset.pretrained else f", recovering from {len(preset.pretrained)} released champions"),
+        + ("" if not preset.pretrained else f", recovering from {len(preset.pretrained)} released "
+                                            f"champion{'s' * (len(preset.pretrained) > 1)} (no pretraining)"),
         f"{'':>12} {'runs':>6} {'evaluations':>12} {'hours':>11}",
     ]
     costs = estimate(preset, speed)

@@ -79,3 +79,14 @@ def test_the_pretrained_field_holds_one_digest_per_pretraining_run():
         replace(SMOKE, pretrained=("abc",))
     with pytest.raises(ValueError, match="one sha256 hex digest per pretraining run"):
         replace(SMOKE, pretrained=("0" * 64, "1" * 64))
+
+
+def test_a_campaign_from_released_champions_is_priced_without_pretraining(smoke):
+    from mjshift.campaign import cost_table, estimate
+
+    source, _, _ = smoke
+    chosen = with_pretrained(RECOVERY, pretrained_files([source]))
+    pretrain, recovery, _, total = estimate(chosen)
+    assert (pretrain.runs, pretrain.evaluations, pretrain.hours) == (1, 0, 0.0)
+    assert recovery == estimate(RECOVERY)[1] and total.hours == recovery.hours
+    assert "recovering from 1 released champion (no pretraining)" in cost_table(chosen).splitlines()[0]
