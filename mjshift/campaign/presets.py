@@ -14,7 +14,11 @@ CONFIRM_PENALTY (mjshift.evolve.confirm), so that what a campaign prints holds i
 
 A variant is one line, e.g. ``replace(QUICK, options=("control", "shape", "both"))``; ``preset(name, ...)`` does
 that with checks. ``mjshift presets`` prints what each costs (mjshift.campaign.design.estimate). On MuJoCo
-Warp: ``replace(QUICK, engine="warp")``.
+Warp: ``replace(QUICK, engine="warp")``. On another body (``mjshift campaign --body FILE --damage ...``)::
+
+    body = load_body("tray.vxa")                          # mjshift.structure
+    cut = apply_damage(body, "0:2,0:4,0:1")               # scenario "box_0_2_0_4_0_1"
+    replace(SMOKE, body=body, damages=(cut,), scenarios=(cut.name,))
 
 Physics per experiment (reference-spec sections 0 and 2): predamage training "pretrain" (DtFrac 0.9,
 MinTempFact 0.1), control recovery "control" (MinTempFact 0.25), shape recovery and shape-plus-control "shape"
@@ -32,7 +36,9 @@ from mjshift.evolve import FILL_RULES
 from mjshift.physics import PRESETS as PHYSICS_PRESETS
 from mjshift.physics import MujocoLattice, Physics, setting_value, with_settings
 from mjshift.simulate import MUJOCO_ENGINES
-from mjshift.structure import DAMAGES
+from mjshift.structure import DAMAGES, GRID_SHAPE, QUADRUPED, Structure, apply_damage
+from mjshift.structure.bodies import SAFE_NAME
+from mjshift.structure.damage import INTACT_NAME
 
 OPTIONS = ("control", "shape", "both")
 """Recovery options: re-evolve the phase CPPN (shape fixed at 1 cm); keep the turned predamage controller and
@@ -63,10 +69,13 @@ class CampaignPreset:
       recovery_generations: generations of each recovery run (the paper: 500).
       n_pretrain: predamage training runs (the original: 5).
       n_controllers: recovery runs per scenario and option (the original: 20). Run c pairs with pretraining run
-        c % n_pretrain, its controller turned c // n_pretrain quarter-turns, so at most 4 * n_pretrain.
+        c % n_pretrain, its controller turned c // n_pretrain quarter-turns, so at most 4 * n_pretrain; on a body
+        whose grid is not square (nx != ny) a quarter-turned controller does not fit, and run c's controller is
+        turned c // n_pretrain half turns instead, so at most 2 * n_pretrain (``turns``).
       size_effect_runs: runs of the size-effect control (a phase CPPN on the intact quadruped at 2 cm).
       size_effect_generations: generations of each size-effect run.
-      scenarios: damage scenarios, names of mjshift.structure.DAMAGES.
+      scenarios: damage scenarios: names of ``damages``, or of mjshift.structure.DAMAGES (their cuts of the 6 x 6
+        x 5 grid) for a body on that grid.
       options: recovery options, a subset of OPTIONS.
       control_start: "random" or "predamage" (CONTROL_STARTS).
       duration: simulated time per evaluation, s; None keeps the physics presets' 4.4 s.
@@ -90,6 +99,11 @@ class CampaignPreset:
       engine: the engine every run evolves on, "mujoco" (MuJoCo C) or "warp" (MuJoCo Warp, the gpu extra); one of
         mjshift.simulate.MUJOCO_ENGINES. Recorded in campaign.json (a record without it ran "mujoco"), so a
         campaign resumes only in the engine it ran. Transfer-aware confirmations stay in the beam model.
+      body: the intact body every pretraining and size-effect run evolves on (mjshift.structure.load_body; the
+        paper's quadruped by default). Recorded by value in campaign.json (a record without it ran the quadruped).
+      damages: damaged bodies (mjshift.structure.apply_damage), each named by its scenario, on the body's grid
+        and holding only its cells; a scenario names one of these, or else a paper damage (DAMAGES), cut from
+        ``body`` (``damaged``). Every scenario's removed cells are recorded by value in campaign.json.
     """
 
     name: str
@@ -113,10 +127,14 @@ class CampaignPreset:
     physics_settings: tuple[tuple[str, object], ...] = ()
     engine: str = "mujoco"
     pretrained: tuple[str, ...] = ()
+    body: Structure = QUADRUPED
+    damages: tuple[Structure, ...] = ()
 
     def __post_init__(self):
         object.__setattr__(self, "scenarios", tuple(self.scenarios))
         object.__setattr__(self, "options", tuple(self.options))
+        object.__setattr__(self, "damages", tuple(self.damages))
+        self._check_bodies()
         for name in ("population", "n_pretrain"):
             if getattr(self, name) < 1:
                 raise ConfigurationError(f"{name} must be at least 1, got {getattr(self, name)}")
@@ -124,12 +142,21 @@ class CampaignPreset:
                      "immigrants"):
             if getattr(self, name) < 0:
                 raise ConfigurationError(f"{name} must be >= 0, got {getattr(self, name)}")
-        if not 1 <= self.n_controllers <= 4 * self.n_pretrain:
+        if self.turn_step == 1 and not 1 <= self.n_controllers <= 4 * self.n_pretrain:
             raise ConfigurationError(f"n_controllers must lie in 1..{4 * self.n_pretrain} (4 quarter-turns of each of the "
                              f"{self.n_pretrain} pretraining runs), got {self.n_controllers}")
-        unknown = [s for s in self.scenarios if s not in DAMAGES]
+        if self.turn_step == 2 and not 1 <= self.n_controllers <= 2 * self.n_pretrain:
+            raise ConfigurationError(
+                f"n_controllers must lie in 1..{2 * self.n_pretrain} (2 half turns of each of the {self.n_pretrain} "
+                f"pretraining runs: the body {self.body.name!r} is {' x '.join(map(str, self.body.shape))}, not "
+                f"square, so its controllers cannot turn a quarter), got {self.n_controllers}")
+        known = self.damage_names
+        unknown = [s for s in self.scenarios if s not in known]
         if unknown or len(set(self.scenarios)) != len(self.scenarios):
-            raise ConfigurationError(f"scenarios must be distinct names out of {', '.join(DAMAGES)}; got {self.scenarios}")
+            raise ConfigurationError(f"scenarios must be distinct names out of "
+                                     f"{', '.join(known) or '(none: give damages)'}; got {self.scenarios}")
+        for scenario in self.scenarios:
+            self.damaged(scenario)  # a paper damage that does not fit the body: one line here
         unknown = [o for o in self.options if o not in OPTIONS]
         if unknown or len(set(self.options)) != len(self.options):
             raise ConfigurationError(f"options must be distinct names out of {', '.join(OPTIONS)}; got {self.options}")
@@ -173,6 +200,48 @@ class CampaignPreset:
         object.__setattr__(self, "physics_settings", tuple(settings))
         for kind in ("pretrain", *self.options, "big"):
             self.physics(kind)  # every kind's settings together: ConfigurationError here, not in the middle of a run
+
+    def _check_bodies(self) -> None:
+        if not isinstance(self.body, Structure):
+            raise ConfigurationError(f"body must be a mjshift.structure.Structure, got {type(self.body).__name__}")
+        names = []
+        for damaged in self.damages:
+            if not isinstance(damaged, Structure):
+                raise ConfigurationError(f"damages must be Structures (damaged bodies), got {type(damaged).__name__}")
+            if not SAFE_NAME.fullmatch(damaged.name) or damaged.name == INTACT_NAME:
+                raise ConfigurationError(f"damage name {damaged.name!r} must be letters, digits and underscores, and "
+                                         f"not {INTACT_NAME!r}: it names the runs' folders")
+            if damaged.shape != self.body.shape or (damaged.occupied & ~self.body.occupied).any():
+                raise ConfigurationError(f"damage {damaged.name!r} is not a cut of the body {self.body.name!r}: it "
+                                         f"must lie on its {' x '.join(map(str, self.body.shape))} grid and hold only "
+                                         "its cells")
+            names.append(damaged.name)
+        if len(set(names)) != len(names):
+            raise ConfigurationError(f"damages must have distinct names, got {', '.join(names)}")
+
+    @property
+    def damage_names(self) -> tuple[str, ...]:
+        """The scenarios a campaign of this body may run: its ``damages``, then the paper's (for a 6 x 6 x 5 body)."""
+        own = tuple(d.name for d in self.damages)
+        paper = tuple(name for name in DAMAGES if name not in own) if self.body.shape == GRID_SHAPE else ()
+        return own + paper
+
+    def damaged(self, scenario: str) -> Structure:
+        """The damaged body of a scenario: the damage of that name, else the paper damage cut from ``body``.
+
+        Raises:
+          BodyError: for a paper damage that does not fit the body (it removes nothing or leaves pieces).
+        """
+        for damaged in self.damages:
+            if damaged.name == scenario:
+                return damaged
+        return apply_damage(self.body, scenario)
+
+    @property
+    def turn_step(self) -> int:
+        """Quarter-turns between a pretraining run's successive recovery controllers: 1 on a square grid (nx ==
+        ny, the paper's), 2 (half turns) otherwise (``n_controllers``)."""
+        return 1 if self.body.shape[0] == self.body.shape[1] else 2
 
     def physics(self, option: str) -> Physics:
         """The physics of a kind of run ("pretrain", "big" or a recovery option), with this preset's duration."""

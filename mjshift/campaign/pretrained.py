@@ -117,13 +117,15 @@ def check_pretrained(preset: CampaignPreset, path: Path) -> Champion:
         champion = load_champion(path)
     except ChampionError as error:
         raise PretrainedError(f"pretrained champion: {error}") from None
-    if champion.occupied.shape != QUADRUPED.occupied.shape or not np.array_equal(champion.occupied,
-                                                                                 QUADRUPED.occupied):
+    body = preset.body
+    if champion.occupied.shape != body.shape or not np.array_equal(champion.occupied, body.occupied):
+        intact = "the intact quadruped" if body == QUADRUPED else f"the campaign's intact body {body.name!r}"
         raise PretrainedError(f"{path} is a champion of another body ({int(champion.occupied.sum())} voxels, scenario "
-                              f"{champion.metadata.get('scenario')!r}); recovery starts from the intact quadruped")
+                              f"{champion.metadata.get('scenario')!r}); recovery starts from {intact}")
     sizes = champion.rest_size[champion.occupied]
     if not np.all(sizes == CM):
-        raise PretrainedError(f"{path} is not a 1 cm quadruped (rest sizes {sizes.min():.4g}-{sizes.max():.4g} m); "
+        what = "quadruped" if body == QUADRUPED else f"{body.name!r}"
+        raise PretrainedError(f"{path} is not a 1 cm {what} (rest sizes {sizes.min():.4g}-{sizes.max():.4g} m); "
                               "recovery starts from a pretraining champion")
     if not champion.exact_physics:
         raise PretrainedError(f"{path} records no exact physics (a file of mjshift 0.1); it cannot be checked "

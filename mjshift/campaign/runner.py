@@ -59,6 +59,9 @@ from mjshift.simulate import MUJOCO_ENGINES
 from mjshift.simulate import require as require_engine
 from mjshift.simulate.mujoco import describe_warnings, warning_counts, warnings_between
 from mjshift.errors import MjshiftError
+from mjshift.structure import DAMAGES, QUADRUPED, BodyError, Structure
+from mjshift.structure.bodies import body_from_record, body_record
+from mjshift.structure.damage import damage_from_record, damage_record
 
 
 
@@ -104,13 +107,19 @@ def code_version(engine: str = "mujoco") -> str:
 
 
 def configuration(preset: CampaignPreset) -> dict:
-    """Everything that decides a campaign's results, as JSON-ready data."""
+    """Everything that decides a campaign's results, as JSON-ready data; the body and every scenario's damage by
+    value (preset.body: mjshift.structure.bodies.body_record; preset.damages: {scenario: damage_record}, the
+    removed cells of each scenario, paper damages included)."""
     kinds = ("pretrain", *preset.options, "big")
     afpo = AfpoConfig(population=preset.population, immigrants=preset.immigrants, fill=preset.fill)
-    data = {"preset": dataclasses.asdict(preset), "afpo": dataclasses.asdict(afpo),
+    fields = {field.name: getattr(preset, field.name) for field in dataclasses.fields(preset)}
+    fields["lattice"] = dataclasses.asdict(preset.lattice or MujocoLattice())  # None: today's default, named
+    fields["body"] = body_record(preset.body)
+    fields["damages"] = {scenario: damage_record(preset.body, preset.damaged(scenario))
+                         for scenario in preset.scenarios}
+    data = {"preset": fields, "afpo": dataclasses.asdict(afpo),
             "physics": {kind: {"preset": PHYSICS_OF[kind], **dataclasses.asdict(preset.physics(kind))}
                         for kind in kinds}}
-    data["preset"]["lattice"] = dataclasses.asdict(preset.lattice or MujocoLattice())  # None: today's default, named
     return json.loads(json.dumps(data))
 
 
@@ -123,9 +132,20 @@ def expected_design(preset: CampaignPreset) -> dict:
 
 
 ADDED_PRESET_FIELDS = {"transfer_aware": 0, "transfer_penalty": 0.0, "lattice": None, "physics_settings": [],
-                       "engine": RECORDED_DEFAULT_ENGINE, "pretrained": []}
+                       "engine": RECORDED_DEFAULT_ENGINE, "pretrained": [], "body": body_record(QUADRUPED)}
 """Preset fields added after campaigns were first recorded, with the value a record without them means (an old
-campaign.json without "transfer_aware" was not transfer-aware, ran the presets' lattice, and evolved in MuJoCo C)."""
+campaign.json without "transfer_aware" was not transfer-aware, ran the presets' lattice, and evolved in MuJoCo C;
+one without "body" ran the paper's quadruped). A record without "damages" ran the paper's cuts of the quadruped
+(``recorded_paper_damages``)."""
+
+
+def recorded_paper_damages(scenarios) -> dict:
+    """What a record without preset.damages means: each recorded scenario's paper damage of the quadruped, by value
+    (a scenario that is no paper damage, or a garbled list, is left to the configuration check to name)."""
+    if not isinstance(scenarios, list):
+        return {}
+    return {name: damage_record(QUADRUPED, DAMAGES[name]) for name in scenarios
+            if isinstance(name, str) and name in DAMAGES}
 
 RECORDED_DEFAULT_LATTICE = dataclasses.asdict(SOFT_FLOOR)
 """What a recorded ``"lattice": null`` means: the default lattice when it was written, mjshift 0.1's (records
@@ -139,7 +159,7 @@ def _with_added_fields(configuration: dict) -> dict:
     configuration = dict(configuration)
     preset = configuration.get("preset")
     if isinstance(preset, dict):
-        preset = {**ADDED_PRESET_FIELDS, **preset}
+        preset = {**ADDED_PRESET_FIELDS, "damages": recorded_paper_damages(preset.get("scenarios")), **preset}
         lattice = RECORDED_DEFAULT_LATTICE if preset["lattice"] is None else preset["lattice"]
         preset["lattice"] = with_added_fields({"mujoco": lattice})["mujoco"] if isinstance(lattice, dict) else lattice
         configuration["preset"] = preset
@@ -149,14 +169,15 @@ def _with_added_fields(configuration: dict) -> dict:
     return configuration
 
 
-DECISIVE = ("preset.name", "preset.scenarios", "preset.options", "preset.n_pretrain", "preset.n_controllers",
-            "preset.size_effect_runs", "preset.population", "preset.immigrants", "preset.pretrain_generations",
-            "preset.recovery_generations", "preset.size_effect_generations", "preset.seed", "preset.control_start",
-            "preset.transfer_aware", "preset.transfer_penalty", "preset.engine", "preset.lattice", "preset.duration",
+DECISIVE = ("preset.name", "preset.body", "preset.scenarios", "preset.damages", "preset.options",
+            "preset.n_pretrain", "preset.n_controllers", "preset.size_effect_runs", "preset.population",
+            "preset.immigrants", "preset.pretrain_generations", "preset.recovery_generations",
+            "preset.size_effect_generations", "preset.seed", "preset.control_start", "preset.transfer_aware",
+            "preset.transfer_penalty", "preset.engine", "preset.lattice", "preset.duration",
             "preset.physics_settings", "preset.fill", "preset.pretrained")
-"""Configuration keys in the order a refusal names their differences: the design (preset, scenarios, options),
-its counts and seed, then the other preset fields. AFPO settings and physics values, which follow from these
-(or from the code), come after them."""
+"""Configuration keys in the order a refusal names their differences: the design (preset, body, scenarios and
+their damages, options), its counts and seed, then the other preset fields. AFPO settings and physics values,
+which follow from these (or from the code), come after them."""
 SHOWN_DIFFERENCES = 5
 """Differences a refusal lists; the rest are counted."""
 _ABSENT = object()
@@ -220,6 +241,33 @@ def recorded_confirmation(directory: Path) -> tuple[int, float] | None:
     return top, float(penalty)
 
 
+def recorded_bodies(directory: Path) -> tuple[Structure, tuple[Structure, ...]] | None:
+    """(body, damaged bodies) of the campaign in ``directory``, read back by value from its campaign.json (each
+    damaged body named by its scenario, in the record's order); None for a directory without a readable
+    campaign.json, or a record older than recorded bodies (it ran the quadruped and the paper's damages).
+
+    A command that resumes a campaign without being given its body uses these, so that a campaign on a user's
+    body resumes without the user's files.
+
+    Raises:
+      BodyError: for a recorded body or damage that is not one (a garbled record), in one line.
+    """
+    try:
+        record = read_record(Path(directory))
+    except CampaignFileError:
+        return None
+    configuration = record.get("configuration")
+    preset = configuration.get("preset") if isinstance(configuration, dict) else None
+    if not isinstance(preset, dict) or "body" not in preset:
+        return None
+    where = str(Path(directory) / CAMPAIGN_FILE)
+    body = body_from_record(preset["body"], where)
+    damages = preset.get("damages")
+    if not isinstance(damages, dict):
+        raise BodyError(f"{where}: preset.damages must be an object of removed cells by scenario")
+    return body, tuple(damage_from_record(body, name, data, where) for name, data in damages.items())
+
+
 def _check_record(directory: Path, preset: CampaignPreset, wanted: dict) -> dict:
     """The campaign record in ``directory``, checked against ``wanted`` (see ``open_campaign``)."""
     path = directory / CAMPAIGN_FILE
@@ -244,6 +292,11 @@ def _check_record(directory: Path, preset: CampaignPreset, wanted: dict) -> dict
             more.append(f"it ran the engine {engine!r}: resume it with --engine {engine}" if engine in MUJOCO_ENGINES
                         else f"it ran an engine this code does not know ({engine!r}; see preset.engine in its "
                              f"campaign.json)")
+        body = recorded.get("body")
+        if body != wanted["preset"]["body"] or recorded.get("damages") != wanted["preset"]["damages"]:
+            name = body.get("name") if isinstance(body, dict) else None
+            more.append(f"it ran the body {name!r} and its damages, which its campaign.json holds: resume it "
+                        "without --body and --damage")
         ran = recorded.get("lattice")
         if ran != wanted["preset"]["lattice"]:
             known = [name for name, lattice in LATTICES.items() if dataclasses.asdict(lattice) == ran]

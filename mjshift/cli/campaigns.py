@@ -34,7 +34,7 @@ from mjshift.campaign.presets import PRESETS
 from mjshift.physics import LATTICES
 from mjshift.simulate import MUJOCO_ENGINES
 from mjshift.simulate import require as require_engine
-from mjshift.structure import DAMAGES
+from mjshift.structure import BODIES, DAMAGES
 
 
 def _backend(args):
@@ -173,14 +173,43 @@ def cmd_demo(args) -> int:
     return _transfer(args.out, args, champions=True)
 
 
+def _bodies(directory, args) -> dict:
+    """body, damages and scenarios for ``preset(...)``: --body (default the quadruped) and the --damage specs,
+    whose scenario names are the campaign's scenarios; else, for a campaign in ``directory`` on another body or
+    damages than the paper's, those it recorded (it resumes without the user's files; --scenarios may pick some);
+    else the --scenarios given (None: the preset's)."""
+    from mjshift.campaign.runner import recorded_bodies
+    from mjshift.structure import DAMAGES, GRID_SHAPE, QUADRUPED, apply_damage, load_body
+
+    if args.body is not None or args.damage is not None:
+        if args.scenarios is not None and args.damage is not None:
+            raise UsageError("--scenarios and --damage both choose the damages: give the paper's by name to --damage")
+        body = load_body(args.body or "quadruped")
+        if args.damage is None and body.shape != GRID_SHAPE:
+            raise UsageError(f"the body {body.name!r} is {' x '.join(map(str, body.shape))}, and the paper's damages "
+                             "cut the 6 x 6 x 5 grid: give its damages with --damage (boxes x0:x1,y0:y1,z0:z1 or .npz "
+                             "masks)")
+        damages = tuple(apply_damage(body, spec) for spec in args.damage or ())
+        return {"body": body, "damages": damages,
+                "scenarios": tuple(d.name for d in damages) if damages else args.scenarios}
+    recorded = recorded_bodies(directory) if directory else None
+    if recorded is not None:
+        body, damages = recorded
+        if body != QUADRUPED or any(damaged != DAMAGES.get(damaged.name) for damaged in damages):
+            return {"body": body, "damages": damages,
+                    "scenarios": args.scenarios or tuple(damaged.name for damaged in damages)}
+    return {"scenarios": args.scenarios}
+
+
 def cmd_campaign(args) -> int:
     from mjshift.campaign import preset
     from mjshift.campaign.design import cost_table
 
     check_run_arguments(args)
-    chosen = preset(args.preset, scenarios=args.scenarios, options=args.options, n_controllers=args.controllers,
+    chosen = preset(args.preset, options=args.options, n_controllers=args.controllers,
                     control_start=args.control_start, **_confirmation(args.directory, args),
-                    lattice=_lattice(args), physics_settings=_settings(args), engine=args.engine)
+                    lattice=_lattice(args), physics_settings=_settings(args), engine=args.engine,
+                    **_bodies(args.directory, args))
     files = ()
     if args.pretrained:
         from mjshift.campaign.pretrained import pretrained_files, with_pretrained
@@ -262,6 +291,16 @@ def add_commands(sub) -> None:
                           help="the design and its sizes (`mjshift presets` prints each)")
     campaign.add_argument("--scenarios", nargs="+", choices=list(DAMAGES), metavar="SCENARIO",
                           help=f"damage scenarios instead of the preset's, out of {', '.join(DAMAGES)}")
+    campaign.add_argument("--body", metavar="FILE|NAME",
+                          help=f"the robot instead of the paper's quadruped: one of {', '.join(BODIES)}, or a .vxa / "
+                               ".vxc file (its structure), an .npz holding a boolean grid 'occupied' indexed [x, y, "
+                               "z] with z up, or a champion file; recorded by value in campaign.json (a campaign "
+                               "resumes without it)")
+    campaign.add_argument("--damage", nargs="+", metavar="NAME|FILE|BOX",
+                          help="the damage scenarios instead of the preset's: paper damages by name (cuts of the "
+                               "6 x 6 x 5 grid), boxes x0:x1,y0:y1,z0:z1 of cells to remove (scenario "
+                               "box_<x0>_<x1>_...), or .npz files holding a boolean mask 'remove' of the body's grid "
+                               "(scenario: the file's name); each damaged body must stay one piece; recorded by value")
     campaign.add_argument("--options", nargs="+", choices=["control", "shape", "both"],
                           help="recovery options instead of the preset's")
     campaign.add_argument("--controllers", type=positive_int, metavar="N",

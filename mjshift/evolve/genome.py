@@ -50,7 +50,8 @@ class Encoding:
       grid_shape: (nx, ny, nz) cells the CPPNs are evaluated on.
       min_rest_size: lower clamp of the rest size, m (the original's MinTempFact * 1 cm = 0.25 cm).
       phase_quarter_turns: the phase field is the phase CPPN's output turned by this many quarter-turns about z
-        (``rotate_quarter_turns``), stored modulo 4; a nonzero turn needs a square grid (nx == ny).
+        (``rotate_quarter_turns``), stored modulo 4; an odd number of turns needs a square grid (nx == ny), a half
+        turn fits any grid.
     """
 
     evolve: str = "phase"
@@ -67,8 +68,9 @@ class Encoding:
             raise ValueError(f"min_rest_size must lie in (0, {MAX_REST_SIZE}] m, got {self.min_rest_size}")
         object.__setattr__(self, "grid_shape", tuple(int(n) for n in self.grid_shape))
         object.__setattr__(self, "phase_quarter_turns", int(self.phase_quarter_turns) % 4)
-        if self.phase_quarter_turns and self.grid_shape[0] != self.grid_shape[1]:
-            raise ValueError(f"phase_quarter_turns needs a square grid (nx == ny), got grid_shape {self.grid_shape}")
+        if self.phase_quarter_turns % 2 and self.grid_shape[0] != self.grid_shape[1]:
+            raise ValueError(f"an odd phase_quarter_turns needs a square grid (nx == ny), got grid_shape "
+                             f"{self.grid_shape}")
 
     @property
     def fields(self) -> tuple[str, ...]:

@@ -9,7 +9,9 @@
                 "generations": {"pretrain": G, "recovery": G, "size_effect": G}, "runs": [run path, ...]},
      "created": ISO time}
 
-kind is "pretrain", each recovery option, and "big". The campaign layer builds the configuration and the design
+kind is "pretrain", each recovery option, and "big". The preset's "body" and "damages" hold the body and every
+scenario's removed cells by value (mjshift.structure.bodies.body_record, mjshift.structure.damage.damage_record);
+a record without them ran the quadruped and the paper's damages (mjshift.campaign.runner.ADDED_PRESET_FIELDS). The campaign layer builds the configuration and the design
 (mjshift.campaign.runner); this module writes and reads the file and turns its parts back into values: the
 design (``read_design``, tolerant of missing keys, for the report), the physics of a kind of run
 (``recorded_physics``, exact) and the engine the runs evolved in (``recorded_engine``: configuration.preset.engine,
