@@ -13,11 +13,23 @@ from mjshift.fitness import WORST_FITNESS, displacement
 from mjshift.physics import BIG, CONTROL_RECOVERY, PRESETS, PRETRAIN, SHAPE_RECOVERY, Physics
 from mjshift.robot import Robot, RobotError
 from mjshift.simulate.outcome import Outcome, Trajectory
-from mjshift.structure import DAMAGES, GRID_SHAPE, QUADRUPED, Structure, StructureError, damage, rotate_quarter_turns
+from mjshift.structure import (
+    BODIES,
+    DAMAGES,
+    GRID_SHAPE,
+    QUADRUPED,
+    BodyError,
+    Structure,
+    StructureError,
+    apply_damage,
+    damage,
+    load_body,
+    rotate_quarter_turns,
+)
 from mjshift.units import CM
 
 __all__ = [
-    "BIG", "CM", "CONTROL_RECOVERY", "DAMAGES", "GRID_SHAPE", "Outcome", "PRESETS", "PRETRAIN", "Physics",
-    "QUADRUPED", "Robot", "RobotError", "SHAPE_RECOVERY", "Structure", "StructureError", "Trajectory",
-    "WORST_FITNESS", "damage", "displacement", "rotate_quarter_turns",
+    "BIG", "BODIES", "CM", "CONTROL_RECOVERY", "DAMAGES", "GRID_SHAPE", "BodyError", "Outcome", "PRESETS", "PRETRAIN",
+    "Physics", "QUADRUPED", "Robot", "RobotError", "SHAPE_RECOVERY", "Structure", "StructureError", "Trajectory",
+    "WORST_FITNESS", "apply_damage", "damage", "displacement", "load_body", "rotate_quarter_turns",
 ]
