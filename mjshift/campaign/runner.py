@@ -169,14 +169,14 @@ def _with_added_fields(configuration: dict) -> dict:
     return configuration
 
 
-DECISIVE = ("preset.name", "preset.body", "preset.scenarios", "preset.damages", "preset.options",
+DECISIVE = ("preset.name", "preset.body", "preset.scenarios", "preset.options", "preset.damages",
             "preset.n_pretrain", "preset.n_controllers", "preset.size_effect_runs", "preset.population",
             "preset.immigrants", "preset.pretrain_generations", "preset.recovery_generations",
             "preset.size_effect_generations", "preset.seed", "preset.control_start", "preset.transfer_aware",
             "preset.transfer_penalty", "preset.engine", "preset.lattice", "preset.duration",
             "preset.physics_settings", "preset.fill", "preset.pretrained")
-"""Configuration keys in the order a refusal names their differences: the design (preset, body, scenarios and
-their damages, options), its counts and seed, then the other preset fields. AFPO settings and physics values,
+"""Configuration keys in the order a refusal names their differences: the design (preset, body, scenarios,
+options, the scenarios' damages), its counts and seed, then the other preset fields. AFPO settings and physics values,
 which follow from these (or from the code), come after them."""
 SHOWN_DIFFERENCES = 5
 """Differences a refusal lists; the rest are counted."""
@@ -214,8 +214,11 @@ def _rank(key: str) -> tuple[int, int]:
 
 def configuration_differences(existing: dict, wanted: dict) -> list[str]:
     """Lines "key: OLD there, NEW now", the decisive differences first (DECISIVE), then AFPO's, then physics (in
-    the order of the kinds of run)."""
-    differences = sorted(_differences(existing, wanted), key=lambda item: _rank(item[0]))  # stable: kind order kept
+    the order of the kinds of run). The damage of a scenario on one side only is left out: the scenarios' line
+    names it."""
+    differences = [(key, old, new) for key, old, new in _differences(existing, wanted)
+                   if not (key.startswith("preset.damages.") and _ABSENT in (old, new))]
+    differences = sorted(differences, key=lambda item: _rank(item[0]))  # stable: kind order kept
     return [f"{key}: {_shown(old)} there, {_shown(new)} now" for key, old, new in differences]
 
 
@@ -292,8 +295,9 @@ def _check_record(directory: Path, preset: CampaignPreset, wanted: dict) -> dict
             more.append(f"it ran the engine {engine!r}: resume it with --engine {engine}" if engine in MUJOCO_ENGINES
                         else f"it ran an engine this code does not know ({engine!r}; see preset.engine in its "
                              f"campaign.json)")
-        body = recorded.get("body")
-        if body != wanted["preset"]["body"] or recorded.get("damages") != wanted["preset"]["damages"]:
+        body, damages, now = recorded.get("body"), recorded.get("damages"), wanted["preset"]["damages"]
+        cut_otherwise = isinstance(damages, dict) and any(damages[name] != now[name] for name in now if name in damages)
+        if body != wanted["preset"]["body"] or cut_otherwise:
             name = body.get("name") if isinstance(body, dict) else None
             more.append(f"it ran the body {name!r} and its damages, which its campaign.json holds: resume it "
                         "without --body and --damage")
