@@ -205,7 +205,7 @@ def test_the_plan_is_priced_here_unless_nothing_runs_here(finished, capsys, monk
     out = capsys.readouterr().out
     assert "stored, measured on a 2-core machine with one core busy elsewhere; every run is done already" in out
     assert measured == []
-    assert main(["campaign", str(directory / "new"), *ARGS, "--plan"]) == 0
+    assert main(["campaign", str(directory.parent / "new"), *ARGS, "--plan"]) == 0  # not inside the campaign
     assert "(MuJoCo at 1e-06 s per voxel-step, measured here just now (test); " in capsys.readouterr().out
     assert main(["presets"]) == 0
     out = capsys.readouterr().out
