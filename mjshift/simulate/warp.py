@@ -46,10 +46,7 @@ of up to C worlds on its first rows (every row a batch uses is rewritten before 
 only for a larger batch. The cached batch is reused for the next batch of the same size, structure and physics:
 reset by ``mjw.reset_data`` and its arrays refilled in place, so its graph stays valid. Cached batches, new batches
 on a cached model and fresh ones give the same outcomes bit for bit (tests/simulate/test_warp_device.py).
-Measured on Warp's CPU device (this 2-core host, a campaign loading one core; quadruped, 8 worlds): building a
-batch took 0.43 s (``put_model`` 0.26 s, ``make_data`` 0.14 s), what every evaluate() call (every generation)
-paid before this cache; reusing the cached batch 0.02 s (reset and uploads); a batch of another size on the
-cached model 0.14 s. Compiling the kernels (about 90 s the first time) is per process, and Warp caches it on disk.
+Compiling the kernels (about 90 s the first time) is per process, and Warp caches it on disk.
 
 Batch size (``batch_limit``): on a GPU, ``MEMORY_FRACTION`` of its free memory (plus what the cached batch, which
 a new one replaces, holds) over ``per_world_bytes``: the growth from 1 world to 2 of a Data, of the Newton
@@ -57,13 +54,6 @@ solver's workspace that each ``mjw.step`` allocates (the dense Hessian and its f
 the collision workspace, plus the world's rows of the batched model fields and the engine's own arrays; 1.41 MiB
 for the quadruped (Data 0.62, solver 0.75), summed from the arrays Warp allocates. On Warp's CPU device a fixed
 ``CPU_MAX_WORLDS``; a ``max_worlds`` argument overrides both.
-
-Speed on Warp's CPU device (same host and load), 0.45 s of PRETRAIN (901 steps), per step: 8 quadrupeds
-37-45 ms in the first slice (host schedule, one host-to-device copy a step, positions read back at each
-check; two runs), 28 ms replaying the graph, 43 ms launching from Python; a 3 x 2 x 2 block, 4 worlds, 11-13 ms
-in the first slice, 0.5-0.6 ms replaying the graph, 9.5-9.9 ms launching from Python (runs alternating, so the
-load was alike); the CPU engine, from the 13 s below, about 3 ms a step for 8 quadrupeds on one thread. Python's
-launch overhead (hundreds of kernels a step) dominates small bodies; the replayed graph removes it.
 
 Checked in mujoco-warp 4.0.0 and 4.1.0 (``types.py``, ``io.put_model``, ``collision_driver.py``):
 
@@ -86,24 +76,6 @@ Checked in mujoco-warp 4.0.0 and 4.1.0 (``types.py``, ``io.put_model``, ``collis
 - ``opt.tolerance`` is raised by ``put_model`` to at least 1e-6 (C: 1e-8 here) for float32. Setting it back to
   1e-8 changed nothing measurable (3 x 2 x 2 block, 0.45 s).
 - The Newton solver needs more iterations in float32 on the default lattice (``FLOAT32_SOLVER_ITERATIONS``).
-  Measured on Warp's CPU device, 0.45 s of PRETRAIN: positions agree with C to about 4e-8 m until a floor contact
-  starts; on that step the elliptic cone with ``impratio`` 1e6 (friction rows a million times stiffer than the
-  normal) is solved in float32 with all 4 iterations where C converges after 1, and the states move about
-  2e-6 m apart. With C's cap of 4 the displacements of two random quadruped controllers differed from C's by
-  0.8 % and 3.4 % (a 3 x 2 x 2 block of random rest sizes: 0.4 %); with a cap of 8: 3e-6 and 7e-5, 12: 5e-7
-  and 5e-6, 16: 5e-7 and 1.8e-6 (relative). With ``impratio`` 1 (elliptic) or the SOFT_FLOOR lattice
-  (pyramidal) the cap of 4 already agrees to 1e-6. The cap only bounds the loop: a world stops iterating when
-  it converges (C's solves on the block took 0-2 iterations), so only unconverged worlds spend the extra
-  iterations; what that costs on a GPU is for benchmarks/gpu_speed.py --iterations 16 4 to measure.
-- Over the paper's whole 4.4 s (PRETRAIN, cap 16, Warp's CPU device; the first slice, whose host schedule was
-  written through float32 scales), four quadrupeds (two random controllers, a random rest-size shape and a uniform
-  one with the x-wave phi = x/6; 0.23-2.0 cm) matched the CPU engine's displacements to at most 6.3e-4 relative
-  (3.1e-4 cm), with the same (no) divergence verdicts. Warp's CPU device took 232 s for them, the CPU engine 13 s
-  on one thread (about 18x). This slice's float64 writes move a displacement by about 1e-7 to 3e-6 relative from
-  the first slice's (8 quadrupeds and a block, 0.45 s). Rerun on this slice with four other quadrupeds (seed 16:
-  two random controllers, random rest sizes 0.25-2 cm, uniform 1.5 cm with the x-wave; 1.1-2.1 cm): within
-  1.3e-4 relative (2.1e-4 cm), the same (no) divergence verdicts; 126 s on Warp's CPU device with the graph
-  against 12.5 s for the CPU engine on one thread (about 10x).
 - ``implicitfast`` is accepted by ``put_model`` but has not been compared with C here.
 
 Contacts: each explicit pair makes at most one contact (sphere-plane and sphere-sphere give one), so ``nconmax`` is
@@ -117,16 +89,7 @@ Divergence, as the CPU engine: at its check states a robot with a non-finite pos
 finite) and never tested again. A batch whose robots have all failed stops at that check. MuJoCo C's warnings have
 no Warp counterpart.
 
-Not yet (issue 16):
-
-- Nothing here has run on a GPU: the CUDA graph capture of ``mjw.step`` with this model, speed (the issue's
-  target: 2.7 million quadruped robot-steps per second on one H100), whether ``per_world_bytes`` covers what a
-  batch really takes (the step's smaller temporaries, the graph; benchmarks/gpu_speed.py prints the estimate
-  beside Warp's pool high-water mark) and the float64 kernels' cost on GPUs with slow float64.
-- The CPU engine's sharing of the steps before the drive among robots of one shape has no counterpart, so a
-  controller-evolution batch steps every world through the first 0.4 s.
-- A failed world is reset and stepped on to the batch's end (the CPU engine stops stepping it); the per-check
-  copy of the live flags synchronises host and device every ``CHECK_EVERY`` steps.
+Measurements and open work: docs/gpu.md.
 """
 
 from __future__ import annotations
@@ -169,7 +132,7 @@ INSTALL_HINT = 'pip install -e ".[gpu]"'
 FLOAT32_SOLVER_ITERATIONS = 16
 """The least cap on Warp's Newton iterations (the physics' ``solver_iterations`` if larger): in float32 the
 default lattice's stiff friction rows need more iterations than C's float64 solve to converge to the same
-accelerations (module docstring: 4 gave 0.8-3.4 % displacement differences on the quadruped in 0.45 s, 16 gave
+accelerations (docs/gpu.md: 4 gave 0.8-3.4 % displacement differences on the quadruped in 0.45 s, 16 gave
 2e-6)."""
 
 CPU_MAX_WORLDS = 256
