@@ -191,15 +191,20 @@ def install_pretrained(directory: Path, preset: CampaignPreset, contents: dict[i
 
 
 def _read(path: Path) -> bytes:
-    path = Path(path)
+    """The bytes of a pretrained champion file (records.atomic.read_file: a regular file of at most
+    MAX_FILE_BYTES).
+
+    Raises:
+      PretrainedError: for a special file, a file too large, or one that cannot be read.
+    """
+    from mjshift.records.atomic import FileRefused, read_file
+
     try:
-        if not path.is_file():
-            raise PretrainedError(f"pretrained champion {path} is not a regular file")
-        if path.stat().st_size > MAX_FILE_BYTES:
-            raise PretrainedError(f"{path} is {path.stat().st_size} bytes, too large for a champion file")
-        return path.read_bytes()
+        return read_file(Path(path), MAX_FILE_BYTES)
+    except FileRefused as error:
+        raise PretrainedError(f"pretrained champion: {error}") from None
     except OSError as error:
-        raise PretrainedError(f"cannot read pretrained champion {path}: {error.strerror}") from None
+        raise PretrainedError(f"cannot read pretrained champion {path}: {error.strerror or error}") from None
 
 
 def _first_difference(have, want) -> str:
