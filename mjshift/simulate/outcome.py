@@ -66,6 +66,14 @@ def displacement_ratio(numerator: Outcome, denominator: Outcome) -> float:
     return numerator.displacement / denominator.displacement
 
 
+def transfer(mujoco: Outcome, reference: Outcome) -> float:
+    """How much of a robot's MuJoCo displacement holds in the reference beam model: reference / MuJoCo
+    displacement, dimensionless (1 = all of it). The one definition of "transfer" in mjshift: the cross-check, the
+    pre-export check and a campaign's transfer.csv all use it. nan if either engine diverged or the robot did not
+    move in MuJoCo."""
+    return displacement_ratio(reference, mujoco)
+
+
 @dataclass(frozen=True)
 class Trajectory:
     """Recorded states of a batch of robots of one structure (what the renderer draws).
