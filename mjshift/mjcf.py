@@ -19,16 +19,14 @@ Mapping from the original simulator (Voxelyze, reference-spec section 3) to MuJo
 Voxels do not rotate here (slide joints): a voxel's orientation only matters in Voxelyze through its beams'
 bending, which the diagonal springs stand in for. Spheres that could roll on the floor would splay the feet.
 
-Exported scenes (``write_scene``, ``mjshift export-mjcf``) add what plain MuJoCo needs to pulse a body without
-mjshift rewriting the model every step: one actuator per voxel (``add_voxel_drives``). The simulation engine never
-sees these; it compiles ``build_spec`` alone.
+Exported scenes (``mjshift.export.scene``, ``mjshift export-mjcf``) add what plain MuJoCo needs to pulse a body
+without mjshift rewriting the model every step: one actuator per voxel (``add_voxel_drives``) and a view
+(``add_view``). The simulation engine never sees these; it compiles ``build_spec`` alone.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from pathlib import Path
-import xml.etree.ElementTree as ET
 
 import mujoco
 import numpy as np
@@ -38,7 +36,7 @@ from mjshift.lattice import AXIAL, COLLISION_DIAMETER, Springs, self_collision_p
 from mjshift.physics import Physics
 from mjshift.records.atomic import atomic_write, output_directory
 from mjshift.robot import Robot
-from mjshift.structure import DAMAGES, QUADRUPED, Structure
+from mjshift.structure import Structure
 
 FLOOR = "floor"
 CONES = {"pyramidal": mujoco.mjtCone.mjCONE_PYRAMIDAL, "elliptic": mujoco.mjtCone.mjCONE_ELLIPTIC}
@@ -230,8 +228,6 @@ def write_model(structure: Structure, physics: Physics, path: str | Path, robot:
     return atomic_write(path, spec.to_xml())
 
 
-REST_KEY = "rest"
-"""Keyframe of an exported champion: its grown body as mjshift has it when the drive starts."""
 CAMERA = "track"
 """The exported scene's camera: it follows the centre of mass."""
 CAMERA_VIEW = (0.28, -25.0, 135.0)
@@ -304,7 +300,7 @@ def add_voxel_drives(spec: mujoco.MjSpec, structure: Structure, physics: Physics
     return voxels
 
 
-def _add_view(spec: mujoco.MjSpec, structure: Structure, physics: Physics) -> None:
+def add_view(spec: mujoco.MjSpec, structure: Structure, physics: Physics) -> None:
     """A camera that follows the centre of mass at CAMERA_VIEW, the viewer's free camera at the same angles, and a
     brighter headlight (the sun lights only the tops)."""
     distance, elevation, azimuth = CAMERA_VIEW
@@ -324,247 +320,14 @@ def _add_view(spec: mujoco.MjSpec, structure: Structure, physics: Physics) -> No
     spec.visual.headlight.diffuse = [0.6, 0.6, 0.6]
 
 
-@dataclass(frozen=True)
-class SceneFiles:
-    """An exported body: ``robot`` (``<name>.xml``: bodies, joints, tendons, actuators) and ``scene``
-    (``scene.xml``: includes the robot, adds floor, light, camera and the floor contacts)."""
-
-    robot: Path
-    scene: Path
+_MOVED_TO_SCENE = ("REST_KEY", "SCENE_PARTS", "SceneFiles", "is_scene_name", "write_paper_models", "write_scene")
 
 
-def is_scene_name(name: str) -> bool:
-    """Whether ``name`` can name an exported robot file and model: 1-64 ASCII letters, digits and underscores
-    (it becomes ``<name>.xml`` and appears in XML comments, which cannot escape anything)."""
-    return 0 < len(name) <= 64 and name.isascii() and name.replace("_", "").isalnum()
+def __getattr__(name: str):
+    """Deprecated: scenes, keyframes and the paper's models live in :mod:`mjshift.export.scene`; these names are
+    re-exported from there when first asked for (this module never imports mjshift.export itself)."""
+    if name in _MOVED_TO_SCENE:
+        from mjshift.export import scene
 
-
-SCENE_PARTS = {"statistic", "visual", "asset", "contact"}
-"""Top-level MJCF sections that go to scene.xml; worldbody's light, floor and camera go there too."""
-
-
-def write_scene(structure: Structure, physics: Physics, out_dir: str | Path, robot: Robot | None = None,
-                rest: tuple[float, np.ndarray, np.ndarray] | None = None, name: str | None = None) -> SceneFiles:
-    """Writes a body in MuJoCo Menagerie's layout: ``out_dir/<name>.xml`` and ``out_dir/scene.xml``.
-
-    The physics is ``build_spec``'s, with voxel drives (``add_voxel_drives``) and a tracking camera; a voxel's
-    sphere collides only through the scene's explicit floor pairs, so the robot alone falls through anything.
-
-    Args:
-      structure, physics, robot: as for build_spec (robot: its rest sizes; phases are not in the files).
-      out_dir: folder for the two files (created).
-      rest: optional (time s, (3 n_voxels,) qpos m, (3 n_voxels,) qvel m/s): the keyframe REST_KEY.
-      name: the robot file's stem and model name (``is_scene_name``); defaults to structure.name.
-
-    Raises:
-      ValueError: for a name that ``is_scene_name`` refuses.
-      FileRefused: if out_dir or a file in it is a symbolic link.
-    """
-    name = name or structure.name
-    if not is_scene_name(name):
-        raise ValueError(f"cannot name an exported robot {name!r}: use 1-64 ASCII letters, digits and underscores")
-    out_dir = Path(out_dir)
-    spec = build_spec(structure, physics, robot)
-    add_voxel_drives(spec, structure, physics, robot)
-    _add_view(spec, structure, physics)
-    spec.modelname = name
-    if rest is not None:
-        time, qpos, qvel = rest
-        spec.add_key(name=REST_KEY, time=float(time), qpos=[float(q) for q in qpos], qvel=[float(v) for v in qvel])
-    spec.compile()  # fails here, not in the user's viewer, if anything is inconsistent
-    body = ET.fromstring(spec.to_xml())
-    scene = ET.Element("mujoco", model=f"{name} scene")
-    scene.append(ET.Comment(f" {name} on a floor; the robot is in {name}.xml. Written by mjshift export-mjcf. "))
-    ET.SubElement(scene, "include", file=f"{name}.xml")
-    moved = {part.tag: part for part in body if part.tag in SCENE_PARTS}
-    for part in moved.values():
-        body.remove(part)
-    world = ET.Element("worldbody")
-    robot_world = body.find("worldbody")
-    for item in list(robot_world):
-        if item.tag in ("light", "camera") or item.get("name") == FLOOR:
-            robot_world.remove(item)
-            world.append(item)
-    moved["worldbody"] = world
-    scene.extend(moved[tag] for tag in ("statistic", "visual", "asset", "worldbody", "contact") if tag in moved)
-    body.insert(0, ET.Comment(f" {name}: one actuator per voxel, {voxel_drive_name(0)} etc., control -1..1 shrinks "
-                              "or grows the voxel by the paper's drive amplitude. Written by mjshift export-mjcf. "))
-    output_directory(out_dir)
-    files = SceneFiles(out_dir / f"{name}.xml", out_dir / "scene.xml")
-    for root, path in ((body, files.robot), (scene, files.scene)):
-        ET.indent(root, space="  ")
-        atomic_write(path, ET.tostring(root, encoding="unicode") + "\n")
-    return files
-
-
-def write_paper_models(out_dir: str | Path, physics: Physics) -> list[Path]:
-    """Writes the intact quadruped and the nine damaged bodies, at nominal sizes, with write_scene.
-
-    Layout: ``out_dir/<body>/<body>.xml`` and ``out_dir/<body>/scene.xml``, body ``quadruped`` or a damage
-    scenario of ``mjshift.structure.DAMAGES``.
-    """
-    out_dir = Path(out_dir)
-    paths = []
-    for name, structure in {"quadruped": QUADRUPED, **DAMAGES}.items():
-        files = write_scene(structure, physics, out_dir / name, name=name)
-        paths += [files.robot, files.scene]
-    return paths
-
-
-DRIVE_SCRIPT = '''"""Watch the robot that LABEL names in MuJoCo's viewer, driven by its controller.
-
-Run: python3 drive.py   (needs mujoco and numpy; written by `mjshift export-mjcf`)
-
-scene.xml holds the body; each actuator v<i>_size pulses voxel i's springs (control -1..1: as if its size were
-the rest size minus or plus the drive amplitude). This script starts from the keyframe {key} (the grown body as
-mjshift has it at t = START s, when its drive starts) and sets every control to
-sin(2 pi (FREQUENCY t + PHASE)), the paper's drive. It also pulses each voxel's floor sphere (radius half the
-voxel's size), which no actuator can, with the bounding radius that mjshift's engine gives it (BOUND), and, where
-the scene has voxel-voxel contact, each voxel's collision hull (HULL times the sphere's radius): with all of them,
-the scene moves as mjshift simulated it. ``Driver`` is the whole controller: import this file to step it
-without the viewer.
-"""
-
-import pathlib
-import time
-
-import mujoco
-import numpy as np
-
-SCENE = pathlib.Path(__file__).resolve().with_name("scene.xml")
-LABEL = {label}  # what this script drives
-START = {start}  # s: the time of the keyframe {key}, when the drive starts
-FREQUENCY = {frequency!r}  # drive frequency, Hz
-PHASE = np.array([
-{phases}
-])  # phase offset of each actuator's voxel, cycles, in actuator order
-AMPLITUDE = np.array([
-{amplitudes}
-])  # size change of each actuator's voxel at control 1, m
-BOUND = {bound!r}  # m: every floor sphere's bounding radius in mjshift's engine, which keeps the value compiled at
-#   the nominal size while it pulses the radii. MuJoCo finds a sphere-floor contact only while the sphere's centre
-#   is within this of the floor, so a sphere grown past it touches down late. None: each sphere's own radius
-HULL = {hull!r}  # collision hull radius / floor sphere radius (the hulls' bounding radii follow their radii)
-
-
-class Driver:
-    """The scene at its keyframe {key}, and the drive that steps it."""
-
-    def __init__(self):
-        self.model = mujoco.MjModel.from_xml_path(str(SCENE))
-        self.data = mujoco.MjData(self.model)
-        mujoco.mj_resetDataKeyframe(self.model, self.data, self.model.key({key}).id)
-        mujoco.mj_forward(self.model, self.data)  # positions of the keyframe (reset leaves them stale)
-        names = [self.model.actuator(a).name.removesuffix("_size") for a in range(self.model.nu)]
-        self.spheres = np.array([self.model.geom(name + "_sphere").id for name in names])
-        self.rest_radius = self.model.geom_size[self.spheres, 0].copy()
-        hulls = [mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_GEOM, name + "_hull") for name in names]
-        self.hulls = np.array(hulls) if min(hulls, default=-1) >= 0 else None  # None: no voxel-voxel contact
-
-    def control(self, t: float) -> np.ndarray:
-        """(nu,) controls at time t, s."""
-        return np.sin(2.0 * np.pi * (FREQUENCY * t + PHASE))
-
-    def step(self, nstep: int = 1) -> None:
-        """Advances nstep timesteps, setting the controls and the sphere radii before each."""
-        model, data = self.model, self.data
-        for _ in range(nstep):
-            data.ctrl[:] = self.control(data.time)
-            model.geom_size[self.spheres, 0] = self.rest_radius + 0.5 * AMPLITUDE * data.ctrl
-            model.geom_rbound[self.spheres] = model.geom_size[self.spheres, 0] if BOUND is None else BOUND
-            if self.hulls is not None:
-                model.geom_size[self.hulls, 0] = HULL * model.geom_size[self.spheres, 0]
-                model.geom_rbound[self.hulls] = model.geom_size[self.hulls, 0]
-            mujoco.mj_step(model, data)
-
-
-def main() -> None:
-    import mujoco.viewer
-
-    driver = Driver()
-    nstep = max(1, round(1 / 60 / driver.model.opt.timestep))  # steps per drawn frame, at 60 frames per second
-    with mujoco.viewer.launch_passive(driver.model, driver.data) as viewer:
-        while viewer.is_running():
-            started = time.perf_counter()
-            with viewer.lock():
-                driver.step(nstep)
-            viewer.sync()
-            time.sleep(max(0.0, nstep * driver.model.opt.timestep - (time.perf_counter() - started)))
-
-
-if __name__ == "__main__":
-    main()
-'''
-
-
-def _float_literal(value: float, what: str) -> str:
-    """A finite float as exact Python source (repr); refuses inf and nan, which are not literals."""
-    value = float(value)
-    if not np.isfinite(value):
-        raise ValueError(f"drive.py cannot hold the {what} {value!r}: it must be a finite number")
-    return repr(value)
-
-
-def _rows(values: np.ndarray, what: str) -> str:
-    """Floats as the rows of a Python list literal, six a line, exact (repr)."""
-    return "\n".join("    " + ", ".join(_float_literal(v, what) for v in values[k:k + 6]) + ","
-                     for k in range(0, len(values), 6))
-
-
-def write_drive_script(path: str | Path, phase: np.ndarray, amplitude: np.ndarray, frequency: float, start: float,
-                       label: str, bound: float | None) -> Path:
-    """Writes a standalone Python script that opens the scene.xml beside it and drives it in the viewer.
-
-    Every value enters the program as a Python literal: the label as ``ascii(label)`` (a string literal of
-    printable ASCII whatever it holds: quotes, newlines, NUL), numbers as ``repr`` of finite floats; the template
-    itself is the only source text.
-
-    Args:
-      path: the script, e.g. DIR/drive.py (beside DIR/scene.xml of write_scene with a rest keyframe).
-      phase: (nu,) phase offsets, cycles, one per actuator in the scene's actuator order.
-      amplitude: (nu,) size change of each actuator's voxel at control 1, m (xi_i A).
-      frequency: drive frequency, Hz.
-      start: the keyframe's time, s (the script's START).
-      label: what the script drives (the script's LABEL); any text.
-      bound: the floor spheres' bounding radius, m, that the script holds (None: each sphere's radius).
-
-    Raises:
-      ValueError: if a number is not finite.
-    """
-    text = DRIVE_SCRIPT.format(
-        key=ascii(REST_KEY), label=ascii(str(label)), start=_float_literal(start, "start time"),
-        frequency=float(_float_literal(frequency, "frequency")), phases=_rows(phase, "phase"),
-        amplitudes=_rows(amplitude, "amplitude"), bound=None if bound is None else float(_float_literal(bound, "bound")),
-        hull=float(COLLISION_DIAMETER))
-    path = Path(path)
-    output_directory(path.parent)
-    return atomic_write(path, text)
-
-
-def write_driven_scene(robot: Robot, physics: Physics, out_dir: str | Path, rest: tuple[float, np.ndarray, np.ndarray],
-                       label: str, name: str | None = None) -> tuple[SceneFiles, Path]:
-    """Writes a robot at its rest sizes with write_scene (keyframe REST_KEY at ``rest``) and, beside it,
-    ``drive.py`` (write_drive_script), which drives it with the robot's phases at the physics' frequency.
-
-    Args:
-      robot: the robot, e.g. a champion's.
-      physics: its physics.
-      out_dir: folder for ``<name>.xml``, ``scene.xml`` and ``drive.py`` (created).
-      rest: (time s, (3 n_voxels,) qpos m, qvel m/s) of the grown body, e.g. mjshift's state when the drive
-        starts.
-      label: what drive.py says it drives.
-      name: the robot file's stem; defaults to the structure's name.
-
-    Returns:
-      (the scene files, the script's path).
-    """
-    structure = robot.structure
-    files = write_scene(structure, physics, out_dir, robot, rest, name)
-    voxels = driven_voxels(structure, physics)
-    # mjshift.simulate.mujoco compiles build_spec at nominal sizes and rewrites the sphere radii every step, and
-    # their bounds only with floor_bounds (else they keep the nominal sphere's)
-    bound = None if physics.mujoco.floor_bounds else 0.5 * physics.voxel_size
-    script = write_drive_script(Path(out_dir) / "drive.py", robot.phase[voxels],
-                                drive_amplitudes(structure, physics, robot)[voxels], physics.actuation.frequency,
-                                rest[0], label, bound=bound)
-    return files, script
+        return getattr(scene, name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

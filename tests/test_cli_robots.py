@@ -9,10 +9,10 @@ import pytest
 
 from mjshift import render
 from mjshift.cli import main, parser
+from mjshift.export.vxa import write_vxa
 from mjshift.physics import PRETRAIN
 from mjshift.records.champion import champion_from_robot, save_champion
 from mjshift.records.layout import RunKey
-from mjshift.records.vxa import write_vxa
 from mjshift.robot import Robot
 from mjshift.simulate import mujoco
 from mjshift.structure import Structure, damage

@@ -4,7 +4,8 @@ status 2 (issue 25).
 
 Most cases are one row of CASES: a setup that builds the hostile input in a temporary directory and returns the
 command line, the text the one-line refusal must contain, and a check that nothing was written or harmed. The
-command runs in-process (``mjshift.cli.main``); only the exported drive.py runs in a subprocess.
+command runs in-process (``mjshift.cli.main``); only the exported drive.py (reading drive.json) runs in a
+subprocess.
 """
 
 from __future__ import annotations
@@ -24,6 +25,7 @@ import numpy as np
 import pytest
 
 from mjshift.cli import main
+from mjshift.export.driven import program_source
 from mjshift.physics import PRETRAIN
 from mjshift.records.champion import champion_from_robot, save_champion
 from mjshift.robot import Robot
@@ -64,14 +66,15 @@ def test_an_exported_drive_script_runs_no_code_from_the_champion(tmp_path, capsy
              "spec = importlib.util.spec_from_file_location('drive', sys.argv[1])\n"
              "module = importlib.util.module_from_spec(spec)\n"
              "spec.loader.exec_module(module)\n"
-             "print(ascii(module.LABEL))\n"
+             "print(ascii(module.read_data().label))\n"
              "module.Driver().step(2)\n")
     done = subprocess.run([sys.executable, "-c", probe, str(out / "drive.py")], cwd=tmp_path, capture_output=True,
                           text=True, timeout=60)
     assert done.returncode == 0, done.stderr
     assert not (tmp_path / "PWNED").exists() and not (ROOT / "PWNED").exists()
     assert eval(done.stdout.strip()) == (f"the champion {path} ({text!r}, {QUADRUPED.n_voxels} voxels, 1.00 cm)")
-    compile((out / "drive.py").read_text(), "drive.py", "exec")  # the file is one Python program
+    assert (out / "drive.py").read_bytes() == program_source()  # the program is the packaged one, verbatim
+    assert json.loads((out / "drive.json").read_text())["label"] == eval(done.stdout.strip())  # the text is data
 
 
 # -- 2. no write through a symbolic link or outside the directory ------------------------------------------------
@@ -241,7 +244,7 @@ def test_a_campaign_inside_another_campaign_is_refused(campaign_copy, tmp_path, 
 
 
 def test_export_onto_its_own_design_is_refused(tmp_path, capsys):
-    from mjshift.records.vxa import write_vxa
+    from mjshift.export.vxa import write_vxa
 
     robot = Robot(QUADRUPED, np.full(QUADRUPED.n_voxels, 0.01), QUADRUPED.coords[:, 0] / 6.0)
     design = write_vxa(robot, PRETRAIN, tmp_path / "x" / "design.vxa")
@@ -286,7 +289,7 @@ def forged_shape(path: Path, name: str = "rest_size", shape=(10**12,)) -> Path:
 
 
 def vxa_file(path: Path, edit) -> Path:
-    from mjshift.records.vxa import vxa_text
+    from mjshift.export.vxa import vxa_text
 
     robot = Robot(QUADRUPED, np.full(QUADRUPED.n_voxels, 0.01), QUADRUPED.coords[:, 0] / 6.0)
     path.parent.mkdir(parents=True, exist_ok=True)

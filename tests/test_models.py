@@ -1,4 +1,4 @@
-"""The exported MuJoCo scenes: models/ (one folder per body) and a champion's scene with drive.py."""
+"""The exported MuJoCo scenes: models/ (one folder per body) and a champion's scene with drive.py and drive.json."""
 
 from dataclasses import replace
 import filecmp
@@ -10,6 +10,8 @@ import numpy as np
 import pytest
 
 from mjshift.cli import main, parser
+from mjshift.export import drive_program
+from mjshift.export.driven import program_source
 from mjshift.lattice import AXIAL, springs
 from mjshift.mjcf import add_voxel_drives, build_spec, drive_amplitudes
 from mjshift.physics import PRETRAIN, SHAPE_RECOVERY
@@ -128,8 +130,9 @@ def test_champion_export_writes_a_scene_that_drive_py_walks_as_mjshift_does(cham
     path, out, robot, physics, fitness = champion_export
     assert main(["export-mjcf", str(path), "--out", str(out)]) == 0
     printed = capsys.readouterr().out
-    assert sorted(p.name for p in out.iterdir()) == ["all_legs.xml", "drive.py", "scene.xml"]
-    assert f"python3 {out / 'drive.py'}" in printed
+    assert sorted(p.name for p in out.iterdir()) == ["all_legs.xml", "drive.json", "drive.py", "scene.xml"]
+    assert f"python3 {out / 'drive.py'}" in printed and str(out / "drive.json") in printed
+    assert (out / "drive.py").read_bytes() == program_source() == Path(drive_program.__file__).read_bytes()
     model = mujoco.MjModel.from_xml_path(str(out / "scene.xml"))
     np.testing.assert_allclose(model.geom_size[[model.geom(f"v{i}_sphere").id for i in range(robot.n_voxels)], 0],
                                0.5 * robot.rest_size, rtol=1e-5)  # the rest sizes
@@ -141,6 +144,31 @@ def test_champion_export_writes_a_scene_that_drive_py_walks_as_mjshift_does(cham
     driver.step(nstep - 1)  # mjshift's scales lag one step; the rest keyframe is its state at the drive start
     moved = np.linalg.norm(driver.data.xpos[1:].mean(axis=0) - com_start) / physics.voxel_size
     assert moved == pytest.approx(fitness, rel=0.01)
+
+
+def test_the_packaged_drive_program_drives_an_export_as_the_copy_beside_it_does(champion_export, capsys):
+    """mjshift.export.drive_program, imported from the package and pointed at the exported files, steps the scene
+    exactly as the exported drive.py does, and its values are the robot's."""
+    path, out, robot, physics, fitness = champion_export
+    assert main(["export-mjcf", str(path), "--out", str(out)]) == 0
+    capsys.readouterr()
+    data = drive_program.read_data(out / "drive.json")
+    np.testing.assert_array_equal(data.phase, robot.phase)  # every voxel of the legless body is driven
+    np.testing.assert_array_equal(data.amplitude, drive_amplitudes(robot.structure, physics, robot))
+    assert (data.key, data.frequency, data.bound) == ("rest", physics.actuation.frequency, None)
+    packaged = drive_program.Driver(out / "scene.xml", data)
+    copied = load_drive_script(out / "drive.py").Driver()
+    for driver in (packaged, copied):
+        driver.step(50)
+    np.testing.assert_array_equal(packaged.data.qpos, copied.data.qpos)
+    assert packaged.data.time == copied.data.time > physics.actuation.start_time
+
+
+def test_the_drive_program_names_the_scene_that_scenes_are_written_to():
+    from mjshift.export import driven, scene
+
+    assert drive_program.SCENE_FILE == scene.SCENE_FILE == "scene.xml"
+    assert drive_program.DATA_FILE == driven.DATA_FILE == "drive.json" and driven.PROGRAM_FILE == "drive.py"
 
 
 def test_export_mjcf_refuses_a_bad_output_folder_in_one_line(tmp_path, capsys):
@@ -160,3 +188,13 @@ def test_help_shows_defaults(command, shown, capsys):
         parser().parse_args([command, "--help"])
     text = " ".join(capsys.readouterr().out.split())
     assert shown in text and "(default: None)" not in text
+
+
+def test_scene_writers_still_import_from_mjcf():
+    from mjshift import mjcf
+    from mjshift.export import scene
+
+    assert (mjcf.write_scene, mjcf.write_paper_models, mjcf.REST_KEY) == (scene.write_scene, scene.write_paper_models,
+                                                                          scene.REST_KEY)
+    with pytest.raises(AttributeError):
+        mjcf.write_drive_script

@@ -1,57 +1,89 @@
 """Commands that write files for other tools: export (pressures and .vxa for the inflatable robot) and
-export-mjcf (the bodies, or one champion, as MuJoCo scenes)."""
+export-mjcf (the bodies, or one champion, as MuJoCo scenes). The work is mjshift.export's; this module parses and
+prints."""
 
 from __future__ import annotations
 
-import os
+import argparse
+from dataclasses import replace
 from pathlib import Path
-from typing import TYPE_CHECKING
-
-if TYPE_CHECKING:
-    import numpy as np
+import sys
+import time
+from typing import Callable
 
 from mjshift.cli.options import DefaultsShown
-from mjshift.errors import MjshiftError
 from mjshift.physics import PRESETS
 
 
-class ExportError(MjshiftError):
-    """An export that cannot be done: an output folder that cannot be created or written, a champion whose
-    growth diverges."""
+def add_export_arguments(parser: argparse.ArgumentParser) -> None:
+    """The arguments of ``mjshift export``."""
+    from mjshift.export.inlets import PUNCTURED_SIZES
+    from mjshift.export.pressure import MEMBRANES
+    from mjshift.export.transfer import DEFAULT_THRESHOLD
+
+    parser.add_argument("vxa", metavar="DESIGN",
+                        help="the design: a .vxa file (robot and physics) or a campaign's champion.npz")
+    parser.add_argument("--out", required=True, help="folder for the exported files")
+    parser.add_argument("--membrane", default="purple", choices=list(MEMBRANES),
+                        help="physical voxel wall: the paper's blue (one layer) or purple (two layers) robot")
+    parser.add_argument("--max-pressure", type=float, help="maximum operating pressure, kPa (default: 20)")
+    parser.add_argument("--inlets", type=int, default=1, help="air lines of the grouped version (0: no grouping)")
+    parser.add_argument("--inlet-count", type=int,
+                        help="instead: put this many largest voxels on one inlet (the paper used 44)")
+    parser.add_argument("--punctured", default="nominal", choices=list(PUNCTURED_SIZES),
+                        help="rest size, in the grouped design, of the voxels on no inlet (punctured: open to the "
+                             "air): nominal 1 cm (atmospheric, what a punctured voxel does), or deflated: keep "
+                             "designed sizes below 1 cm (to deflate, the paper's stand-in for contraction)")
+    parser.add_argument("--threshold", type=float, default=DEFAULT_THRESHOLD,
+                        help="refuse export below this beam/MuJoCo displacement ratio")
+    parser.add_argument("--force", action="store_true", help="export even if the cross-check fails")
+    parser.add_argument("--duration", type=float, help="simulated time, s (default: the file's StopConditionValue)")
+    parser.add_argument("--nthread", type=int, default=0, help="MuJoCo threads (0: all CPUs)")
 
 
-def writable_folder(path: str | Path) -> Path:
-    """The output folder ``path``, checked before any work: it is a folder or can be created as one, writably.
+def stage_printer(stream=None) -> Callable[[str], None]:
+    """A progress callback for export_design: prints "export [  12.3 s]: stage" lines (time since creation) to
+    stream, by default stderr, at once."""
+    started = time.perf_counter()
 
-    Raises:
-      ExportError: naming the path and what is in the way.
-    """
-    path = Path(path)
-    if path.exists() and not path.is_dir():
-        raise ExportError(f"--out {path} is a file; give a folder")
-    existing = path
-    while not existing.exists():
-        existing = existing.parent
-    if not existing.is_dir():
-        raise ExportError(f"--out {path}: {existing} is a file, so the folder cannot be created")
-    if not os.access(existing, os.W_OK | os.X_OK):
-        raise ExportError(f"--out {path}: {existing} is not writable")
-    return path
+    def report(stage: str) -> None:
+        print(f"export [{time.perf_counter() - started:6.1f} s]: {stage}", file=stream or sys.stderr, flush=True)
+
+    return report
+
+
+def cli_export(args: argparse.Namespace) -> int:
+    """Runs export_design on the robot in args.vxa; prints the report. Returns 0, or 2 if export was refused."""
+    from mjshift.export.command import export_design, load_design
+    from mjshift.export.pressure import MEMBRANES
+    from mjshift.export.transfer import TransferRefused
+
+    robot, physics = load_design(args.vxa)
+    physics = physics if args.duration is None else replace(physics, duration=args.duration)
+    membrane = MEMBRANES[args.membrane]
+    if args.max_pressure is not None:
+        membrane = replace(membrane, max_pressure=args.max_pressure * 1e3)
+    try:
+        report = export_design(robot, physics, args.out, membrane=membrane, n_inlets=args.inlets,
+                               inlet_count=args.inlet_count, punctured=args.punctured, threshold=args.threshold,
+                               force=args.force, nthread=args.nthread, progress=stage_printer())
+    except TransferRefused as refusal:
+        print(refusal, file=sys.stderr)
+        return 2
+    print(report.summary())
+    return 0
 
 
 def cmd_export(args) -> int:
-    from mjshift.export.command import DESIGN_FILES, GROUPED_FILES, cli_export
+    from mjshift.export.command import design_output_folder
 
-    out = writable_folder(args.out)
-    design = Path(args.vxa)
-    replaced = [out / name for name in DESIGN_FILES + GROUPED_FILES]
-    if design.exists() and any(path.exists() and os.path.samefile(path, design) for path in replaced):
-        raise ExportError(f"--out {out} would replace the design {design} itself; give another output folder")
+    design_output_folder(args.vxa, args.out)
     return cli_export(args)
 
 
 def cmd_export_mjcf(args) -> int:
     from mjshift.cli.options import UsageError
+    from mjshift.export.output import writable_folder
 
     if args.champion is not None and (args.body is not None or args.damage is not None):
         raise UsageError(f"--body and --damage cannot be combined with the champion {args.champion}: its body comes "
@@ -59,19 +91,27 @@ def cmd_export_mjcf(args) -> int:
     structure = _body(args)  # a bad body or damage: one line, before the folder is made
     out = writable_folder(args.out)
     if structure is not None:
-        from mjshift.mjcf import write_scene
+        from mjshift.export.scene import write_scene
 
         files = write_scene(structure, PRESETS[args.physics], out / structure.name, name=structure.name)
         print(files.robot)
         print(files.scene)
         return 0
     if args.champion is None:
-        from mjshift.mjcf import write_paper_models
+        from mjshift.export.scene import write_paper_models
 
         for path in write_paper_models(out, PRESETS[args.physics]):
             print(path)
         return 0
-    return _export_champion(Path(args.champion), out)
+    from mjshift.export.champion import export_champion
+
+    files = export_champion(Path(args.champion), out).files
+    for written in (files.robot, files.scene, files.program, files.data):
+        print(written)
+    print(f"watch it walk: python3 {files.program}   (MuJoCo's viewer, driven by its controller)")
+    print(f"or drive it by hand: python3 -m mujoco.viewer --mjcf {files.scene}   (Control panel: one slider per "
+          "voxel, -1..1)")
+    return 0
 
 
 def _body(args):
@@ -84,49 +124,9 @@ def _body(args):
     return body if args.damage is None else apply_damage(body, args.damage)
 
 
-def drive_start_state(robot, physics) -> tuple[float, np.ndarray, np.ndarray]:
-    """mjshift's own state of a robot when its drive starts (grown, still settling): (t s, (3 n,) qpos m,
-    (3 n,) qvel m/s), t being the time whose drive moves the next step (mjshift's scales lag one step).
-
-    Raises:
-      ExportError: if the growth diverges.
-    """
-    from mjshift.fitness import steps_after
-    from mjshift.simulate.mujoco import simulate
-
-    dt = physics.mujoco.timestep
-    start = steps_after(physics.actuation.start_time, dt)
-    (outcome,), trajectory = simulate([robot], physics, nthread=1, record_every=1, duration=(start + 1) * dt)
-    if outcome.diverged:
-        raise ExportError(f"the robot's growth diverged in MuJoCo ({outcome.reason}); nothing written")
-    before, at = trajectory.positions[0, start - 1:start + 1]
-    qpos = at - (robot.structure.coords + 0.5) * physics.voxel_size
-    qvel = (at - before) / dt  # exact for MuJoCo's Euler integrators, which move qpos by dt x the new qvel
-    return (start - 1) * dt, qpos.ravel(), qvel.ravel()
-
-
-def _export_champion(path: Path, out: Path) -> int:
-    from mjshift.mjcf import is_scene_name, write_driven_scene
-    from mjshift.records.champion import load_champion
-
-    champion = load_champion(path)
-    robot, physics = champion.robot(), champion.physics
-    name = robot.structure.name if is_scene_name(robot.structure.name) else "robot"
-    label = (f"the champion {path} ({robot.structure.name!r}, {robot.structure.n_voxels} voxels, "
-             f"{champion.fitness:.2f} cm)")
-    files, script = write_driven_scene(robot, physics, out, drive_start_state(robot, physics), label, name=name)
-    for written in (files.robot, files.scene, script):
-        print(written)
-    print(f"watch it walk: python3 {script}   (MuJoCo's viewer, driven by its controller)")
-    print(f"or drive it by hand: python3 -m mujoco.viewer --mjcf {files.scene}   (Control panel: one slider per "
-          "voxel, -1..1)")
-    return 0
-
-
 def add_commands(sub) -> None:
     """Adds export and export-mjcf to the subparsers ``sub``."""
     from mjshift.cli.robots import BODY_HELP, DAMAGE_HELP
-    from mjshift.export.command import add_export_arguments
 
     hardware = sub.add_parser("export", formatter_class=DefaultsShown,
                               help="cross-check a design, then write pressures and .vxa files for the inflatable "
@@ -139,8 +139,8 @@ def add_commands(sub) -> None:
                             description="Without CHAMPION: OUT/<body>/<body>.xml and OUT/<body>/scene.xml for the "
                                         "quadruped and the nine damaged bodies (models/README.md), or for --body "
                                         "(cut by --damage). With CHAMPION: "
-                                        "OUT/<body>.xml, OUT/scene.xml and OUT/drive.py, which drives it in MuJoCo's "
-                                        "viewer.")
+                                        "OUT/<body>.xml, OUT/scene.xml, OUT/drive.py, which drives it in MuJoCo's "
+                                        "viewer, and OUT/drive.json, the values it drives with.")
     export.add_argument("champion", nargs="?", metavar="CHAMPION",
                         help="a campaign's champion.npz to export with its rest sizes, rest shape and controller "
                              "(default: the paper's bodies at nominal sizes)")

@@ -1,25 +1,21 @@
 """The export pipeline behind ``mjshift export``: cross-check, group onto air lines, compute pressures, write files.
 
-:func:`export_design` is the library call; :func:`add_export_arguments` and :func:`cli_export` are the command line
-(argparse arguments in, printed report out).
+:func:`export_design` is the library call, :func:`load_design` reads its input and :func:`design_output_folder`
+checks its output folder; the command line itself (arguments, printed report) is ``mjshift.cli.models``.
 """
 
 from __future__ import annotations
 
-import argparse
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 from pathlib import Path
-import sys
-import time
+import os
 from typing import Callable
 
-from mjshift.export.inlets import (PUNCTURED_SIZES, GroupingCost, InletGrouping, cluster_inlets, grouping_costs,
-                                   largest_on_one_inlet)
-from mjshift.export.pressure import (MEMBRANES, PURPLE, Membrane, PressurePlan, action_legend, plan_pressures,
-                                     write_csv, write_json)
-from mjshift.export.transfer import (DEFAULT_THRESHOLD, TransferCheck, TransferRefused, require_transfer,
-                                     transfer_check)
-from mjshift.records.vxa import read_vxa, write_vxa
+from mjshift.export.inlets import GroupingCost, InletGrouping, cluster_inlets, grouping_costs, largest_on_one_inlet
+from mjshift.export.output import ExportError, writable_folder
+from mjshift.export.pressure import PURPLE, Membrane, PressurePlan, action_legend, plan_pressures, write_csv, write_json
+from mjshift.export.transfer import DEFAULT_THRESHOLD, TransferCheck, require_transfer, transfer_check
+from mjshift.export.vxa import read_vxa, write_vxa
 from mjshift.physics import Physics
 from mjshift.robot import Robot
 
@@ -116,28 +112,6 @@ def export_design(robot: Robot, physics: Physics, out_dir: str | Path, membrane:
     return ExportReport(check, plan, grouping, grouped_plan, cost, tuple(files))
 
 
-def add_export_arguments(parser: argparse.ArgumentParser) -> None:
-    """The arguments of ``mjshift export``."""
-    parser.add_argument("vxa", metavar="DESIGN",
-                        help="the design: a .vxa file (robot and physics) or a campaign's champion.npz")
-    parser.add_argument("--out", required=True, help="folder for the exported files")
-    parser.add_argument("--membrane", default="purple", choices=list(MEMBRANES),
-                        help="physical voxel wall: the paper's blue (one layer) or purple (two layers) robot")
-    parser.add_argument("--max-pressure", type=float, help="maximum operating pressure, kPa (default: 20)")
-    parser.add_argument("--inlets", type=int, default=1, help="air lines of the grouped version (0: no grouping)")
-    parser.add_argument("--inlet-count", type=int,
-                        help="instead: put this many largest voxels on one inlet (the paper used 44)")
-    parser.add_argument("--punctured", default="nominal", choices=list(PUNCTURED_SIZES),
-                        help="rest size, in the grouped design, of the voxels on no inlet (punctured: open to the "
-                             "air): nominal 1 cm (atmospheric, what a punctured voxel does), or deflated: keep "
-                             "designed sizes below 1 cm (to deflate, the paper's stand-in for contraction)")
-    parser.add_argument("--threshold", type=float, default=DEFAULT_THRESHOLD,
-                        help="refuse export below this beam/MuJoCo displacement ratio")
-    parser.add_argument("--force", action="store_true", help="export even if the cross-check fails")
-    parser.add_argument("--duration", type=float, help="simulated time, s (default: the file's StopConditionValue)")
-    parser.add_argument("--nthread", type=int, default=0, help="MuJoCo threads (0: all CPUs)")
-
-
 def load_design(path: str | Path, report=print) -> tuple[Robot, Physics]:
     """The robot and physics in a .vxa file, or in a campaign's champion.npz (with the physics its run recorded;
     a champion file too old to record it gets its physics preset, and ``report`` is told so)."""
@@ -155,30 +129,29 @@ def load_design(path: str | Path, report=print) -> tuple[Robot, Physics]:
     return design.robot, design.physics
 
 
-def stage_printer(stream=None) -> Callable[[str], None]:
-    """A progress callback for export_design: prints "export [  12.3 s]: stage" lines (time since creation) to
-    stream, by default stderr, at once."""
-    started = time.perf_counter()
+def design_output_folder(design: str | Path, out_dir: str | Path) -> Path:
+    """The output folder of export_design for the design file ``design``, checked before any work: a writable
+    folder (output.writable_folder) in which no file export_design writes is the design itself.
 
-    def report(stage: str) -> None:
-        print(f"export [{time.perf_counter() - started:6.1f} s]: {stage}", file=stream or sys.stderr, flush=True)
+    Raises:
+      ExportError: naming the folder and what is wrong.
+    """
+    out = writable_folder(out_dir)
+    design = Path(design)
+    replaced = [out / name for name in DESIGN_FILES + GROUPED_FILES]
+    if design.exists() and any(path.exists() and os.path.samefile(path, design) for path in replaced):
+        raise ExportError(f"--out {out} would replace the design {design} itself; give another output folder")
+    return out
 
-    return report
+
+_MOVED_TO_CLI = ("add_export_arguments", "cli_export", "stage_printer")
 
 
-def cli_export(args: argparse.Namespace) -> int:
-    """Runs export_design on the robot in args.vxa; prints the report. Returns 0, or 2 if export was refused."""
-    robot, physics = load_design(args.vxa)
-    physics = physics if args.duration is None else replace(physics, duration=args.duration)
-    membrane = MEMBRANES[args.membrane]
-    if args.max_pressure is not None:
-        membrane = replace(membrane, max_pressure=args.max_pressure * 1e3)
-    try:
-        report = export_design(robot, physics, args.out, membrane=membrane, n_inlets=args.inlets,
-                               inlet_count=args.inlet_count, punctured=args.punctured, threshold=args.threshold,
-                               force=args.force, nthread=args.nthread, progress=stage_printer())
-    except TransferRefused as refusal:
-        print(refusal, file=sys.stderr)
-        return 2
-    print(report.summary())
-    return 0
+def __getattr__(name: str):
+    """Deprecated: the command line of ``mjshift export`` (add_export_arguments, cli_export, stage_printer) lives
+    in :mod:`mjshift.cli.models`; these names are re-exported from there when first asked for."""
+    if name in _MOVED_TO_CLI:
+        from mjshift.cli import models
+
+        return getattr(models, name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

@@ -6,10 +6,13 @@ import json
 import numpy as np
 import pytest
 
-from mjshift.export.command import add_export_arguments, cli_export, export_design
+from mjshift.cli.models import add_export_arguments, cli_export
+from mjshift.export import command
+from mjshift.export.command import design_output_folder, export_design
+from mjshift.export.output import ExportError
 from mjshift.export.pressure import BLUE
 from mjshift.export.transfer import TransferRefused
-from mjshift.records.vxa import read_vxa, write_vxa
+from mjshift.export.vxa import read_vxa, write_vxa
 from mjshift.physics import SHAPE_RECOVERY
 from mjshift.robot import Robot
 from mjshift.structure import damage
@@ -86,3 +89,18 @@ def test_cli_entry_point(robot, tmp_path, capsys):
                                  "--duration", "0.5", "--nthread", "1"])
     assert cli_export(refused) == 2
     assert "export refused" in capsys.readouterr().err and not (tmp_path / "b").exists()
+
+
+def test_the_output_folder_is_checked_before_any_work(robot, tmp_path):
+    design = write_vxa(robot, SHORT, tmp_path / "design.vxa")
+    assert design_output_folder(design, tmp_path / "new" / "out") == tmp_path / "new" / "out"
+    with pytest.raises(ExportError, match="would replace the design"):
+        design_output_folder(design, tmp_path)
+    with pytest.raises(ExportError, match="is a file; give a folder"):
+        design_output_folder(tmp_path / "other.vxa", design)
+
+
+def test_the_command_line_names_moved_to_the_cli_still_import_from_here():
+    assert (command.add_export_arguments, command.cli_export) == (add_export_arguments, cli_export)
+    with pytest.raises(AttributeError):
+        command.no_such_name

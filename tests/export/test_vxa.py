@@ -5,7 +5,7 @@ from xml.etree import ElementTree
 import numpy as np
 import pytest
 
-from mjshift.records.vxa import VxaError, parse_vxa, py2_str, read_vxa, vxa_text, write_vxa
+from mjshift.export.vxa import VxaError, parse_vxa, py2_str, read_vxa, vxa_text, write_vxa
 from mjshift.physics import PRESETS, PRETRAIN, SHAPE_RECOVERY
 from mjshift.robot import Robot
 from mjshift.structure import QUADRUPED, damage
@@ -222,3 +222,10 @@ def test_physics_that_voxelyze_cannot_express_is_refused(shape_robot):
         vxa_text(shape_robot, replace(SHAPE_RECOVERY, actuation=replace(act, max_scale=2.5)))
     with pytest.raises(VxaError, match="below MinTempFact"):
         vxa_text(shape_robot, replace(SHAPE_RECOVERY, actuation=replace(act, min_scale=0.5)))
+
+
+def test_the_old_import_path_gives_the_same_format():
+    from mjshift.export import vxa
+    from mjshift.records import vxa as old
+
+    assert all(getattr(old, name) is getattr(vxa, name) for name in old.__all__)
