@@ -33,10 +33,11 @@ With a ``direction`` (a (3,) vector, normalised) the reward is instead the centr
 step, cm, from the same start state: the return is then (com_end - com_start) . direction / L, signed (the
 x-wave on the legless body returns -11.25 cm with direction +x: it walks towards -x, 11.25 cm from its start).
 
-Divergence (a MuJoCo warning or error, checked after every physics step; a non-finite state, after every control
-step; a spring strain above MujocoLattice.divergence_strain, at the states the evaluator checks: every CHECK_EVERY
-physics steps and the start and end states, or the first control step reaching one) ends the episode with discount 0,
-reward 0 and the last finite observation, and sets ``task.diverged`` and ``task.reason``. MuJoCo's own warning is
+Divergence (the evaluator's rule and reasons, mjshift.simulate.divergence: a MuJoCo warning or error, checked after
+every physics step; a non-finite state, after every control step; a spring strain above
+MujocoLattice.divergence_strain, at the states the evaluator checks: every CHECK_EVERY physics steps and the start
+and end states, or the first control step reaching one) ends the episode with discount 0, reward 0 and the last
+finite observation, and sets ``task.diverged`` and ``task.reason``. MuJoCo's own warning is
 counted (mjshift.simulate.mujoco.quiet_warnings), not printed: ``task.reason`` names it.
 """
 
@@ -53,14 +54,16 @@ from dm_env import specs
 import mujoco
 import numpy as np
 
-from mjshift.control.voxels import CommandSchedule, centre_of_mass, max_strain, model_copy
+from mjshift.control.voxels import CommandSchedule, model_copy
 from mjshift.errors import MjshiftError
 from mjshift.fitness import displacement as fitness_displacement
 from mjshift.fitness import measurement_window, steps_after
 from mjshift.mjcf import FLOOR, voxel_geoms
 from mjshift.physics import MAX_STEPS, PRETRAIN, Physics
 from mjshift.robot import Robot, RobotError
-from mjshift.simulate.mujoco import CHECK_EVERY, ScaleWriter, quiet_warnings
+from mjshift.simulate import divergence
+from mjshift.simulate.divergence import centre_of_mass
+from mjshift.simulate.mujoco import ScaleWriter, quiet_warnings, warning_reason
 from mjshift.structure import BODIES, DAMAGES, GRID_SHAPE, QUADRUPED, BodyError, Structure, StructureError, load_body
 from mjshift.structure.bodies import BODY_SUFFIXES
 
@@ -203,11 +206,10 @@ class VoxelPhysics(MujocoPhysics):
                 try:
                     mujoco.mj_step(model, data)
                 except Exception as error:  # MuJoCo's mjError, raised as a Python exception
-                    self.failure = f"MuJoCo error: {error}"
+                    self.failure = divergence.error_reason(error)
                     return
                 if np.count_nonzero(warnings):
-                    kinds = [mujoco.mjtWarning(w).name for w in np.flatnonzero(warnings)]
-                    self.failure = f"MuJoCo warning {', '.join(kinds)}"
+                    self.failure = warning_reason(warnings)
                     return
                 schedule(self.steps * dt)
                 self.steps += 1
@@ -364,12 +366,12 @@ class WalkTask(base.Task):
         reason = physics.failure
         # positions and velocities: finite column sums mean finite entries (a finite state whose sum overflows
         # goes to the full check)
-        if not reason and not math.isfinite(sum(means.tolist())) and not np.isfinite(state).all():
-            reason = "non-finite state"
+        if not reason and not math.isfinite(sum(means.tolist())) and not divergence.finite(state[None])[0]:
+            reason = divergence.reason(divergence.NON_FINITE)
         limit = self.config.mujoco.divergence_strain
         if not reason and self._strain_due(physics.steps) and \
-                max_strain(positions, physics.lattice, physics.writer.rest[0]) > limit:
-            reason = f"spring strain above {limit}"
+                divergence.spring_strain(positions[None], physics.lattice.pairs, physics.writer.rest)[0] > limit:
+            reason = divergence.reason(divergence.STRAIN, limit=limit)
         if reason:
             self.diverged, self.reason, self.last_reward = True, reason, 0.0
             return
@@ -394,10 +396,9 @@ class WalkTask(base.Task):
         return float(com @ self.direction)
 
     def _strain_due(self, steps: int) -> bool:
-        """Whether this control step reached a state the evaluator checks strain at: every CHECK_EVERY steps, the
-        start and the end state."""
-        last = self._last_steps
-        return steps // CHECK_EVERY > last // CHECK_EVERY or last < self.start_step <= steps or steps >= self.end_step
+        """Whether this control step reached a state the evaluator checks strain at (divergence.check_states:
+        every CHECK_EVERY steps, the start and the end state)."""
+        return divergence.check_due(self._last_steps, steps, self.start_step, self.end_step)
 
     def get_reward(self, physics) -> float:
         return self.last_reward

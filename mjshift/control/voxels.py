@@ -6,6 +6,7 @@ sphere radii ``0.5 scale`` (and their bounding radii with ``floor_bounds``), the
 ``self_collision``, and each floor contact's friction coefficient with ``friction_dynamic``: the evaluator's own
 ``ScaleWriter``, which the task uses on its one model (``ScaleWriter.for_model``). ``CommandSchedule`` is the
 evaluator's ``ScaleSchedule`` (same growth ramp and clamps) with the sinusoid replaced by a per-voxel drive command.
+The divergence rule and the centre of mass are the evaluator's too: mjshift.simulate.divergence.
 """
 
 from __future__ import annotations
@@ -20,6 +21,8 @@ from mjshift.lattice import Springs
 from mjshift.mjcf import drive_amplitudes
 from mjshift.physics import Physics
 from mjshift.robot import Robot
+from mjshift.simulate import divergence
+from mjshift.simulate.divergence import centre_of_mass  # noqa: F401 - its old home; divergence owns it
 from mjshift.simulate.mujoco import compiled
 from mjshift.structure import Structure
 
@@ -87,16 +90,8 @@ def voxel_positions(model: mujoco.MjModel, qpos: np.ndarray) -> np.ndarray:
     return model.body_pos[1:] + qpos.reshape(-1, 3)
 
 
-def centre_of_mass(positions: np.ndarray) -> np.ndarray:
-    """(3,) mean of (n_voxels, 3) positions, m (every voxel weighs the same), summed row by row as the evaluator's
-    ``positions().mean(axis=1)`` sums (numpy's mean is this sum over the count)."""
-    return np.add.reduce(positions, axis=0) / len(positions)
-
-
 def max_strain(positions: np.ndarray, lattice: Springs, rest: np.ndarray) -> float:
-    """The largest |length / rest - 1| over the springs (0 without springs); nan for non-finite positions."""
-    first, second = lattice.pairs.T
-    with np.errstate(invalid="ignore"):
-        delta = positions[second] - positions[first]
-        length = np.sqrt(np.einsum("ij,ij->i", delta, delta))
-        return float(np.abs(length / rest - 1.0).max(initial=0.0))
+    """The largest |length / rest - 1| over the springs (0 without springs; nan for non-finite positions) of
+    (n_voxels, 3) positions, m, and (n_springs,) rest lengths, m. Deprecated: use
+    mjshift.simulate.divergence.spring_strain, which this calls on a batch of one."""
+    return float(divergence.spring_strain(positions[None], lattice.pairs, np.asarray(rest)[None])[0])

@@ -6,8 +6,9 @@ The step order follows the original simulator: the forces of step k use the voxe
 step k - 1 from that step's (pre-increment) time; the scales start at L.
 
 A robot whose simulation diverges (MuJoCo error or warning, non-finite state, a spring stretched past
-``MujocoLattice.divergence_strain``) stops there and gets a failed Outcome; the rest of its batch runs on
-unaffected. Results are bit-identical for the same input at any thread count.
+``MujocoLattice.divergence_strain``: the rule of mjshift.simulate.divergence, tested at its ``check_states``) stops
+there and gets a failed Outcome; the rest of its batch runs on unaffected. Results are bit-identical for the same
+input at any thread count.
 
 MuJoCo's own warnings (e.g. "Nan, Inf or huge value in QACC", once per diverging simulation) are counted, not
 printed: while a simulation runs (``quiet_warnings``) MuJoCo's default handler, which prints each to stderr and
@@ -39,11 +40,10 @@ from mjshift.lattice import COLLISION_DIAMETER, Springs, springs
 from mjshift.mjcf import build_spec, voxel_geoms
 from mjshift.physics import Physics
 from mjshift.robot import Robot
+from mjshift.simulate import divergence
+from mjshift.simulate.divergence import CHECK_EVERY  # noqa: F401 - its old home; mjshift.simulate.divergence owns it
 from mjshift.simulate.outcome import Outcome, Trajectory, batch_outcomes
 from mjshift.structure import Structure
-
-CHECK_EVERY = 50
-"""Steps between divergence checks."""
 
 STATE_FIELDS = ("time", "qpos", "qvel", "act", "qacc_warmstart")
 """The MjData fields that carry a simulation from one step to the next (MuJoCo's integration state here: the
@@ -118,6 +118,12 @@ def describe_warnings(counts: dict[str, int]) -> str:
     kinds = sorted(counts, key=lambda kind: (-counts[kind], kind))
     shown = ", ".join(kinds[:2]) + (f" and {len(kinds) - 2} other kinds" if len(kinds) > 2 else "")
     return f"MuJoCo warned {total:,} time{'s' * (total != 1)} ({shown})"
+
+
+def warning_reason(counts: np.ndarray) -> str:
+    """The divergence reason of a simulation from its (mjNWARNING,) MuJoCo warning counters (MjData.warning.number),
+    e.g. "MuJoCo warning mjWARN_BADQACC": the names of the kinds counted (``divergence.warning_reason``)."""
+    return divergence.warning_reason(mujoco.mjtWarning(w).name for w in np.flatnonzero(counts))
 
 
 def shape_leaders(rest_size: np.ndarray) -> np.ndarray:
@@ -260,8 +266,8 @@ def simulate(
     qpos = batch.bind("qpos")  # (nsim, 3 n_voxels) slide displacements from the nominal centres, m
     qvel = batch.bind("qvel")  # (nsim, 3 n_voxels) m/s
     origin = model.body_pos[1:]  # (n_voxels, 3) nominal voxel centres, m
-    first, second = lattice.pairs.T
     strain_limit = physics.mujoco.divergence_strain
+    due = divergence.check_states(start_step, end_step)
 
     rest_size = np.stack([r.rest_size for r in robots])
     schedule = ScaleSchedule(rest_size, np.stack([r.phase for r in robots]), physics)
@@ -293,19 +299,15 @@ def simulate(
                     alive[member] = False
                     reasons[member] = reason
 
-    def check(rest: np.ndarray) -> None:
+    def check(rest: np.ndarray) -> None:  # divergence's order: non-finite state, MuJoCo warning, spring strain
         active = alive & stepping
-        pos = positions()
-        finite = np.isfinite(pos).all(axis=(1, 2))
-        kill(np.flatnonzero(active & ~finite), "non-finite state")
+        codes = divergence.state_reasons(positions(), lattice.pairs, rest, strain_limit)
+        kill(np.flatnonzero(active & (codes == divergence.NON_FINITE)), divergence.reason(divergence.NON_FINITE))
         warned = batch.warning[:, :, 0].sum(axis=1) > 0
         for sim in np.flatnonzero(active & warned):
-            kinds = [mujoco.mjtWarning(w).name for w in np.flatnonzero(batch.warning[sim, :, 0])]
-            kill(sim, f"MuJoCo warning {', '.join(kinds)}")
-        with np.errstate(invalid="ignore"):
-            length = np.linalg.norm(pos[:, second] - pos[:, first], axis=-1)
-            strain = np.abs(length / rest - 1.0).max(axis=1, initial=0.0)  # 0 for a robot without springs
-        kill(np.flatnonzero(active & (strain > strain_limit)), f"spring strain above {strain_limit}")
+            kill(sim, warning_reason(batch.warning[sim, :, 0]))
+        kill(np.flatnonzero(active & (codes == divergence.STRAIN)), divergence.reason(divergence.STRAIN,
+                                                                                        limit=strain_limit))
 
     if record_every:
         record(0.0)
@@ -320,7 +322,7 @@ def simulate(
                 batch.step(ids=None if running.all() else np.flatnonzero(running))
             except mj_batch.SimulationError as error:
                 for sim in error.ids:
-                    kill(int(sim), f"MuJoCo error: {batch.error(int(sim))}")
+                    kill(int(sim), divergence.error_reason(batch.error(int(sim))))
             t = k * dt
             scale = schedule(t)  # drives step k + 1
             if not stepping.all() and (drive_on(t, physics.actuation.start_time) or k + 1 >= start_step):
@@ -328,14 +330,14 @@ def simulate(
                 for field in state:
                     field[followers] = field[leader[followers]]
                 stepping[:] = True
-            if (k + 1) % CHECK_EVERY == 0 or k + 1 in (start_step, end_step):
+            if due[k + 1]:
                 check(rest)
             if k + 1 == start_step:
-                com_start = positions().mean(axis=1)
+                com_start = divergence.centre_of_mass(positions())
             if record_every and (k + 1) % record_every == 0:
                 record((k + 1) * dt)
 
-    com_end = positions().mean(axis=1)
+    com_end = divergence.centre_of_mass(positions())
     outcomes = batch_outcomes(alive, reasons, com_start, com_end, physics.voxel_size)
     trajectory = None
     if record_every:
