@@ -338,126 +338,6 @@ LATTICES = {
 """Named MuJoCo lattices (``CampaignPreset.lattice``, ``--lattice``, experiments/transfer_study.py): the default;
 "voxelyze_floor" adds Voxelyze's static / dynamic friction switch; "soft_floor" is mjshift 0.1's."""
 
-LEGACY_PRESETS = {name: replace(physics, mujoco=SOFT_FLOOR) for name, physics in PRESETS.items()}
-"""The physics presets as mjshift 0.1 had them: what a record means that names a preset without its values (a
-champion file of 0.1.0). Not for new work."""
-
-ADDED_FIELDS = {
-    "mujoco": {"self_collision": False, "self_collision_reach": 3.0, "floor_impedance": 0.0, "cone": "pyramidal",
-               "impratio": 1.0, "friction_damping": 0.0, "friction_dynamic": False, "stick_speed": 1e-3,
-               "floor_bounds": False, "axial_stiffness": 1.0},
-}
-"""Physics fields added after physics was first recorded (campaign.json), by section, with the value that a
-record without them means: the behaviour before they existed. Not today's defaults, which may differ."""
-
-
-REMOVED_FIELDS = {
-    "mujoco": {"contact_stiffness": ("floor_stiffness", "2 E L"),
-               "contact_damping_ratio": ("damping.collision", "Damping.collision")},
-}
-"""Physics fields that older records hold and that are now derived, by section: field -> (what it is derived from
-now, in words). A record's value is dropped when it equals the derivation (as it does in every record written
-with the presets) and refused otherwise, since today's engines could not reproduce it."""
-
-
-def _removed_value(data: dict, name: str) -> float | None:
-    """What a REMOVED_FIELDS entry would hold for the physics record ``data``; None if data lacks what it needs."""
-    try:
-        if name == "contact_stiffness":
-            return 2.0 * float(data["material"]["youngs_modulus"]) * float(data["voxel_size"])
-        if name == "contact_damping_ratio":
-            return float(data["damping"]["collision"])
-    except (KeyError, TypeError, ValueError):
-        return None
-    raise KeyError(name)
-
-
-def with_added_fields(data: dict) -> dict:
-    """A recorded physics dict (as ``asdict``) brought to today's fields: those it predates filled in as they were
-    then (ADDED_FIELDS), and those now derived (REMOVED_FIELDS) dropped where they equal the derivation (a value
-    that differs is kept, so that comparing or loading the record names it)."""
-    if not isinstance(data, dict):
-        return data
-    out = dict(data)
-    for section, added in ADDED_FIELDS.items():
-        if isinstance(out.get(section), dict):
-            out[section] = {**added, **out[section]}
-    for section, removed in REMOVED_FIELDS.items():
-        if isinstance(out.get(section), dict):
-            kept = dict(out[section])
-            for name in removed:
-                if name in kept and _equal(kept[name], _removed_value(out, name)):
-                    del kept[name]
-            out[section] = kept
-    return out
-
-
-def _equal(recorded, derived: float | None) -> bool:
-    if derived is None or isinstance(recorded, bool) or not isinstance(recorded, (int, float)):
-        return False
-    return math.isclose(float(recorded), derived, rel_tol=1e-12, abs_tol=0.0)
-
-
-def physics_from_dict(data: dict) -> Physics:
-    """The Physics that ``dataclasses.asdict`` turned into ``data``: its exact inverse, nested sections included.
-
-    campaign.json records each kind of run's physics as ``{"preset": name, **asdict(physics)}``; the top-level
-    "preset" key (the preset's name) is ignored. Every field must be present (a recorded physics is complete, and
-    a missing value is not silently replaced by today's default), except those of ADDED_FIELDS, which a record
-    older than them lacks: they take the value that reproduces it. Fields now derived (REMOVED_FIELDS) are
-    accepted where they equal their derivation. Integers are accepted for float fields.
-
-    Args:
-      data: {"voxel_size": m, "gravity": m/s^2, "duration": s, "material": {...}, "damping": {...},
-        "actuation": {...}, "mujoco": {...}, "beam": {...}}, as in asdict(physics).
-
-    Returns:
-      The Physics; ``physics_from_dict(asdict(p)) == p`` for every Physics p.
-
-    Raises:
-      ConfigurationError (a ValueError): for an unknown, missing or mistyped key, naming it (e.g. "mujoco.timestep"), or a value the
-        dataclass itself refuses, or a physics that cannot run (``check_runnable``).
-    """
-    data = {key: value for key, value in with_added_fields(_mapping(data, "physics")).items() if key != "preset"}
-    for section, removed in REMOVED_FIELDS.items():
-        for name, (source, words) in removed.items():
-            if isinstance(data.get(section), dict) and name in data[section]:
-                raise ConfigurationError(
-                    f"physics key '{section}.{name}' = {data[section][name]!r} differs from its derivation "
-                    f"{words} = {_removed_value(data, name)!r}: an older release let it differ, this one derives it "
-                    f"from {source}; set that instead")
-    return check_runnable(_from_dict(Physics, data, ""), "recorded physics")
-
-
-def _mapping(data, where: str) -> dict:
-    if not isinstance(data, dict):
-        raise ConfigurationError(f"{where} must be a mapping of field names to values, got {type(data).__name__}")
-    return data
-
-
-def _from_dict(cls, data: dict, prefix: str):
-    hints = typing.get_type_hints(cls)
-    names = [f.name for f in fields(cls)]
-    unknown = [key for key in data if key not in names]
-    if unknown:
-        raise ConfigurationError(f"unknown physics key {prefix + str(unknown[0])!r}; {cls.__name__} has {', '.join(names)}")
-    missing = [name for name in names if name not in data]
-    if missing:
-        raise ConfigurationError(f"physics key {prefix + missing[0]!r} is missing ({cls.__name__} needs every field)")
-    values = {}
-    for name in names:
-        key, kind, value = prefix + name, hints[name], data[name]
-        if is_dataclass(kind):
-            values[name] = _from_dict(kind, _mapping(value, f"physics key {key!r}"), key + ".")
-        elif kind is float and isinstance(value, (int, float)) and not isinstance(value, bool):
-            values[name] = float(value)
-        elif kind in (int, bool, str) and type(value) is kind:
-            values[name] = value
-        else:
-            raise ConfigurationError(f"physics key {key!r} must be {kind.__name__}, got {value!r}")
-    return cls(**values)
-
-
 def setting_names() -> tuple[str, ...]:
     """Every settable physics field as a dotted path ("duration", "mujoco.timestep", "material.youngs_modulus", ...)."""
     names = []
@@ -576,3 +456,18 @@ def lattice_variant(text: str) -> MujocoLattice:
         return with_settings(replace(PRETRAIN, mujoco=LATTICES[name]), settings).mujoco
     except ConfigurationError as error:
         raise ConfigurationError(f"lattice {text!r}: {error}") from None
+
+
+_MOVED_TO_RECORDS = ("LEGACY_PRESETS", "ADDED_FIELDS", "REMOVED_FIELDS", "with_added_fields", "physics_from_dict",
+                     "_removed_value", "_from_dict", "_mapping", "_equal")
+"""Names of the physics-record migration, which moved to mjshift.records.compat."""
+
+
+def __getattr__(name: str):
+    """Deprecated: the physics-record migration names (``_MOVED_TO_RECORDS``) now live in mjshift.records.compat;
+    importing them from here still works, without this module importing the records layer until asked."""
+    if name in _MOVED_TO_RECORDS:
+        from mjshift.records import compat
+
+        return getattr(compat, name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

@@ -25,6 +25,7 @@ import numpy as np
 from mjshift.campaign.presets import CampaignPreset
 from mjshift.errors import MjshiftError
 from mjshift.records.champion import CHAMPION_NAME, Champion, ChampionError, load_champion
+from mjshift.records.compat import RECORDED_DEFAULT_ENGINE
 from mjshift.records.layout import RunKey
 from mjshift.units import CM
 from mjshift.structure import QUADRUPED
@@ -135,7 +136,7 @@ def check_pretrained(preset: CampaignPreset, path: Path) -> Champion:
         field = _first_difference(champion.physics, wanted)
         raise PretrainedError(f"{path} evolved with other physics than this campaign's pretraining ({field}); use "
                               "the preset, --lattice and --set it was made with")
-    engine = champion.metadata.get("engine", "mujoco")
+    engine = champion.metadata.get("engine", RECORDED_DEFAULT_ENGINE)
     if engine != preset.engine:
         raise PretrainedError(f"{path} evolved in the engine {engine!r}; this campaign runs {preset.engine!r}")
     confirmation = (champion.metadata.get("transfer_aware", 0), champion.metadata.get("transfer_penalty", 0.0))

@@ -41,16 +41,21 @@ from mjshift.campaign.recovery import pretrain, recover, size_effect
 from mjshift.evolve import AfpoConfig, Backend, GenerationStatus, ProgressBar
 from mjshift.evolve.loop import LOG_NAME
 from mjshift.fitness import WORST_FITNESS
-from mjshift.physics import LATTICES, SOFT_FLOOR, MujocoLattice, with_added_fields
+from mjshift.physics import LATTICES, MujocoLattice
 from mjshift.records import DirectoryLock
 from mjshift.records.atomic import inner_directory
 from mjshift.records.campaign_file import (
-    RECORDED_DEFAULT_ENGINE,
     CampaignFileError,
     new_record,
     read_record,
     recorded_runs,
     write_record,
+)
+from mjshift.records.compat import (  # noqa: F401  (the first three re-exported for old imports)
+    ADDED_PRESET_FIELDS,
+    RECORDED_DEFAULT_LATTICE,
+    recorded_paper_damages,
+    with_added_preset_fields,
 )
 from mjshift.records.curves import write_curves
 from mjshift.records.layout import CAMPAIGN_FILE, CURVES_FILE, campaign_directory
@@ -59,7 +64,7 @@ from mjshift.simulate import MUJOCO_ENGINES
 from mjshift.simulate import require as require_engine
 from mjshift.simulate.mujoco import describe_warnings, warning_counts, warnings_between
 from mjshift.errors import MjshiftError
-from mjshift.structure import DAMAGES, QUADRUPED, BodyError, Structure
+from mjshift.structure import BodyError, Structure
 from mjshift.structure.bodies import body_from_record, body_record
 from mjshift.structure.damage import damage_from_record, damage_record
 
@@ -131,42 +136,8 @@ def expected_design(preset: CampaignPreset) -> dict:
             "runs": [str(spec.path) for spec in design(preset)]}
 
 
-ADDED_PRESET_FIELDS = {"transfer_aware": 0, "transfer_penalty": 0.0, "lattice": None, "physics_settings": [],
-                       "engine": RECORDED_DEFAULT_ENGINE, "pretrained": [], "body": body_record(QUADRUPED)}
-"""Preset fields added after campaigns were first recorded, with the value a record without them means (an old
-campaign.json without "transfer_aware" was not transfer-aware, ran the presets' lattice, and evolved in MuJoCo C;
-one without "body" ran the paper's quadruped). A record without "damages" ran the paper's cuts of the quadruped
-(``recorded_paper_damages``)."""
-
-
-def recorded_paper_damages(scenarios) -> dict:
-    """What a record without preset.damages means: each recorded scenario's paper damage of the quadruped, by value
-    (a scenario that is no paper damage, or a garbled list, is left to the configuration check to name)."""
-    if not isinstance(scenarios, list):
-        return {}
-    return {name: damage_record(QUADRUPED, DAMAGES[name]) for name in scenarios
-            if isinstance(name, str) and name in DAMAGES}
-
-RECORDED_DEFAULT_LATTICE = dataclasses.asdict(SOFT_FLOOR)
-"""What a recorded ``"lattice": null`` means: the default lattice when it was written, mjshift 0.1's (records
-written since name the lattice they ran)."""
-
-
-def _with_added_fields(configuration: dict) -> dict:
-    """A recorded configuration with the preset and physics fields it predates filled in as they were then."""
-    if not isinstance(configuration, dict):
-        return configuration
-    configuration = dict(configuration)
-    preset = configuration.get("preset")
-    if isinstance(preset, dict):
-        preset = {**ADDED_PRESET_FIELDS, "damages": recorded_paper_damages(preset.get("scenarios")), **preset}
-        lattice = RECORDED_DEFAULT_LATTICE if preset["lattice"] is None else preset["lattice"]
-        preset["lattice"] = with_added_fields({"mujoco": lattice})["mujoco"] if isinstance(lattice, dict) else lattice
-        configuration["preset"] = preset
-    physics = configuration.get("physics")
-    if isinstance(physics, dict):
-        configuration["physics"] = {kind: with_added_fields(value) for kind, value in physics.items()}
-    return configuration
+_with_added_fields = with_added_preset_fields
+"""Deprecated name of mjshift.records.compat.with_added_preset_fields."""
 
 
 DECISIVE = ("preset.name", "preset.body", "preset.scenarios", "preset.options", "preset.damages",
@@ -233,7 +204,7 @@ def recorded_confirmation(directory: Path) -> tuple[int, float] | None:
         record = read_record(Path(directory))
     except CampaignFileError:
         return None
-    configuration = _with_added_fields(record.get("configuration"))
+    configuration = with_added_preset_fields(record.get("configuration"))
     preset = configuration.get("preset") if isinstance(configuration, dict) else None
     if not isinstance(preset, dict):
         return None
@@ -277,7 +248,7 @@ def _check_record(directory: Path, preset: CampaignPreset, wanted: dict) -> dict
     try:
         record = read_record(directory)
         recorded_runs(record, path)  # a garbled design is refused here as transfer refuses it
-        existing = _with_added_fields(record["configuration"])
+        existing = with_added_preset_fields(record["configuration"])
     except CampaignFileError as error:
         raise CampaignError(str(error)) from None
     except (KeyError, TypeError) as error:
@@ -362,7 +333,8 @@ def open_campaign(directory: Path, preset: CampaignPreset, version: str) -> dict
     """Creates campaign.json in a new directory, or checks the existing one against ``preset``.
 
     A record written before a preset field of ADDED_PRESET_FIELDS existed compares as if it held that field's
-    value then (so an old campaign reopens with ``transfer_aware`` 0, and is refused with any other value).
+    value then (so an old campaign reopens with ``transfer_aware`` 0, and is refused with any other value; the
+    rules: mjshift.records.compat).
 
     Returns:
       the campaign record (the contents of campaign.json, as written).

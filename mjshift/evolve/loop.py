@@ -6,7 +6,8 @@ is cut back to that length, so rows of a generation that was logged but not chec
 dropped and that generation is run again from the checkpointed RNG state: the resumed run writes the same bytes an
 uninterrupted one would. A checkpoint of generation -1 (before the random start) is written first, so a log never
 exists without one. The ``checkpoint.pkl`` of an older release (a pickle, which can run code when loaded) is
-refused, never read.
+refused, never read. A checkpoint whose configuration text an older release wrote resumes where
+mjshift.records.compat.same_configuration finds it the same run.
 
 A checkpoint must also agree with the log it vouches for before anything is cut or run (``check_against_log``):
 the log's last rows are exactly the rows of the checkpoint's generation (its selection pool: ids, ages,
@@ -46,8 +47,8 @@ from mjshift.evolve.confirm import Confirmation, confirmed_fitness
 from mjshift.evolve.genome import Encoding
 from mjshift.evolve.hooks import GenerationStatus
 from mjshift.evolve.runlog import append_rows, generation_rows, logged_fitnesses, read_prefix, truncate_log
-from mjshift.physics import ADDED_FIELDS
 from mjshift.records import DirectoryLock
+from mjshift.records.compat import _without_added_fields, same_configuration  # noqa: F401  (re-exported)
 
 CHECKPOINT_NAME = "checkpoint.npz"
 LEGACY_CHECKPOINT_NAME = "checkpoint.pkl"
@@ -231,22 +232,6 @@ def check_against_log(checkpoint: Checkpoint, prefix: bytes, bounds: tuple[float
         if found is not None:
             return f"{found}, outside the [{_shown(bounds[0])}, {_shown(bounds[1])}] its evaluation can give"
     return None
-
-
-def _without_added_fields(configuration: str) -> str:
-    """A run's configuration text with every physics field of mjshift.physics.ADDED_FIELDS dropped where it holds
-    the value that a text written before the field existed means."""
-    for added in ADDED_FIELDS.values():
-        for name, value in added.items():
-            configuration = configuration.replace(f"{name}={value!r}, ", "").replace(f", {name}={value!r}", "")
-    return configuration
-
-
-def same_configuration(recorded: str, current: str) -> bool:
-    """Whether a checkpoint's configuration text describes the run of ``current``: the same text, or the same
-    once the physics fields added since it was written are dropped where they hold their old value (a field that
-    changed behaviour since keeps its value in ``current`` and makes the texts differ)."""
-    return recorded == current or _without_added_fields(recorded) == _without_added_fields(current)
 
 
 class _RunFiles:

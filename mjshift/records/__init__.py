@@ -5,6 +5,8 @@ layer owns its run's checkpoint.npz and log.csv, written with the same atomic wr
 
   layout          Experiment, RunKey <-> run directories, the file names, runs_on_disk
   campaign_file   campaign.json: the preset, full configuration, design; recorded_physics, Design
+  compat          older records: every form an earlier release wrote and what it is read as now (physics records,
+                  campaign.json presets, checkpoint configurations), in one table
   curves          curves.csv: every run's best-so-far curve; RunCurve
   champion        champion.npz: the best robot of a run with its exact physics; one validated Champion
   transfer_table  transfer.csv: every champion in both engines

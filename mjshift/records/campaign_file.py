@@ -11,11 +11,12 @@
 
 kind is "pretrain", each recovery option, and "big". The preset's "body" and "damages" hold the body and every
 scenario's removed cells by value (mjshift.structure.bodies.body_record, mjshift.structure.damage.damage_record);
-a record without them ran the quadruped and the paper's damages (mjshift.campaign.runner.ADDED_PRESET_FIELDS). The campaign layer builds the configuration and the design
-(mjshift.campaign.runner); this module writes and reads the file and turns its parts back into values: the
-design (``read_design``, tolerant of missing keys, for the report), the physics of a kind of run
-(``recorded_physics``, exact) and the engine the runs evolved in (``recorded_engine``: configuration.preset.engine,
-"mujoco" in records written before campaigns could choose one).
+a record without them ran the quadruped and the paper's damages. The campaign layer builds the configuration and
+the design (mjshift.campaign.runner); this module writes and reads the file and turns its parts back into values:
+the design (``read_design``, tolerant of missing keys, for the report), the physics of a kind of run
+(``recorded_physics``, exact) and the engine the runs evolved in (``recorded_engine``). What a record older than
+a field means (no engine, no body, a null lattice, physics fields added since) is mjshift.records.compat's:
+``with_added_preset_fields`` and its table. ``RECORDED_DEFAULT_ENGINE`` is re-exported from there.
 """
 
 from __future__ import annotations
@@ -25,7 +26,8 @@ import json
 from dataclasses import dataclass
 from pathlib import Path
 
-from mjshift.physics import Physics, physics_from_dict
+from mjshift.physics import Physics
+from mjshift.records.compat import RECORDED_DEFAULT_ENGINE, physics_from_dict
 from mjshift.simulate import MUJOCO_ENGINES
 from mjshift.records.atomic import FileRefused, atomic_write, read_file
 from mjshift.records.layout import CAMPAIGN_FILE, EXPERIMENTS, RunKey
@@ -110,10 +112,6 @@ def recorded_physics(record: dict, kind: str, where: Path | str = CAMPAIGN_FILE)
         return physics_from_dict(data)
     except ValueError as error:
         raise CampaignFileError(f"{where}, physics of {kind!r} runs: {error}") from None
-
-
-RECORDED_DEFAULT_ENGINE = "mujoco"
-"""What a record without configuration.preset.engine ran: MuJoCo C, the only engine campaigns had then."""
 
 
 def recorded_engine(record: dict, where: Path | str = CAMPAIGN_FILE) -> str:
