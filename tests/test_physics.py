@@ -227,3 +227,14 @@ def test_spring_stiffness_follows_the_axial_and_diagonal_multiples_of_e_l():
     assert (lattice.kind == AXIAL).any() and (lattice.kind != AXIAL).any()
     with pytest.raises(ValueError, match="axial_stiffness must be positive"):
         replace(PRETRAIN.mujoco, axial_stiffness=0.0)
+
+
+def test_the_settings_parsing_lives_in_mjshift_settings_and_the_old_names_reach_it():
+    from mjshift import physics, settings
+    from mjshift.errors import ConfigurationError
+
+    for name in ("setting_names", "with_setting", "with_settings", "setting_value", "lattice_variant"):
+        assert getattr(physics, name) is getattr(settings, name)
+    assert settings.parse_setting_argument(" shape:duration =2") == ("shape:duration", "2")
+    with pytest.raises(ConfigurationError, match=r"--set takes \[KIND:\]FIELD=VALUE"):
+        settings.parse_setting_argument("mujoco.timestep")

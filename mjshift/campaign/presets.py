@@ -34,7 +34,8 @@ from types import MappingProxyType
 from mjshift.errors import ConfigurationError
 from mjshift.evolve import FILL_RULES
 from mjshift.physics import PRESETS as PHYSICS_PRESETS
-from mjshift.physics import MujocoLattice, Physics, setting_value, with_settings
+from mjshift.physics import MujocoLattice, Physics
+from mjshift.settings import setting_value, with_settings
 from mjshift.simulate import MUJOCO_ENGINES
 from mjshift.structure import DAMAGES, GRID_SHAPE, QUADRUPED, Structure, apply_damage
 from mjshift.structure.bodies import SAFE_NAME
@@ -90,7 +91,7 @@ class CampaignPreset:
       lattice: the MuJoCo lattice of every run (e.g. ``replace(MujocoLattice(), self_collision=True)``); None
         keeps the physics presets'. Recorded in campaign.json with the rest of the physics.
       physics_settings: changes to the physics of the runs, applied after lattice and duration, each
-        ("[KIND:]FIELD", value): FIELD a dotted name of mjshift.physics.setting_names() (e.g. "mujoco.timestep"),
+        ("[KIND:]FIELD", value): FIELD a dotted name of mjshift.settings.setting_names() (e.g. "mujoco.timestep"),
         KIND one of "pretrain", "control", "shape", "both", "big" to change only those runs' physics (all of them
         without). Values are numbers, bools or strings, or their text as typed (``mjshift campaign --set``).
       pretrained: sha256 digests of released predamage champion files, one per pretraining run (then

@@ -32,6 +32,7 @@ from mjshift.cli.options import (
 )
 from mjshift.campaign.presets import PRESETS
 from mjshift.physics import LATTICES
+from mjshift.settings import parse_setting_argument
 from mjshift.simulate import MUJOCO_ENGINES
 from mjshift.simulate import require as require_engine
 from mjshift.structure import BODIES, DAMAGES
@@ -99,18 +100,9 @@ def _lattice(args):
 
 
 def _settings(args) -> tuple[tuple[str, str], ...]:
-    """The --set [KIND:]FIELD=VALUE arguments as (target, text) pairs for CampaignPreset.physics_settings.
-
-    Raises:
-      UsageError: for an argument without "=".
-    """
-    pairs = []
-    for text in args.set or ():
-        target, equals, value = text.partition("=")
-        if not equals or not target.strip():
-            raise UsageError(f"--set takes [KIND:]FIELD=VALUE, e.g. mujoco.timestep=4e-4; got {text!r}")
-        pairs.append((target.strip(), value))
-    return tuple(pairs)
+    """The --set [KIND:]FIELD=VALUE arguments as (target, text) pairs for CampaignPreset.physics_settings
+    (mjshift.settings.parse_setting_argument; ConfigurationError for an argument without "=")."""
+    return tuple(parse_setting_argument(text) for text in args.set or ())
 
 
 def _confirmation(directory, args) -> dict:
