@@ -4,7 +4,9 @@ Every number of the original experiment (reference-spec sections 0, 3 and 4) liv
 Variants are one line: ``dataclasses.replace(PRETRAIN, mujoco=replace(PRETRAIN.mujoco, timestep=2e-4))``.
 
 Engine-specific mappings (how a Voxelyze beam becomes MuJoCo tendons and contacts) are in
-:class:`MujocoLattice` and :class:`BeamSolver`, each field documented with how its value was found.
+:class:`MujocoLattice` and :class:`BeamSolver`, each field with its unit and range. How the values were found
+(calibration, stability scans, transfer studies) is in docs/physics.md, "Where the values come from". Reading
+older records of these values: mjshift.records.compat; physics settings from text (``--set``): mjshift.settings.
 """
 
 from dataclasses import dataclass, field, fields, is_dataclass
@@ -47,64 +49,45 @@ class Actuation:
 
 @dataclass(frozen=True)
 class MujocoLattice:
-    """How the voxel lattice maps onto MuJoCo (one slide-jointed particle per voxel, tendon springs).
+    """How the voxel lattice maps onto MuJoCo (one slide-jointed particle per voxel, tendon springs), with its
+    contact and solver settings.
 
     The spring stiffness is the Voxelyze axial bond stiffness k = E L (1e5 N/m for 1 cm voxels);
-    diagonal springs give the lattice the shear and bending stiffness that beams have in Voxelyze.
-    Springs and dampers were calibrated against the reference beam model with experiments/calibrate_mujoco.py (30
-    random phase CPPNs on the quadruped, 30 random shape CPPNs on the legless body). The floor and voxel contact
-    follow Voxelyze's (a penalty floor that holds feet below the Coulomb limit, voxel-voxel contact, contact tested
-    at each voxel's current size), chosen by what evolved champions do in the reference (transfer): on champions
-    and random sets that no choice used, the lattice of SOFT_FLOOR (MuJoCo's default soft contact) kept a median
-    0.31-0.34 of a fresh campaign's champion displacement in the reference, this one 0.79 and 0.56 (two
-    campaigns; README.md's physics section).
+    diagonal springs give the lattice the shear and bending stiffness that beams have in Voxelyze. The floor and
+    voxel contact follow Voxelyze's: a penalty floor that holds feet below the Coulomb limit, voxel-voxel contact,
+    contact tested at each voxel's current size. How each default was found (calibration against the reference
+    beam model, stability scans, transfer of evolved champions): docs/physics.md, "Where the values come from".
     """
 
     integrator: str = "euler"  # "euler" (semi-implicit: springs and tendon damping explicit) or "implicitfast"
     #                            (damping implicit too)
-    timestep: float = 5e-4  # s, 8801 steps per 4.4 s. All bodies tried (uniform 0.25 and 1 cm, i.i.d. random sizes,
-    #                         alternating 0.25 / 2 cm) run to 5.5e-4 s; at 5.9e-4 s uniform 0.25 cm bodies diverge
-    #                         (6e-4 s on soft_floor); uniform bodies' displacements agree within 0.2 % from 1e-4 to
-    #                         5.5e-4 s (experiments/stability_scan.py, experiments/results/stability_scan_*.txt)
+    timestep: float = 5e-4  # s, > 0 and at most stable_timestep(physics); 8801 steps per 4.4 s
     spring_damping_ratio: float = 0.0  # zeta of each spring on 2 sqrt(k m / 2), along the spring, on top of the
-    #                                    relative damping (Voxelyze has none). Explicit in Euler: with 0.5 bodies of
-    #                                    mixed voxel sizes diverge at 4e-4 s, with 0 only from 6e-4 s; agreement with
-    #                                    the beam model is the same (Spearman 0.72 / 0.74 either way)
+    #                                    relative damping (Voxelyze has none); explicit in Euler
     relative_damping: bool = True  # damp the whole relative velocity of face neighbours (axial and lateral),
-    #                                c = Damping.bond x 0.5 x 2 sqrt(E L m) = 316 N s/m, as Voxelyze's bonds do.
-    #                                Calibration: without it feet flail (3x the beam model's foot motion) and the
-    #                                quadruped set's Spearman is 0.53 (median ratio 2.7); with it 0.72 (1.05)
-    bracing: str = "both"  # face diagonals: "both" per complete square, or "alternate" (one, checkerboard);
-    #                        alternate is 20 % faster but chiral: an x-wave walks diagonally
-    axial_stiffness: float = 1.0  # face-neighbour (axial) spring stiffness as a multiple of E L. The face diagonals
-    #                               add to the lattice's stiffness along an axis (central springs have a Poisson
-    #                               effect that Voxelyze's beams lack: its volume effects are off); below 1 this
-    #                               takes it back
-    diagonal_stiffness: float = 0.5  # face-diagonal spring stiffness as a multiple of E L. Calibration: 0.5 gives
-    #                                  median MuJoCo/beam ratios 1.05 (controllers) and 1.07 (shapes); 1.0 gives
-    #                                  2.05 and 1.31. Static cantilevers under gravity: at 0.5 a 6x2x2 one sags
-    #                                  21 % more than the beam model's, a 6x3x3 one 5 % less (at 1.0: +2 %, -31 %)
+    #                                c = Damping.bond x 0.5 x 2 sqrt(E L m) = 316 N s/m, as Voxelyze's bonds do
+    bracing: str = "both"  # face diagonals: "both" per complete square, or "alternate" (one, checkerboard; chiral:
+    #                        an x-wave walks diagonally)
+    axial_stiffness: float = 1.0  # face-neighbour (axial) spring stiffness as a multiple of E L, > 0; below 1 it
+    #                               takes back the stiffness the face diagonals add along an axis
+    diagonal_stiffness: float = 0.5  # face-diagonal spring stiffness as a multiple of E L, >= 0
     body_diagonals: bool = False  # add springs along cube body diagonals (stiffer, 30 % more springs)
     self_collision: bool = True  # voxel-voxel contact as Voxelyze has it: frictionless spheres of diameter
     #                              1.5 x scale, stiffness E L per metre of overlap, between surface voxels more than
     #                              three bonds apart (mjshift.lattice.self_collision_pairs)
     self_collision_reach: float = 3.0  # only pairs at most this many cells apart at rest get a contact pair (the
     #                                    rest would have to fold by more than half their distance to touch)
-    friction: float = 1.0  # MuJoCo's single Coulomb coefficient (Voxelyze: mu_s 1.0, mu_d 0.5). Calibration:
-    #                        0.75 and 1.0 agree alike (Spearman 0.73 / 0.72); switching 1.0 / 0.5 by sliding
-    #                        speed, as Voxelyze does, did not improve agreement (tried before relative damping)
-    floor_impedance: float = 0.02  # 0: MuJoCo's default constraint impedance (solimp 0.9-0.95), which scales a
-    #                               contact's load by 1 - d: a voxel sinks 10x less than on Voxelyze's floor.
-    #                               d in (0, 1): a constant impedance, solimp (d, d), with the same solref
-    #                               (-k/m, -c/m); for small d this is Voxelyze's penalty spring
-    #                               (mjcf.PENALTY_IMPEDANCE explains; 0.02 sinks a 1 kg voxel 0.048 mm, m g / K 0.049)
+    friction: float = 1.0  # MuJoCo's single Coulomb coefficient, dimensionless (Voxelyze: mu_s 1.0, mu_d 0.5)
+    floor_impedance: float = 0.02  # in [0, 1). 0: MuJoCo's default constraint impedance (solimp 0.9-0.95), which
+    #                               scales a contact's load by 1 - d. d in (0, 1): a constant impedance, solimp
+    #                               (d, d), with the same solref (-k/m, -c/m); for small d this is Voxelyze's
+    #                               penalty spring (mjcf.PENALTY_IMPEDANCE explains)
     cone: str = "elliptic"  # friction cone: "pyramidal" or "elliptic" (needed for friction_damping)
     impratio: float = 1e6  # frictional-to-normal impedance ratio (elliptic cones): larger holds a foot harder
-    friction_damping: float = 2000.0  # 0: friction rows share the normal solref. > 0: their reference deceleration
-    #                                is -friction_damping x slip speed, 1/s (solreffriction; elliptic cones). Under
-    #                                MuJoCo's soft friction a foot below the Coulomb limit creeps at the lateral
-    #                                force / (m x this damping): with the default 506 1/s champions' feet slid
-    #                                at a median 42 mm/s while their friction was below half its limit
+    friction_damping: float = 2000.0  # >= 0, 1/s. 0: friction rows share the normal solref. > 0 (elliptic cones
+    #                                only): their reference deceleration is -friction_damping x slip speed
+    #                                (solreffriction); under MuJoCo's soft friction a foot below the Coulomb limit
+    #                                creeps at the lateral force / (m x this damping)
     friction_dynamic: bool = False  # switch each floor contact's coefficient every step between
     #                                 Material.friction_static (voxel at rest) and friction_dynamic (sliding
     #                                 faster than stick_speed), as Voxelyze does; otherwise `friction` throughout
@@ -114,7 +97,7 @@ class MujocoLattice:
     #                             geom_rbound of the plane; with the compiled 0.5 cm bound a voxel grown past 1 cm
     #                             (rest sizes to 2 cm, or any voxel at the drive's peak, 1.145 cm) has no floor
     #                             contact until it has sunk by the difference. False keeps that behaviour
-    solver_iterations: int = 4  # Newton iterations of the contact solve
+    solver_iterations: int = 4  # Newton iterations of the contact solve, 1..MAX_SOLVER_ITERATIONS
     divergence_strain: float = 5.0  # a spring stretched beyond this engineering strain means divergence
 
     def __post_init__(self):
@@ -247,15 +230,13 @@ SCALES = {"voxel_size": (1e-4, 1.0, "m"), "material.youngs_modulus": (1e3, 1e12,
 1000 x osmium's (the paper's nominal density, 1e6, makes a 1 cm voxel 1 kg). Outside them a voxel's mass or
 stiffness under- or overflows what a timestep can resolve."""
 MAX_STEPS = 10**8
-"""Most timesteps one simulation may take, in either engine (duration / timestep): about a day of one core."""
+"""Most timesteps one simulation may take, in either engine (duration / timestep)."""
 MAX_SOLVER_ITERATIONS = 10**4
 """Most Newton iterations of MuJoCo's contact solve per step (the presets use 4)."""
 STABLE_TIMESTEP = {"euler": 5.5e-4, "implicitfast": 1e-3}
 """The largest MuJoCo timestep, s, at which every body tried ran, by integrator, for the paper's voxel (k / m =
-E L / (rho L^3) = 1e5 1/s^2). euler: experiments/results/stability_scan_default_lattice.txt (random and uniform
-0.25-2 cm bodies run at 5.5e-4 s; uniform 0.25 cm bodies diverge from 5.9e-4 s); implicitfast:
-experiments/results/transfer/timestep_study_seed0.txt (every random robot ran at 1e-3 s). An explicit spring's
-limit scales with sqrt(m / k): ``stable_timestep`` scales these to a physics' material and voxel size."""
+E L / (rho L^3) = 1e5 1/s^2); measured as docs/physics.md says. An explicit spring's limit scales with
+sqrt(m / k): ``stable_timestep`` scales these to a physics' material and voxel size."""
 MAX_STEPS_PER_CYCLE = 10
 """Fewest MuJoCo steps in one drive cycle: a faster drive is not resolved (its frequency is aliased)."""
 
@@ -301,9 +282,10 @@ def check_runnable(physics: Physics, where: str = "physics") -> Physics:
 
 
 PRETRAIN = Physics()
+"""Predamage training (quadrupeds.py): DtFrac 0.9, MinTempFact 0.1."""
+
 PAPER_STIFFNESS_PER_MASS = PRETRAIN.spring_stiffness / PRETRAIN.voxel_mass
 """k / m of the paper's voxel, 1/s^2 (1e5), at which STABLE_TIMESTEP was measured."""
-"""Predamage training (quadrupeds.py): DtFrac 0.9, MinTempFact 0.1."""
 
 CONTROL_RECOVERY = Physics(actuation=Actuation(min_scale=0.25))
 """Controller re-adaptation after damage (RSS_*D scripts): DtFrac 0.9, MinTempFact 0.25."""
@@ -325,9 +307,8 @@ PRESETS = {
 SOFT_FLOOR = MujocoLattice(floor_impedance=0.0, cone="pyramidal", impratio=1.0, friction_damping=0.0,
                            self_collision=False, floor_bounds=False)
 """The lattice of mjshift 0.1 (every record that names a physics preset without its values ran it): MuJoCo's
-default contact impedance (a voxel sinks 10x less than on Voxelyze's floor), soft friction that lets a loaded foot
-creep below the Coulomb limit (standing, the quadruped's feet splay 1.15 mm in 1.5 s; 0.0008 mm on the default
-floor), no voxel-voxel contact, and floor contact tested within the sphere's compiled bounding radius."""
+default contact impedance, soft friction that lets a loaded foot creep below the Coulomb limit, no voxel-voxel
+contact, and floor contact tested within the sphere's compiled bounding radius (docs/physics.md measures each)."""
 
 LATTICES = {
     "default": MujocoLattice(),
