@@ -5,8 +5,9 @@ Two test sets, as in the tracker's calibration issue:
   shapes:      the legless body (all_legs) with N random rest-size CPPNs and the travelling wave phi = x/6,
                shape-recovery physics (DtFrac 0.3, MinTempFact 0.25).
 The beam model's displacements are computed once and cached (--cache); then every MuJoCo setting given on the
-command line is evaluated on both sets, and the Spearman rank correlation and median MuJoCo/beam ratio printed.
-Targets: Spearman >= 0.8 and median ratio in [0.8, 1.25] on both.
+command line is evaluated on both sets, and the Spearman rank correlation and median transfer (beam / MuJoCo
+displacement) printed.
+Targets: Spearman >= 0.8 and median transfer in [0.8, 1.25] on both.
 
   python experiments/calibrate_mujoco.py                                  # the current defaults
   python experiments/calibrate_mujoco.py --grid diagonal_stiffness=0.5,1,2 friction=0.5,1
@@ -99,15 +100,15 @@ def main():
         parser.error(str(error))
     sets = {k: v for k, v in test_sets(args.robots, args.seed).items() if k in args.sets}
     reference = beam_reference(sets, args.cache)
-    print("rho: Spearman; (n): robots diverged in either engine; ratio: median MuJoCo / beam displacement")
-    print(f"{'setting':50s} " + " ".join(f"{name + ' rho (n)':>21} {'ratio':>6}" for name in sets) + f" {'wall':>5}")
+    print("rho: Spearman; (n): robots diverged in either engine; transfer: median beam / MuJoCo displacement")
+    print(f"{'setting':50s} " + " ".join(f"{name + ' rho (n)':>21} {'transfer':>8}" for name in sets) + f" {'wall':>5}")
     for setting in grid:
         start = time.perf_counter()
         cells = []
         for name, (robots, physics) in sets.items():
             check = crosscheck(robots, tuned(physics, setting), beam_outcomes=reference[name])
             failed = len(check.rows) - len(check.valid)
-            cells.append(f"{check.spearman:12.3f} ({failed:2d}) {check.median_ratio:6.2f}")
+            cells.append(f"{check.spearman:12.3f} ({failed:2d}) {check.median_transfer:8.2f}")
         label = ", ".join(f"{k}={v}" for k, v in setting.items()) or "defaults"
         print(f"{label:50s} " + " ".join(cells) + f" {time.perf_counter() - start:5.0f}", flush=True)
 

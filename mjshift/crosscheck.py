@@ -2,8 +2,8 @@
 
 The MuJoCo engine is MuJoCo C ("mujoco", the default) or MuJoCo Warp ("warp", the gpu extra): the same lattice in
 float32 (mjshift.simulate.MUJOCO_ENGINES). Over a set of robots it reports each displacement in both engines,
-their ratio (MuJoCo / beam), the median ratio and the Spearman rank correlation: the question evolution cares
-about is whether MuJoCo ranks robots as the original simulator would.
+its transfer (beam / MuJoCo, mjshift.simulate.outcome.transfer), the median transfer and the Spearman rank
+correlation: the question evolution cares about is whether MuJoCo ranks robots as the original simulator would.
 """
 
 from __future__ import annotations
@@ -23,7 +23,7 @@ from mjshift.physics import Physics
 from mjshift.records.atomic import atomic_write, output_directory
 from mjshift.robot import Robot
 from mjshift.simulate import LABELS, MUJOCO_ENGINES, beam, check, evaluator, require
-from mjshift.simulate.outcome import Outcome, displacement_ratio
+from mjshift.simulate.outcome import Outcome, transfer
 from mjshift.structure import Structure
 
 BEAM_BATCH = 50
@@ -39,9 +39,15 @@ class CrossCheckRow:
     beam: Outcome
 
     @property
+    def transfer(self) -> float:
+        """beam / MuJoCo displacement (mjshift.simulate.outcome.transfer); nan if either diverged or MuJoCo's
+        displacement is 0."""
+        return transfer(self.mujoco, self.beam)
+
+    @property
     def ratio(self) -> float:
-        """MuJoCo / beam displacement; nan if either diverged or the beam displacement is 0."""
-        return displacement_ratio(self.mujoco, self.beam)
+        """Deprecated (use ``transfer``): MuJoCo / beam displacement, the inverse of the transfer."""
+        return transfer(self.beam, self.mujoco)
 
 
 @dataclass(frozen=True)
@@ -70,14 +76,21 @@ class CrossCheck:
                                      [r.beam.displacement for r in valid]).statistic)
 
     @property
+    def median_transfer(self) -> float:
+        """The median of the rows' transfer (beam / MuJoCo) over those with one; nan if none has."""
+        transfers = [r.transfer for r in self.valid if not math.isnan(r.transfer)]
+        return float(np.median(transfers)) if transfers else math.nan
+
+    @property
     def median_ratio(self) -> float:
+        """Deprecated (use ``median_transfer``): the median of the rows' MuJoCo / beam displacement."""
         ratios = [r.ratio for r in self.valid if not math.isnan(r.ratio)]
         return float(np.median(ratios)) if ratios else math.nan
 
     def summary(self) -> str:
         diverged = len(self.rows) - len(self.valid)
         return (f"{len(self.rows)} robots ({diverged} diverged in either engine): Spearman {self.spearman:.3f}, "
-                f"median {LABELS[self.engine]}/beam ratio {self.median_ratio:.3f}")
+                f"median transfer (beam / {LABELS[self.engine]}) {self.median_transfer:.3f}")
 
 
 def crosscheck(robots: Sequence[Robot], physics: Physics, labels: Sequence[str] | None = None,
@@ -136,14 +149,14 @@ def random_shapes(structure: Structure, n: int, rng: np.random.Generator, phase:
 
 
 def write_csv(check: CrossCheck, path: str | Path) -> Path:
-    """One row per robot: label, both displacements (cm), ratio, divergence flags, and the MuJoCo engine of
-    mujoco_cm ("mujoco" or "warp")."""
+    """One row per robot: label, both displacements (cm), transfer (beam / MuJoCo), divergence flags, and the
+    MuJoCo engine of mujoco_cm ("mujoco" or "warp")."""
     path = Path(path)
     output_directory(path.parent)
     f = io.StringIO(newline="")
     writer = csv.writer(f)
-    writer.writerow(["label", "mujoco_cm", "beam_cm", "ratio", "mujoco_diverged", "beam_diverged", "engine"])
+    writer.writerow(["label", "mujoco_cm", "beam_cm", "transfer", "mujoco_diverged", "beam_diverged", "engine"])
     for r in check.rows:
-        writer.writerow([r.label, f"{r.mujoco.displacement:.6g}", f"{r.beam.displacement:.6g}", f"{r.ratio:.6g}",
+        writer.writerow([r.label, f"{r.mujoco.displacement:.6g}", f"{r.beam.displacement:.6g}", f"{r.transfer:.6g}",
                          int(r.mujoco.diverged), int(r.beam.diverged), check.engine])
     return atomic_write(path, f.getvalue())

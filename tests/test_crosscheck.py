@@ -22,10 +22,11 @@ def test_statistics_on_hand_made_rows():
     rows = [CrossCheckRow(str(i), outcome(m), outcome(b)) for i, (m, b) in enumerate([(1, 2), (2, 3), (3, 5), (9, 4)])]
     check = CrossCheck(tuple(rows))
     assert check.spearman == pytest.approx(0.8)  # ranks (1,2,3,4) vs (1,2,4,3)
-    assert check.median_ratio == pytest.approx(np.median([0.5, 2 / 3, 0.6, 2.25]))
+    assert check.median_transfer == pytest.approx(np.median([2, 1.5, 5 / 3, 4 / 9]))  # beam / MuJoCo
+    assert check.median_ratio == pytest.approx(np.median([0.5, 2 / 3, 0.6, 2.25]))  # deprecated: MuJoCo / beam
     failed = CrossCheck(tuple(rows) + (CrossCheckRow("x", Outcome.failed("boom"), outcome(1)),))
     assert len(failed.valid) == 4 and failed.spearman == check.spearman
-    assert math.isnan(failed.rows[-1].ratio)
+    assert math.isnan(failed.rows[-1].transfer) and math.isnan(failed.rows[-1].ratio)
     assert "1 diverged" in failed.summary()
 
 
@@ -51,5 +52,6 @@ def test_crosscheck_runs_both_engines_and_writes_csv(tmp_path):
     path = write_csv(check, tmp_path / "check.csv")
     rows = list(csv.DictReader(path.open()))
     assert len(rows) == 3 and float(rows[0]["beam_cm"]) == pytest.approx(check.rows[0].beam.displacement, rel=1e-5)
+    assert float(rows[0]["transfer"]) == pytest.approx(float(rows[0]["beam_cm"]) / float(rows[0]["mujoco_cm"]), rel=1e-4)
     with pytest.raises(ValueError, match="labels"):
         crosscheck(robots, SHORT, labels=["a"])

@@ -21,7 +21,6 @@ from __future__ import annotations
 import math
 import sys
 from collections import defaultdict
-from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable, Iterable
 
@@ -29,124 +28,33 @@ from tqdm import tqdm
 
 from mjshift.records.champion import CHAMPION_NAME, ChampionError, load_champion
 from mjshift.physics import Physics
-from mjshift.records.campaign_file import (
-    CampaignFileError,
-    read_record,
-    recorded_engine,
-    recorded_physics,
-    recorded_runs,
-)
+from mjshift.records.campaign_file import CampaignFileError, recorded_engine, recorded_physics
 from mjshift.records import DirectoryLock
 from mjshift.records.layout import CAMPAIGN_FILE, TRANSFER_FILE, RunKey, campaign_directory
 from mjshift.records.transfer_table import (
+    RelativeRow,  # re-exported, with out_of_date and relative_performance: their home is records.transfer_table
     TransferError,
     TransferRow,
     TransferTable,
+    campaign_runs,
     champion_digest,
+    out_of_date,
     read_transfer,
+    relative_performance,
     write_transfer,
 )
 from mjshift.robot import Robot
 from mjshift.simulate import LABELS, MUJOCO_ENGINES, REFERENCE, check, evaluator
 from mjshift.simulate import require as require_engine
-from mjshift.simulate.outcome import Outcome, displacement_ratio
+from mjshift.simulate.outcome import Outcome, transfer
+
+__all__ = ["CHUNK_SIZE", "RelativeRow", "champion_table", "out_of_date", "relative_performance", "transfer_campaign"]
 
 CHUNK_SIZE = 8
 """Runs simulated between two writes of transfer.csv."""
 
 
-@dataclass(frozen=True)
-class RelativeRow:
-    """A recovery run's relative performance in both engines.
-
-    Attributes:
-      run, scenario, option, controller: the recovery run.
-      pretrain_run: the run path of its paired pretraining champion (controller c pairs with c % n_pretrain).
-      mujoco: mujoco_cm / the paired champion's mujoco_cm, dimensionless; nan if either is unknown or the paired
-        champion did not move.
-      reference: reference_cm / the paired champion's reference_cm, likewise.
-    """
-
-    run: str
-    scenario: str
-    option: str
-    controller: int
-    pretrain_run: str
-    mujoco: float
-    reference: float
-
-
-def relative_performance(table: TransferTable, n_pretrain: int) -> tuple[RelativeRow, ...]:
-    """Every recovery run's displacement relative to its paired predamage champion, in MuJoCo and in the reference.
-
-    Both engines are divided by the same engine's displacement of the paired champion, so the two columns answer
-    "does recovery recover?" once in the engine evolution ran on and once in the reference.
-
-    Args:
-      table: the transfer table (its pretrain and recovery rows are used).
-      n_pretrain: pretraining runs of the campaign (campaign.json's design): controller c pairs with run c % n.
-
-    Returns:
-      One RelativeRow per recovery row, in table order.
-
-    Raises:
-      ValueError: if n_pretrain < 1.
-    """
-    if n_pretrain < 1:
-        raise ValueError(f"n_pretrain must be at least 1, got {n_pretrain}")
-    pretrain = {row.controller: row for row in table.rows if row.experiment == "pretrain"}
-    out = []
-    for row in table.rows:
-        if row.experiment != "recovery":
-            continue
-        k = row.controller % n_pretrain
-        paired = pretrain.get(k)
-        ratios = [math.nan, math.nan]
-        if paired is not None:
-            ratios = [_ratio(getattr(row, column), getattr(paired, column)) for column in ("mujoco_cm", "reference_cm")]
-        out.append(RelativeRow(row.run, row.scenario, row.option, row.controller, f"pretrain/run_{k}", *ratios))
-    return tuple(out)
-
-
-def _ratio(numerator: float, denominator: float) -> float:
-    if not (math.isfinite(numerator) and math.isfinite(denominator)) or denominator <= 0:
-        return math.nan
-    return numerator / denominator
-
-
 # --- computing it ---------------------------------------------------------------------------------------------
-
-
-def _campaign_record(directory: Path) -> tuple[list[str], dict]:
-    """(the design's run paths, the campaign record) of a campaign directory.
-
-    Raises:
-      TransferError: for a missing or unreadable campaign.json, or one without the runs of its design.
-    """
-    try:
-        record = read_record(directory)
-        runs = [str(key.path) for key in recorded_runs(record, directory / CAMPAIGN_FILE)]
-    except CampaignFileError as error:
-        raise TransferError(str(error)) from None
-    return runs, record
-
-
-def out_of_date(directory: Path, table: TransferTable) -> tuple[str, ...]:
-    """The runs of a campaign whose champion file has no row in ``table`` or a different digest (in design order).
-
-    Returns an empty tuple when campaign.json does not list its runs (e.g. a synthetic campaign)."""
-    directory = Path(directory)
-    try:
-        runs, _ = _campaign_record(directory)
-    except TransferError:
-        return ()
-    digests = {row.run: row.champion_digest for row in table.rows}
-    stale = []
-    for run in runs:
-        path = directory / run / CHAMPION_NAME
-        if path.is_file() and digests.get(run) != champion_digest(path):
-            stale.append(run)
-    return tuple(stale)
 
 
 def _row(run: str, champion_cm: float, digest: str, simulated: Outcome, reference: Outcome,
@@ -154,7 +62,7 @@ def _row(run: str, champion_cm: float, digest: str, simulated: Outcome, referenc
     experiment, scenario, option, controller = RunKey.parse(run)
     return TransferRow(run, experiment, scenario, option, controller, float(champion_cm),
                        float(simulated.displacement), float(reference.displacement),
-                       displacement_ratio(reference, simulated), bool(simulated.diverged), bool(reference.diverged),
+                       transfer(simulated, reference), bool(simulated.diverged), bool(reference.diverged),
                        digest, engine)
 
 
@@ -207,7 +115,7 @@ def transfer_campaign(
     if chunk_size < 1:
         raise ValueError(f"chunk_size must be at least 1, got {chunk_size}")
     directory = campaign_directory(directory)
-    runs, record = _campaign_record(directory)
+    runs, record = campaign_runs(directory)
     if engine is None:
         try:
             engine = recorded_engine(record, directory / CAMPAIGN_FILE)
@@ -282,7 +190,7 @@ def champion_table(directory: Path, table: TransferTable) -> str:
     Raises:
       TransferError: for a missing or unreadable campaign.json.
     """
-    _, record = _campaign_record(Path(directory))
+    _, record = campaign_runs(Path(directory))
     n_pretrain = int(record.get("design", {}).get("n_pretrain") or 1)
     relative = {row.run: row for row in relative_performance(table, n_pretrain)}
     width = max([len("run"), *(len(row.run) for row in table.rows)])

@@ -1,11 +1,12 @@
 """Cross-check before export: does the design also move in the reference beam model (the Voxelyze algorithm)?
 
 A shape evolved in MuJoCo may exploit something the lattice gets wrong. Before a design is sent to hardware or to
-Voxelyze it is re-simulated in :mod:`mjshift.simulate.beam`, and the transfer ratio
+Voxelyze it is re-simulated in :mod:`mjshift.simulate.beam`, and its transfer
 
-    beam displacement / MuJoCo displacement
+    beam displacement / MuJoCo displacement     (mjshift.simulate.outcome.transfer)
 
-is compared with a threshold: below it (or if either engine diverged) export is refused unless forced.
+is compared with a threshold: below it (or if either engine diverged, or it did not move in MuJoCo) export is
+refused unless forced.
 """
 
 from __future__ import annotations
@@ -16,7 +17,7 @@ import math
 from mjshift.crosscheck import crosscheck
 from mjshift.physics import Physics
 from mjshift.robot import Robot
-from mjshift.simulate.outcome import Outcome
+from mjshift.simulate.outcome import Outcome, transfer
 from mjshift.errors import MjshiftError
 
 DEFAULT_THRESHOLD = 0.5
@@ -34,7 +35,7 @@ class TransferCheck:
     Attributes:
       mujoco: the MuJoCo outcome (displacement in cm).
       beam: the reference beam model's outcome.
-      threshold: the smallest acceptable beam / MuJoCo ratio.
+      threshold: the smallest acceptable transfer (beam / MuJoCo displacement).
     """
 
     mujoco: Outcome
@@ -42,23 +43,25 @@ class TransferCheck:
     threshold: float = DEFAULT_THRESHOLD
 
     @property
+    def transfer(self) -> float:
+        """beam / MuJoCo displacement (mjshift.simulate.outcome.transfer); nan if either diverged or the design
+        did not move in MuJoCo."""
+        return transfer(self.mujoco, self.beam)
+
+    @property
     def ratio(self) -> float:
-        """beam / MuJoCo displacement; nan if either diverged or neither moved, inf if only the beam model moved."""
-        if self.mujoco.diverged or self.beam.diverged:
-            return math.nan
-        if self.mujoco.displacement == 0:
-            return math.inf if self.beam.displacement > 0 else math.nan
-        return self.beam.displacement / self.mujoco.displacement
+        """Deprecated name of ``transfer``."""
+        return self.transfer
 
     @property
     def passed(self) -> bool:
-        return not math.isnan(self.ratio) and self.ratio >= self.threshold
+        return not math.isnan(self.transfer) and self.transfer >= self.threshold
 
     def summary(self) -> str:
         def shown(outcome: Outcome) -> str:
             return f"diverged ({outcome.reason})" if outcome.diverged else f"{outcome.displacement:.3f} cm"
         verdict = "passes" if self.passed else "FAILS"
-        return (f"transfer ratio beam/MuJoCo {self.ratio:.3f} (MuJoCo {shown(self.mujoco)}, beam {shown(self.beam)}): "
+        return (f"transfer ratio beam/MuJoCo {self.transfer:.3f} (MuJoCo {shown(self.mujoco)}, beam {shown(self.beam)}): "
                 f"{verdict} the threshold {self.threshold:g}")
 
 

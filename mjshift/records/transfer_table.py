@@ -21,6 +21,10 @@ COLUMNS:
 
 A file written before the engine column existed (OLD_COLUMNS, its first 12 columns) reads with engine "mujoco".
 
+Read against its campaign: ``relative_performance`` divides each recovery row by its paired predamage champion's
+row, in each engine (what the report's recovery tables and claims use), and ``out_of_date`` names the runs whose
+champion file changed since its row was written.
+
 Floats are written with ``repr`` (they read back bit for bit). The whole table is rewritten atomically (temporary
 file, fsync, rename) after every chunk of runs, so an interrupted transfer leaves the rows done so far and a later
 call computes only the rest; a champion file that changed since its row was written is computed again.
@@ -38,7 +42,9 @@ from pathlib import Path
 import numpy as np
 
 from mjshift.records.atomic import atomic_write, read_file
-from mjshift.records.layout import RunKey
+from mjshift.records.campaign_file import CampaignFileError, read_record, recorded_runs
+from mjshift.records.champion import CHAMPION_NAME
+from mjshift.records.layout import CAMPAIGN_FILE, RunKey
 from mjshift.errors import MjshiftError
 from mjshift.simulate import MUJOCO_ENGINES
 
@@ -281,3 +287,97 @@ def write_transfer(path: Path, table: TransferTable) -> Path:
 def champion_digest(path: Path) -> str:
     """The first 16 hex digits of the sha256 of a file's bytes."""
     return hashlib.sha256(read_file(Path(path))).hexdigest()[:16]
+
+
+# --- the table against its campaign --------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class RelativeRow:
+    """A recovery run's relative performance in both engines.
+
+    Attributes:
+      run, scenario, option, controller: the recovery run.
+      pretrain_run: the run path of its paired pretraining champion (controller c pairs with c % n_pretrain).
+      mujoco: mujoco_cm / the paired champion's mujoco_cm, dimensionless; nan if either is unknown or the paired
+        champion did not move.
+      reference: reference_cm / the paired champion's reference_cm, likewise.
+    """
+
+    run: str
+    scenario: str
+    option: str
+    controller: int
+    pretrain_run: str
+    mujoco: float
+    reference: float
+
+
+def relative_performance(table: TransferTable, n_pretrain: int) -> tuple[RelativeRow, ...]:
+    """Every recovery run's displacement relative to its paired predamage champion, in MuJoCo and in the reference.
+
+    Both engines are divided by the same engine's displacement of the paired champion, so the two columns answer
+    "does recovery recover?" once in the engine evolution ran on and once in the reference.
+
+    Args:
+      table: the transfer table (its pretrain and recovery rows are used).
+      n_pretrain: pretraining runs of the campaign (campaign.json's design): controller c pairs with run c % n.
+
+    Returns:
+      One RelativeRow per recovery row, in table order.
+
+    Raises:
+      ValueError: if n_pretrain < 1.
+    """
+    if n_pretrain < 1:
+        raise ValueError(f"n_pretrain must be at least 1, got {n_pretrain}")
+    pretrain = {row.controller: row for row in table.rows if row.experiment == "pretrain"}
+    out = []
+    for row in table.rows:
+        if row.experiment != "recovery":
+            continue
+        k = row.controller % n_pretrain
+        paired = pretrain.get(k)
+        ratios = [math.nan, math.nan]
+        if paired is not None:
+            ratios = [_ratio(getattr(row, column), getattr(paired, column)) for column in ("mujoco_cm", "reference_cm")]
+        out.append(RelativeRow(row.run, row.scenario, row.option, row.controller, f"pretrain/run_{k}", *ratios))
+    return tuple(out)
+
+
+def _ratio(numerator: float, denominator: float) -> float:
+    if not (math.isfinite(numerator) and math.isfinite(denominator)) or denominator <= 0:
+        return math.nan
+    return numerator / denominator
+
+
+def campaign_runs(directory: Path) -> tuple[list[str], dict]:
+    """(the design's run paths, the campaign record) of a campaign directory.
+
+    Raises:
+      TransferError: for a missing or unreadable campaign.json, or one without the runs of its design.
+    """
+    try:
+        record = read_record(directory)
+        runs = [str(key.path) for key in recorded_runs(record, directory / CAMPAIGN_FILE)]
+    except CampaignFileError as error:
+        raise TransferError(str(error)) from None
+    return runs, record
+
+
+def out_of_date(directory: Path, table: TransferTable) -> tuple[str, ...]:
+    """The runs of a campaign whose champion file has no row in ``table`` or a different digest (in design order).
+
+    Returns an empty tuple when campaign.json does not list its runs (e.g. a synthetic campaign)."""
+    directory = Path(directory)
+    try:
+        runs, _ = campaign_runs(directory)
+    except TransferError:
+        return ()
+    digests = {row.run: row.champion_digest for row in table.rows}
+    stale = []
+    for run in runs:
+        path = directory / run / CHAMPION_NAME
+        if path.is_file() and digests.get(run) != champion_digest(path):
+            stale.append(run)
+    return tuple(stale)

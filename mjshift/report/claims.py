@@ -11,7 +11,7 @@ The four claims (paper, Results):
 Each claim is one function that returns Claim records (frozen); ``claims_markdown`` renders them and
 ``claims_section`` is what report_main adds to report.md (and claims.csv). Samples per engine:
   reference  from transfer.csv (``mjshift transfer``): a recovery run's relative displacement is its reference_cm
-             over its paired predamage champion's reference_cm (mjshift.campaign.transfer.relative_performance);
+             over its paired predamage champion's reference_cm (mjshift.records.transfer_table.relative_performance);
              the size-effect claim compares reference_cm of the size_effect and pretrain rows;
   MuJoCo     from curves.csv, as the recovery and size-effect tables: each run's final relative displacement
              and best displacement (the fitness it evolved on; in a confirmed campaign that is the confirmed
@@ -34,7 +34,7 @@ from pathlib import Path
 import numpy as np
 from scipy import stats
 
-from mjshift.campaign.transfer import relative_performance
+from mjshift.records.transfer_table import relative_performance
 from mjshift.records.campaign_file import CampaignFileError, read_record, recorded_engine
 from mjshift.records.champion import ChampionError, load_champion
 from mjshift.records.layout import TRANSFER_FILE

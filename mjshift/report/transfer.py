@@ -1,7 +1,7 @@
 """The report's "How much holds in the reference" section: the champions' transfer from MuJoCo to the beam model.
 
 Read from DIR/transfer.csv (written by ``mjshift transfer DIR``, read only through
-mjshift.campaign.transfer.read_transfer). Three parts: the transfer ratio (reference cm / MuJoCo cm) per
+mjshift.records.transfer_table.read_transfer). Three parts: the transfer ratio (reference cm / MuJoCo cm) per
 experiment, scenario and option; the recovery table's relative performance computed in both engines side by side;
 and a strip plot of every champion's ratio (transfer.png / .svg). The summary lands in transfer_summary.csv.
 """
@@ -14,7 +14,7 @@ from pathlib import Path
 import numpy as np
 from matplotlib.figure import Figure
 
-from mjshift.campaign.transfer import RelativeRow, out_of_date, relative_performance
+from mjshift.records.transfer_table import RelativeRow, out_of_date, relative_performance
 from mjshift.records.layout import TRANSFER_FILE
 from mjshift.records.transfer_table import GOOD_TRANSFER, POOR_TRANSFER, TransferError, TransferTable, read_transfer
 from mjshift.report.figures import COLORS, save_figure
@@ -64,7 +64,7 @@ def relative_cells(relatives: tuple[RelativeRow, ...], scenarios, options) -> li
     Only runs with a value in both engines count, so the two means are over the same runs.
 
     Args:
-      relatives: from mjshift.campaign.transfer.relative_performance.
+      relatives: from mjshift.records.transfer_table.relative_performance.
       scenarios, options: the cells to report, in order.
 
     Returns:

@@ -12,7 +12,8 @@ import mjshift.campaign.transfer as transfer_module
 from mjshift.campaign import load_champion, run_campaign, save_champion
 from mjshift.campaign.presets import preset
 from mjshift.campaign.runner import open_campaign
-from mjshift.campaign.transfer import relative_performance, transfer_campaign
+from mjshift.campaign.transfer import transfer_campaign
+from mjshift.records.transfer_table import relative_performance
 from mjshift.records.layout import TRANSFER_FILE, RunKey
 from mjshift.records.transfer_table import (
     COLUMNS,

@@ -21,17 +21,18 @@ def moved(d):
 def test_ratio_is_beam_over_mujoco_and_the_threshold_decides():
     check = TransferCheck(mujoco=moved(4.0), beam=moved(3.0))
     assert check.threshold == DEFAULT_THRESHOLD == 0.5
-    assert check.ratio == 0.75 and check.passed
+    assert check.transfer == 0.75 and check.passed
     assert not TransferCheck(moved(4.0), moved(1.9)).passed
     assert TransferCheck(moved(4.0), moved(2.0)).passed  # exactly at the threshold
     assert TransferCheck(moved(4.0), moved(3.0), threshold=0.8).passed is False
 
 
 def test_failures_never_pass():
-    assert math.isnan(TransferCheck(Outcome.failed("blew up"), moved(3.0)).ratio)
+    assert math.isnan(TransferCheck(Outcome.failed("blew up"), moved(3.0)).transfer)
     assert not TransferCheck(moved(3.0), Outcome.failed("blew up"), threshold=0.0).passed
     assert not TransferCheck(moved(0.0), moved(0.0), threshold=0.0).passed
-    assert TransferCheck(moved(0.0), moved(1.0)).ratio == math.inf
+    assert math.isnan(TransferCheck(moved(0.0), moved(1.0)).transfer)  # no MuJoCo motion: no transfer to judge
+    assert not TransferCheck(moved(0.0), moved(1.0), threshold=0.0).passed
     assert "diverged (blew up)" in TransferCheck(Outcome.failed("blew up"), moved(3.0)).summary()
 
 
@@ -49,9 +50,9 @@ def test_check_runs_both_engines():
     (ours,) = mujoco.evaluate([robot], SHORT, nthread=1)
     (reference,) = beam.evaluate([robot], SHORT)
     assert check.mujoco == ours and check.beam == reference
-    assert check.ratio == pytest.approx(reference.displacement / ours.displacement)
-    assert replace(check, threshold=0.9 * check.ratio).passed
-    assert not replace(check, threshold=1.1 * check.ratio).passed
+    assert check.transfer == pytest.approx(reference.displacement / ours.displacement)
+    assert replace(check, threshold=0.9 * check.transfer).passed
+    assert not replace(check, threshold=1.1 * check.transfer).passed
     with pytest.raises(ValueError, match="threshold"):
         transfer_check(robot, SHORT, threshold=-1.0)
-    assert np.isfinite(check.ratio)
+    assert np.isfinite(check.transfer)

@@ -11,7 +11,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from mjshift.campaign.transfer import relative_performance
+from mjshift.records.transfer_table import relative_performance
 from mjshift.records.champion import load_champion, save_champion
 from mjshift.records.layout import TRANSFER_FILE
 from mjshift.records.transfer_table import TransferRow, TransferTable, read_transfer, write_transfer

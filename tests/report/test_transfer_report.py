@@ -7,7 +7,8 @@ import pytest
 
 from mjshift.campaign import run_campaign
 from mjshift.campaign.presets import preset
-from mjshift.campaign.transfer import relative_performance, transfer_campaign
+from mjshift.campaign.transfer import transfer_campaign
+from mjshift.records.transfer_table import relative_performance
 from mjshift.records.layout import TRANSFER_FILE
 from mjshift.records.transfer_table import read_transfer
 from mjshift.report import example_finals, report_main, write_synthetic_campaign
