@@ -4,7 +4,7 @@ Every number of the original experiment (reference-spec sections 0, 3 and 4) liv
 Variants are one line: ``dataclasses.replace(PRETRAIN, mujoco=replace(PRETRAIN.mujoco, timestep=2e-4))``.
 
 Engine-specific mappings (how a Voxelyze beam becomes MuJoCo tendons and contacts) are in
-:class:`MujocoLattice` and :class:`BeamSolver`, each field with its unit and range. How the values were found
+:class:`MujocoPhysics` and :class:`BeamSolver`, each field with its unit and range. How the values were found
 (calibration, stability scans, transfer studies) is in docs/physics.md, "Where the values come from". Reading
 older records of these values: mjshift.records.compat; physics settings from text (``--set``): mjshift.settings.
 """
@@ -48,9 +48,9 @@ class Actuation:
 
 
 @dataclass(frozen=True)
-class MujocoLattice:
-    """How the voxel lattice maps onto MuJoCo (one slide-jointed particle per voxel, tendon springs), with its
-    contact and solver settings.
+class MujocoPhysics:
+    """The MuJoCo settings of a physics: how the voxel lattice maps onto MuJoCo (one slide-jointed particle per
+    voxel, tendon springs), with its contact and solver settings (``Physics.mujoco``; named ones: MUJOCO_PRESETS).
 
     The spring stiffness is the Voxelyze axial bond stiffness k = E L (1e5 N/m for 1 cm voxels);
     diagonal springs give the lattice the shear and bending stiffness that beams have in Voxelyze. The floor and
@@ -105,19 +105,19 @@ class MujocoLattice:
                    "cone": ("pyramidal", "elliptic")}
         for name, allowed in choices.items():
             if getattr(self, name) not in allowed:
-                raise ConfigurationError(f"MujocoLattice.{name} must be one of {allowed}, got {getattr(self, name)!r}")
+                raise ConfigurationError(f"MujocoPhysics.{name} must be one of {allowed}, got {getattr(self, name)!r}")
         if not self.timestep > 0:
-            raise ConfigurationError(f"MujocoLattice.timestep must be positive, got {self.timestep}")
+            raise ConfigurationError(f"MujocoPhysics.timestep must be positive, got {self.timestep}")
         if not (self.axial_stiffness > 0 and self.diagonal_stiffness >= 0):
-            raise ConfigurationError("MujocoLattice.axial_stiffness must be positive and diagonal_stiffness >= 0, got "
+            raise ConfigurationError("MujocoPhysics.axial_stiffness must be positive and diagonal_stiffness >= 0, got "
                                      f"{self.axial_stiffness} and {self.diagonal_stiffness}")
         if not 0.0 <= self.floor_impedance < 1.0:
-            raise ConfigurationError(f"MujocoLattice.floor_impedance must lie in [0, 1), got {self.floor_impedance}")
+            raise ConfigurationError(f"MujocoPhysics.floor_impedance must lie in [0, 1), got {self.floor_impedance}")
         if self.friction_damping < 0 or (self.friction_damping > 0 and self.cone != "elliptic"):
-            raise ConfigurationError("MujocoLattice.friction_damping must be >= 0, and > 0 only with cone='elliptic'; got "
+            raise ConfigurationError("MujocoPhysics.friction_damping must be >= 0, and > 0 only with cone='elliptic'; got "
                              f"{self.friction_damping} with cone {self.cone!r}")
         if not (type(self.solver_iterations) is int and 1 <= self.solver_iterations <= MAX_SOLVER_ITERATIONS):
-            raise ConfigurationError(f"MujocoLattice.solver_iterations must be a whole number in "
+            raise ConfigurationError(f"MujocoPhysics.solver_iterations must be a whole number in "
                                      f"1..{MAX_SOLVER_ITERATIONS}, got {self.solver_iterations!r}")
 
 
@@ -139,7 +139,7 @@ class Physics:
     material: Material = field(default_factory=Material)
     damping: Damping = field(default_factory=Damping)
     actuation: Actuation = field(default_factory=Actuation)
-    mujoco: MujocoLattice = field(default_factory=MujocoLattice)
+    mujoco: MujocoPhysics = field(default_factory=MujocoPhysics)
     beam: BeamSolver = field(default_factory=BeamSolver)
 
     def __post_init__(self):
@@ -254,7 +254,7 @@ def check_runnable(physics: Physics, where: str = "physics") -> Physics:
     most MAX_STEPS steps in either engine, 1..MAX_SOLVER_ITERATIONS solver iterations): a MuJoCo timestep at most
     ``stable_timestep`` (the measured stable bound, printed in the refusal), at least MAX_STEPS_PER_CYCLE steps per
     drive cycle, and a duration past the drive start (the displacement is measured from there). Every physics read
-    from a user or a file goes through this: ``--set``, ``--lattice``, champion files, campaign.json, .vxa.
+    from a user or a file goes through this: ``--set``, ``--mujoco``, champion files, campaign.json, .vxa.
 
     Args:
       physics: the physics to check.
@@ -304,19 +304,24 @@ PRESETS = {
 }
 
 
-SOFT_FLOOR = MujocoLattice(floor_impedance=0.0, cone="pyramidal", impratio=1.0, friction_damping=0.0,
+SOFT_FLOOR = MujocoPhysics(floor_impedance=0.0, cone="pyramidal", impratio=1.0, friction_damping=0.0,
                            self_collision=False, floor_bounds=False)
-"""The lattice of mjshift 0.1 (every record that names a physics preset without its values ran it): MuJoCo's
+"""The MuJoCo settings of mjshift 0.1 (every record that names a physics preset without its values ran it): MuJoCo's
 default contact impedance, soft friction that lets a loaded foot creep below the Coulomb limit, no voxel-voxel
 contact, and floor contact tested within the sphere's compiled bounding radius (docs/physics.md measures each)."""
 
-LATTICES = {
-    "default": MujocoLattice(),
-    "voxelyze_floor": MujocoLattice(friction_dynamic=True),
+MUJOCO_PRESETS = {
+    "default": MujocoPhysics(),
+    "voxelyze_floor": MujocoPhysics(friction_dynamic=True),
     "soft_floor": SOFT_FLOOR,
 }
-"""Named MuJoCo lattices (``CampaignPreset.lattice``, ``--lattice``, experiments/transfer_study.py): the default;
+"""Named MuJoCo settings (``CampaignPreset.lattice``, ``--mujoco``, experiments/transfer_study.py): the default;
 "voxelyze_floor" adds Voxelyze's static / dynamic friction switch; "soft_floor" is mjshift 0.1's."""
+
+MujocoLattice = MujocoPhysics
+"""Deprecated name of MujocoPhysics (the MuJoCo settings, not a lattice)."""
+LATTICES = MUJOCO_PRESETS
+"""Deprecated name of MUJOCO_PRESETS."""
 
 _MOVED_TO_RECORDS = ("LEGACY_PRESETS", "ADDED_FIELDS", "REMOVED_FIELDS", "with_added_fields", "physics_from_dict",
                      "_removed_value", "_from_dict", "_mapping", "_equal")
@@ -324,7 +329,7 @@ _MOVED_TO_RECORDS = ("LEGACY_PRESETS", "ADDED_FIELDS", "REMOVED_FIELDS", "with_a
 
 
 _MOVED_TO_SETTINGS = ("setting_names", "with_setting", "with_settings", "setting_value", "_parse_setting",
-                      "lattice_variant")
+                      "lattice_variant", "mujoco_variant")
 """Names of the parsing of physics settings (``--set``, named variants), which moved to mjshift.settings."""
 
 

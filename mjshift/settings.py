@@ -1,9 +1,9 @@
-"""Physics settings from text: one field by its dotted name (``--set``), or a named MuJoCo variant with changes.
+"""Physics settings from text: one field by its dotted name (``--set``), or named MuJoCo settings with changes.
 
     with_setting(PRETRAIN, "mujoco.timestep", "4e-4")                 # a Physics, checked
     with_settings(PRETRAIN, [("mujoco.cone", "pyramidal"), ("mujoco.friction_damping", "0")])
     parse_setting_argument("shape:duration=2")                        # ("shape:duration", "2"), from --set
-    lattice_variant("soft_floor:floor_bounds=true")                   # a MujocoLattice
+    mujoco_variant("soft_floor:floor_bounds=true")                    # a MujocoPhysics
 
 Values are typed by their field (float, int, bool, str; ints accepted for floats, text as typed on a command
 line) and the result goes through the dataclasses' checks and ``check_runnable``. Every refusal is one line, a
@@ -17,7 +17,7 @@ import typing
 from dataclasses import fields, is_dataclass, replace
 
 from mjshift.errors import ConfigurationError
-from mjshift.physics import LATTICES, PRETRAIN, MujocoLattice, Physics, check_runnable
+from mjshift.physics import MUJOCO_PRESETS, PRETRAIN, MujocoPhysics, Physics, check_runnable
 
 
 def parse_setting_argument(text: str) -> tuple[str, str]:
@@ -127,27 +127,31 @@ def _parse_setting(name: str, kind, value):
     raise ConfigurationError(f"physics setting {name} must be {kind.__name__}, got {value!r}")
 
 
-def lattice_variant(text: str) -> MujocoLattice:
-    """A named lattice with fields replaced, from its text: NAME or NAME:FIELD=VALUE,FIELD=VALUE.
+def mujoco_variant(text: str) -> MujocoPhysics:
+    """Named MuJoCo settings with fields replaced, from their text: NAME or NAME:FIELD=VALUE,FIELD=VALUE.
 
     Args:
       text: e.g. "default", "soft_floor:floor_bounds=true", "default:timestep=4e-4,integrator=implicitfast";
-        NAME is a key of LATTICES, each FIELD a MujocoLattice field, each VALUE as ``with_setting`` reads it.
+        NAME is a key of MUJOCO_PRESETS, each FIELD a MujocoPhysics field, each VALUE as ``with_setting`` reads it.
 
     Raises:
       ConfigurationError: for an unknown name or field, a change without "=", or a value the field refuses; one
         line.
     """
     name, _, changes = text.partition(":")
-    if name not in LATTICES:
-        raise ConfigurationError(f"unknown lattice {name!r}; choose one of: {', '.join(LATTICES)}")
+    if name not in MUJOCO_PRESETS:
+        raise ConfigurationError(f"unknown MuJoCo preset {name!r}; choose one of: {', '.join(MUJOCO_PRESETS)}")
     settings = []
     for item in filter(None, changes.split(",")):
         key, equals, value = item.partition("=")
         if not equals:
-            raise ConfigurationError(f"lattice change {item!r} in {text!r} needs FIELD=VALUE")
+            raise ConfigurationError(f"MuJoCo change {item!r} in {text!r} needs FIELD=VALUE")
         settings.append((f"mujoco.{key}", value))
     try:
-        return with_settings(replace(PRETRAIN, mujoco=LATTICES[name]), settings).mujoco
+        return with_settings(replace(PRETRAIN, mujoco=MUJOCO_PRESETS[name]), settings).mujoco
     except ConfigurationError as error:
-        raise ConfigurationError(f"lattice {text!r}: {error}") from None
+        raise ConfigurationError(f"MuJoCo variant {text!r}: {error}") from None
+
+
+lattice_variant = mujoco_variant
+"""Deprecated name of mujoco_variant."""

@@ -12,7 +12,7 @@ from mjshift.physics import (
     PRESETS,
     PRETRAIN,
     SHAPE_RECOVERY,
-    MujocoLattice,
+    MujocoPhysics,
     physics_from_dict,
 )
 from mjshift.structure import damage
@@ -39,7 +39,7 @@ def test_integrator_option_reaches_the_model():
 @pytest.mark.parametrize("field, value", [("integrator", "rk4"), ("bracing", "none"), ("timestep", 0.0)])
 def test_bad_lattice_settings_are_refused(field, value):
     with pytest.raises(ValueError, match=field):
-        MujocoLattice(**{field: value})
+        MujocoPhysics(**{field: value})
 
 
 def test_the_package_and_its_evolution_layer_load_without_mujoco():
@@ -66,7 +66,7 @@ def test_physics_round_trips_through_asdict_and_json_as_campaign_json_records_it
     physics = VARIANT if name == "variant" else PRESETS[name]
     recorded = json.loads(json.dumps({"preset": name, **asdict(physics)}))
     restored = physics_from_dict(recorded)
-    assert restored == physics and type(restored.mujoco) is MujocoLattice
+    assert restored == physics and type(restored.mujoco) is MujocoPhysics
     assert restored.mujoco.timestep == physics.mujoco.timestep and restored.beam == physics.beam
     assert physics_from_dict(asdict(physics)) == physics
 
@@ -100,7 +100,7 @@ def _edited(edit):
     (lambda d: d["mujoco"].update(relative_damping=1), "'mujoco.relative_damping' must be bool"),
     (lambda d: d["material"].update(density=True), "'material.density' must be float"),
     (lambda d: d.update(damping=0.5), "physics key 'damping' must be a mapping"),
-    (lambda d: d["mujoco"].update(bracing="none"), "MujocoLattice.bracing must be one of"),
+    (lambda d: d["mujoco"].update(bracing="none"), "MujocoPhysics.bracing must be one of"),
 ])
 def test_bad_recorded_physics_is_refused_naming_the_key(edit, message):
     with pytest.raises(ValueError, match=message) as error:
@@ -177,7 +177,7 @@ def test_any_field_can_be_set_by_its_dotted_name_with_its_type_checked():
     ("speed", "1", r"unknown physics setting 'speed'; choose one of: voxel_size, gravity, duration"),
     ("mujoco.timestep", "fast", "physics setting mujoco.timestep must be float, got 'fast'"),
     ("mujoco.timestep", "nan", "must be a finite number"),
-    ("mujoco.timestep", "-1", "MujocoLattice.timestep must be positive"),
+    ("mujoco.timestep", "-1", "MujocoPhysics.timestep must be positive"),
     ("mujoco.relative_damping", "yes", "must be true or false"),
     ("mujoco.solver_iterations", "2.5", "must be int"),
     ("voxel_size", "0", "Physics voxel_size must be positive"),
@@ -194,16 +194,17 @@ def test_a_bad_setting_is_refused_with_one_line(name, value, message):
 
 def test_settings_that_need_each_other_apply_together():
     """cone "pyramidal" is refused alone (the default's friction damping needs an elliptic cone) and accepted with
-    friction_damping 0, through with_settings, lattice_variant and a campaign preset's physics_settings alike."""
+    friction_damping 0, through with_settings, mujoco_variant and a campaign preset's physics_settings alike."""
     from mjshift.campaign import preset
     from mjshift.errors import ConfigurationError
-    from mjshift.physics import PRETRAIN, lattice_variant, with_setting, with_settings
+    from mjshift.physics import PRETRAIN
+    from mjshift.settings import mujoco_variant, with_setting, with_settings
 
     with pytest.raises(ConfigurationError, match="only with cone='elliptic'"):
         with_setting(PRETRAIN, "mujoco.cone", "pyramidal")
     both = with_settings(PRETRAIN, [("mujoco.cone", "pyramidal"), ("mujoco.friction_damping", "0")])
     assert (both.mujoco.cone, both.mujoco.friction_damping) == ("pyramidal", 0.0)
-    assert lattice_variant("default:cone=pyramidal,friction_damping=0") == both.mujoco
+    assert mujoco_variant("default:cone=pyramidal,friction_damping=0") == both.mujoco
     campaign = preset("smoke", physics_settings=(("mujoco.cone", "pyramidal"), ("mujoco.friction_damping", "0")))
     assert campaign.physics("shape").mujoco.cone == "pyramidal"
     with pytest.raises(ConfigurationError, match="only with cone='elliptic'"):
@@ -238,3 +239,29 @@ def test_the_settings_parsing_lives_in_mjshift_settings_and_the_old_names_reach_
     assert settings.parse_setting_argument(" shape:duration =2") == ("shape:duration", "2")
     with pytest.raises(ConfigurationError, match=r"--set takes \[KIND:\]FIELD=VALUE"):
         settings.parse_setting_argument("mujoco.timestep")
+
+
+def test_the_mujoco_settings_keep_their_old_names_as_aliases():
+    """MujocoLattice, LATTICES and lattice_variant are the deprecated names of MujocoPhysics, MUJOCO_PRESETS and
+    mujoco_variant: the same objects."""
+    from mjshift import physics, settings
+
+    assert physics.MujocoLattice is physics.MujocoPhysics and physics.LATTICES is physics.MUJOCO_PRESETS
+    assert physics.lattice_variant is settings.lattice_variant is settings.mujoco_variant
+    assert physics.Physics().mujoco == physics.MujocoLattice() == physics.MUJOCO_PRESETS["default"]
+    assert settings.mujoco_variant("soft_floor") == physics.SOFT_FLOOR
+
+
+@pytest.mark.parametrize("text, message", [
+    ("hard_floor", "unknown MuJoCo preset 'hard_floor'; choose one of: default, voxelyze_floor, soft_floor"),
+    ("default:timestep", "MuJoCo change 'timestep' in 'default:timestep' needs FIELD=VALUE"),
+    ("default:timestep=-1", "MuJoCo variant 'default:timestep=-1': physics setting mujoco.timestep='-1': "
+                            "MujocoPhysics.timestep must be positive"),
+])
+def test_a_bad_mujoco_variant_is_refused_with_one_line(text, message):
+    from mjshift.errors import ConfigurationError
+    from mjshift.settings import mujoco_variant
+
+    with pytest.raises(ConfigurationError) as error:
+        mujoco_variant(text)
+    assert str(error.value).startswith(message) and "\n" not in str(error.value)

@@ -34,7 +34,7 @@ from types import MappingProxyType
 from mjshift.errors import ConfigurationError
 from mjshift.evolve import FILL_RULES
 from mjshift.physics import PRESETS as PHYSICS_PRESETS
-from mjshift.physics import MujocoLattice, Physics
+from mjshift.physics import MujocoPhysics, Physics
 from mjshift.settings import setting_value, with_settings
 from mjshift.simulate import MUJOCO_ENGINES
 from mjshift.structure import DAMAGES, GRID_SHAPE, QUADRUPED, Structure, apply_damage
@@ -88,9 +88,10 @@ class CampaignPreset:
         min(MuJoCo, beam), bounded for the others (mjshift.evolve.confirm). At most population + immigrants.
       transfer_penalty: with transfer_aware, the confirmed fitness also loses this many times what MuJoCo
         promised beyond the beam model (Confirmation.overshoot); 0 (the default) is min(MuJoCo, beam) alone.
-      lattice: the MuJoCo lattice of every run (e.g. ``replace(MujocoLattice(), self_collision=True)``); None
-        keeps the physics presets'. Recorded in campaign.json with the rest of the physics.
-      physics_settings: changes to the physics of the runs, applied after lattice and duration, each
+      lattice: the MuJoCo settings of every run, a MujocoPhysics (e.g. ``replace(MujocoPhysics(),
+        self_collision=True)``, or one of mjshift.physics.MUJOCO_PRESETS, ``--mujoco``); None keeps the physics
+        presets'. Recorded in campaign.json as preset.lattice, which is why the field keeps that older name.
+      physics_settings: changes to the physics of the runs, applied after ``lattice`` and duration, each
         ("[KIND:]FIELD", value): FIELD a dotted name of mjshift.settings.setting_names() (e.g. "mujoco.timestep"),
         KIND one of "pretrain", "control", "shape", "both", "big" to change only those runs' physics (all of them
         without). Values are numbers, bools or strings, or their text as typed (``mjshift campaign --set``).
@@ -124,7 +125,7 @@ class CampaignPreset:
     seed: int = 0
     transfer_aware: int = 0
     transfer_penalty: float = 0.0
-    lattice: MujocoLattice | None = None
+    lattice: MujocoPhysics | None = None
     physics_settings: tuple[tuple[str, object], ...] = ()
     engine: str = "mujoco"
     pretrained: tuple[str, ...] = ()

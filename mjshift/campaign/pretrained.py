@@ -135,7 +135,7 @@ def check_pretrained(preset: CampaignPreset, path: Path) -> Champion:
     if champion.physics != wanted:
         field = _first_difference(champion.physics, wanted)
         raise PretrainedError(f"{path} evolved with other physics than this campaign's pretraining ({field}); use "
-                              "the preset, --lattice and --set it was made with")
+                              "the preset, --mujoco and --set it was made with")
     engine = champion.metadata.get("engine", RECORDED_DEFAULT_ENGINE)
     if engine != preset.engine:
         raise PretrainedError(f"{path} evolved in the engine {engine!r}; this campaign runs {preset.engine!r}")

@@ -4,7 +4,7 @@
 
 ``campaign.json`` records the preset, the full configuration (preset with the engine the runs evolve in, AFPO
 settings, every physics value), the code version and the expected design. Starting over a directory whose
-configuration differs is refused with a CampaignError naming the differences (another engine or lattice also says
+configuration differs is refused with a CampaignError naming the differences (another engine or MuJoCo preset also says
 which flag resumes it). A run with a champion file is done and skipped; any other run is started, or resumed from
 its checkpoint (a Ctrl-C at any moment leaves every run resumable: each generation is logged and
 checkpointed atomically by mjshift.evolve). ``curves.csv`` is rebuilt from the run logs on disk after every run
@@ -41,7 +41,7 @@ from mjshift.campaign.recovery import pretrain, recover, size_effect
 from mjshift.evolve import AfpoConfig, Backend, GenerationStatus, ProgressBar
 from mjshift.evolve.loop import LOG_NAME
 from mjshift.fitness import WORST_FITNESS
-from mjshift.physics import LATTICES, MujocoLattice
+from mjshift.physics import MUJOCO_PRESETS, MujocoPhysics
 from mjshift.records import DirectoryLock
 from mjshift.records.atomic import inner_directory
 from mjshift.records.campaign_file import (
@@ -118,7 +118,7 @@ def configuration(preset: CampaignPreset) -> dict:
     kinds = ("pretrain", *preset.options, "big")
     afpo = AfpoConfig(population=preset.population, immigrants=preset.immigrants, fill=preset.fill)
     fields = {field.name: getattr(preset, field.name) for field in dataclasses.fields(preset)}
-    fields["lattice"] = dataclasses.asdict(preset.lattice or MujocoLattice())  # None: today's default, named
+    fields["lattice"] = dataclasses.asdict(preset.lattice or MujocoPhysics())  # None: today's default, named
     fields["body"] = body_record(preset.body)
     fields["damages"] = {scenario: damage_record(preset.body, preset.damaged(scenario))
                          for scenario in preset.scenarios}
@@ -274,9 +274,9 @@ def _check_record(directory: Path, preset: CampaignPreset, wanted: dict) -> dict
                         "without --body and --damage")
         ran = recorded.get("lattice")
         if ran != wanted["preset"]["lattice"]:
-            known = [name for name, lattice in LATTICES.items() if dataclasses.asdict(lattice) == ran]
-            more.append(f"it ran the lattice {known[0]!r}: resume it with --lattice {known[0]}" if known else
-                        "it ran a lattice that has no name now (see preset.lattice in its campaign.json)")
+            known = [name for name, settings in MUJOCO_PRESETS.items() if dataclasses.asdict(settings) == ran]
+            more.append(f"it ran the MuJoCo preset {known[0]!r}: resume it with --mujoco {known[0]}" if known else
+                        "it ran MuJoCo settings that have no name now (see preset.lattice in its campaign.json)")
         raise CampaignError(
             f"{directory} holds a campaign with another configuration ({names}; {len(lines)} "
             f"difference{'s' * (len(lines) > 1)}), refusing to mix runs: use a new directory, or the settings it was "

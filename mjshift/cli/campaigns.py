@@ -15,13 +15,13 @@ from pathlib import Path
 
 from mjshift.cli.options import (
     CAMPAIGN_ENGINE_HELP,
-    LATTICE_HELP,
     MUJOCO_ENGINE_HELP,
     SET_HELP,
     TRANSFER_AWARE_HELP,
     TRANSFER_PENALTY_HELP,
     DefaultsShown,
     UsageError,
+    add_mujoco_argument,
     add_run_arguments,
     check_run_arguments,
     nonnegative_float,
@@ -31,7 +31,7 @@ from mjshift.cli.options import (
     threads,
 )
 from mjshift.campaign.presets import PRESETS
-from mjshift.physics import LATTICES
+from mjshift.physics import MUJOCO_PRESETS
 from mjshift.settings import parse_setting_argument
 from mjshift.simulate import MUJOCO_ENGINES
 from mjshift.simulate import require as require_engine
@@ -94,9 +94,9 @@ def _run_campaign(directory, preset, args, pretrained=()) -> int:
     return 0
 
 
-def _lattice(args):
-    """The named MuJoCo lattice asked for, or None (the physics presets' own)."""
-    return None if args.lattice is None else LATTICES[args.lattice]
+def _mujoco(args):
+    """The named MuJoCo settings asked for (--mujoco), or None (the physics presets' own)."""
+    return None if args.mujoco is None else MUJOCO_PRESETS[args.mujoco]
 
 
 def _settings(args) -> tuple[tuple[str, str], ...]:
@@ -148,7 +148,7 @@ def cmd_demo(args) -> int:
     from mjshift.campaign.pretrained import PretrainedError, released_champions, with_pretrained
 
     check_run_arguments(args)
-    chosen = preset("demo", **_confirmation(args.out, args), lattice=_lattice(args), physics_settings=_settings(args))
+    chosen = preset("demo", **_confirmation(args.out, args), lattice=_mujoco(args), physics_settings=_settings(args))
     files = ()
     if not args.train and not _trained_here(args.out):
         files = released_champions()
@@ -200,7 +200,7 @@ def cmd_campaign(args) -> int:
     check_run_arguments(args)
     chosen = preset(args.preset, options=args.options, n_controllers=args.controllers,
                     control_start=args.control_start, **_confirmation(args.directory, args),
-                    lattice=_lattice(args), physics_settings=_settings(args), engine=args.engine,
+                    lattice=_mujoco(args), physics_settings=_settings(args), engine=args.engine,
                     **_bodies(args.directory, args))
     files = ()
     if args.pretrained:
@@ -271,7 +271,7 @@ def add_commands(sub) -> None:
                       help="train the quadruped here (16 generations) instead of recovering the released one")
     demo.add_argument("--transfer-aware", type=int, metavar="K", help=TRANSFER_AWARE_HELP)
     demo.add_argument("--transfer-penalty", type=nonnegative_float, metavar="P", help=TRANSFER_PENALTY_HELP)
-    demo.add_argument("--lattice", choices=sorted(LATTICES), help=LATTICE_HELP)
+    add_mujoco_argument(demo)
     demo.add_argument("--set", action="append", metavar="[KIND:]FIELD=VALUE", help=SET_HELP)
     add_run_arguments(demo)
     demo.set_defaults(func=cmd_demo)
@@ -303,7 +303,7 @@ def add_commands(sub) -> None:
                                "the preset's, random)")
     campaign.add_argument("--transfer-aware", type=int, metavar="K", help=TRANSFER_AWARE_HELP)
     campaign.add_argument("--transfer-penalty", type=nonnegative_float, metavar="P", help=TRANSFER_PENALTY_HELP)
-    campaign.add_argument("--lattice", choices=sorted(LATTICES), help=LATTICE_HELP)
+    add_mujoco_argument(campaign)
     campaign.add_argument("--set", action="append", metavar="[KIND:]FIELD=VALUE", help=SET_HELP)
     campaign.add_argument("--engine", default="mujoco", choices=MUJOCO_ENGINES, help=CAMPAIGN_ENGINE_HELP)
     campaign.add_argument("--pretrained", nargs="+", metavar="PATH",

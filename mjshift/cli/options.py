@@ -19,9 +19,11 @@ TRANSFER_PENALTY_HELP = ("with --transfer-aware: the confirmed fitness also lose
                          "preset's, 1 where it confirms)")
 SET_HELP = ("change one physics value of every run, or of one kind of run (pretrain, control, shape, both, big), "
             "e.g. --set mujoco.timestep=4e-4 --set shape:duration=2; repeatable; recorded in campaign.json")
-LATTICE_HELP = ("evolve on a named MuJoCo lattice (mjshift.physics.LATTICES): voxelyze_floor adds Voxelyze's static / "
-                "dynamic friction switch to the default; soft_floor is mjshift 0.1's, which campaigns made with it "
-                "resume on (default: default)")
+MUJOCO_HELP = ("evolve on named MuJoCo settings (mjshift.physics.MUJOCO_PRESETS): voxelyze_floor adds Voxelyze's "
+               "static / dynamic friction switch to the default; soft_floor is mjshift 0.1's, which campaigns made "
+               "with it resume on (default: default)")
+LATTICE_HELP = MUJOCO_HELP
+"""Deprecated name of MUJOCO_HELP."""
 ENGINE_HELP = ("simulator: MuJoCo C, the reference beam model, or MuJoCo Warp (pip install -e \".[gpu]\"; a GPU if "
                "there is one, else Warp's CPU device)")
 MUJOCO_ENGINE_HELP = ("the MuJoCo engine the beam model is compared with: MuJoCo C, or MuJoCo Warp (pip install -e "
@@ -109,6 +111,15 @@ def probability(text: str) -> float:
     """A number strictly between 0 and 1 (a significance level)."""
     value = number(text)
     return require(value, 0 < value < 1, "lie strictly between 0 and 1")
+
+
+def add_mujoco_argument(command) -> None:
+    """--mujoco NAME: named MuJoCo settings (mjshift.physics.MUJOCO_PRESETS) into ``args.mujoco``; --lattice NAME,
+    its deprecated name, is accepted too and not shown in the help."""
+    from mjshift.physics import MUJOCO_PRESETS
+
+    command.add_argument("--mujoco", choices=sorted(MUJOCO_PRESETS), help=MUJOCO_HELP)
+    command.add_argument("--lattice", dest="mujoco", choices=sorted(MUJOCO_PRESETS), help=argparse.SUPPRESS)
 
 
 def add_run_arguments(command) -> None:

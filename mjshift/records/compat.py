@@ -26,6 +26,8 @@ campaign.json preset                lacks a field of ADDED_PRESET_FIELDS        
                                     pretrained, body)                           released champions, the quadruped
 campaign.json preset                "lattice": null                             SOFT_FLOOR (RECORDED_DEFAULT_LATTICE,
                                                                                 mjshift 0.1's), then ADDED_FIELDS
+campaign.json preset.lattice        (today's key: it holds the run's            a MujocoPhysics as asdict; the key
+                                    MujocoPhysics; the field kept its name)     is not renamed, so no migration
 campaign.json preset                no "damages"                                each recorded scenario's paper
                                                                                 damage of the quadruped
                                                                                 (``recorded_paper_damages``)
@@ -232,7 +234,7 @@ def with_added_preset_fields(configuration: dict) -> dict:
 
 # -- checkpoint configuration text -----------------------------------------------------------------------------
 
-RENAMED_CLASSES = {}
+RENAMED_CLASSES = {"MujocoLattice": "MujocoPhysics"}
 """Classes whose name a checkpoint's configuration text (a repr) may hold from before a rename: old -> new."""
 
 

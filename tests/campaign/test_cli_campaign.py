@@ -83,17 +83,17 @@ def test_ctrl_c_prints_how_to_resume_and_exits_130(tmp_path, capsys, monkeypatch
 def test_a_campaign_on_a_named_lattice_records_it_and_its_champions_use_it(tmp_path, capsys):
     import json
 
-    from mjshift.physics import LATTICES
+    from mjshift.physics import MUJOCO_PRESETS
 
     directory = tmp_path / "v"
-    assert main(["campaign", str(directory), *ARGS, "--lattice", "voxelyze_floor"]) == 0
+    assert main(["campaign", str(directory), *ARGS, "--mujoco", "voxelyze_floor"]) == 0
     assert "MuJoCo lattice voxelyze_floor" in capsys.readouterr().out
     record = json.loads((directory / "campaign.json").read_text())
     assert record["configuration"]["physics"]["shape"]["mujoco"]["friction_dynamic"] is True
     champion = load_champion(directory / "recovery/three_quarter_body/shape/controller_0/champion.npz")
     from mjshift.simulate.mujoco import evaluate
 
-    physics = replace(SMOKE.physics("shape"), mujoco=LATTICES["voxelyze_floor"])
+    physics = replace(SMOKE.physics("shape"), mujoco=MUJOCO_PRESETS["voxelyze_floor"])
     assert evaluate([champion.robot()], physics)[0].displacement == pytest.approx(champion.fitness, rel=1e-12)
     # the same directory without the lattice is another configuration
     assert main(["campaign", str(directory), *ARGS]) == 2
@@ -153,3 +153,13 @@ def test_a_campaign_directory_in_use_by_another_process_fails_with_one_line(tmp_
     assert err.startswith(f"mjshift campaign: {tmp_path} is in use by process {holder.pid} on ")
     assert err.count("\n") == 1 and "Traceback" not in err and "wait for it to finish or stop it" in err
     assert [p.name for p in tmp_path.iterdir()] == [".mjshift.lock"]
+
+
+def test_the_deprecated_lattice_flag_still_names_the_mujoco_settings_and_is_not_shown():
+    from mjshift.cli import parser
+
+    assert parser().parse_args(["campaign", "d", "--lattice", "soft_floor"]).mujoco == "soft_floor"
+    assert parser().parse_args(["demo", "--mujoco", "voxelyze_floor"]).mujoco == "voxelyze_floor"
+    for command in ("campaign", "demo"):
+        text = parser()._subparsers._group_actions[0].choices[command].format_help()
+        assert "--mujoco" in text and "--lattice" not in text

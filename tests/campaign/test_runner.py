@@ -184,7 +184,7 @@ def test_a_rerun_stopped_by_a_bad_file_keeps_every_finished_run_in_curves(smoke,
 
 def test_a_campaign_recorded_before_the_lattice_fields_existed_opens_with_the_lattice_it_ran(tmp_path):
     """A record without the preset's lattice field and without the lattice options added since means mjshift 0.1's
-    lattice with those options off: it reopens with --lattice soft_floor, and today's default is refused with a
+    lattice with those options off: it reopens with --mujoco soft_floor, and today's default is refused with a
     line that says so."""
     from mjshift.physics import ADDED_FIELDS, SOFT_FLOOR
 
@@ -199,7 +199,7 @@ def test_a_campaign_recorded_before_the_lattice_fields_existed_opens_with_the_la
     assert open_campaign(tmp_path, old, "new code")["code_version"] == "old code"
     with pytest.raises(CampaignError, match="self_collision") as refused:
         open_campaign(tmp_path, SMOKE, "new code")
-    assert "it ran the lattice 'soft_floor': resume it with --lattice soft_floor" in str(refused.value)
+    assert "it ran the MuJoCo preset 'soft_floor': resume it with --mujoco soft_floor" in str(refused.value)
 
 
 def test_a_campaign_directory_in_use_is_refused_before_anything_is_written(tiny, tmp_path, lock_holder, monkeypatch):

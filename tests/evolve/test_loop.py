@@ -399,3 +399,14 @@ def test_a_checkpoint_written_before_a_physics_field_existed_resumes_only_at_tha
     changed = now.replace("axial_stiffness=1.0", "axial_stiffness=0.6")
     assert not same_configuration(before, changed)  # the field changed behaviour since: refused
     assert not same_configuration(before.replace("timestep=0.0005", "timestep=0.0004"), now)
+
+
+def test_a_checkpoint_written_before_the_mujoco_settings_were_renamed_resumes():
+    """A configuration text written when MujocoPhysics was called MujocoLattice (its repr) is the same run."""
+    from mjshift.evolve.loop import same_configuration
+    from mjshift.physics import PRETRAIN
+
+    now = f"evaluate=BodyFitness(physics={PRETRAIN!r})"
+    before = now.replace("MujocoPhysics(", "MujocoLattice(")
+    assert "MujocoPhysics(" in now and before != now and same_configuration(before, now)
+    assert not same_configuration(before.replace("timestep=0.0005", "timestep=0.0004"), now)

@@ -8,9 +8,10 @@ import pytest
 
 from mjshift.campaign import preset
 from mjshift.campaign.runner import CampaignError, open_campaign
-from mjshift.physics import LATTICES, LEGACY_PRESETS
+from mjshift.physics import MUJOCO_PRESETS
 from mjshift.records.campaign_file import read_record, recorded_physics, recorded_runs
 from mjshift.records.champion import load_champion
+from mjshift.records.compat import LEGACY_PRESETS
 from mjshift.simulate import mujoco
 
 DATA = Path(__file__).parent / "data"
@@ -18,7 +19,7 @@ OLD_CAMPAIGN = DATA / "campaign_0.1.0_e285c9b.json"
 OLD_CHAMPION = DATA / "champion_0.1.0_e285c9b.npz"  # recovery/all_legs/shape/controller_0 of that campaign
 QUICK_2026 = preset("quick", seed=2026, n_pretrain=2, n_controllers=1, size_effect_runs=0, transfer_aware=1,
                     transfer_penalty=0.0,
-                    lattice=LATTICES["soft_floor"])  # mjshift 0.1's lattice, which that campaign ran
+                    lattice=MUJOCO_PRESETS["soft_floor"])  # mjshift 0.1's MuJoCo settings, which that campaign ran
 
 
 def test_the_old_campaign_record_reopens_with_the_same_preset_and_its_physics_read_back(tmp_path):
@@ -28,7 +29,7 @@ def test_the_old_campaign_record_reopens_with_the_same_preset_and_its_physics_re
     assert len(recorded_runs(read_record(tmp_path))) == 20
     for kind in ("pretrain", "control", "shape", "big"):
         assert recorded_physics(record, kind) == QUICK_2026.physics(kind) == LEGACY_PRESETS[kind]
-    with pytest.raises(CampaignError, match="resume it with --lattice soft_floor"):
+    with pytest.raises(CampaignError, match="resume it with --mujoco soft_floor"):
         open_campaign(tmp_path, replace(QUICK_2026, lattice=None), "new code")
 
 
