@@ -325,7 +325,7 @@ def test_crosscheck_on_mujoco_warp_compares_warp_with_the_beam_model(tmp_path, c
     assert main(["crosscheck", "--structure", "three_quarter_body", "--robots", "2", "--physics", "short",
                  "--engine", "warp", "--csv", str(path), "--no-progress"]) == 0
     out = capsys.readouterr().out
-    assert "MuJoCo Warp (cm)" in out and "median MuJoCo Warp/beam ratio" in out
+    assert "MuJoCo Warp (cm)" in out and "median transfer (beam / MuJoCo Warp)" in out
     rows = list(csv.DictReader(path.open()))
     in_c = crosscheck(random_controllers(damage("three_quarter_body"), 2, np.random.default_rng(0)), physics,
                       nthread=1)
