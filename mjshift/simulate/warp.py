@@ -20,10 +20,11 @@ computed at the end of step k - 1):
    with ``self_collision`` the hull radii 0.75 s and bounds; with ``friction_dynamic`` each floor pair's
    friction coefficient by its voxel's lateral speed;
 2. ``mjw.step``;
-3. the check kernel: at the CPU engine's check states (every ``CHECK_EVERY`` steps and the window's two ends) the
-   divergence test of ``mjshift.simulate.mujoco.simulate`` on each live world, in float64 (a non-finite position;
-   a spring strained beyond ``divergence_strain``, with the rest lengths of the scales the step used), and at the
-   window's ends the centre of mass;
+3. the check kernel: at the CPU engine's check states (``mjshift.simulate.divergence.check_states``: every
+   ``CHECK_EVERY`` steps and the window's two ends) the state test of ``mjshift.simulate.divergence`` on each live
+   world, in float64 (a non-finite position; a spring strained beyond ``divergence_strain``, with the rest lengths
+   of the scales the step used), recording divergence's reason codes, and at the window's ends the centre of mass
+   (``divergence.centre_of_mass``: the plain mean of the voxel centres);
 4. the schedule kernel: ``ScaleSchedule.__call__`` at t = k dt, operation for operation in float64 (the growth
    ramp, the drive from ``start_time``, the amplitude factor and both stateful clamps); measured on Warp's CPU
    device, equal to ScaleSchedule's scales bit for bit at every step (4 quadrupeds, 4.4 s, both clamps binding);
@@ -85,9 +86,13 @@ pyramidal): no contact or row can be dropped. That is checked, not assumed: afte
 contact count above the capacity, raises :class:`ContactCapacityError`.
 
 Divergence, as the CPU engine: at its check states a robot with a non-finite position or a spring strained beyond
-``divergence_strain`` gets ``Outcome.failed`` with the CPU engine's reason; its world is then reset (so it stays
-finite) and never tested again. A batch whose robots have all failed stops at that check. MuJoCo C's warnings have
-no Warp counterpart.
+``divergence_strain`` gets ``Outcome.failed`` with the CPU engine's reason (the text of its code in
+``divergence.REASONS``); its world is then reset (so it stays finite) and never tested again. A batch whose robots
+have all failed stops at that check. MuJoCo C's warnings have no Warp counterpart.
+
+Warp's global configuration is the user's: importing this module changes nothing in ``wp.config``. While this
+module's functions run Warp (``quiet``), its start-up banner and per-module load lines are off (they would land in
+every command's output); the user's log level is restored when the outermost of them returns.
 
 Measurements and open work: docs/gpu.md.
 """
@@ -95,6 +100,7 @@ Measurements and open work: docs/gpu.md.
 from __future__ import annotations
 
 from collections import OrderedDict, defaultdict
+import contextlib
 import dataclasses
 import functools
 import math
@@ -110,7 +116,9 @@ from mjshift.lattice import COLLISION_DIAMETER
 from mjshift.mjcf import voxel_geoms
 from mjshift.physics import Physics
 from mjshift.robot import Robot
-from mjshift.simulate.mujoco import CHECK_EVERY, compiled
+from mjshift.simulate import divergence
+from mjshift.simulate.divergence import CHECK_EVERY, REASONS  # noqa: F401 - REASONS: its old home was here
+from mjshift.simulate.mujoco import compiled
 from mjshift.simulate.outcome import Outcome, batch_outcomes
 from mjshift.structure import Structure
 
@@ -122,10 +130,6 @@ except ImportError as error:  # pragma: no cover - exercised by the missing-extr
     _IMPORT_ERROR: ImportError | None = error
 else:
     _IMPORT_ERROR = None
-    # command output is ours: no start-up banner and no per-module load lines on stdout. warp-lang 1.20 prints
-    # them at log level INFO (its config has no "quiet"); releases before it read config.quiet
-    wp.config.quiet = True
-    wp.config.log_level = max(getattr(wp.config, "log_level", 0), getattr(wp, "LOG_WARNING", 30))
 
 INSTALL_HINT = 'pip install -e ".[gpu]"'
 
@@ -147,13 +151,51 @@ MODEL_CACHE_SIZE = 4
 """Device models (one per structure, physics and device) kept between calls; only the most recent batch (a
 model's Data and per-world arrays) is kept."""
 
-REASONS = {1: "non-finite state", 2: "spring strain above {limit}"}
-"""The check kernel's reason codes and the Outcome.reason each stands for (those of the CPU engine)."""
+_QUIET_LOCK = threading.Lock()
+_quiet_depth = 0
+_saved_config: dict = {}
 
 
 class ContactCapacityError(MjshiftError, RuntimeError):
     """Warp dropped contacts or constraint rows: its capacity was too small (should not occur; see the module
     docstring for how it is sized)."""
+
+
+@contextlib.contextmanager
+def quiet():
+    """Warp's start-up banner and per-module load lines off while the block runs: ``wp.config.log_level`` at least
+    WARNING (warp-lang 1.20 prints them at INFO) and, in releases before it that have it, ``wp.config.quiet``
+    True. The settings are the process's: they are set when the first block (of any thread) enters and the user's
+    values restored when the last one leaves. Without the extra, nothing is set."""
+    global _quiet_depth
+    with _QUIET_LOCK:
+        if _quiet_depth == 0 and wp is not None:
+            _saved_config.clear()
+            if hasattr(wp.config, "log_level"):
+                _saved_config["log_level"] = wp.config.log_level
+                wp.config.log_level = max(wp.config.log_level, getattr(wp, "LOG_WARNING", 30))
+            if hasattr(wp.config, "quiet"):
+                _saved_config["quiet"] = wp.config.quiet
+                wp.config.quiet = True
+        _quiet_depth += 1
+    try:
+        yield
+    finally:
+        with _QUIET_LOCK:
+            _quiet_depth -= 1
+            if _quiet_depth == 0:
+                for name, value in _saved_config.items():
+                    setattr(wp.config, name, value)
+                _saved_config.clear()
+
+
+def _quietly(function):
+    """``function`` run inside ``quiet()``."""
+    @functools.wraps(function)
+    def wrapper(*args, **kwargs):
+        with quiet():
+            return function(*args, **kwargs)
+    return wrapper
 
 
 def available() -> bool:
@@ -172,6 +214,7 @@ def require() -> None:
 def _kernels():
     """The engine's Warp kernels (defined on first use: warp may be absent), as a namespace."""
     f64 = wp.float64
+    non_finite, over_strained = divergence.NON_FINITE, divergence.STRAIN  # the check kernel's reason codes
 
     @wp.kernel
     def write_springs(scale: wp.array2d(dtype=wp.float64), first: wp.array(dtype=wp.int32),
@@ -251,9 +294,10 @@ def _kernels():
               reason: wp.array(dtype=wp.int32), strain: wp.array(dtype=wp.float64),
               com_start: wp.array(dtype=wp.vec3d), com_end: wp.array(dtype=wp.vec3d)):
         """After step step[0] (state step[0] + 1), if that is a check state (a multiple of window[0], or the
-        measurement window's ends window[1], window[2]): the CPU engine's divergence test on each live world (a
-        non-finite position: reason 1; the largest spring strain |length / rest - 1|, rest from the scales this
-        step used, above strain_limit: reason 2), then the centre of mass at the window's ends; dim (nworld,)."""
+        measurement window's ends window[1], window[2]): divergence.state_reasons on each live world (a non-finite
+        position: reason divergence.NON_FINITE; the largest spring strain |length / rest - 1|, rest from the scales
+        this step used, above strain_limit: divergence.STRAIN), then divergence.centre_of_mass at the window's
+        ends; dim (nworld,)."""
         w = wp.tid()
         state = step[0] + 1
         if state % window[0] != 0 and state != window[1] and state != window[2]:
@@ -266,7 +310,7 @@ def _kernels():
                     finite = int(0)
             if finite == 0:
                 alive[w] = 0
-                reason[w] = 1
+                reason[w] = wp.static(non_finite)
             else:
                 worst = f64(0.0)
                 for n in range(first.shape[0]):
@@ -279,7 +323,7 @@ def _kernels():
                 strain[w] = worst
                 if worst > strain_limit:
                     alive[w] = 0
-                    reason[w] = 2
+                    reason[w] = wp.static(over_strained)
         if state == window[1] or state == window[2]:
             total = wp.vec3d(f64(0.0), f64(0.0), f64(0.0))
             for v in range(n_voxels):
@@ -367,6 +411,7 @@ class DeviceModel:
       iterations: the solver's iteration cap; None: max(physics' solver_iterations, FLOAT32_SOLVER_ITERATIONS).
     """
 
+    @_quietly
     def __init__(self, structure: Structure, physics: Physics, capacity: int, device=None,
                  solver: str | None = None, iterations: int | None = None):
         require()
@@ -422,6 +467,7 @@ ENGINE_ARRAYS_PER_WORLD = 4
 
 
 @functools.lru_cache(maxsize=16)
+@_quietly
 def per_world_bytes(structure: Structure, physics: Physics, device_name: str) -> int:
     """Device bytes one more world of this structure takes, each part the growth from 1 world to 2, allocated
     once here: its Data; the constraint solver's workspace, which ``mjw.step`` allocates afresh each step (in a
@@ -449,6 +495,7 @@ def per_world_bytes(structure: Structure, physics: Physics, device_name: str) ->
     return (grown[1] - grown[0]) + fields + 8 * ENGINE_ARRAYS_PER_WORLD * structure.n_voxels + 64
 
 
+@_quietly
 def batch_limit(structure: Structure, physics: Physics, device=None, max_worlds: int | None = None) -> int:
     """The most worlds one batch of this structure may have on a device.
 
@@ -479,13 +526,8 @@ def batch_plan(n: int, limit: int) -> tuple[int, int]:
     return batches, -(-n // batches)
 
 
-def _check_states(start_step: int, end_step: int) -> np.ndarray:
-    """(end_step + 1,) bool: the states after which the check kernel tests divergence (as the CPU engine)."""
-    states = np.arange(end_step + 1)
-    due = states % CHECK_EVERY == 0
-    due[[start_step, end_step]] = True
-    due[0] = False
-    return due
+_check_states = divergence.check_states
+"""(end_step + 1,) bool: the states after which the check kernel tests divergence (as the CPU engine)."""
 
 
 class WarpBatch:
@@ -508,6 +550,7 @@ class WarpBatch:
         1.20 replays a CPU capture in C++, 1.5x (quadruped) to 20x (small bodies) faster there.
     """
 
+    @_quietly
     def __init__(self, structure: Structure, physics: Physics, nworld: int, device=None, solver: str | None = None,
                  iterations: int | None = None, model: DeviceModel | None = None, graph: bool = True):
         require()
@@ -548,6 +591,7 @@ class WarpBatch:
         """Whether the step has been captured in a graph (and later steps replay it)."""
         return self._graph is not None
 
+    @_quietly
     def load(self, rest_size: np.ndarray, phase: np.ndarray, duration: float | None = None) -> None:
         """Resets every world to the initial state and the schedule to t = 0 for new robots.
 
@@ -581,6 +625,7 @@ class WarpBatch:
             self.step_index.zero_()
             self._window.assign(np.array([CHECK_EVERY, *self.window], dtype=np.int32))
 
+    @_quietly
     def write(self) -> None:
         """Writes the current scales into the worlds' model fields (ScaleWriter.write's writes)."""
         kernels, model = _kernels(), self.device_model
@@ -595,6 +640,7 @@ class WarpBatch:
             wp.launch(kernels.write_friction, dim=(self.nworld, self.n_voxels), inputs=[self.d.qvel, *model.friction],
                       outputs=[self.m.pair_friction], device=self.device)
 
+    @_quietly
     def schedule(self) -> None:
         """Advances the scales to t = step_index dt (ScaleSchedule.__call__), on the device."""
         act, size = self.physics.actuation, self.physics.voxel_size
@@ -624,14 +670,16 @@ class WarpBatch:
         (it loads the kernels' modules), the second is captured and later ones replay the capture."""
         if self._graph is not None:
             wp.capture_launch(self._graph)
-        elif not self.graph_enabled or self._eager_steps == 0:
-            self._sequence()
-            self._eager_steps += 1
-        else:
-            with wp.ScopedCapture(device=self.device) as capture:
+            return
+        with quiet():  # the first steps load modules
+            if not self.graph_enabled or self._eager_steps == 0:
                 self._sequence()
-            self._graph = capture.graph
-            wp.capture_launch(self._graph)  # a capture records without running (on CUDA and on Warp's CPU device)
+                self._eager_steps += 1
+            else:
+                with wp.ScopedCapture(device=self.device) as capture:
+                    self._sequence()
+                self._graph = capture.graph
+                wp.capture_launch(self._graph)  # a capture records without running (CUDA and Warp's CPU device)
 
     def advance_checked(self, check: bool, alive: np.ndarray) -> np.ndarray:
         """One step (``advance``); at a check state (``check``) the (nworld,) live flags are read back and worlds that
@@ -648,6 +696,7 @@ class WarpBatch:
         """(nworld,) bool: the worlds no check has failed (copied back: nworld int32)."""
         return self.alive.numpy() != 0
 
+    @_quietly
     def reset_dead(self) -> None:
         """Resets every failed world's state to the initial one, so it stays finite (its outcome is decided)."""
         wp.launch(_kernels().dead_mask, dim=self.nworld, inputs=[self.alive], outputs=[self._dead],
@@ -666,7 +715,7 @@ class WarpBatch:
         nrobot = self.nworld if nrobot is None else nrobot
         alive = self.live()[:nrobot]
         limit = self.physics.mujoco.divergence_strain
-        reasons = [REASONS[code].format(limit=limit) if code else "" for code in self.reason.numpy()[:nrobot]]
+        reasons = [divergence.reason(code, limit=limit) for code in self.reason.numpy()[:nrobot]]
         com_start, com_end = self.com_start.numpy()[:nrobot], self.com_end.numpy()[:nrobot]
         return batch_outcomes(alive, reasons, com_start, com_end, self.physics.voxel_size)
 
@@ -698,7 +747,7 @@ class WarpBatch:
         phase = np.concatenate([phase, np.repeat(phase[-1:], spare, axis=0)])
         self.load(rest_size, phase, duration)
         start_step, end_step = self.window
-        due = _check_states(start_step, end_step)
+        due = divergence.check_states(start_step, end_step)
         alive = np.ones(self.nworld, dtype=bool)
         for k in range(end_step):
             alive = self.advance_checked(due[k + 1], alive)
@@ -784,6 +833,7 @@ def evaluate(robots: Sequence[Robot], physics: Physics, nthread: int = 0, device
     return outcomes
 
 
+@_quietly
 def simulate(robots: Sequence[Robot], physics: Physics, device=None, duration: float | None = None,
              batch: WarpBatch | None = None, max_worlds: int | None = None,
              graph: bool = True) -> list[Outcome]:

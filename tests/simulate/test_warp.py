@@ -142,6 +142,56 @@ def test_the_engine_prints_nothing_on_stdout(wp):
     assert done.stdout == ""
 
 
+def test_importing_or_running_the_engine_leaves_warps_config_as_it_was(wp):
+    """wp.config is the user's: importing the engine changes none of its settings, and after an evaluation they
+    are those of wp.init() (which sets the kernel cache's path) again: the log level it raised is restored (a fresh
+    process, so that the import is the first)."""
+    import subprocess
+    import sys
+
+    script = ("import types, warp; from dataclasses import replace; import numpy as np\n"
+              "def settings():\n"
+              "    return {k: v for k, v in vars(warp.config).items() if not k.startswith('_') and not "
+              "isinstance(v, (types.ModuleType, types.FunctionType, type))}\n"
+              "before = settings()\n"
+              "from mjshift.simulate import warp as engine\n"
+              "imported = settings()\n"
+              "warp.init(); initialised = settings()\n"
+              "from mjshift.physics import PRETRAIN; from mjshift.robot import Robot; "
+              "from mjshift.structure import Structure\n"
+              "engine.evaluate([Robot(Structure(np.ones((2, 1, 1), dtype=bool)))], replace(PRETRAIN, duration=0.401), "
+              "device='cpu')\n"
+              "ran = settings()\n"
+              "print(len(before), imported == before, ran == initialised, "
+              "sorted(k for k in {*initialised, *ran} if initialised.get(k) != ran.get(k)))\n")
+    done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr
+    count, imported, ran, changed = done.stdout.splitlines()[-1].split(maxsplit=3)  # after wp.init()'s banner
+    assert int(count) > 10 and (imported, ran, changed.strip()) == ("True", "True", "[]")
+
+
+def test_the_engine_raises_warps_log_level_only_while_it_runs(wp):
+    """quiet(): at least WARNING inside (nested blocks too), the user's level back after the outermost; a quieter
+    user level stays as it is."""
+    before = wp.config.log_level
+    try:
+        wp.config.log_level = wp.LOG_DEBUG
+        with warp_engine.quiet():
+            assert wp.config.log_level == wp.LOG_WARNING
+            with warp_engine.quiet():
+                assert wp.config.log_level == wp.LOG_WARNING
+            assert wp.config.log_level == wp.LOG_WARNING
+        assert wp.config.log_level == wp.LOG_DEBUG
+        assert warp_engine.batch_limit(BLOCK, PHYSICS, "cpu") == warp_engine.CPU_MAX_WORLDS
+        assert wp.config.log_level == wp.LOG_DEBUG
+        wp.config.log_level = wp.LOG_ERROR
+        with warp_engine.quiet():
+            assert wp.config.log_level == wp.LOG_ERROR
+        assert wp.config.log_level == wp.LOG_ERROR
+    finally:
+        wp.config.log_level = before
+
+
 def test_without_the_extra_the_engine_names_it(monkeypatch):
     if warp_engine.available():
         monkeypatch.setattr(warp_engine, "_IMPORT_ERROR", ImportError("No module named 'mujoco_warp'"))

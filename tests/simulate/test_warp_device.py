@@ -186,7 +186,8 @@ def test_batch_limit_from_free_gpu_memory(wp, monkeypatch):
     assert sizes[2] - sizes[0] == 4 * (sizes[1] - sizes[0]) and per_world > sizes[1] - sizes[0] > 0
 
     gpu = types.SimpleNamespace(is_cuda=True, alias="cpu", free_memory=1000 * per_world)  # per_world_bytes' key
-    stand_in = types.SimpleNamespace(get_device=lambda device=None: gpu, synchronize_device=lambda device: None)
+    stand_in = types.SimpleNamespace(get_device=lambda device=None: gpu, synchronize_device=lambda device: None,
+                                     config=types.SimpleNamespace())  # batch_limit runs quietly: reads wp.config
     monkeypatch.setattr(warp_engine, "wp", stand_in)
     assert warp_engine.batch_limit(BLOCK, PHYSICS) == int(warp_engine.MEMORY_FRACTION * 1000)
     gpu.free_memory = per_world // 2
