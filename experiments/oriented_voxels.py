@@ -59,7 +59,7 @@ from scipy import stats
 
 from mjshift.actuation import ScaleSchedule
 from mjshift.fitness import displacement, measurement_window
-from mjshift.lattice import AXIAL, COLLISION_DIAMETER, springs
+from mjshift.structure.springs import AXIAL, COLLISION_DIAMETER, springs
 from mjshift.mjcf import build_spec, spring_stiffness, voxel_body_name, voxel_geoms
 from mjshift.physics import PRETRAIN, Physics
 from mjshift.robot import Robot

@@ -18,7 +18,7 @@ import mujoco
 import numpy as np
 
 from mjshift.fitness import displacement
-from mjshift.lattice import COLLISION_DIAMETER
+from mjshift.structure.springs import COLLISION_DIAMETER
 from mjshift.physics import PRETRAIN
 from mjshift.robot import Robot
 from mjshift.simulate.mujoco import evaluate

@@ -38,7 +38,7 @@ from mjshift.fitness import displacement, measurement_window, steps_after
 from mjshift.physics import Physics
 from mjshift.robot import Robot
 from mjshift.simulate import beam_quat as quat
-from mjshift.simulate.beam_lattice import Lattice, lattice
+from mjshift.structure.bonds import Bonds, bonds
 from mjshift.simulate.outcome import Outcome, Trajectory
 from mjshift.structure import Structure
 
@@ -53,7 +53,7 @@ HYSTERESIS = 1.1
 _SMALL_W = math.cos(0.5 * SMALL_ANGLE)  # quaternion w of a rotation by SMALL_ANGLE
 _SMALLISH_W = math.cos(0.5 * HYSTERESIS * SMALL_ANGLE)
 CONTACT_HORIZON = 2.0
-"""CollisionHorizon: contact lists are rebuilt after voxels moved (horizon - 1) / 2 lattice units."""
+"""CollisionHorizon: contact lists are rebuilt after voxels moved (horizon - 1) / 2 voxel lengths."""
 CONTACT_DIAMETER = 1.5
 """A voxel collides as a sphere of this diameter, in units of its current scale."""
 _TO_BOND = ((0, 1, 2), (1, 0, 2), (2, 1, 0))  # world rows of bond-local (x, y, z): x (x,y,z); y (y,-x,z); z (z,y,-x)
@@ -131,14 +131,14 @@ class BeamConstants:
 
 @dataclass(frozen=True, eq=False)
 class _Batch:
-    """The flat index arrays of n_robots copies of one lattice (N voxels, M bonds, robot-major).
+    """The flat index arrays of n_robots copies of one bond graph (N voxels, M bonds, robot-major).
 
     Each bond works in its own frame, with the bond along +x: a y bond sees world (x, y, z) as (y, -x, z), a z bond
     as (z, y, -x). These permutations are folded into the gather and scatter indices below, so a gather returns
     bond-local components directly and a scatter takes them back to world components.
 
     Attributes:
-      lattice: the shared structure's lattice.
+      bonds: the shared structure's bond graph.
       n_robots: B.
       v1, v2: (M,) global voxel indices of each bond's ends.
       gather1, gather2: (3, M) flat indices into a raveled (3, N) array: bond-local component k of voxel 1 / 2.
@@ -148,7 +148,7 @@ class _Batch:
       nominal: (3, N) voxel centres at t = 0, m.
     """
 
-    lattice: Lattice
+    bonds: Bonds
     n_robots: int
     v1: np.ndarray
     v2: np.ndarray
@@ -163,7 +163,7 @@ class _Batch:
 
     @classmethod
     def build(cls, structure: Structure, n_robots: int, voxel_size: float) -> _Batch:
-        lat = lattice(structure)
+        lat = bonds(structure)
         n = n_robots * lat.n_voxels
         offset = (np.arange(n_robots) * lat.n_voxels)[:, None]
         v1 = (offset + lat.bond_v1[None, :]).ravel()
@@ -194,7 +194,7 @@ class _Batch:
     @property
     def n_voxels(self) -> int:
         """N, the voxels of all robots."""
-        return self.n_robots * self.lattice.n_voxels
+        return self.n_robots * self.bonds.n_voxels
 
     def offsets(self, position: np.ndarray) -> np.ndarray:
         """(3, M) bond-local vectors from voxel 1 to voxel 2, given (3, N) world positions."""
@@ -214,7 +214,7 @@ class _Batch:
 
     def per_robot(self, values: np.ndarray) -> np.ndarray:
         """(B, n_voxels, ...) view of a per-voxel array (N, ...)."""
-        return values.reshape((self.n_robots, self.lattice.n_voxels) + values.shape[1:])
+        return values.reshape((self.n_robots, self.bonds.n_voxels) + values.shape[1:])
 
 
 @dataclass
@@ -389,7 +389,7 @@ class _Contacts:
 
     A robot's list holds its candidate pairs (surface voxels more than three bonds apart) closer than
     3 L and than twice the first voxel's scale (the original uses voxel i's scale twice). It is rebuilt on the
-    first step and whenever the robot's fastest voxel has moved (horizon - 1) / 2 lattice units since the last build.
+    first step and whenever the robot's fastest voxel has moved (horizon - 1) / 2 voxel lengths since the last build.
     """
 
     def __init__(self, batch: _Batch, c: BeamConstants):
@@ -405,7 +405,7 @@ class _Contacts:
         due = np.flatnonzero(self._moved > 0.5 * (CONTACT_HORIZON - 1.0))
         if len(due) == 0:
             return
-        lat, n, size = self._batch.lattice, self._batch.lattice.n_voxels, self._c.voxel_size
+        lat, n, size = self._batch.bonds, self._batch.bonds.n_voxels, self._c.voxel_size
         first = due[:, None] * n + lat.pair_i[None, :]
         second = due[:, None] * n + lat.pair_j[None, :]
         gap = state.position[:, second] - state.position[:, first]
@@ -501,7 +501,7 @@ def _energy(state: BeamState, batch: _Batch, contacts: _Contacts, c: BeamConstan
     total = batch.per_robot(voxel).sum(axis=1) + beam.reshape(batch.n_robots, -1).sum(axis=1)
     if len(contacts.i):
         _, _, overlap = contacts.overlap(state)
-        robot = contacts.i // batch.lattice.n_voxels
+        robot = contacts.i // batch.bonds.n_voxels
         total += np.bincount(robot, 0.5 * c.contact_stiffness * np.maximum(0.0, overlap) ** 2, batch.n_robots)
     return total
 

@@ -59,7 +59,7 @@ _Constants = namedtuple(
         "small_extension",  # dx / rest below which a bond may enter small-angle mode
         "extension_leave",  # ... above which it leaves it
         "antiparallel",  # align_to_x: half-way quaternion length below which a vector counts as along -x
-        "rebuild_travel",  # lattice units a robot's fastest voxel travels before its contact list is rebuilt
+        "rebuild_travel",  # voxel lengths a robot's fastest voxel travels before its contact list is rebuilt
         "horizon",  # CONTACT_HORIZON: a listed pair is closer than horizon times the first voxel's scale
         "range2",  # ... and closer than this squared distance, m^2
         "reach_factor",  # contact sphere radius per unit scale
@@ -83,7 +83,7 @@ _Layout = namedtuple(
     "term_start term_bond term_force term_moment term_sign term_force_sign",
 )
 """The index arrays of a batch (see beam._Batch): gather* index the raveled (3, N) / (4, N) state; pair_i, pair_j:
-(n_pairs,) the lattice's contact candidates, per-robot voxel indices; term_*: the per-voxel sums of bond loads
+(n_pairs,) the bond graph's contact candidates, per-robot voxel indices; term_*: the per-voxel sums of bond loads
 (:func:`_sum_terms`)."""
 
 _State = namedtuple(
@@ -92,7 +92,7 @@ _State = namedtuple(
     "moved n_listed listed max_speed worst diverged_at",
 )
 """The mutable state of a batch, all arrays updated in place: the BeamState arrays raveled ((3 N,), (4 N,), (N,),
-(M,), (3 M,)), then the contact lists: moved (B,) lattice units travelled since each robot's last rebuild, n_listed
+(M,), (3 M,)), then the contact lists: moved (B,) voxel lengths travelled since each robot's last rebuild, n_listed
 (B,) int and listed (B, n_pairs) int (indices into pair_i / pair_j); max_speed (B,) m/s of the last step; worst (B,)
 the bond strain of the step each robot diverged at, diverged_at (B,) int that step (-1: not diverged)."""
 
@@ -656,7 +656,7 @@ class Simulation:
         schedule = ScaleSchedule(np.ravel(rest_size), np.ravel(phase), physics)
         self._rest, self._amp_cos, self._amp_sin, _, _ = schedule.coefficients
         self._c = _constants(c, schedule, physics)
-        lat = batch.lattice
+        lat = batch.bonds
         self._layout = _Layout(
             n_robots,
             lat.n_voxels,

@@ -16,7 +16,7 @@ from mjshift.robot import Robot
 from mjshift.simulate import beam_quat as quat
 from mjshift.simulate import beam
 from mjshift.simulate.beam import BeamConstants, BeamState, _Batch, _bond_loads
-from mjshift.simulate.beam_lattice import NEARBY_HOPS, _hops, lattice
+from mjshift.structure.bonds import NEARBY_HOPS, _hops, bonds
 from mjshift.structure import QUADRUPED, Structure, damage
 from mjshift.units import CM
 
@@ -137,8 +137,8 @@ def test_beam_loads_turn_with_the_body_and_vanish_for_a_rigid_turn():
     np.testing.assert_allclose(turned_moment, quat.rotate(q, moment), atol=1e-9 * np.abs(moment).max())
 
 
-def test_lattice_of_the_quadruped():
-    lat = lattice(QUADRUPED)
+def test_bond_graph_of_the_quadruped():
+    lat = bonds(QUADRUPED)
     assert np.bincount(lat.bond_axis).tolist() == [106, 106, 104]
     assert lat.surface.sum() == 120
     hops = _hops(lat.n_voxels, lat.bond_v1, lat.bond_v2)
@@ -146,7 +146,7 @@ def test_lattice_of_the_quadruped():
     assert lat.surface[lat.pair_i].all() and lat.surface[lat.pair_j].all()
 
 
-def test_contact_pushes_apart_voxels_far_apart_in_the_lattice():
+def test_contact_pushes_apart_voxels_far_apart_in_the_bond_graph():
     """The grown tips of a U's arms (2 cm apart, 10 bonds apart) collide as 1.5 x 2 cm spheres."""
     grid = np.zeros((3, 1, 5), dtype=bool)
     grid[:, 0, 0] = True
