@@ -28,8 +28,8 @@ from pathlib import Path
 import numpy as np
 
 from mjshift.physics import LEGACY_PRESETS, Physics, physics_from_dict
-from mjshift.records.atomic import FileRefused, atomic_write, read_file
-from mjshift.records.npz import NpzError, read_npz
+from mjshift.records.atomic import atomic_write
+from mjshift.records.npz import load_npz
 from mjshift.records.layout import CHAMPION_FILE
 from mjshift.robot import Robot
 from mjshift.structure import Structure, StructureError
@@ -132,16 +132,7 @@ def load_champion(path: Path) -> Champion:
     """
     path = Path(path)
     hint = "delete it and run the campaign again to recompute that run"
-    try:
-        data = read_npz(read_file(path, MAX_CHAMPION_BYTES), MAX_CHAMPION_BYTES)
-    except FileNotFoundError:
-        raise ChampionError(f"champion file {path} does not exist") from None
-    except FileRefused as error:
-        raise ChampionError(str(error)) from None
-    except OSError as error:
-        raise ChampionError(f"cannot read champion file {path} ({error.strerror or error})") from None
-    except NpzError as error:
-        raise ChampionError(f"{path} is not a readable champion file ({error}); {hint}") from None
+    data = load_npz(path, MAX_CHAMPION_BYTES, "champion", ChampionError, hint)
     missing = [name for name in ARRAYS if name not in data]
     if missing:
         raise ChampionError(f"{path} is not a champion file: it has no array {', '.join(missing)}; {hint}")

@@ -1,6 +1,7 @@
 """Reading numpy ``.npz`` files from elsewhere: no pickles, and no array larger than its caller allows.
 
     arrays = read_npz(data, limit=MAX_CHAMPION_BYTES)    # {name: array}; NpzError says why not
+    arrays = load_npz(path, MAX_MASK_BYTES, "damage", BodyError)    # a file: one line of the caller's error
 
 ``np.load`` allocates an array of the shape its header declares before reading the data, so a forged header of
 shape (10**12,) costs a MemoryError (or terabytes of address space) however small the file. ``read_npz`` reads
@@ -13,9 +14,12 @@ from __future__ import annotations
 
 import io
 import math
+from pathlib import Path
 import zipfile
 
 import numpy as np
+
+from mjshift.records.atomic import FileRefused, read_file
 
 ZIP_MAGIC = b"PK\x03\x04"
 
@@ -82,3 +86,29 @@ def check_declared(data: bytes, limit: int) -> None:
             total += _declared_bytes(archive, info)
             if total > limit:
                 raise NpzError(f"its arrays declare more than the {limit} bytes such a file can hold")
+
+
+def load_npz(path: Path, limit: int, what: str, error: type[Exception], hint: str = "") -> dict[str, np.ndarray]:
+    """The arrays of the npz file at ``path`` (``read_file`` then ``read_npz``), every failure as one line.
+
+    Args:
+      path: the file; limit: most bytes the file, and its arrays together, may hold.
+      what: what the file is to the user ("champion", "body", "damage"), for the messages.
+      error: the caller's one-line error class, raised with the message alone.
+      hint: what to do, appended to the message of a file that is not a readable archive.
+
+    Raises:
+      error: "<what> file PATH does not exist"; a refused path (a link, a special file, too large:
+        records.atomic.FileRefused's message); "cannot read <what> file PATH (why)"; or "PATH is not a readable
+        <what> file (why)[; hint]".
+    """
+    try:
+        return read_npz(read_file(path, limit), limit)
+    except FileNotFoundError:
+        raise error(f"{what} file {path} does not exist") from None
+    except FileRefused as refused:
+        raise error(str(refused)) from None
+    except OSError as failure:
+        raise error(f"cannot read {what} file {path} ({failure.strerror or failure})") from None
+    except NpzError as damaged:
+        raise error(f"{path} is not a readable {what} file ({damaged})" + (f"; {hint}" if hint else "")) from None

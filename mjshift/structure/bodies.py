@@ -115,16 +115,10 @@ def check_grid(grid, name: str, where: str) -> Structure:
 
 def _npz_grid(path: Path) -> tuple[np.ndarray, str]:
     """The grid of an .npz body file (its ``occupied``) or champion file, and what it is."""
-    from mjshift.records.atomic import FileRefused, read_file
     from mjshift.records.champion import load_champion
-    from mjshift.records.npz import NpzError, read_npz
+    from mjshift.records.npz import load_npz
 
-    try:
-        arrays = read_npz(read_file(path, MAX_BODY_FILE_BYTES), MAX_BODY_FILE_BYTES)
-    except FileRefused as error:
-        raise BodyError(str(error)) from None
-    except NpzError as error:
-        raise BodyError(f"{path} is not a readable body file ({error})") from None
+    arrays = load_npz(path, MAX_BODY_FILE_BYTES, "body", BodyError)
     if "metadata_json" in arrays:  # a champion file: its own reader checks it
         return load_champion(path).occupied, "champion"
     if "occupied" not in arrays:

@@ -104,19 +104,11 @@ def _box_mask(spec: str, shape: tuple[int, int, int]) -> tuple[np.ndarray, str] 
 
 def _file_mask(path: Path, shape: tuple[int, int, int]) -> tuple[np.ndarray, str]:
     """The ``remove`` mask of an .npz damage file and its scenario name."""
-    from mjshift.records.atomic import FileRefused, read_file
-    from mjshift.records.npz import NpzError, read_npz
+    from mjshift.records.npz import load_npz
 
     if not path.is_file():
         raise BodyError(f"damage file {path} does not exist" if not path.exists() else f"damage {path} is not a file")
-    try:
-        arrays = read_npz(read_file(path, MAX_MASK_BYTES), MAX_MASK_BYTES)
-    except FileRefused as error:
-        raise BodyError(str(error)) from None
-    except NpzError as error:
-        raise BodyError(f"{path} is not a readable damage file ({error})") from None
-    except OSError as error:
-        raise BodyError(f"cannot read damage file {path} ({error.strerror or error})") from None
+    arrays = load_npz(path, MAX_MASK_BYTES, "damage", BodyError)
     if "remove" not in arrays:
         raise BodyError(f"{path} holds no array 'remove' (it has {', '.join(sorted(arrays)) or 'none'}); a damage "
                         "file holds a boolean array 'remove' of the body's grid shape, True where a voxel is cut off")
