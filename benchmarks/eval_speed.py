@@ -34,7 +34,7 @@ from mjshift.crosscheck import random_shapes
 from mjshift.errors import ConfigurationError
 from mjshift.fitness import steps_after
 from mjshift.physics import LATTICES, PRETRAIN, Physics, lattice_variant
-from mjshift.records.vxa import write_vxa
+from mjshift.export.vxa import write_vxa
 from mjshift.robot import Robot
 from mjshift.simulate.mujoco import compiled, evaluate
 from mjshift.structure import QUADRUPED

@@ -45,7 +45,7 @@ def test_report_command_on_a_synthetic_campaign(tmp_path, capsys):
 def test_export_command_writes_pressures_and_vxa(tmp_path, capsys):
     import numpy as np
 
-    from mjshift.records.vxa import write_vxa
+    from mjshift.export.vxa import write_vxa
     from mjshift.physics import SHAPE_RECOVERY
     from mjshift.robot import Robot
     from mjshift.structure import damage

@@ -136,7 +136,7 @@ def load_body(spec: str) -> Structure:
         (``check_grid``); nothing is written.
     """
     from mjshift.records.champion import ChampionError
-    from mjshift.records.vxa import VxaError, read_vxa_cells
+    from mjshift.export.vxa import VxaError, read_vxa_cells
 
     if spec in BODIES:
         return BODIES[spec]
