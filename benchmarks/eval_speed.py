@@ -33,7 +33,8 @@ import numpy as np
 from mjshift.crosscheck import random_shapes
 from mjshift.errors import ConfigurationError
 from mjshift.fitness import steps_after
-from mjshift.physics import LATTICES, PRETRAIN, Physics, lattice_variant
+from mjshift.physics import MUJOCO_PRESETS, PRETRAIN, Physics
+from mjshift.settings import mujoco_variant
 from mjshift.export.vxa import write_vxa
 from mjshift.robot import Robot
 from mjshift.simulate.mujoco import compiled, evaluate
@@ -103,15 +104,15 @@ def main():
     parser.add_argument("--threads", type=int, nargs="+", default=[1, 2])
     parser.add_argument("--memory-robots", type=int, default=101, help="0: skip the memory measurement")
     parser.add_argument("--variants", nargs="+", default=["default"], metavar="NAME[:FIELD=VALUE,...]",
-                        help=f"MuJoCo lattices timed side by side: NAME one of {', '.join(LATTICES)}, with fields "
-                             "replaced (mjshift.physics.lattice_variant)")
+                        help=f"MuJoCo presets timed side by side: NAME one of {', '.join(MUJOCO_PRESETS)}, with "
+                             "fields replaced (mjshift.settings.mujoco_variant)")
     parser.add_argument("--original", type=Path, default=DEFAULT_ORIGINAL if DEFAULT_ORIGINAL.exists() else None,
                         help="the original Voxelyze binary (default: ../shared/voxelyze/voxelyze when present)")
     parser.add_argument("--original-robots", type=int, default=3, help="robots of each batch the original runs per "
                         "repeat (0: do not run it)")
     args = parser.parse_args()
     try:
-        variants = {text: replace(PRETRAIN, duration=args.duration, mujoco=lattice_variant(text))
+        variants = {text: replace(PRETRAIN, duration=args.duration, mujoco=mujoco_variant(text))
                     for text in args.variants}
     except ConfigurationError as error:
         parser.error(str(error))

@@ -18,7 +18,8 @@ import time
 import mujoco
 
 from mjshift.errors import ConfigurationError
-from mjshift.physics import LATTICES, PRETRAIN, lattice_variant
+from mjshift.physics import MUJOCO_PRESETS, PRETRAIN
+from mjshift.settings import mujoco_variant
 from mjshift.simulate.mujoco import compiled
 from mjshift.structure import QUADRUPED
 
@@ -26,12 +27,12 @@ from mjshift.structure import QUADRUPED
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--variants", nargs="+", default=["default", "soft_floor"], metavar="NAME[:FIELD=VALUE,...]",
-                        help=f"lattices: NAME one of {', '.join(LATTICES)} (mjshift.physics.lattice_variant)")
+                        help=f"lattices: NAME one of {', '.join(MUJOCO_PRESETS)} (mjshift.settings.mujoco_variant)")
     parser.add_argument("--steps", type=int, default=1000)
     parser.add_argument("--repeats", type=int, default=5)
     args = parser.parse_args()
     try:
-        lattices = {text: lattice_variant(text) for text in args.variants}
+        lattices = {text: mujoco_variant(text) for text in args.variants}
     except ConfigurationError as error:
         parser.error(str(error))
 

@@ -24,7 +24,7 @@ import numpy as np
 
 from mjshift.crosscheck import crosscheck, random_controllers, random_shapes
 from mjshift.errors import ConfigurationError
-from mjshift.physics import PRETRAIN, SHAPE_RECOVERY, Physics, with_setting
+from mjshift.physics import PRETRAIN, Physics, SHAPE_RECOVERY, with_setting
 from mjshift.simulate import beam
 from mjshift.simulate.outcome import Outcome
 from mjshift.structure import QUADRUPED, damage
@@ -68,7 +68,7 @@ def beam_reference(sets, cache: Path) -> dict[str, list[Outcome]]:
 
 
 def parse_grid(items: list[str]) -> list[dict]:
-    """["a=1,2", "b=x"] -> [{a: "1", b: "x"}, {a: "2", b: "x"}]: MujocoLattice fields and values as typed."""
+    """["a=1,2", "b=x"] -> [{a: "1", b: "x"}, {a: "2", b: "x"}]: MujocoPhysics fields and values as typed."""
     axes = []
     for item in items:
         name, _, values = item.partition("=")
@@ -77,7 +77,7 @@ def parse_grid(items: list[str]) -> list[dict]:
 
 
 def tuned(physics: Physics, setting: dict) -> Physics:
-    """physics with the MujocoLattice fields of one grid point replaced (values read by with_setting)."""
+    """physics with the MujocoPhysics fields of one grid point replaced (values read by with_setting)."""
     for name, value in setting.items():
         physics = with_setting(physics, f"mujoco.{name}", value)
     return physics
@@ -87,7 +87,7 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--robots", type=int, default=30)
     parser.add_argument("--seed", type=int, default=0)
-    parser.add_argument("--grid", nargs="*", default=[], help="MujocoLattice field=value,value,... to try")
+    parser.add_argument("--grid", nargs="*", default=[], help="MujocoPhysics field=value,value,... to try")
     parser.add_argument("--cache", type=Path, default=RESULTS / "calibration_beam_reference.json")
     parser.add_argument("--sets", nargs="+", default=["controllers", "shapes"])
     args = parser.parse_args()

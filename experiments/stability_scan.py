@@ -15,7 +15,8 @@ import time
 import numpy as np
 
 from mjshift.errors import ConfigurationError
-from mjshift.physics import LATTICES, PRETRAIN, lattice_variant
+from mjshift.physics import MUJOCO_PRESETS, PRETRAIN
+from mjshift.settings import mujoco_variant
 from mjshift.robot import MAX_REST_SIZE, MIN_REST_SIZE, Robot
 from mjshift.simulate.mujoco import evaluate
 from mjshift.structure import QUADRUPED
@@ -29,12 +30,13 @@ def main():
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--nthread", type=int, default=0)
     parser.add_argument("--lattice", default="default", metavar="NAME[:FIELD=VALUE,...]",
-                        help=f"the lattice scanned: NAME one of {', '.join(LATTICES)} (mjshift.physics.lattice_variant)")
+                        help=f"the MuJoCo settings scanned: NAME one of {', '.join(MUJOCO_PRESETS)} "
+                             "(mjshift.settings.mujoco_variant)")
     parser.add_argument("--bracing", default=PRETRAIN.mujoco.bracing, choices=["both", "alternate"])
     parser.add_argument("--diagonal-stiffness", type=float, default=PRETRAIN.mujoco.diagonal_stiffness)
     args = parser.parse_args()
     try:
-        base = replace(PRETRAIN, mujoco=lattice_variant(args.lattice))
+        base = replace(PRETRAIN, mujoco=mujoco_variant(args.lattice))
     except ConfigurationError as error:
         parser.error(str(error))
 

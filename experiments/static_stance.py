@@ -24,7 +24,8 @@ from dataclasses import replace
 import numpy as np
 
 from mjshift.errors import ConfigurationError
-from mjshift.physics import LATTICES, PRETRAIN, Physics, lattice_variant
+from mjshift.physics import MUJOCO_PRESETS, PRETRAIN, Physics
+from mjshift.settings import mujoco_variant
 from mjshift.robot import Robot
 from mjshift.simulate import beam, mujoco
 from mjshift.structure import QUADRUPED, Structure, damage
@@ -71,11 +72,11 @@ def shape_measures(structure: Structure, positions: np.ndarray, voxel_size: floa
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--variants", nargs="+", default=["default"],
-                        help=f"NAME[:field=value,...], NAME one of {', '.join(LATTICES)}")
+                        help=f"NAME[:field=value,...], NAME one of {', '.join(MUJOCO_PRESETS)}")
     parser.add_argument("--duration", type=float, default=1.0, help="settling time, s")
     args = parser.parse_args()
     try:
-        lattices = {variant: lattice_variant(variant) for variant in args.variants}
+        lattices = {variant: mujoco_variant(variant) for variant in args.variants}
     except ConfigurationError as error:
         parser.error(str(error))
     physics = replace(PRETRAIN, duration=args.duration, actuation=replace(PRETRAIN.actuation, amplitude=0.0))

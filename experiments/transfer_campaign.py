@@ -23,7 +23,7 @@ from pathlib import Path
 from mjshift.campaign.presets import preset
 from mjshift.campaign.runner import run_campaign
 from mjshift.campaign.transfer import transfer_campaign
-from mjshift.physics import LATTICES
+from mjshift.physics import MUJOCO_PRESETS
 from mjshift.records.transfer_table import POOR_TRANSFER
 
 def main() -> None:
@@ -33,14 +33,15 @@ def main() -> None:
     parser.add_argument("--transfer-aware", type=int, default=0, metavar="K")
     parser.add_argument("--transfer-penalty", type=float, default=0.0, metavar="P",
                         help="with --transfer-aware: penalty per cm MuJoCo promises beyond the beam model")
-    parser.add_argument("--lattice", choices=sorted(LATTICES), default="default")
+    parser.add_argument("--lattice", choices=sorted(MUJOCO_PRESETS), default="default")
     parser.add_argument("--set", action="append", default=[], metavar="[KIND:]FIELD=VALUE",
                         help="a physics change, as `mjshift campaign --set` (e.g. mujoco.floor_bounds=true)")
     parser.add_argument("--threads", type=int, default=0, help="simulation threads (0: every CPU)")
     parser.add_argument("--progress", action="store_true")
     args = parser.parse_args()
     design = preset("quick", seed=args.seed, n_pretrain=2, n_controllers=1, size_effect_runs=0,
-                    transfer_aware=args.transfer_aware, transfer_penalty=args.transfer_penalty, lattice=LATTICES[args.lattice],
+                    transfer_aware=args.transfer_aware, transfer_penalty=args.transfer_penalty,
+                    lattice=MUJOCO_PRESETS[args.lattice],
                     physics_settings=tuple(tuple(text.split("=", 1)) for text in args.set))
     run_campaign(args.directory, design, nthread=args.threads, progress=args.progress)
     table = transfer_campaign(args.directory, progress=args.progress)

@@ -4,7 +4,7 @@
     python experiments/transfer_study.py --champions runs/heldout --seed 1 --variants default   # held-out check
     python experiments/transfer_study.py --variants voxelyze_floor:diagonal_stiffness=0.75,body_diagonals=true
 
-For each named MuJoCo lattice (mjshift.physics.LATTICES) it re-simulates, in MuJoCo:
+For each named MuJoCo lattice (mjshift.physics.MUJOCO_PRESETS) it re-simulates, in MuJoCo:
 
 * every champion of the given campaign directories, with its run's recorded physics but the variant's lattice:
   transfer = reference cm / MuJoCo cm (median, minimum, how many >= 0.8 and < 0.5);
@@ -34,7 +34,9 @@ from scipy import stats
 from mjshift.records.champion import load_champion
 from mjshift.crosscheck import random_controllers, random_shapes
 from mjshift.errors import ConfigurationError
-from mjshift.physics import LATTICES, PRETRAIN, SHAPE_RECOVERY, Physics, lattice_variant, physics_from_dict
+from mjshift.physics import MUJOCO_PRESETS, PRETRAIN, Physics, SHAPE_RECOVERY
+from mjshift.records.compat import physics_from_dict
+from mjshift.settings import mujoco_variant
 from mjshift.robot import Robot
 from mjshift.simulate import beam, mujoco
 from mjshift.structure import QUADRUPED, damage
@@ -131,14 +133,14 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--champions", nargs="*", type=Path, default=[])
     parser.add_argument("--variants", nargs="+", default=["default"],
-                        help=f"NAME[:field=value,...], NAME one of {', '.join(LATTICES)}")
+                        help=f"NAME[:field=value,...], NAME one of {', '.join(MUJOCO_PRESETS)}")
     parser.add_argument("--robots", type=int, default=30)
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--sets", nargs="*", default=None, help="random sets to run (default: all)")
     parser.add_argument("--cache", type=Path, default=RESULTS / "transfer_reference_cache.json")
     args = parser.parse_args()
     try:
-        lattices = {variant: lattice_variant(variant) for variant in args.variants}
+        lattices = {variant: mujoco_variant(variant) for variant in args.variants}
     except ConfigurationError as error:
         parser.error(str(error))
 

@@ -32,7 +32,7 @@ import mujoco
 import numpy as np
 
 from mjshift.actuation import drive_damping
-from mjshift.lattice import AXIAL, COLLISION_DIAMETER, Springs, self_collision_pairs, springs
+from mjshift.structure.springs import AXIAL, COLLISION_DIAMETER, Springs, self_collision_pairs, springs
 from mjshift.physics import Physics
 from mjshift.records.atomic import atomic_write, output_directory
 from mjshift.robot import Robot

@@ -12,7 +12,7 @@ import pytest
 from mjshift.cli import main, parser
 from mjshift.export import drive_program
 from mjshift.export.driven import program_source
-from mjshift.lattice import AXIAL, springs
+from mjshift.structure.springs import AXIAL, springs
 from mjshift.mjcf import add_voxel_drives, build_spec, drive_amplitudes
 from mjshift.physics import PRETRAIN, SHAPE_RECOVERY
 from mjshift.records.champion import champion_from_robot, save_champion

@@ -18,7 +18,7 @@ import numpy as np
 
 from mjshift.campaign.presets import CampaignPreset
 from mjshift.fitness import steps_after
-from mjshift.physics import LATTICES
+from mjshift.physics import MUJOCO_PRESETS
 from mjshift.records.layout import EXPERIMENTS, INTACT, RunKey
 from mjshift.structure import QUADRUPED, Structure, damage
 
@@ -320,8 +320,8 @@ def estimate(preset: CampaignPreset, speed: Speed = FALLBACK_SPEED) -> tuple[Cos
 
 
 def lattice_name(lattice) -> str:
-    """The name of a lattice in mjshift.physics.LATTICES, or "custom"."""
-    return next((name for name, known in LATTICES.items() if known == lattice), "custom")
+    """The name of a lattice in mjshift.physics.MUJOCO_PRESETS, or "custom"."""
+    return next((name for name, known in MUJOCO_PRESETS.items() if known == lattice), "custom")
 
 
 def cost_table(preset: CampaignPreset, speed: Speed = FALLBACK_SPEED) -> str:

@@ -16,7 +16,7 @@ import numpy as np
 
 from mjshift.export import drive_program
 from mjshift.export.scene import REST_KEY, SceneFiles, write_scene
-from mjshift.lattice import COLLISION_DIAMETER
+from mjshift.structure.springs import COLLISION_DIAMETER
 from mjshift.mjcf import drive_amplitudes, driven_voxels
 from mjshift.physics import Physics
 from mjshift.records.atomic import atomic_write, output_directory

@@ -8,7 +8,8 @@ import numpy as np
 import pytest
 
 from mjshift.export.command import load_design
-from mjshift.physics import LATTICES, LEGACY_PRESETS, PRESETS, SHAPE_RECOVERY
+from mjshift.physics import MUJOCO_PRESETS, PRESETS, SHAPE_RECOVERY
+from mjshift.records.compat import LEGACY_PRESETS
 from mjshift.records.champion import ChampionError, champion_from_robot, load_champion, save_champion
 from mjshift.robot import Robot
 from mjshift.structure import damage
@@ -37,7 +38,7 @@ def test_an_older_file_without_physics_values_gets_its_preset_and_export_says_so
     save_champion(tmp_path / "old.npz", champion_from_robot(_robot(), 1.0, METADATA))
     old = load_champion(tmp_path / "old.npz")
     assert not old.exact_physics and old.physics == LEGACY_PRESETS["shape"] != PRESETS["shape"]
-    assert old.physics == replace(PRESETS["shape"], mujoco=LATTICES["soft_floor"])
+    assert old.physics == replace(PRESETS["shape"], mujoco=MUJOCO_PRESETS["soft_floor"])
     notes = []
     assert load_design(tmp_path / "old.npz", report=notes.append)[1] == LEGACY_PRESETS["shape"]
     assert len(notes) == 1 and "predates champions that record their physics; using the preset 'shape'" in notes[0]
