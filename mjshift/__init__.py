@@ -7,6 +7,10 @@ evolution layer load without MuJoCo):
   mjshift.structure, mjshift.robot, mjshift.mjcf, mjshift.simulate.mujoco (main engine) and
   mjshift.simulate.beam (reference), mjshift.fitness, mjshift.evolve, mjshift.campaign, mjshift.report,
   mjshift.export; mjshift.render draws runs, mjshift.crosscheck compares the engines.
+
+Configuration: mjshift.physics holds the values and presets (Physics, its MuJoCo settings MujocoPhysics and
+their named MUJOCO_PRESETS), mjshift.settings reads physics settings from text (``--set``), and
+mjshift.records.compat reads the records of earlier releases.
 """
 
 from mjshift.fitness import WORST_FITNESS, displacement

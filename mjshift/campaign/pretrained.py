@@ -209,16 +209,11 @@ def _read(path: Path) -> bytes:
 
 
 def _first_difference(have, want) -> str:
+    """The first field in which two physics differ, "KEY HAVE there, WANT here", found by the runner's comparison
+    of configurations (mjshift.campaign.runner.differences)."""
     import dataclasses
 
-    def flat(value, prefix=""):
-        if dataclasses.is_dataclass(value):
-            out = {}
-            for field in dataclasses.fields(value):
-                out.update(flat(getattr(value, field.name), f"{prefix}{field.name}."))
-            return out
-        return {prefix[:-1]: value}
+    from mjshift.campaign.runner import differences  # here: the runner imports this module
 
-    a, b = flat(have), flat(want)
-    key = next(k for k in b if a.get(k) != b[k])
-    return f"{key} {a.get(key)!r} there, {b[key]!r} here"
+    key, there, here = differences(dataclasses.asdict(have), dataclasses.asdict(want))[0]
+    return f"{key} {there!r} there, {here!r} here"

@@ -154,13 +154,13 @@ SHOWN_DIFFERENCES = 5
 _ABSENT = object()
 
 
-def _differences(old, new, key: str = "") -> list[tuple[str, object, object]]:
+def differences(old, new, key: str = "") -> list[tuple[str, object, object]]:
     """(dotted key, old value, new value) for every leaf that differs; a whole section present on one side only
     (e.g. the physics of an option one campaign lacks) is one difference. Keys in ``new``'s order, then old's."""
     if isinstance(old, dict) and isinstance(new, dict):
         out = []
         for name in [*new, *(name for name in old if name not in new)]:
-            out += _differences(old.get(name, _ABSENT), new.get(name, _ABSENT), f"{key}.{name}" if key else name)
+            out += differences(old.get(name, _ABSENT), new.get(name, _ABSENT), f"{key}.{name}" if key else name)
         return out
     return [] if old == new else [(key, old, new)]
 
@@ -170,7 +170,7 @@ def _shown(value) -> str:
     if value is _ABSENT:
         return "absent"
     if isinstance(value, dict):
-        return f"{{{len(_differences({}, value))} values}}"
+        return f"{{{len(differences({}, value))} values}}"
     if isinstance(value, list) and len(value) > 4:
         return f"[{', '.join(repr(item) for item in value[:3])}, ... {len(value)} in all]"
     return repr(value)
@@ -187,10 +187,10 @@ def configuration_differences(existing: dict, wanted: dict) -> list[str]:
     """Lines "key: OLD there, NEW now", the decisive differences first (DECISIVE), then AFPO's, then physics (in
     the order of the kinds of run). The damage of a scenario on one side only is left out: the scenarios' line
     names it."""
-    differences = [(key, old, new) for key, old, new in _differences(existing, wanted)
-                   if not (key.startswith("preset.damages.") and _ABSENT in (old, new))]
-    differences = sorted(differences, key=lambda item: _rank(item[0]))  # stable: kind order kept
-    return [f"{key}: {_shown(old)} there, {_shown(new)} now" for key, old, new in differences]
+    found = [(key, old, new) for key, old, new in differences(existing, wanted)
+             if not (key.startswith("preset.damages.") and _ABSENT in (old, new))]
+    found = sorted(found, key=lambda item: _rank(item[0]))  # stable: kind order kept
+    return [f"{key}: {_shown(old)} there, {_shown(new)} now" for key, old, new in found]
 
 
 def recorded_confirmation(directory: Path) -> tuple[int, float] | None:
@@ -213,6 +213,28 @@ def recorded_confirmation(directory: Path) -> tuple[int, float] | None:
             or not isinstance(penalty, (int, float)):
         return None  # garbled: the configuration check that follows names it
     return top, float(penalty)
+
+
+def resumed_confirmation(directory, transfer_aware: int | None, transfer_penalty: float | None) -> dict:
+    """transfer_aware and transfer_penalty for ``preset(...)``: as given (a command line's); when neither is given,
+    as the campaign in ``directory`` recorded them (``recorded_confirmation``: a campaign made under other defaults
+    resumes as it was made); else None each (the preset's default)."""
+    given = {"transfer_aware": transfer_aware, "transfer_penalty": transfer_penalty}
+    if all(value is None for value in given.values()) and directory:
+        recorded = recorded_confirmation(directory)
+        if recorded is not None:
+            return dict(zip(given, recorded))
+    return given
+
+
+def trained_itself(directory) -> bool:
+    """Whether ``directory`` holds a campaign that pretrained itself (its preset recorded no released champions
+    to recover from, or predates them), which resumes as it was made; False without a readable campaign.json."""
+    try:
+        recorded = read_record(Path(directory))["configuration"]["preset"]
+    except (CampaignFileError, KeyError, TypeError):
+        return False
+    return isinstance(recorded, dict) and not recorded.get("pretrained")
 
 
 def recorded_bodies(directory: Path) -> tuple[Structure, tuple[Structure, ...]] | None:

@@ -106,17 +106,11 @@ def _settings(args) -> tuple[tuple[str, str], ...]:
 
 
 def _confirmation(directory, args) -> dict:
-    """transfer_aware and transfer_penalty for ``preset(...)``: as given on the command line; else as the campaign
-    in ``directory`` recorded them (a campaign made under other defaults resumes as it was made); else None
-    (the preset's default)."""
-    from mjshift.campaign.runner import recorded_confirmation
+    """--transfer-aware and --transfer-penalty, or what the campaign in ``directory`` recorded
+    (mjshift.campaign.runner.resumed_confirmation)."""
+    from mjshift.campaign.runner import resumed_confirmation
 
-    given = {"transfer_aware": args.transfer_aware, "transfer_penalty": args.transfer_penalty}
-    if all(value is None for value in given.values()) and directory:
-        recorded = recorded_confirmation(directory)
-        if recorded is not None:
-            return dict(zip(given, recorded))
-    return given
+    return resumed_confirmation(directory, args.transfer_aware, args.transfer_penalty)
 
 
 DEMO_INTRO = """\
@@ -129,28 +123,17 @@ confirms. "relative" is a champion's displacement divided by the intact quadrupe
 speed that recovery did not win back."""
 
 
-def _trained_here(directory) -> bool:
-    """Whether ``directory`` holds a demo campaign that pretrained itself (made with --train, or before demos
-    recovered from released champions), which resumes as it was made."""
-    from mjshift.records.campaign_file import CampaignFileError, read_record
-
-    try:
-        recorded = read_record(directory)["configuration"]["preset"]
-    except (CampaignFileError, KeyError, TypeError):
-        return False
-    return isinstance(recorded, dict) and not recorded.get("pretrained")
-
-
 def cmd_demo(args) -> int:
     """The default end-to-end job: recover a released quadruped (or one trained here) from losing its legs, by
     control and by shape, and show how much of each result holds in the reference."""
     from mjshift.campaign import preset
     from mjshift.campaign.pretrained import PretrainedError, released_champions, with_pretrained
+    from mjshift.campaign.runner import trained_itself
 
     check_run_arguments(args)
     chosen = preset("demo", **_confirmation(args.out, args), lattice=_mujoco(args), physics_settings=_settings(args))
     files = ()
-    if not args.train and not _trained_here(args.out):
+    if not args.train and not trained_itself(args.out):  # made with --train, or before demos recovered
         files = released_champions()
         try:
             chosen = with_pretrained(chosen, files)
