@@ -35,7 +35,7 @@ x-wave on the legless body returns -11.25 cm with direction +x: it walks towards
 
 Divergence (the evaluator's rule and reasons, mjshift.simulate.divergence: a MuJoCo warning or error, checked after
 every physics step; a non-finite state, after every control step; a spring strain above
-MujocoLattice.divergence_strain, at the states the evaluator checks: every CHECK_EVERY physics steps and the start
+MujocoPhysics.divergence_strain, at the states the evaluator checks: every CHECK_EVERY physics steps and the start
 and end states, or the first control step reaching one) ends the episode with discount 0, reward 0 and the last
 finite observation, and sets ``task.diverged`` and ``task.reason``. MuJoCo's own warning is
 counted (mjshift.simulate.mujoco.quiet_warnings), not printed: ``task.reason`` names it.

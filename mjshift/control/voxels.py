@@ -17,7 +17,6 @@ import mujoco
 import numpy as np
 
 from mjshift.actuation import ScaleSchedule, drive_on, growth_fraction
-from mjshift.lattice import Springs
 from mjshift.mjcf import drive_amplitudes
 from mjshift.physics import Physics
 from mjshift.robot import Robot
@@ -25,6 +24,7 @@ from mjshift.simulate import divergence
 from mjshift.simulate.divergence import centre_of_mass  # noqa: F401 - its old home; divergence owns it
 from mjshift.simulate.mujoco import compiled
 from mjshift.structure import Structure
+from mjshift.structure.springs import Springs
 
 
 def model_copy(structure: Structure, physics: Physics) -> tuple[mujoco.MjModel, Springs]:

@@ -6,7 +6,7 @@ The step order follows the original simulator: the forces of step k use the voxe
 step k - 1 from that step's (pre-increment) time; the scales start at L.
 
 A robot whose simulation diverges (MuJoCo error or warning, non-finite state, a spring stretched past
-``MujocoLattice.divergence_strain``: the rule of mjshift.simulate.divergence, tested at its ``check_states``) stops
+``MujocoPhysics.divergence_strain``: the rule of mjshift.simulate.divergence, tested at its ``check_states``) stops
 there and gets a failed Outcome; the rest of its batch runs on unaffected. Results are bit-identical for the same
 input at any thread count.
 
@@ -36,7 +36,6 @@ import numpy as np
 
 from mjshift.actuation import ScaleSchedule, drive_on
 from mjshift.fitness import measurement_window
-from mjshift.lattice import COLLISION_DIAMETER, Springs, springs
 from mjshift.mjcf import build_spec, voxel_geoms
 from mjshift.physics import Physics
 from mjshift.robot import Robot
@@ -44,6 +43,7 @@ from mjshift.simulate import divergence
 from mjshift.simulate.divergence import CHECK_EVERY  # noqa: F401 - its old home; mjshift.simulate.divergence owns it
 from mjshift.simulate.outcome import Outcome, Trajectory, batch_outcomes
 from mjshift.structure import Structure
+from mjshift.structure.springs import COLLISION_DIAMETER, Springs, springs
 
 STATE_FIELDS = ("time", "qpos", "qvel", "act", "qacc_warmstart")
 """The MjData fields that carry a simulation from one step to the next (MuJoCo's integration state here: the

@@ -63,7 +63,7 @@ Checked in mujoco-warp 4.0.0 and 4.1.0 (``types.py``, ``io.put_model``, ``collis
   kernels read row ``world % rows``.
 - The Euler and implicitfast integrators, Newton's solver, pyramidal and elliptic cones (with ``impratio``),
   ``pair_solreffriction``, spatial and fixed tendons with springs and damping, slide joints, and explicit
-  sphere-plane and sphere-sphere ``<pair>``s are supported. No physics of ``mjshift.physics.MujocoLattice`` is
+  sphere-plane and sphere-sphere ``<pair>``s are supported. No physics of ``mjshift.physics.MujocoPhysics`` is
   refused for lack of support.
 - Explicit pairs go through Warp's broadphase filter, whose default (plane | sphere | OBB) tests the OBB against
   ``geom_aabb``: the box compiled at the nominal size, which nothing here rewrites. MuJoCo C tests explicit pairs
@@ -112,7 +112,6 @@ import numpy as np
 from mjshift.actuation import drive_damping
 from mjshift.errors import ConfigurationError, MjshiftError
 from mjshift.fitness import measurement_window
-from mjshift.lattice import COLLISION_DIAMETER
 from mjshift.mjcf import voxel_geoms
 from mjshift.physics import Physics
 from mjshift.robot import Robot
@@ -121,6 +120,7 @@ from mjshift.simulate.divergence import CHECK_EVERY, REASONS  # noqa: F401 - REA
 from mjshift.simulate.mujoco import compiled
 from mjshift.simulate.outcome import Outcome, batch_outcomes
 from mjshift.structure import Structure
+from mjshift.structure.springs import COLLISION_DIAMETER
 
 try:  # the optional extra: pip install -e ".[gpu]"
     import mujoco_warp as mjw

@@ -8,7 +8,6 @@ import numpy as np
 import pytest
 
 import mjshift.control as mc
-from mjshift.lattice import springs
 from mjshift.physics import PRETRAIN
 from mjshift.robot import Robot
 from mjshift.simulate import divergence
@@ -17,6 +16,7 @@ from mjshift.simulate.divergence import (CHECK_EVERY, MUJOCO_ERROR, MUJOCO_WARNI
                                          state_reasons)
 from mjshift.simulate.mujoco import compiled, evaluate
 from mjshift.structure import QUADRUPED, Structure
+from mjshift.structure.springs import springs
 from mjshift.units import CM
 
 BLOCK = Structure(np.ones((3, 2, 2), dtype=bool), name="block_3x2x2")
