@@ -88,8 +88,8 @@ def main() -> None:
     warp_engine.require()
     import warp as wp
 
-    wp.config.quiet = True
-    wp.init()
+    with warp_engine.quiet():  # no start-up banner in the benchmark's output
+        wp.init()
     device = wp.get_device(args.device)
     physics = PRETRAIN
     dt = physics.mujoco.timestep
