@@ -156,7 +156,7 @@ def test_bad_inputs_raise_clear_errors():
 
 def test_relative_dampers_damp_lateral_motion_of_bonded_voxels():
     """Voxelyze damps the lateral relative velocity of bonded voxels; spring tendons alone do not."""
-    from mjshift.lattice import AXIAL, springs
+    from mjshift.structure.springs import AXIAL, springs
     from mjshift.mjcf import build_spec
     from mjshift.structure import Structure
 

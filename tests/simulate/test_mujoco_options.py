@@ -1,14 +1,14 @@
-"""The MuJoCo lattice's Voxelyze-matching options: self-collision, a penalty-like floor, holding friction and
-static / dynamic friction, and floor contact at each voxel's size. The default lattice has all but the friction
-switch; each is checked for the behaviour it exists for, against mjshift 0.1's lattice (SOFT_FLOOR) without it."""
+"""The MuJoCo settings' Voxelyze-matching options (MujocoPhysics): self-collision, a penalty-like floor, holding
+friction and static / dynamic friction, and floor contact at each voxel's size. The defaults have all but the
+friction switch; each is checked for the behaviour it exists for, against mjshift 0.1's (SOFT_FLOOR) without it."""
 
 from dataclasses import replace
 
 import numpy as np
 import pytest
 
-from mjshift.lattice import COLLISION_DIAMETER, self_collision_pairs
-from mjshift.physics import PRETRAIN, SOFT_FLOOR, MujocoLattice
+from mjshift.structure.springs import COLLISION_DIAMETER, self_collision_pairs
+from mjshift.physics import PRETRAIN, SOFT_FLOOR, MujocoPhysics
 from mjshift.robot import Robot
 from mjshift.simulate.mujoco import compiled, evaluate, simulate
 from mjshift.structure import QUADRUPED, Structure
@@ -127,7 +127,7 @@ def test_dynamic_friction_changes_a_sliding_gait():
 ])
 def test_bad_lattice_options_are_refused(changes, message):
     with pytest.raises(ValueError, match=message):
-        replace(MujocoLattice(), **changes)
+        replace(MujocoPhysics(), **changes)
 
 
 def test_floor_bounds_give_grown_voxels_their_floor_contact():
