@@ -147,7 +147,7 @@ def measure_speed(preset: CampaignPreset, nthread: int = 0) -> Speed:
     rest, and evaluations are an upper bound (the fitness cache skips repeated phenotypes).
 
     Args:
-      preset: the campaign; its pretraining physics (lattice and --set values included) is simulated.
+      preset: the campaign; its pretraining physics (--mujoco and --set values included) is simulated.
       nthread: simulation threads, as the campaign will use them (0: all CPUs).
 
     Returns:
@@ -319,9 +319,9 @@ def estimate(preset: CampaignPreset, speed: Speed = FALLBACK_SPEED) -> tuple[Cos
     return tuple(costs)
 
 
-def lattice_name(lattice) -> str:
-    """The name of a lattice in mjshift.physics.MUJOCO_PRESETS, or "custom"."""
-    return next((name for name, known in MUJOCO_PRESETS.items() if known == lattice), "custom")
+def mujoco_preset_name(mujoco) -> str:
+    """The name of MuJoCo settings in mjshift.physics.MUJOCO_PRESETS, or "custom"."""
+    return next((name for name, known in MUJOCO_PRESETS.items() if known == mujoco), "custom")
 
 
 def cost_table(preset: CampaignPreset, speed: Speed = FALLBACK_SPEED) -> str:
@@ -336,7 +336,7 @@ def cost_table(preset: CampaignPreset, speed: Speed = FALLBACK_SPEED) -> str:
         f"(pretrain / recovery / size effect), {preset.physics('pretrain').duration:g} s simulations"
         + ("" if preset.body == QUADRUPED else f", body {preset.body.name!r} ({preset.body.n_voxels} voxels on "
                                               f"{' x '.join(map(str, preset.body.shape))})")
-        + ("" if preset.lattice is None else f", MuJoCo lattice {lattice_name(preset.lattice)}")
+        + ("" if preset.lattice is None else f", MuJoCo preset {mujoco_preset_name(preset.lattice)}")
         + ("" if preset.engine == "mujoco" else f", engine {preset.engine}")
         + ("" if not preset.physics_settings else
            ", physics set: " + " ".join(f"{target}={value}" for target, value in preset.physics_settings))

@@ -122,7 +122,7 @@ def load_design(path: str | Path, report=print) -> tuple[Robot, Physics]:
         champion = load_champion(path)
         if not champion.exact_physics:
             report(f"note: {path} predates champions that record their physics; using the preset "
-                   f"{champion.metadata['physics']!r} as mjshift 0.1 had it, on its lattice 'soft_floor' (a campaign "
+                   f"{champion.metadata['physics']!r} as mjshift 0.1 had it, on its MuJoCo settings 'soft_floor' (a campaign "
                    "variant of it, e.g. a shorter duration, is not recorded in this file)")
         return champion.robot(), champion.physics
     design = read_vxa(path)

@@ -10,7 +10,7 @@ Arrays (numpy ``.npz``, readable with ``np.load(path)``, no pickles):
                  scenario, option, controller, generation, physics (the physics preset's name), seed,
                  code_version and genome (the evolved CPPNs in mjshift.evolve.genome's JSON form, see
                  ``genome_to_json`` there); and, in files of this release on, physics_values: the exact physics
-                 of the run as ``dataclasses.asdict(physics)`` (mjshift.physics.physics_from_dict reads it);
+                 of the run as ``dataclasses.asdict(physics)`` (mjshift.records.compat.physics_from_dict reads it);
                  engine ("warp") where the run evolved in another engine than MuJoCo C (absent: "mujoco").
 
 This module is the one reader and writer of champion files: the campaign writes them, transfer, export, the
@@ -27,8 +27,9 @@ from pathlib import Path
 
 import numpy as np
 
-from mjshift.physics import LEGACY_PRESETS, Physics, physics_from_dict
+from mjshift.physics import Physics
 from mjshift.records.atomic import atomic_write
+from mjshift.records.compat import LEGACY_PRESETS, physics_from_dict
 from mjshift.records.npz import load_npz
 from mjshift.records.layout import CHAMPION_FILE
 from mjshift.robot import Robot
@@ -71,7 +72,7 @@ class Champion:
     @property
     def physics(self) -> Physics:
         """The physics its run evolved with: the recorded physics_values, or, in files written before champions
-        recorded them, the named physics preset as mjshift 0.1 had it (mjshift.physics.LEGACY_PRESETS; ``exact_physics``
+        recorded them, the named physics preset as mjshift 0.1 had it (mjshift.records.compat.LEGACY_PRESETS; ``exact_physics``
         says which)."""
         values = self.metadata.get("physics_values")
         if values is not None:

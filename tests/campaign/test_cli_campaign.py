@@ -87,7 +87,7 @@ def test_a_campaign_on_a_named_lattice_records_it_and_its_champions_use_it(tmp_p
 
     directory = tmp_path / "v"
     assert main(["campaign", str(directory), *ARGS, "--mujoco", "voxelyze_floor"]) == 0
-    assert "MuJoCo lattice voxelyze_floor" in capsys.readouterr().out
+    assert "MuJoCo preset voxelyze_floor" in capsys.readouterr().out
     record = json.loads((directory / "campaign.json").read_text())
     assert record["configuration"]["physics"]["shape"]["mujoco"]["friction_dynamic"] is True
     champion = load_champion(directory / "recovery/three_quarter_body/shape/controller_0/champion.npz")

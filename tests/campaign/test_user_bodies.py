@@ -16,7 +16,8 @@ import pytest
 
 from mjshift.campaign import PRESETS, SMOKE, STUDY, load_champion
 from mjshift.campaign.design import design
-from mjshift.campaign.runner import _with_added_fields, configuration, recorded_bodies
+from mjshift.campaign.runner import configuration, recorded_bodies
+from mjshift.records.compat import with_added_preset_fields
 from mjshift.cli import main
 from mjshift.records.layout import runs_on_disk
 from mjshift.simulate.mujoco import evaluate
@@ -182,6 +183,6 @@ def test_a_record_without_body_or_damages_reads_as_the_quadruped_and_the_papers_
         now = configuration(preset)
         before = json.loads(json.dumps(now))
         del before["preset"]["body"], before["preset"]["damages"]
-        assert _with_added_fields(before) == now
+        assert with_added_preset_fields(before) == now
         assert now["preset"]["body"] == body_record(QUADRUPED)
         assert now["preset"]["damages"] == {name: damage_record(QUADRUPED, DAMAGES[name]) for name in preset.scenarios}
