@@ -11,6 +11,7 @@ older records of these values: mjshift.records.compat; physics settings from tex
 
 from dataclasses import dataclass, field, fields, is_dataclass
 import math
+from types import MappingProxyType
 
 from mjshift.errors import ConfigurationError
 
@@ -302,6 +303,11 @@ PRESETS = {
     "shape": SHAPE_RECOVERY,
     "big": BIG,
 }
+
+PHYSICS_OF = MappingProxyType({"pretrain": "pretrain", "control": "control", "shape": "shape", "both": "shape",
+                               "big": "big"})
+"""The PRESETS name each kind of run uses, by option ("pretrain" and "big" for the intact runs): what champion
+files and campaign.json record as a run's "physics"."""
 
 
 SOFT_FLOOR = MujocoPhysics(floor_impedance=0.0, cone="pyramidal", impratio=1.0, friction_damping=0.0,

@@ -34,7 +34,7 @@ from types import MappingProxyType
 from mjshift.errors import ConfigurationError
 from mjshift.evolve import FILL_RULES
 from mjshift.physics import PRESETS as PHYSICS_PRESETS
-from mjshift.physics import MujocoPhysics, Physics
+from mjshift.physics import PHYSICS_OF, MujocoPhysics, Physics  # PHYSICS_OF re-exported
 from mjshift.settings import setting_value, with_settings
 from mjshift.simulate import MUJOCO_ENGINES
 from mjshift.structure import DAMAGES, GRID_SHAPE, QUADRUPED, Structure, apply_damage
@@ -54,9 +54,6 @@ median transfer of 1.06 but 2 of 20 champions below 0.5; with two, none below 0.
 CONFIRM_PENALTY = 1.0
 """The user-facing presets' ``transfer_penalty``: a confirmed robot loses once more what MuJoCo promised beyond
 the reference (fitness 2 r - m for m > r)."""
-PHYSICS_OF = MappingProxyType({"pretrain": "pretrain", "control": "control", "shape": "shape", "both": "shape",
-                               "big": "big"})
-"""The mjshift.physics preset each kind of run uses, by option ("pretrain" and "big" for the intact runs)."""
 
 
 @dataclass(frozen=True)

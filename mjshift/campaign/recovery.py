@@ -33,7 +33,8 @@ import numpy as np
 from mjshift.records.champion import CHAMPION_NAME, Champion, champion_from_robot, save_champion
 from mjshift.campaign.design import RunSpec
 from mjshift.campaign.evaluation import BodyFitness
-from mjshift.campaign.presets import OPTIONS, PHYSICS_OF, CampaignPreset
+from mjshift.campaign.presets import OPTIONS, CampaignPreset
+from mjshift.physics import PHYSICS_OF
 from mjshift.evolve import Afpo, AfpoConfig, Backend, Confirmation, Encoding, GenerationStatus, Genome, run
 from mjshift.evolve.genome import genome_from_json, genome_to_json
 from mjshift.fitness import WORST_FITNESS

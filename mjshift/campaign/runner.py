@@ -35,13 +35,13 @@ import numpy as np
 from mjshift.records.champion import CHAMPION_NAME, Champion, ChampionError, load_champion
 from mjshift.campaign.curves import best_so_far, curve_rows
 from mjshift.campaign.design import RunSpec, design, pretrain_path
-from mjshift.campaign.presets import PHYSICS_OF, CampaignPreset
+from mjshift.campaign.presets import CampaignPreset
 from mjshift.campaign.pretrained import install_pretrained, pretrained_to_install
 from mjshift.campaign.recovery import pretrain, recover, size_effect
 from mjshift.evolve import AfpoConfig, Backend, GenerationStatus, ProgressBar
 from mjshift.evolve.loop import LOG_NAME
 from mjshift.fitness import WORST_FITNESS
-from mjshift.physics import MUJOCO_PRESETS, MujocoPhysics
+from mjshift.physics import MUJOCO_PRESETS, PHYSICS_OF, MujocoPhysics
 from mjshift.records import DirectoryLock
 from mjshift.records.atomic import inner_directory
 from mjshift.records.campaign_file import (

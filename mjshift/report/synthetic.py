@@ -11,7 +11,7 @@ from pathlib import Path
 
 import numpy as np
 
-from mjshift.campaign.presets import PHYSICS_OF
+from mjshift.physics import PHYSICS_OF
 from mjshift.records.campaign_file import new_record, write_record
 from mjshift.records.champion import Champion, save_champion
 from mjshift.records.curves import write_curves
