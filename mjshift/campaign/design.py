@@ -76,15 +76,17 @@ def _reference_fallback() -> tuple[float, str]:
     return NUMPY_REFERENCE_SECONDS_PER_VOXEL_STEP, "the numpy reference's speed on a loaded 2-core machine"
 
 
-def fallback_speed() -> Speed:
-    """The speed of plans made without measuring: the stored constants, for the reference path that will run."""
-    reference, source = _reference_fallback()
-    return Speed(SECONDS_PER_VOXEL_STEP, "stored, measured on a 2-core machine with one core busy elsewhere",
-                 reference, source)
+STORED_SOURCE = "stored, measured on a 2-core machine with one core busy elsewhere"
+"""Where SECONDS_PER_VOXEL_STEP comes from, as a plan made without measuring names it."""
 
-
-FALLBACK_SPEED = Speed(SECONDS_PER_VOXEL_STEP, "stored, measured on a 2-core machine with one core busy elsewhere")
+FALLBACK_SPEED = Speed(SECONDS_PER_VOXEL_STEP, STORED_SOURCE)
 """The stored speed with the compiled reference's (``fallback_speed`` picks the reference path that will run)."""
+
+
+def fallback_speed() -> Speed:
+    """The speed of plans made without measuring: FALLBACK_SPEED with the reference path that will run."""
+    reference, source = _reference_fallback()
+    return replace(FALLBACK_SPEED, reference_seconds_per_voxel_step=reference, reference_source=source)
 
 
 def _load() -> str:
