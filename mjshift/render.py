@@ -407,17 +407,20 @@ def write_video(frames: np.ndarray, path: str | Path, fps: float) -> Path:
     return path
 
 
-def write_stills(frames: np.ndarray, folder: str | Path) -> list[Path]:
-    """Writes the first, middle and last frames as first.png, middle.png and last.png in folder (created)."""
+def write_png(frame: np.ndarray, path: str | Path) -> Path:
+    """Writes one (height, width, 3) uint8 frame as a PNG file (atomically) and returns its path."""
     from PIL import Image
 
+    buffer = io.BytesIO()
+    Image.fromarray(frame).save(buffer, format="PNG")
+    return atomic_write(Path(path), buffer.getvalue())
+
+
+def write_stills(frames: np.ndarray, folder: str | Path) -> list[Path]:
+    """Writes the first, middle and last frames as first.png, middle.png and last.png in folder (created)."""
     folder = output_directory(Path(folder))
-    written = []
-    for name, index in (("first", 0), ("middle", len(frames) // 2), ("last", len(frames) - 1)):
-        buffer = io.BytesIO()
-        Image.fromarray(frames[index]).save(buffer, format="PNG")
-        written.append(atomic_write(folder / f"{name}.png", buffer.getvalue()))
-    return written
+    return [write_png(frames[index], folder / f"{name}.png")
+            for name, index in (("first", 0), ("middle", len(frames) // 2), ("last", len(frames) - 1))]
 
 
 def contact_sheet(images: list[np.ndarray], labels: list[str], path: str | Path, columns: int | None = None) -> Path:

@@ -83,6 +83,16 @@ def test_simulate_a_champion_prints_its_recorded_fitness_and_the_same_displaceme
     assert f"recorded fitness {recorded:.3f} cm, re-simulated displacement {recorded:.3f} cm" in out
 
 
+def test_a_confirmed_champion_says_its_fitness_is_the_confirmed_one(tmp_path, capsys):
+    """A transfer-aware run's fitness is the reference-confirmed value, which may be below MuJoCo's displacement."""
+    metadata = {**METADATA, "transfer_aware": 2, "transfer_penalty": 1.0}
+    path = save_champion(tmp_path / "confirmed.npz", champion_from_robot(walker(), 0.5, metadata, physics=SHORT))
+    assert main(["simulate", str(path)]) == 0
+    out = capsys.readouterr().out
+    assert "recorded confirmed fitness 0.500 cm, re-simulated displacement" in out
+    assert "the reference's displacement r, less the penalty times MuJoCo's overshoot" in out
+
+
 def test_simulate_a_vxa_design_uses_its_physics(tmp_path, capsys):
     design = write_vxa(walker(), SHORT, tmp_path / "walker.vxa")
     assert main(["simulate", str(design)]) == 0
@@ -218,6 +228,9 @@ def test_render_a_campaign_writes_a_video_per_champion_and_a_contact_sheet(campa
                            ("control-controller_2", "shape-controller_0", "shape-controller_1")]
     sheet = Image.open(out / "contact_sheet.png")
     assert sheet.width >= 2 * 32 and sheet.height >= 2 * 32  # 2 x 2 grid of 32-pixel stills with labels
+    stills = sorted(p.name for p in out.glob("recovery-*.png"))
+    assert stills == [name.rsplit(".", 1)[0] + ".png" for name in videos(out)]  # one still per video
+    assert Image.open(out / stills[0]).size == (32, 32)  # the last frame at --width x --height
     captured = capsys.readouterr()
     assert "recovery/three_quarter_body/shape/controller_1" in captured.out and "contact sheet" in captured.out
     assert "3/3" in captured.err  # the progress bar

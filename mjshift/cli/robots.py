@@ -105,7 +105,8 @@ class _Chosen:
       robot, physics: what to simulate.
       name: the pattern's description, or the file's name (and a champion's run).
       caption: the text drawn on rendered frames.
-      fitness: a champion's recorded displacement, cm; None for a pattern or a .vxa file.
+      fitness: a champion's recorded fitness, cm; None for a pattern or a .vxa file.
+      confirmed: whether that fitness was confirmed in the reference (Champion.confirmed).
     """
 
     robot: Robot
@@ -113,6 +114,7 @@ class _Chosen:
     name: str
     caption: str
     fitness: float | None = None
+    confirmed: bool = False
 
 
 def _structure(args) -> Structure:
@@ -172,7 +174,7 @@ def _load_file(path: Path, takes: str) -> _Chosen:
         champion = load_champion(path)
         run = _run_name(champion.metadata)
         name = f"{path.name} ({run})" if run else path.name
-        return _Chosen(robot, physics, f"{name}, {voxels}", name, champion.fitness)
+        return _Chosen(robot, physics, f"{name}, {voxels}", name, champion.fitness, champion.confirmed)
     return _Chosen(robot, physics, f"{path.name}, {voxels}", path.name)
 
 
@@ -194,8 +196,15 @@ def _chosen(args) -> _Chosen:
                    f"{args.rest_size} cm, physics {args.physics}", f"{structure.name}, phases {args.phase}")
 
 
+CONFIRMED_NOTE = ("confirmed fitness: the reference's displacement r, less the penalty times MuJoCo's overshoot "
+                  "m - r (mjshift.evolve.confirm), so it can be below MuJoCo's re-simulated displacement m")
+
+
 def _recorded(chosen: _Chosen) -> str:
-    return "" if chosen.fitness is None else f"recorded fitness {chosen.fitness:.3f} cm, re-simulated "
+    if chosen.fitness is None:
+        return ""
+    kind = "confirmed fitness" if chosen.confirmed else "fitness"
+    return f"recorded {kind} {chosen.fitness:.3f} cm, re-simulated "
 
 
 # -- commands -------------------------------------------------------------------------------------------------
@@ -212,6 +221,8 @@ def cmd_simulate(args) -> int:
     dx, dy, dz = np.subtract(outcome.com_end, outcome.com_start) / CM
     print(f"{chosen.name}: {_recorded(chosen)}displacement {outcome.displacement:.3f} cm "
           f"(dx {dx:+.3f}, dy {dy:+.3f}, dz {dz:+.3f}) in {wall:.1f} s")
+    if chosen.confirmed:
+        print(f"({CONFIRMED_NOTE})")
     return 0
 
 
@@ -291,8 +302,8 @@ def _campaign_champions(directory: Path, best: bool) -> dict:
 
 
 def _render_campaign(directory: Path, settings, args) -> int:
-    """Every champion (or, with --best, the best of each scenario and option): one video each in args.out, and a
-    contact sheet of their last frames."""
+    """Every champion (or, with --best, the best of each scenario and option): one video and one still (its last
+    frame, PNG) each in args.out, and a contact sheet of their last frames."""
     from tqdm import tqdm
 
     from mjshift import render
@@ -332,7 +343,9 @@ def _render_campaign(directory: Path, settings, args) -> int:
         outcome = rendering.outcome
         result = "diverged" if outcome.diverged else f"{outcome.displacement:.2f}"
         stills.append(rendering.frames[-1])
-        labels.append(f"{name}\n{result} cm (recorded {champion.fitness:.2f} cm)")
+        render.write_png(rendering.frames[-1], video.with_suffix(".png"))
+        kind = "confirmed" if champion.confirmed else "recorded"
+        labels.append(f"{name}\n{result} cm ({kind} {champion.fitness:.2f} cm)")
         rows.append((name, champion.fitness, result, written))
     bar.close()
     sheet = render.contact_sheet(stills, labels, out / CONTACT_SHEET)
@@ -340,6 +353,8 @@ def _render_campaign(directory: Path, settings, args) -> int:
     print(f"{'run':<{width}} {'recorded (cm)':>13} {'re-simulated (cm)':>17}  video")
     for name, fitness, result, video in rows:
         print(f"{name:<{width}} {fitness:13.2f} {result:>17}  {video}")
+    if any(champion.confirmed for champion in champions.values()):
+        print(f"recorded: the run's fitness; for transfer-aware runs the {CONFIRMED_NOTE}")
     if failures:
         raise render.RenderError(f"{len(failures)} of {len(rows)} videos could not be written ({failures[0]}); "
                                  f"the contact sheet {sheet} holds every champion's last frame")

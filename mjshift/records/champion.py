@@ -85,6 +85,14 @@ class Champion:
         variant, e.g. a shorter duration, may not match)."""
         return self.metadata.get("physics_values") is not None
 
+    @property
+    def confirmed(self) -> bool:
+        """Whether ``fitness`` was confirmed in the reference beam model (its run was transfer-aware,
+        mjshift.evolve.confirm): then it is min(m, r) - penalty * max(0, m - r) for MuJoCo's displacement m and
+        the reference's r, so it can be below the displacement MuJoCo re-simulates. Else it is MuJoCo's m."""
+        aware = self.metadata.get("transfer_aware", 0)
+        return isinstance(aware, int) and not isinstance(aware, bool) and aware > 0
+
     def robot(self) -> Robot:
         """The champion as a simulatable robot."""
         structure = Structure(self.occupied, name=str(self.metadata["scenario"]))
