@@ -88,6 +88,23 @@ def load_campaign(campaign_dir: Path) -> Campaign:
     return Campaign(campaign_dir, design, runs, problems)
 
 
+def champion_code_versions(campaign: Campaign) -> dict[str, int]:
+    """How many of the campaign's champion files each code version finished (their metadata's code_version), in
+    order of first appearance over the runs of curves.csv; runs without a readable champion are not counted (the
+    completeness check names them)."""
+    from mjshift.records.champion import ChampionError, load_champion
+
+    counts: dict[str, int] = {}
+    for key in campaign.runs:
+        path = champion_path(campaign.path, key)
+        if not path.is_file():
+            continue
+        try:
+            version = str(load_champion(path).metadata.get("code_version", "unknown"))
+        except ChampionError:
+            continue
+        counts[version] = counts.get(version, 0) + 1
+    return counts
 
 
 def stack_runs(runs: list[RunCurve], column: str) -> tuple[np.ndarray, np.ndarray]:

@@ -17,7 +17,7 @@ from mjshift.records.atomic import atomic_write, output_directory
 from mjshift.report.claims import claims_section
 from mjshift.report.completeness import missing_lines
 from mjshift.report.figures import FORMATS, recovery_figure, size_effect_figure
-from mjshift.report.load import load_campaign
+from mjshift.report.load import champion_code_versions, load_campaign
 from mjshift.report.shapes import best_shapes_figures
 from mjshift.report.stats import ALPHA, CONFIDENCE, N_RESAMPLES
 from mjshift.report.tables import (
@@ -143,7 +143,8 @@ def _report_text(campaign, missing: list[str], results_md: str, size_md: str, ha
     return "\n".join([
         f"# Campaign report: {design.preset}",
         "",
-        (f"Campaign `{campaign.path}`, code version {design.code_version}; {len(campaign.runs)} runs in "
+        (f"Campaign `{campaign.path}`, code version {design.code_version}{_finished_by(campaign)}; "
+         f"{len(campaign.runs)} runs in "
          f"curves.csv{_diverged_note(campaign)}. Statistic per run: its relative displacement (best displacement / the predamage "
          f"reference, as in curves.csv) at its last logged generation. CIs: {CONFIDENCE:.0%} percentile bootstrap of the mean "
          f"({n_resamples} resamples, seed {seed}). Tests: two-sided Mann-Whitney U, Bonferroni-corrected, "
@@ -165,6 +166,15 @@ def _report_text(campaign, missing: list[str], results_md: str, size_md: str, ha
         ("![best shapes](best_shapes.png)" if has_shapes else "No shape runs with champions yet."),
         "",
     ])
+
+
+def _finished_by(campaign) -> str:
+    """", champions finished by VERSION (n), ..." when a champion was finished by other code than the campaign's
+    recorded start (a campaign resumed under a later release); "" otherwise."""
+    versions = champion_code_versions(campaign)
+    if not versions or set(versions) == {campaign.design.code_version}:
+        return ""
+    return " when it started; champions finished by " + ", ".join(f"{v} ({n})" for v, n in versions.items())
 
 
 def _no_runs_line(campaign, experiment: str, what: str) -> str:

@@ -1,6 +1,7 @@
 """The report on synthetic campaigns with a known answer: tables, figures, partial and smoke-sized campaigns."""
 
 import csv
+from dataclasses import replace
 import json
 from math import comb
 
@@ -132,6 +133,24 @@ def test_smoke_sized_campaign_with_one_run_per_cell(tmp_path):
     results = (report.out_dir / "results.md").read_text()
     assert "Bonferroni x2" in results and "| 0.800 (one run: no CI) |" in results and "[n/a]" not in results
     assert (report.out_dir / "shapes" / "one_leg.svg").stat().st_size > 0
+
+
+def test_the_header_names_the_code_that_finished_the_champions_when_it_changed(tmp_path):
+    """A campaign resumed under later code: the report names each code version and how many champions it
+    finished; where every champion was finished by the code that started it, the header says nothing more."""
+    from mjshift.records.champion import load_champion, save_champion
+    from mjshift.records.layout import RunKey
+
+    finals = {("all_legs", "shape"): [0.8], ("all_legs", "control"): [0.4]}
+    path = write_synthetic_campaign(tmp_path / "resumed", finals, n_controllers=1, n_pretrain=1, preset="smoke",
+                                    generations={"pretrain": 1, "recovery": 1, "size_effect": 1}, big_finals=[1.0])
+    header = (report_main(path, n_resamples=RESAMPLES).out_dir / "report.md").read_text().splitlines()[2]
+    assert "champions finished by" not in header
+    file = RunKey.recovery("all_legs", "shape", 0).champion_path(path)
+    champion = load_champion(file)
+    save_champion(file, replace(champion, metadata={**champion.metadata, "code_version": "0.2.0 (later)"}))
+    header = (report_main(path, n_resamples=RESAMPLES).out_dir / "report.md").read_text().splitlines()[2]
+    assert " when it started; champions finished by synthetic (3), 0.2.0 (later) (1);" in header
 
 
 def test_campaign_before_any_run(tmp_path):
