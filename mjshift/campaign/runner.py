@@ -600,8 +600,9 @@ def run_campaign(
                 else:
                     relative = denominator(spec, preset, champions)
                     relative_text = "" if relative is None else f" (relative {champion.fitness / relative:.3g})"
-                    report(f"{prefix}: best {champion.fitness:.4g} cm{relative_text}, {evaluations} evaluations, "
-                           f"{seconds:.0f} s")
+                    kind = "confirmed fitness " if champion.confirmed else ""  # reference-confirmed: may be < 0
+                    report(f"{prefix}: best {kind}{champion.fitness:.4g} cm{relative_text}, {evaluations} "
+                           f"evaluations, {seconds:.0f} s")
                     if warnings:
                         report(f"{prefix}: {warnings}; each of those simulations stopped there and counts as a "
                                f"failed evaluation ({WORST_FITNESS:.4g} cm)")
@@ -654,4 +655,7 @@ def comparison_table(summary: CampaignSummary) -> str:
         for option in preset.options:
             line(scenario, option, [s for s in specs if s.scenario == scenario and s.option == option])
     line("intact", "big", [s for s in specs if s.experiment == "size_effect"])
+    if any(champion.confirmed for champion in champions.values()):
+        lines.append("best: the mean confirmed fitness, min(m, r) - penalty x max(0, m - r) for MuJoCo's m and the "
+                     "reference's r (mjshift.evolve.confirm), so below 0 where MuJoCo overrated every robot")
     return "\n".join(lines)

@@ -14,7 +14,7 @@ from mjshift.campaign import DEMO, QUICK, SMOKE, BodyFitness, CampaignError, cos
 from mjshift.campaign.design import FALLBACK_SPEED, Speed, design, max_reference_evaluations
 from mjshift.campaign.evaluation import _digest
 from mjshift.campaign.recovery import confirmation
-from mjshift.campaign.runner import CAMPAIGN_FILE, configuration, open_campaign
+from mjshift.campaign.runner import CAMPAIGN_FILE, comparison_table, configuration, open_campaign
 from mjshift.evolve import Confirmation, Phenotype, load_checkpoint
 from mjshift.evolve.loop import CHECKPOINT_NAME
 from mjshift.physics import PRETRAIN
@@ -138,12 +138,17 @@ def test_the_command_line_passes_transfer_aware_to_the_preset(tmp_path, capsys, 
 @pytest.fixture(scope="module")
 def tiny_campaign(tmp_path_factory):
     directory = tmp_path_factory.mktemp("transfer_aware")
-    return directory, run_campaign(directory, TINY, nthread=2, report=lambda line: None)
+    lines = []
+    summary = run_campaign(directory, TINY, nthread=2, report=lines.append)
+    return directory, summary, lines
 
 
 def test_a_transfer_aware_campaign_has_champions_confirmed_in_the_beam_model(tiny_campaign):
-    directory, summary = tiny_campaign
+    directory, summary, lines = tiny_campaign
     assert summary.ran == len(design(TINY)) == 2
+    bests = [line for line in lines if ": best " in line]
+    assert len(bests) == 2 and all(": best confirmed fitness " in line for line in bests)  # what the number is
+    assert comparison_table(summary).splitlines()[-1].startswith("best: the mean confirmed fitness")
     for spec in design(TINY):
         champion = summary.champions[spec.path]
         physics = TINY.physics(spec.option)
@@ -160,7 +165,7 @@ def test_a_transfer_aware_campaign_has_champions_confirmed_in_the_beam_model(tin
 
 
 def test_a_finished_transfer_aware_campaign_is_skipped_and_refuses_another_setting(tiny_campaign):
-    directory, _ = tiny_campaign
+    directory, _, _ = tiny_campaign
     again = run_campaign(directory, TINY, report=lambda line: None)
     assert (again.ran, again.skipped, again.evaluations) == (0, 2, 0)
     with pytest.raises(CampaignError, match="preset.transfer_aware: 1 there, 2 now"):
