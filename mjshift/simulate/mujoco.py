@@ -24,11 +24,10 @@ and its state copied to the rest. The outcome is bit-identical to simulating eac
 from __future__ import annotations
 
 from collections import Counter, defaultdict
-import contextlib
 import functools
 import re
 import threading
-from typing import Iterator, Sequence
+from typing import ContextManager, Sequence
 
 import mujoco
 from mujoco import batch as mj_batch
@@ -42,6 +41,7 @@ from mjshift.robot import Robot
 from mjshift.simulate import divergence
 from mjshift.simulate.divergence import CHECK_EVERY  # noqa: F401 - its old home; mjshift.simulate.divergence owns it
 from mjshift.simulate.outcome import Outcome, Trajectory, batch_outcomes
+from mjshift.simulate.shared_setting import SharedSetting
 from mjshift.structure import Structure
 from mjshift.structure.springs import COLLISION_DIAMETER, Springs, springs
 
@@ -52,9 +52,6 @@ models have no plugins, mocap bodies or delays)."""
 
 _TALLY_LOCK = threading.Lock()
 _TALLY: Counter = Counter()
-_QUIET_LOCK = threading.Lock()
-_quiet_depth = 0
-_previous_handler = None
 
 
 def _warning_kind(message: str) -> str:
@@ -74,28 +71,24 @@ def _count_warning(message) -> None:
         _TALLY[kind] += 1
 
 
-@contextlib.contextmanager
-def quiet_warnings() -> Iterator[None]:
+def _install_counter():
+    """Installs ``_count_warning`` as MuJoCo's warning handler; returns the previous handler."""
+    previous = mujoco.get_mju_user_warning()
+    mujoco.set_mju_user_warning(_count_warning)
+    return previous
+
+
+_WARNINGS_COUNTED = SharedSetting(_install_counter, mujoco.set_mju_user_warning)
+
+
+def quiet_warnings() -> ContextManager[None]:
     """MuJoCo's warnings counted (``warning_counts``) instead of printed, while the block runs.
 
-    MuJoCo's handler is process-wide: this one is installed when the first block (of any thread) enters and the
-    previous handler restored when the last one leaves. Warnings still set MjData's counters (data.warning), which
-    the divergence checks read, so no result changes.
+    MuJoCo's handler is process-wide (a SharedSetting): this one is installed when the first block (of any thread)
+    enters and the previous handler restored when the last one leaves. Warnings still set MjData's counters
+    (data.warning), which the divergence checks read, so no result changes.
     """
-    global _quiet_depth, _previous_handler
-    with _QUIET_LOCK:
-        if _quiet_depth == 0:
-            _previous_handler = mujoco.get_mju_user_warning()
-            mujoco.set_mju_user_warning(_count_warning)
-        _quiet_depth += 1
-    try:
-        yield
-    finally:
-        with _QUIET_LOCK:
-            _quiet_depth -= 1
-            if _quiet_depth == 0:
-                mujoco.set_mju_user_warning(_previous_handler)
-                _previous_handler = None
+    return _WARNINGS_COUNTED.held()
 
 
 def warning_counts() -> dict[str, int]:

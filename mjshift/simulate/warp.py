@@ -100,12 +100,11 @@ Measurements and open work: docs/gpu.md.
 from __future__ import annotations
 
 from collections import OrderedDict, defaultdict
-import contextlib
 import dataclasses
 import functools
 import math
 import threading
-from typing import Sequence
+from typing import ContextManager, Sequence
 
 import numpy as np
 
@@ -119,6 +118,7 @@ from mjshift.simulate import divergence
 from mjshift.simulate.divergence import CHECK_EVERY, REASONS  # noqa: F401 - REASONS: its old home was here
 from mjshift.simulate.mujoco import compiled
 from mjshift.simulate.outcome import Outcome, batch_outcomes
+from mjshift.simulate.shared_setting import SharedSetting
 from mjshift.structure import Structure
 from mjshift.structure.springs import COLLISION_DIAMETER
 
@@ -151,9 +151,6 @@ MODEL_CACHE_SIZE = 4
 """Device models (one per structure, physics and device) kept between calls; only the most recent batch (a
 model's Data and per-world arrays) is kept."""
 
-_QUIET_LOCK = threading.Lock()
-_quiet_depth = 0
-_saved_config: dict = {}
 
 
 class ContactCapacityError(MjshiftError, RuntimeError):
@@ -161,32 +158,34 @@ class ContactCapacityError(MjshiftError, RuntimeError):
     docstring for how it is sized)."""
 
 
-@contextlib.contextmanager
-def quiet():
+def _raise_log_level() -> dict:
+    """Sets wp.config's log level to at least WARNING (and ``quiet`` where a release has it); returns the values
+    it replaced, by name ({} without the extra)."""
+    saved = {}
+    if wp is not None:
+        if hasattr(wp.config, "log_level"):
+            saved["log_level"] = wp.config.log_level
+            wp.config.log_level = max(wp.config.log_level, getattr(wp, "LOG_WARNING", 30))
+        if hasattr(wp.config, "quiet"):
+            saved["quiet"] = wp.config.quiet
+            wp.config.quiet = True
+    return saved
+
+
+def _restore_config(saved: dict) -> None:
+    for name, value in saved.items():
+        setattr(wp.config, name, value)
+
+
+_QUIET = SharedSetting(_raise_log_level, _restore_config)
+
+
+def quiet() -> ContextManager[None]:
     """Warp's start-up banner and per-module load lines off while the block runs: ``wp.config.log_level`` at least
     WARNING (warp-lang 1.20 prints them at INFO) and, in releases before it that have it, ``wp.config.quiet``
     True. The settings are the process's: they are set when the first block (of any thread) enters and the user's
-    values restored when the last one leaves. Without the extra, nothing is set."""
-    global _quiet_depth
-    with _QUIET_LOCK:
-        if _quiet_depth == 0 and wp is not None:
-            _saved_config.clear()
-            if hasattr(wp.config, "log_level"):
-                _saved_config["log_level"] = wp.config.log_level
-                wp.config.log_level = max(wp.config.log_level, getattr(wp, "LOG_WARNING", 30))
-            if hasattr(wp.config, "quiet"):
-                _saved_config["quiet"] = wp.config.quiet
-                wp.config.quiet = True
-        _quiet_depth += 1
-    try:
-        yield
-    finally:
-        with _QUIET_LOCK:
-            _quiet_depth -= 1
-            if _quiet_depth == 0:
-                for name, value in _saved_config.items():
-                    setattr(wp.config, name, value)
-                _saved_config.clear()
+    values restored when the last one leaves (a SharedSetting). Without the extra, nothing is set."""
+    return _QUIET.held()
 
 
 def _quietly(function):
