@@ -53,7 +53,7 @@ def export_champion(path: str | Path, out_dir: str | Path) -> ChampionExport:
 
     Raises:
       ExportError: if the robot's growth diverges (nothing written).
-      ChampionError, FileRefused, OSError: for a champion file that cannot be read (records.champion).
+      ChampionError: for a champion file that cannot be read or is not one (records.champion, one line).
     """
     from mjshift.records.champion import load_champion
 
