@@ -1,0 +1,144 @@
+"""The reproduction study's committed results, made from its campaign directory (issue 27; the held-out check of
+issue 24).
+
+    python experiments/study_results.py runs/study experiments/results/study            # as it goes
+    python experiments/study_results.py runs/study experiments/results/study --final    # when every run is done
+
+Without --final it copies what the campaign has finished: campaign.json, campaign_log.txt, curves.csv, and each
+finished run's champion.npz and log.csv (never a checkpoint or a lock), and prints how many runs are done.
+With --final, once every run of the campaign's design has its champion, it also writes, with the commands a user
+would run (their output goes to the terminal):
+
+  transfer.csv    mjshift transfer CAMPAIGN (every champion in MuJoCo and in the reference beam model)
+  report/         mjshift report CAMPAIGN --out OUT/report (tables, figures, the claims against the paper)
+  pictures/       mjshift render CAMPAIGN --best (a video and a still per scenario and option, 320 x 240)
+  export/         mjshift export of the best all_legs shape champion (pressures, inlet grouping)
+
+and prints the held-out figures of issue 24: median and minimum transfer, how many champions fall below 0.5, and
+the median reference displacement (cm) of the champions.
+
+Every file goes inside OUT; a source or a destination that is a symbolic link is refused.
+"""
+
+from __future__ import annotations
+
+import argparse
+import shutil
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from mjshift.cli import main as mjshift
+from mjshift.records.campaign_file import read_record
+from mjshift.records.champion import load_champion
+from mjshift.records.layout import TRANSFER_FILE, runs_on_disk
+from mjshift.records.transfer_table import POOR_TRANSFER, read_transfer
+
+CAMPAIGN_FILES = ("campaign.json", "campaign_log.txt", "curves.csv")
+"""The campaign-level files copied from the campaign directory."""
+RUN_FILES = ("champion.npz", "log.csv")
+"""The files copied from each finished run's folder (its checkpoint and lock are resume state)."""
+PICTURE_SIZE = ("--width", "320", "--height", "240")
+
+
+def copy_file(source: Path, target: Path) -> None:
+    """Copies ``source`` to ``target`` (making its folder), refusing a symbolic link at either end."""
+    for path in (source, target):
+        if path.is_symlink():
+            sys.exit(f"study_results: {path} is a symbolic link; refusing to copy through it")
+    target.parent.mkdir(parents=True, exist_ok=True)
+    shutil.copyfile(source, target)
+
+
+def sync(campaign: Path, out: Path) -> tuple[int, int]:
+    """Copies the campaign-level files and every finished run's files into ``out``.
+
+    Returns:
+      (finished, present): runs with a champion, and run folders on disk.
+    """
+    for name in CAMPAIGN_FILES:
+        if (campaign / name).is_file():
+            copy_file(campaign / name, out / name)
+    keys = runs_on_disk(campaign)
+    finished = 0
+    for key in keys:
+        if not key.champion_path(campaign).is_file():
+            continue
+        finished += 1
+        for name in RUN_FILES:
+            source = campaign / key.path / name
+            if source.is_file():
+                copy_file(source, out / key.path / name)
+    return finished, len(keys)
+
+
+def run(*argv: str) -> None:
+    """One mjshift command, in this process; stops the script if it fails."""
+    print(f"$ mjshift {' '.join(argv)}", flush=True)
+    status = mjshift(list(argv))
+    if status != 0:
+        sys.exit(f"study_results: `mjshift {' '.join(argv)}` failed with status {status}")
+
+
+def best_champion(campaign: Path, scenario: str, option: str) -> Path:
+    """The champion file of highest recorded fitness among the recovery runs of (scenario, option)."""
+    paths = [key.champion_path(campaign) for key in runs_on_disk(campaign)
+             if key.experiment == "recovery" and key.scenario == scenario and key.option == option
+             and key.champion_path(campaign).is_file()]
+    if not paths:
+        sys.exit(f"study_results: {campaign} has no finished {scenario} {option} run")
+    return max(paths, key=lambda path: load_champion(path).fitness)
+
+
+def held_out_figures(transfer_csv: Path) -> str:
+    """Issue 24's held-out check over every champion of transfer.csv, as text."""
+    table = read_transfer(transfer_csv)
+    ratios = table.ratios
+    reference = np.array([row.reference_cm for row in table.rows], dtype=float)
+    poor = int(np.sum(ratios < POOR_TRANSFER))
+    return (f"held-out check ({len(table.rows)} champions): median transfer {table.median:.3f} (target >= 0.9), "
+            f"min {table.min:.3f}, {poor} below {POOR_TRANSFER} (target 0); median reference displacement "
+            f"{np.nanmedian(reference):.2f} cm (target: not below the plain campaigns' 4.55-5.52 cm)")
+
+
+def finish(campaign: Path, out: Path) -> None:
+    """transfer.csv, the report, the pictures and the export of the best all_legs shape champion, into ``out``."""
+    run("transfer", str(campaign), "--no-progress")
+    copy_file(campaign / TRANSFER_FILE, out / TRANSFER_FILE)
+    run("report", str(campaign), "--out", str(out / "report"))
+    run("render", str(campaign), "--best", *PICTURE_SIZE, "--out", str(out / "pictures"), "--no-progress")
+    champion = best_champion(campaign, "all_legs", "shape")
+    print(f"best all_legs shape champion: {champion.relative_to(campaign)}")
+    run("export", str(champion), "--out", str(out / "export"))
+    print(held_out_figures(out / TRANSFER_FILE))
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("campaign", type=Path, help="the study's campaign directory (e.g. runs/study)")
+    parser.add_argument("out", type=Path, help="the results folder (e.g. experiments/results/study)")
+    parser.add_argument("--final", action="store_true",
+                        help="also transfer.csv, the report, pictures and the export (every run must be done)")
+    args = parser.parse_args()
+    if not (args.campaign / "campaign.json").is_file():
+        sys.exit(f"study_results: {args.campaign} is not a campaign directory (no campaign.json)")
+    if args.out.resolve() == args.campaign.resolve() or args.campaign.resolve() in args.out.resolve().parents:
+        sys.exit(f"study_results: the results folder {args.out} must lie outside the campaign {args.campaign}")
+    finished, present = sync(args.campaign, args.out)
+    expected = len(load_design(args.campaign))
+    print(f"{finished} of {expected} runs finished ({present} run folders on disk) copied into {args.out}")
+    if args.final:
+        if finished < expected:
+            sys.exit(f"study_results: --final needs every run done; {expected - finished} are not "
+                     f"(`mjshift campaign {args.campaign} --preset study` resumes them)")
+        finish(args.campaign, args.out)
+
+
+def load_design(campaign: Path) -> list[str]:
+    """The run paths of the campaign's design, as its campaign.json records them."""
+    return [str(run) for run in read_record(campaign)["design"]["runs"]]
+
+
+if __name__ == "__main__":
+    main()
