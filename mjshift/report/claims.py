@@ -13,9 +13,11 @@ Each claim is one function that returns Claim records (frozen); ``claims_markdow
   reference  from transfer.csv (``mjshift transfer``): a recovery run's relative displacement is its reference_cm
              over its paired predamage champion's reference_cm (mjshift.records.transfer_table.relative_performance);
              the size-effect claim compares reference_cm of the size_effect and pretrain rows;
-  MuJoCo     from curves.csv, as the recovery and size-effect tables: each run's final relative displacement
-             and best displacement (the fitness it evolved on; in a confirmed campaign that is the confirmed
-             fitness, min(MuJoCo, reference) less the penalty).
+  MuJoCo     from transfer.csv too, its mujoco_cm column (the champions re-simulated in the campaign's MuJoCo
+             engine), paired the same way; without transfer.csv, from curves.csv as the recovery and size-effect
+             tables have it: each run's final relative displacement and best fitness, which is a MuJoCo
+             displacement only in MuJoCo-only evolution (a confirmed campaign's is its confirmed fitness,
+             mjshift.evolve.confirm, and is labelled CONFIRMED, not MuJoCo).
 Claim 4 reads the champions' genes (champion.npz), which are the same in both engines.
 
 Verdicts are exactly VERDICTS: "holds" (significant in the claim's direction, alpha after Bonferroni),
@@ -39,7 +41,7 @@ from mjshift.records.campaign_file import CampaignFileError, read_record, record
 from mjshift.records.champion import ChampionError, load_champion
 from mjshift.records.layout import TRANSFER_FILE
 from mjshift.records.transfer_table import TransferError, TransferTable, read_transfer
-from mjshift.report.load import Campaign, champion_path
+from mjshift.report.load import Campaign, champion_path, confirmations
 from mjshift.report.stats import ALPHA, CONFIDENCE, N_RESAMPLES, compare, mean_ci
 from mjshift.report.tables import CONTROL, NOT_AVAILABLE, SIZE_SCENARIO, TREATMENT, write_csv
 from mjshift.robot import MAX_REST_SIZE, MIN_REST_SIZE
@@ -51,6 +53,8 @@ HOLDS, NOT_SIGNIFICANT, CONTRADICTED, NOT_MEASURED = (
     "holds", "not significant at this scale", "contradicted", "not measured")
 VERDICTS = (HOLDS, NOT_SIGNIFICANT, CONTRADICTED, NOT_MEASURED)
 REFERENCE = "reference"
+CONFIRMED = "confirmed fitness"
+"""The engine label of curves.csv's numbers in a confirmed campaign without transfer.csv."""
 EQUIVALENCE_MARGIN = 0.10
 """Claim 3 holds only if the CI of (enlarged mean / original mean - 1) lies within +/- this (this study's choice;
 the paper gives no margin, only a non-significant test)."""
@@ -176,8 +180,14 @@ def _mujoco_label(campaign: Campaign) -> str:
         return LABELS["mujoco"]
 
 
-def mujoco_samples(campaign: Campaign) -> Samples:
-    """Claims 1-3's numbers as the recovery and size-effect tables have them (curves.csv, final generation)."""
+def mujoco_samples(campaign: Campaign, table: TransferTable | None = None) -> Samples:
+    """Claims 1-3's numbers in the campaign's MuJoCo engine: from transfer.csv's mujoco_cm when there is a
+    ``table``, else as the recovery and size-effect tables have them (curves.csv, final generation), labelled
+    CONFIRMED when the campaign's evolution was confirmed (those are not MuJoCo displacements)."""
+    if table is not None:
+        engines = {row.engine for row in table.rows}
+        label = LABELS[engines.pop()] if len(engines) == 1 else _mujoco_label(campaign)
+        return _transfer_samples(campaign, table, "mujoco", label)
 
     def finals(experiment, scenario, option, column):
         return _clean([getattr(run, column)[-1] for run in campaign.cell(experiment, scenario, option)])
@@ -185,10 +195,14 @@ def mujoco_samples(campaign: Campaign) -> Samples:
     relative = {(scenario, option): finals("recovery", scenario, option, "relative")
                 for scenario in campaign.design.scenarios for option in (TREATMENT, CONTROL)}
     absent = "" if campaign.runs else "; ".join(campaign.problems) or "no runs in curves.csv"
-    return Samples(_mujoco_label(campaign), relative, finals("pretrain", "intact", "pretrain", "best_fitness"),
+    confirmed = confirmations(campaign) > 0
+    fitness = ("the confirmed fitness it evolved on, not a MuJoCo displacement" if confirmed else
+               "the fitness it evolved on")
+    return Samples(CONFIRMED if confirmed else _mujoco_label(campaign), relative,
+                   finals("pretrain", "intact", "pretrain", "best_fitness"),
                    finals("size_effect", "intact", "big", "best_fitness"),
-                   "each run's final best fitness in curves.csv (the fitness it evolved on) and its relative "
-                   "displacement there, as in the recovery table", absent)
+                   f"each run's final best fitness in curves.csv ({fitness}) and its relative displacement there, "
+                   "as in the recovery table", absent)
 
 
 def read_table(campaign: Campaign) -> tuple[TransferTable | None, str]:
@@ -205,27 +219,36 @@ def read_table(campaign: Campaign) -> tuple[TransferTable | None, str]:
 def reference_samples(campaign: Campaign, table: TransferTable | None, absent: str = "") -> Samples:
     """Claims 1-3's numbers in the reference beam model, from transfer.csv; empty with ``absent`` when there is
     no table. A recovery run's relative displacement is reference over reference (relative_performance)."""
-    source = (f"{TRANSFER_FILE}: a recovery champion's reference_cm / its paired predamage champion's reference_cm; "
-              "reference_cm of the predamage and enlarged champions")
     if table is None:
-        return Samples(REFERENCE, {}, np.zeros(0), np.zeros(0), source, absent or f"no {TRANSFER_FILE}")
+        return Samples(REFERENCE, {}, np.zeros(0), np.zeros(0), TRANSFER_FILE, absent or f"no {TRANSFER_FILE}")
+    return _transfer_samples(campaign, table, "reference", REFERENCE)
+
+
+def _transfer_samples(campaign: Campaign, table: TransferTable, column: str, engine: str) -> Samples:
+    """Claims 1-3's numbers from one engine's column of transfer.csv: ``column`` "reference" (reference_cm) or
+    "mujoco" (mujoco_cm); a recovery run's relative displacement is its value over its paired predamage
+    champion's in the same column (relative_performance)."""
+    source = (f"{TRANSFER_FILE}: a recovery champion's {column}_cm / its paired predamage champion's {column}_cm; "
+              f"{column}_cm of the predamage and enlarged champions")
     n_pretrain = campaign.design.n_pretrain or 1 + max(
         (row.controller for row in table.rows if row.experiment == "pretrain"), default=0)
     rows = relative_performance(table, n_pretrain)
-    relative = {(scenario, option): _clean([r.reference for r in rows if (r.scenario, r.option) == (scenario, option)])
+    relative = {(scenario, option): _clean([getattr(r, column) for r in rows
+                                            if (r.scenario, r.option) == (scenario, option)])
                 for scenario in campaign.design.scenarios for option in (TREATMENT, CONTROL)}
-    left_out = sum(1 for r in rows if r.option in (TREATMENT, CONTROL) and not math.isfinite(r.reference))
+    left_out = sum(1 for r in rows if r.option in (TREATMENT, CONTROL) and not math.isfinite(getattr(r, column)))
 
     def displacement(experiment):
-        values = [row.reference_cm for row in table.rows if row.experiment == experiment]
+        values = [getattr(row, f"{column}_cm") for row in table.rows if row.experiment == experiment]
         return _clean(values), len(values) - len(_clean(values))
 
     pretrain, pretrain_out = displacement("pretrain")
     big, big_out = displacement("size_effect")
     left_out += pretrain_out + big_out
     if left_out:
-        source += f" ({left_out} champions without a reference value, or whose paired champion has none, left out)"
-    return Samples(REFERENCE, relative, pretrain, big, source, "", left_out)
+        source += (f" ({left_out} champions without a {column} value, or whose paired champion has none, "
+                   "left out)")
+    return Samples(engine, relative, pretrain, big, source, "", left_out)
 
 
 # --- small statistics ------------------------------------------------------------------------------------------
@@ -533,7 +556,7 @@ def scale_lines(campaign: Campaign) -> list[str]:
     generations = design.generations
     found = [len(campaign.cell("recovery", s, o)) for s in design.scenarios for o in (TREATMENT, CONTROL)]
     present = f"{min(found)}-{max(found)}" if found and min(found) != max(found) else str(found[0] if found else 0)
-    confirmed = preset.get("transfer_aware")
+    confirmed = confirmations(campaign)
     controllers = design.n_controllers if design.n_controllers is not None else "unknown"
     return [
         (f"Scale: population {population} (the paper: {PAPER['population']}); "
@@ -643,7 +666,7 @@ def all_claims(campaign: Campaign, alpha: float = ALPHA, n_resamples: int = N_RE
       two engines' samples (reference first).
     """
     table, absent = read_table(campaign)
-    sources = [reference_samples(campaign, table, absent), mujoco_samples(campaign)]
+    sources = [reference_samples(campaign, table, absent), mujoco_samples(campaign, table)]
     claims = []
     for number in (1, 2, 3):
         for samples in sources:

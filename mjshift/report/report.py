@@ -17,7 +17,7 @@ from mjshift.records.atomic import atomic_write, output_directory
 from mjshift.report.claims import claims_section
 from mjshift.report.completeness import missing_lines
 from mjshift.report.figures import FORMATS, recovery_figure, size_effect_figure
-from mjshift.report.load import champion_code_versions, load_campaign
+from mjshift.report.load import champion_code_versions, confirmations, load_campaign
 from mjshift.report.shapes import best_shapes_figures
 from mjshift.report.stats import ALPHA, CONFIDENCE, N_RESAMPLES
 from mjshift.report.tables import (
@@ -127,6 +127,17 @@ def report_main(campaign_dir: Path, out_dir: Path | None = None, n_resamples: in
     return Report(out_dir, (report_path, *files), tuple(missing))
 
 
+def _fitness_note(campaign) -> str:
+    """What the fitness of curves.csv is, when it is not a MuJoCo displacement: the confirmed fitness."""
+    k = confirmations(campaign)
+    if not k:
+        return ""
+    return (f" (evolution was confirmed in the reference, {k} robots per generation: each fitness is the "
+            "confirmed fitness it selected on, the reference's displacement less the penalty times MuJoCo's "
+            "overshoot, mjshift.evolve.confirm; the claims below test each engine's re-simulated displacements "
+            "from transfer.csv)")
+
+
 def _report_text(campaign, missing: list[str], results_md: str, size_md: str, has_shapes: bool, n_resamples: int,
                  seed: int, alpha: float) -> str:
     """report.md up to the transfer section; results_md or size_md empty: that section has no runs."""
@@ -145,8 +156,9 @@ def _report_text(campaign, missing: list[str], results_md: str, size_md: str, ha
         "",
         (f"Campaign `{campaign.path}`, code version {design.code_version}{_finished_by(campaign)}; "
          f"{len(campaign.runs)} runs in "
-         f"curves.csv{_diverged_note(campaign)}. Statistic per run: its relative displacement (best displacement / the predamage "
-         f"reference, as in curves.csv) at its last logged generation. CIs: {CONFIDENCE:.0%} percentile bootstrap of the mean "
+         f"curves.csv{_diverged_note(campaign)}. Statistic per run: its relative displacement (best fitness / its paired "
+         f"predamage champion's, as in curves.csv) at its last logged generation{_fitness_note(campaign)}. "
+         f"CIs: {CONFIDENCE:.0%} percentile bootstrap of the mean "
          f"({n_resamples} resamples, seed {seed}). Tests: two-sided Mann-Whitney U, Bonferroni-corrected, "
          f"alpha = {alpha:g}."),
         "",

@@ -13,11 +13,12 @@ import pytest
 
 from mjshift.records.transfer_table import relative_performance
 from mjshift.records.champion import load_champion, save_champion
+from mjshift.records.campaign_file import read_record, write_record
 from mjshift.records.layout import TRANSFER_FILE
 from mjshift.records.transfer_table import TransferRow, TransferTable, read_transfer, write_transfer
 from mjshift.report import example_finals, report_main, write_synthetic_campaign
 from mjshift.report.claims import (
-    CONTRADICTED, CSV_FILE, HOLDS, NOT_MEASURED, NOT_SIGNIFICANT, REFERENCE, TITLE, VERDICTS, Diversity,
+    CONFIRMED, CONTRADICTED, CSV_FILE, HOLDS, NOT_MEASURED, NOT_SIGNIFICANT, REFERENCE, TITLE, VERDICTS, Diversity,
     all_claims, claim_diverse_shapes, claim_legless_surpasses_predamage, claim_no_size_effect,
     claim_shape_beats_control, claims_section, diversity_rows, mujoco_samples, phase_distance,
     random_phase_distance, reference_samples,
@@ -211,9 +212,27 @@ def test_the_reference_verdicts_come_from_transfer_csv(tmp_path):
     relatives = relative_performance(read_transfer(Path(campaign.path) / TRANSFER_FILE), N)
     expected = [r.reference for r in relatives if (r.scenario, r.option) == ("all_legs", "shape")]
     assert _by_engine(claims, 2)[REFERENCE].effect == pytest.approx(np.mean(expected))
+    in_mujoco = [r.mujoco for r in relatives if (r.scenario, r.option) == ("all_legs", "shape")]
+    assert _by_engine(claims, 2)["MuJoCo"].effect == pytest.approx(np.mean(in_mujoco))  # transfer.csv's mujoco_cm
+    assert "mujoco_cm" in sources[1].source
     size = _by_engine(claims, 3)
     assert size[REFERENCE].n == (N, N) and size[REFERENCE].effect == pytest.approx(0.0)  # all at 10 cm
     assert size[REFERENCE].verdict == HOLDS
+
+
+def test_a_confirmed_campaign_without_transfer_csv_calls_its_numbers_confirmed_fitness(tmp_path):
+    """curves.csv of a confirmed campaign holds confirmed fitness, not MuJoCo displacements: labelled so."""
+    campaign = _campaign(tmp_path, _finals(0.9, 0.5, scenarios=("all_legs",)), big=())
+    record = read_record(tmp_path)
+    record["configuration"] = {"preset": {"transfer_aware": 2}}
+    write_record(tmp_path, record)
+    claims, _, sources = all_claims(campaign, n_resamples=RESAMPLES)
+    assert [samples.engine for samples in sources] == [REFERENCE, CONFIRMED]
+    assert "not a MuJoCo displacement" in sources[1].source
+    assert _by_engine(claims, 1, "all_legs")[CONFIRMED].verdict == HOLDS
+    assert "MuJoCo" not in {claim.engine for claim in claims}
+    header = report_main(campaign.path, tmp_path / "report", n_resamples=RESAMPLES).files[0].read_text()
+    assert "each fitness is the confirmed fitness it selected on" in header
 
 
 def test_a_reference_value_missing_is_left_out_and_said(tmp_path):
@@ -366,13 +385,11 @@ def test_the_section_is_in_the_report_of_a_committed_transfer_campaign(tmp_path)
 
 @pytest.mark.parametrize("directory", sorted(path.parent.name for path in COMMITTED.parent.glob("*/transfer.csv")))
 def test_every_committed_transfer_campaign_gets_a_verdict_in_the_reference(directory, tmp_path):
-    """Older campaigns without curves.csv say so in MuJoCo; the reference is measured from their transfer.csv."""
+    """Both engines are measured from transfer.csv, also in older campaigns without curves.csv."""
     campaign = load_campaign(COMMITTED.parent / directory)
     markdown, files = claims_section(campaign, tmp_path, n_resamples=RESAMPLES)
     claims, _, _ = all_claims(campaign, n_resamples=RESAMPLES)
     assert markdown.startswith(TITLE) and files == [tmp_path / CSV_FILE]
     assert {claim.verdict for claim in claims} <= set(VERDICTS)
     assert _by_engine(claims, 1, "all scenarios")[REFERENCE].verdict != NOT_MEASURED
-    mujoco = _by_engine(claims, 1, "all scenarios")["MuJoCo"]
-    if not campaign.runs:
-        assert mujoco.verdict == NOT_MEASURED and "no curves.csv" in mujoco.note
+    assert _by_engine(claims, 1, "all scenarios")["MuJoCo"].verdict != NOT_MEASURED
