@@ -11,7 +11,8 @@ would run (their output goes to the terminal):
 
   transfer.csv    mjshift transfer CAMPAIGN (every champion in MuJoCo and in the reference beam model)
   report/         mjshift report CAMPAIGN --out OUT/report (tables, figures, the claims against the paper)
-  pictures/       mjshift render CAMPAIGN --best (a video and a still per scenario and option, 320 x 240)
+  pictures/       mjshift render CAMPAIGN --best (a video and a still per scenario and option, 320 x 240), and
+                  pictures/README.md, a page of the stills, each linked to its video
   export/         mjshift export of the best all_legs shape champion (pressures, inlet grouping)
 
 and prints the held-out figures of issue 24: median and minimum transfer, how many champions fall below 0.5, and
@@ -81,6 +82,25 @@ def run(*argv: str) -> None:
         sys.exit(f"study_results: `mjshift {' '.join(argv)}` failed with status {status}")
 
 
+def write_gallery(pictures: Path) -> Path:
+    """pictures/README.md: one row per rendered champion (its still, linked to its video), in file-name order."""
+    rows = ["# The best champion of each scenario and option", "",
+            "Made by `mjshift render CAMPAIGN --best` (the champion of highest confirmed fitness per scenario and "
+            "option; MuJoCo, its run's recorded physics). Each still is the last frame; click it for the video.", "",
+            "| run | last frame (click for the video) |", "| --- | --- |"]
+    for still in sorted(pictures.glob("*.png")):
+        if still.name == "contact_sheet.png":
+            continue
+        videos = [still.with_suffix(suffix) for suffix in (".mp4", ".gif") if still.with_suffix(suffix).is_file()]
+        image = f"![{still.stem}]({still.name})"
+        rows.append(f"| {still.stem.replace('-', '/')} | {f'[{image}]({videos[0].name})' if videos else image} |")
+    target = pictures / "README.md"
+    if target.is_symlink():
+        sys.exit(f"study_results: {target} is a symbolic link; refusing to write through it")
+    target.write_text("\n".join(rows) + "\n")
+    return target
+
+
 def best_champion(campaign: Path, scenario: str, option: str) -> Path:
     """The champion file of highest recorded fitness among the recovery runs of (scenario, option)."""
     paths = [key.champion_path(campaign) for key in runs_on_disk(campaign)
@@ -108,6 +128,7 @@ def finish(campaign: Path, out: Path) -> None:
     copy_file(campaign / TRANSFER_FILE, out / TRANSFER_FILE)
     run("report", str(campaign), "--out", str(out / "report"))
     run("render", str(campaign), "--best", *PICTURE_SIZE, "--out", str(out / "pictures"), "--no-progress")
+    print(f"written {write_gallery(out / 'pictures')}")
     champion = best_champion(campaign, "all_legs", "shape")
     print(f"best all_legs shape champion: {champion.relative_to(campaign)}")
     run("export", str(champion), "--out", str(out / "export"))

@@ -50,3 +50,16 @@ def test_sync_refuses_a_symbolic_link(tmp_path, study_results):
     with pytest.raises(SystemExit, match="symbolic link"):
         study_results.sync(campaign, out)
     assert outside.read_text() == "not the study's"
+
+
+def test_the_gallery_links_each_still_to_its_video(tmp_path, study_results):
+    for name in ("recovery-all_legs-shape-controller_3", "pretrain-run_0"):
+        (tmp_path / f"{name}.png").write_bytes(b"png")
+        (tmp_path / f"{name}.mp4").write_bytes(b"mp4")
+    (tmp_path / "size_effect-big-run_0.png").write_bytes(b"png")  # its video could not be written
+    (tmp_path / "contact_sheet.png").write_bytes(b"png")
+    text = study_results.write_gallery(tmp_path).read_text()
+    assert ("| recovery/all_legs/shape/controller_3 | [![recovery-all_legs-shape-controller_3]"
+            "(recovery-all_legs-shape-controller_3.png)](recovery-all_legs-shape-controller_3.mp4) |") in text
+    assert "| size_effect/big/run_0 | ![size_effect-big-run_0](size_effect-big-run_0.png) |" in text
+    assert "contact_sheet" not in text and text.count("\n| ") == 5  # header, rule and the three champions
