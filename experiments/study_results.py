@@ -31,14 +31,18 @@ from pathlib import Path
 import numpy as np
 
 from mjshift.cli import main as mjshift
+from mjshift.cli.robots import CONTACT_SHEET
+from mjshift.evolve.loop import LOG_NAME
 from mjshift.records.campaign_file import read_record
 from mjshift.records.champion import load_champion
-from mjshift.records.layout import TRANSFER_FILE, runs_on_disk
+from mjshift.records.layout import CAMPAIGN_FILE, CHAMPION_FILE, CURVES_FILE, TRANSFER_FILE, runs_on_disk
 from mjshift.records.transfer_table import POOR_TRANSFER, read_transfer
 
-CAMPAIGN_FILES = ("campaign.json", "campaign_log.txt", "curves.csv")
+SITTINGS_LOG = "campaign_log.txt"
+"""What the campaign printed, sitting after sitting (its output appended there by the command that resumes it)."""
+CAMPAIGN_FILES = (CAMPAIGN_FILE, SITTINGS_LOG, CURVES_FILE)
 """The campaign-level files copied from the campaign directory."""
-RUN_FILES = ("champion.npz", "log.csv")
+RUN_FILES = (CHAMPION_FILE, LOG_NAME)
 """The files copied from each finished run's folder (its checkpoint and lock are resume state)."""
 PICTURE_SIZE = ("--width", "320", "--height", "240")
 
@@ -89,7 +93,7 @@ def write_gallery(pictures: Path) -> Path:
             "option; MuJoCo, its run's recorded physics). Each still is the last frame; click it for the video.", "",
             "| run | last frame (click for the video) |", "| --- | --- |"]
     for still in sorted(pictures.glob("*.png")):
-        if still.name == "contact_sheet.png":
+        if still.name == CONTACT_SHEET:
             continue
         videos = [still.with_suffix(suffix) for suffix in (".mp4", ".gif") if still.with_suffix(suffix).is_file()]
         image = f"![{still.stem}]({still.name})"
@@ -135,6 +139,11 @@ def finish(campaign: Path, out: Path) -> None:
     print(held_out_figures(out / TRANSFER_FILE))
 
 
+def load_design(campaign: Path) -> list[str]:
+    """The run paths of the campaign's design, as its campaign.json records them."""
+    return [str(run) for run in read_record(campaign)["design"]["runs"]]
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("campaign", type=Path, help="the study's campaign directory (e.g. runs/study)")
@@ -142,8 +151,8 @@ def main() -> None:
     parser.add_argument("--final", action="store_true",
                         help="also transfer.csv, the report, pictures and the export (every run must be done)")
     args = parser.parse_args()
-    if not (args.campaign / "campaign.json").is_file():
-        sys.exit(f"study_results: {args.campaign} is not a campaign directory (no campaign.json)")
+    if not (args.campaign / CAMPAIGN_FILE).is_file():
+        sys.exit(f"study_results: {args.campaign} is not a campaign directory (no {CAMPAIGN_FILE})")
     if args.out.resolve() == args.campaign.resolve() or args.campaign.resolve() in args.out.resolve().parents:
         sys.exit(f"study_results: the results folder {args.out} must lie outside the campaign {args.campaign}")
     finished, present = sync(args.campaign, args.out)
@@ -154,11 +163,6 @@ def main() -> None:
             sys.exit(f"study_results: --final needs every run done; {expected - finished} are not "
                      f"(`mjshift campaign {args.campaign} --preset study` resumes them)")
         finish(args.campaign, args.out)
-
-
-def load_design(campaign: Path) -> list[str]:
-    """The run paths of the campaign's design, as its campaign.json records them."""
-    return [str(run) for run in read_record(campaign)["design"]["runs"]]
 
 
 if __name__ == "__main__":

@@ -48,6 +48,7 @@ from mjshift.records.campaign_file import (
     CampaignFileError,
     new_record,
     read_record,
+    recorded_confirmation,
     recorded_runs,
     write_record,
 )
@@ -191,28 +192,6 @@ def configuration_differences(existing: dict, wanted: dict) -> list[str]:
              if not (key.startswith("preset.damages.") and _ABSENT in (old, new))]
     found = sorted(found, key=lambda item: _rank(item[0]))  # stable: kind order kept
     return [f"{key}: {_shown(old)} there, {_shown(new)} now" for key, old, new in found]
-
-
-def recorded_confirmation(directory: Path) -> tuple[int, float] | None:
-    """(transfer_aware, transfer_penalty) of the campaign in ``directory``, as recorded (a record older than
-    confirmation reads as (0, 0.0)); None for a directory without a readable campaign.json.
-
-    A command that resumes a campaign without being told how to confirm uses these, so that a campaign made
-    under other defaults resumes as it was made.
-    """
-    try:
-        record = read_record(Path(directory))
-    except CampaignFileError:
-        return None
-    configuration = with_added_preset_fields(record.get("configuration"))
-    preset = configuration.get("preset") if isinstance(configuration, dict) else None
-    if not isinstance(preset, dict):
-        return None
-    top, penalty = preset.get("transfer_aware"), preset.get("transfer_penalty")
-    if isinstance(top, bool) or not isinstance(top, int) or isinstance(penalty, bool) \
-            or not isinstance(penalty, (int, float)):
-        return None  # garbled: the configuration check that follows names it
-    return top, float(penalty)
 
 
 def resumed_confirmation(directory, transfer_aware: int | None, transfer_penalty: float | None) -> dict:

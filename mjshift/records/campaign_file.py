@@ -27,7 +27,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from mjshift.physics import Physics
-from mjshift.records.compat import RECORDED_DEFAULT_ENGINE, physics_from_dict
+from mjshift.records.compat import RECORDED_DEFAULT_ENGINE, physics_from_dict, with_added_preset_fields
 from mjshift.simulate import MUJOCO_ENGINES
 from mjshift.records.atomic import FileRefused, atomic_write, read_file
 from mjshift.records.layout import CAMPAIGN_FILE, EXPERIMENTS, RunKey
@@ -112,6 +112,28 @@ def recorded_physics(record: dict, kind: str, where: Path | str = CAMPAIGN_FILE)
         return physics_from_dict(data)
     except ValueError as error:
         raise CampaignFileError(f"{where}, physics of {kind!r} runs: {error}") from None
+
+
+def recorded_confirmation(directory: Path) -> tuple[int, float] | None:
+    """(transfer_aware, transfer_penalty) of the campaign in ``directory``, as recorded (a record older than
+    confirmation reads as (0, 0.0)); None for a directory without a readable campaign.json.
+
+    A command that resumes a campaign without being told how to confirm uses these, so that a campaign made
+    under other defaults resumes as it was made.
+    """
+    try:
+        record = read_record(Path(directory))
+    except CampaignFileError:
+        return None
+    configuration = with_added_preset_fields(record.get("configuration"))
+    preset = configuration.get("preset") if isinstance(configuration, dict) else None
+    if not isinstance(preset, dict):
+        return None
+    top, penalty = preset.get("transfer_aware"), preset.get("transfer_penalty")
+    if isinstance(top, bool) or not isinstance(top, int) or isinstance(penalty, bool) \
+            or not isinstance(penalty, (int, float)):
+        return None  # garbled: the configuration check that follows names it
+    return top, float(penalty)
 
 
 def recorded_engine(record: dict, where: Path | str = CAMPAIGN_FILE) -> str:

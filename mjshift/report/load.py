@@ -12,7 +12,7 @@ from pathlib import Path
 import numpy as np
 
 from mjshift.records.curves import RunCurve, read_curves
-from mjshift.records.campaign_file import CampaignFileError, Design, read_design, read_record
+from mjshift.records.campaign_file import Design, read_design, recorded_confirmation
 from mjshift.records.layout import CURVES_FILE, RunKey, campaign_directory
 from mjshift.structure import DAMAGES
 
@@ -108,17 +108,12 @@ def champion_code_versions(campaign: Campaign) -> dict[str, int]:
 
 
 def confirmations(campaign: Campaign) -> int:
-    """How many robots per generation the campaign's evolution confirmed in the reference (its preset's
-    transfer_aware, K): above 0, every fitness it recorded (champion files, curves.csv) is the confirmed fitness
-    of mjshift.evolve.confirm, not a MuJoCo displacement; 0 for MuJoCo-only evolution or a record that does not
-    say."""
-    try:
-        configuration = read_record(campaign.path).get("configuration")
-    except CampaignFileError:
-        return 0
-    preset = configuration.get("preset") if isinstance(configuration, dict) else None
-    value = preset.get("transfer_aware", 0) if isinstance(preset, dict) else 0
-    return value if isinstance(value, int) and not isinstance(value, bool) and value > 0 else 0
+    """How many robots per generation the campaign's evolution confirmed in the reference (its recorded
+    transfer_aware, K: mjshift.records.campaign_file.recorded_confirmation): above 0, every fitness it recorded
+    (champion files, curves.csv) is the confirmed fitness of mjshift.evolve.confirm, not a MuJoCo displacement;
+    0 for MuJoCo-only evolution or a record that does not say."""
+    recorded = recorded_confirmation(campaign.path)
+    return recorded[0] if recorded is not None else 0
 
 
 def stack_runs(runs: list[RunCurve], column: str) -> tuple[np.ndarray, np.ndarray]:
