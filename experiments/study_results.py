@@ -34,8 +34,8 @@ from mjshift.cli import main as mjshift
 from mjshift.cli.robots import CONTACT_SHEET
 from mjshift.evolve.loop import LOG_NAME
 from mjshift.records.campaign_file import read_record
-from mjshift.records.champion import load_champion
-from mjshift.records.layout import CAMPAIGN_FILE, CHAMPION_FILE, CURVES_FILE, TRANSFER_FILE, runs_on_disk
+from mjshift.records.champion import best_of_each_group, campaign_champions
+from mjshift.records.layout import CAMPAIGN_FILE, CHAMPION_FILE, CURVES_FILE, TRANSFER_FILE, Experiment, runs_on_disk
 from mjshift.records.transfer_table import POOR_TRANSFER, read_transfer
 
 SITTINGS_LOG = "campaign_log.txt"
@@ -107,12 +107,12 @@ def write_gallery(pictures: Path) -> Path:
 
 def best_champion(campaign: Path, scenario: str, option: str) -> Path:
     """The champion file of highest recorded fitness among the recovery runs of (scenario, option)."""
-    paths = [key.champion_path(campaign) for key in runs_on_disk(campaign)
-             if key.experiment == "recovery" and key.scenario == scenario and key.option == option
-             and key.champion_path(campaign).is_file()]
-    if not paths:
+    group = {key: champion for key, champion in campaign_champions(campaign).items()
+             if key.experiment == Experiment.RECOVERY and (key.scenario, key.option) == (scenario, option)}
+    if not group:
         sys.exit(f"study_results: {campaign} has no finished {scenario} {option} run")
-    return max(paths, key=lambda path: load_champion(path).fitness)
+    (key,) = best_of_each_group(group)
+    return key.champion_path(campaign)
 
 
 def held_out_figures(transfer_csv: Path) -> str:

@@ -283,22 +283,13 @@ def cmd_render(args) -> int:
 def _campaign_champions(directory: Path, best: bool) -> dict:
     """{RunKey: Champion} of the finished runs in a campaign directory, in path order; with best, only the
     champion of highest recorded fitness of each (scenario, option)."""
-    from mjshift.records.champion import load_champion
-    from mjshift.records.layout import runs_on_disk
+    from mjshift.records.champion import best_of_each_group, campaign_champions
 
-    keys = [key for key in runs_on_disk(directory) if key.champion_path(directory).is_file()]
-    if not keys:
+    champions = campaign_champions(directory)
+    if not champions:
         raise UsageError(f"{directory} holds no champions: no run of a campaign has finished there "
                          f"(`mjshift campaign {directory}` runs them)")
-    champions = {key: load_champion(key.champion_path(directory)) for key in keys}
-    if best:
-        winners = {}
-        for key, champion in champions.items():
-            group = (key.scenario, key.option)
-            if group not in winners or champion.fitness > champions[winners[group]].fitness:
-                winners[group] = key
-        champions = {key: champion for key, champion in champions.items() if key in winners.values()}
-    return champions
+    return best_of_each_group(champions) if best else champions
 
 
 def _render_campaign(directory: Path, settings, args) -> int:

@@ -8,7 +8,8 @@ layer owns its run's checkpoint.npz and log.csv, written with the same atomic wr
   compat          older records: every form an earlier release wrote and what it is read as now (physics records,
                   campaign.json presets, checkpoint configurations), in one table
   curves          curves.csv: every run's best-so-far curve; RunCurve
-  champion        champion.npz: the best robot of a run with its exact physics; one validated Champion
+  champion        champion.npz: the best robot of a run with its exact physics; one validated Champion;
+                  campaign_champions, best_of_each_group
   transfer_table  transfer.csv: every champion in both engines
   vxa             VoxCAD / Voxelyze .vxa files, in and out
   atomic          safe file access: atomic_write (temporary file, fsync, rename; never through a symbolic link),

@@ -31,7 +31,7 @@ from mjshift.physics import Physics
 from mjshift.records.atomic import atomic_write
 from mjshift.records.compat import LEGACY_PRESETS, physics_from_dict
 from mjshift.records.npz import load_npz
-from mjshift.records.layout import CHAMPION_FILE
+from mjshift.records.layout import CHAMPION_FILE, RunKey, runs_on_disk
 from mjshift.robot import Robot
 from mjshift.structure import Structure, StructureError
 from mjshift.structure.bodies import MAX_SIDE
@@ -183,3 +183,25 @@ def load_champion(path: Path) -> Champion:
     except (ValueError, KeyError, TypeError, OverflowError, ZeroDivisionError, RecursionError) as error:
         raise ChampionError(f"{path}: its physics cannot be read ({(str(error).splitlines() or [type(error).__name__])[0]}); {hint}") from None
     return champion
+
+
+def campaign_champions(campaign_dir: Path) -> dict[RunKey, Champion]:
+    """{RunKey: Champion} of the finished runs (those with a champion file) in a campaign directory, in path order.
+
+    Raises:
+      ChampionError: for a champion file that cannot be read (``load_champion``).
+    """
+    keys = [key for key in runs_on_disk(campaign_dir) if key.champion_path(campaign_dir).is_file()]
+    return {key: load_champion(key.champion_path(campaign_dir)) for key in keys}
+
+
+def best_of_each_group(champions: dict[RunKey, Champion]) -> dict[RunKey, Champion]:
+    """The champion of highest recorded fitness of each (scenario, option) group, in the order given; of equal
+    fitness the first wins."""
+    winners: dict[tuple[str, str], RunKey] = {}
+    for key, champion in champions.items():
+        group = (key.scenario, key.option)
+        if group not in winners or champion.fitness > champions[winners[group]].fitness:
+            winners[group] = key
+    chosen = set(winners.values())
+    return {key: champion for key, champion in champions.items() if key in chosen}

@@ -10,7 +10,9 @@ import pytest
 from mjshift.export.command import load_design
 from mjshift.physics import MUJOCO_PRESETS, PRESETS, SHAPE_RECOVERY
 from mjshift.records.compat import LEGACY_PRESETS
-from mjshift.records.champion import ChampionError, champion_from_robot, load_champion, save_champion
+from mjshift.records.champion import (ChampionError, best_of_each_group, campaign_champions, champion_from_robot,
+                                      load_champion, save_champion)
+from mjshift.records.layout import RunKey
 from mjshift.robot import Robot
 from mjshift.structure import damage
 
@@ -76,3 +78,22 @@ def test_a_damaged_or_crafted_file_is_refused_with_one_line(tmp_path, changes, m
 def test_a_missing_file_is_refused(tmp_path):
     with pytest.raises(ChampionError, match="does not exist"):
         load_champion(tmp_path / "none.npz")
+
+
+def test_a_campaigns_champions_are_its_finished_runs_and_the_best_of_each_group_wins(tmp_path):
+    fitness = {RunKey.pretrain(0): 5.0, RunKey.recovery("all_legs", "shape", 0): 1.0,
+               RunKey.recovery("all_legs", "shape", 1): 2.0, RunKey.recovery("all_legs", "shape", 2): 2.0,
+               RunKey.recovery("all_legs", "control", 0): -1.0, RunKey.recovery("one_leg", "shape", 0): 0.5}
+    for key, value in fitness.items():
+        path = key.champion_path(tmp_path)
+        path.parent.mkdir(parents=True)
+        save_champion(path, champion_from_robot(_robot(), value, METADATA, physics=SHORT))
+    unfinished = RunKey.recovery("one_leg", "shape", 1).champion_path(tmp_path).parent
+    unfinished.mkdir(parents=True)
+    (unfinished / "log.csv").write_text("generation\n")
+    champions = campaign_champions(tmp_path)
+    assert {key: champion.fitness for key, champion in champions.items()} == fitness
+    best = best_of_each_group(champions)
+    assert list(best) == [RunKey.pretrain(0), RunKey.recovery("all_legs", "control", 0),
+                          RunKey.recovery("all_legs", "shape", 1), RunKey.recovery("one_leg", "shape", 0)]
+    assert campaign_champions(tmp_path / "empty") == {}
