@@ -12,7 +12,7 @@ would run (their output goes to the terminal):
   transfer.csv    mjshift transfer CAMPAIGN (every champion in MuJoCo and in the reference beam model)
   report/         mjshift report CAMPAIGN --out OUT/report (tables, figures, the claims against the paper)
   pictures/       mjshift render CAMPAIGN --best (a video and a still per scenario and option, 320 x 240), and
-                  pictures/README.md, a page of the stills, each linked to its video
+                  pictures/README.md, a page of the stills, each linked to its video (and linked from report.md)
   export/         mjshift export of the best all_legs shape champion (pressures, inlet grouping)
 
 and prints the held-out figures of issue 24: median and minimum transfer, how many champions fall below 0.5, and
@@ -24,6 +24,7 @@ Every file goes inside OUT; a source or a destination that is a symbolic link is
 from __future__ import annotations
 
 import argparse
+import os
 import shutil
 import sys
 from pathlib import Path
@@ -37,6 +38,7 @@ from mjshift.records.campaign_file import read_record
 from mjshift.records.champion import best_of_each_group, campaign_champions
 from mjshift.records.layout import CAMPAIGN_FILE, CHAMPION_FILE, CURVES_FILE, TRANSFER_FILE, Experiment, runs_on_disk
 from mjshift.records.transfer_table import POOR_TRANSFER, read_transfer
+from mjshift.report.report import REPORT_FILE
 
 SITTINGS_LOG = "campaign_log.txt"
 """What the campaign printed, sitting after sitting (its output appended there by the command that resumes it)."""
@@ -105,6 +107,17 @@ def write_gallery(pictures: Path) -> Path:
     return target
 
 
+def link_gallery(report: Path, gallery: Path) -> None:
+    """Ends the report's page with a section that links the gallery (a relative link), once."""
+    if report.is_symlink():
+        sys.exit(f"study_results: {report} is a symbolic link; refusing to write through it")
+    link = Path(os.path.relpath(gallery, report.parent)).as_posix()
+    text = report.read_text()
+    if f"]({link})" not in text:
+        report.write_text(text.rstrip("\n") + "\n\n## Pictures\n\nThe best champion of each scenario and option, "
+                          f"a still and a video each (MuJoCo): [{link}]({link}).\n")
+
+
 def best_champion(campaign: Path, scenario: str, option: str) -> Path:
     """The champion file of highest recorded fitness among the recovery runs of (scenario, option)."""
     group = {key: champion for key, champion in campaign_champions(campaign).items()
@@ -132,7 +145,9 @@ def finish(campaign: Path, out: Path) -> None:
     copy_file(campaign / TRANSFER_FILE, out / TRANSFER_FILE)
     run("report", str(campaign), "--out", str(out / "report"))
     run("render", str(campaign), "--best", *PICTURE_SIZE, "--out", str(out / "pictures"), "--no-progress")
-    print(f"written {write_gallery(out / 'pictures')}")
+    gallery = write_gallery(out / "pictures")
+    link_gallery(out / "report" / REPORT_FILE, gallery)
+    print(f"written {gallery}, linked from {out / 'report' / REPORT_FILE}")
     champion = best_champion(campaign, "all_legs", "shape")
     print(f"best all_legs shape champion: {champion.relative_to(campaign)}")
     run("export", str(champion), "--out", str(out / "export"))

@@ -63,3 +63,15 @@ def test_the_gallery_links_each_still_to_its_video(tmp_path, study_results):
             "(recovery-all_legs-shape-controller_3.png)](recovery-all_legs-shape-controller_3.mp4) |") in text
     assert "| size_effect/big/run_0 | ![size_effect-big-run_0](size_effect-big-run_0.png) |" in text
     assert "contact_sheet" not in text and text.count("\n| ") == 5  # header, rule and the three champions
+
+
+def test_the_report_links_the_gallery_once(tmp_path, study_results):
+    (tmp_path / "report").mkdir()
+    (tmp_path / "pictures").mkdir()
+    report = tmp_path / "report" / "report.md"
+    report.write_text("# Report\n\nclaims\n")
+    for _ in range(2):
+        study_results.link_gallery(report, tmp_path / "pictures" / "README.md")
+    text = report.read_text()
+    assert text.startswith("# Report\n\nclaims\n\n## Pictures\n")
+    assert text.count("[../pictures/README.md](../pictures/README.md)") == 1

@@ -32,6 +32,9 @@ from mjshift.report.tables import (
 from mjshift.report.transfer import transfer_section
 
 
+REPORT_FILE = "report.md"
+"""The report's markdown page in its --out folder."""
+
 @dataclass(frozen=True)
 class Report:
     """What report_main wrote.
@@ -123,7 +126,7 @@ def report_main(campaign_dir: Path, out_dir: Path | None = None, n_resamples: in
     claims_md, claims_files = claims_section(campaign, out_dir, alpha, n_resamples, seed)
     files += claims_files
     text += claims_md + "\n" + transfer_md
-    report_path = _write(out_dir / "report.md", text)
+    report_path = _write(out_dir / REPORT_FILE, text)
     return Report(out_dir, (report_path, *files), tuple(missing))
 
 
