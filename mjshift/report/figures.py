@@ -12,6 +12,7 @@ import io
 import math
 from pathlib import Path
 
+from matplotlib import rc_context
 from matplotlib.figure import Figure
 from matplotlib.ticker import MaxNLocator
 
@@ -26,10 +27,13 @@ COLORS = {"shape": "tab:red", "control": "tab:blue", "both": "tab:purple", "big"
           "pretrain": "tab:gray"}
 """Line colour per option; the treatment is red, the paper's controls blue, gray and green."""
 DPI = 150
+SVG_SALT = "mjshift"
+"""The salt of the SVG canvas's element ids: fixed, with no date written, so that a figure redrawn from the same
+data is the same file (a re-made report changes only where its numbers do)."""
 
 
 def save_figure(figure: Figure, stem: Path) -> list[Path]:
-    """Writes a figure as stem.png (Agg) and stem.svg.
+    """Writes a figure as stem.png (Agg) and stem.svg, the same bytes each time for the same figure.
 
     Returns:
       The written paths.
@@ -40,7 +44,9 @@ def save_figure(figure: Figure, stem: Path) -> list[Path]:
     for extension in FORMATS:
         path = stem.with_suffix(f".{extension}")
         buffer = io.BytesIO()
-        figure.savefig(buffer, format=extension, dpi=DPI, bbox_inches="tight")
+        with rc_context({"svg.hashsalt": SVG_SALT}):
+            figure.savefig(buffer, format=extension, dpi=DPI, bbox_inches="tight",
+                           metadata={"Date": None} if extension == "svg" else None)
         paths.append(atomic_write(path, buffer.getvalue()))
     return paths
 
@@ -144,7 +150,7 @@ def size_effect_figure(campaign: Campaign, stem: Path, n_resamples: int = N_RESA
     Returns:
       The written paths.
     """
-    figure = Figure(figsize=(9, 3.4))
+    figure = Figure(figsize=(10, 3.6))
     relative_axes, cm_axes = figure.subplots(1, 2)
     original, big, shape = SIZE_GROUPS
     counts = []
@@ -172,5 +178,5 @@ def size_effect_figure(campaign: Campaign, stem: Path, n_resamples: int = N_RESA
     if not drawn:
         relative_axes.text(0.5, 0.5, "no runs yet", transform=relative_axes.transAxes, ha="center", color="gray")
     figure.suptitle(ci_title("displacement", counts, campaign.design.preset, prefix="Size effect: "))
-    figure.tight_layout()
+    figure.tight_layout(w_pad=3.0)  # room between the panels for the right one's axis label
     return save_figure(figure, stem)

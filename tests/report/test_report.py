@@ -85,6 +85,16 @@ def test_every_figure_is_written_as_png_and_svg(full_report):
     assert full_report.missing == () and "campaign complete" in full_report.summary()
 
 
+def test_a_figure_drawn_again_is_the_same_file(full_report, tmp_path):
+    from mjshift.report.figures import size_effect_figure
+
+    campaign = load_campaign(full_report.out_dir.parent)
+    written = [size_effect_figure(campaign, tmp_path / name / "size_effect", n_resamples=RESAMPLES)
+               for name in ("first", "second")]
+    for first, second in zip(*written):
+        assert first.read_bytes() == second.read_bytes(), first.name
+
+
 def test_same_seed_same_numbers(full_report):
     campaign = load_campaign(full_report.out_dir.parent)
     first = recovery_records(recovery_rows(campaign, n_resamples=RESAMPLES, seed=3))
