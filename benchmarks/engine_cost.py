@@ -14,23 +14,22 @@ from __future__ import annotations
 import argparse
 import statistics
 import sys
-import time
 from pathlib import Path
 
 if __package__ in (None, ""):  # run as a script: make the benchmarks package importable
     sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from mjshift.records.champion import ChampionError, load_champion
-from mjshift.simulate import evaluator
+from benchmarks.beam_speed import cpu_seconds  # noqa: E402
+from mjshift.records.champion import ChampionError, load_champion  # noqa: E402
+from mjshift.simulate import evaluator  # noqa: E402
 
 ENGINES = ("mujoco", "beam")
 
 
 def cpu_seconds_per_robot(engine: str, robots: list, physics) -> float:
     """CPU seconds of this process per robot for one batch in ``engine`` on one thread."""
-    start = time.process_time()
-    evaluator(engine)(robots, physics, nthread=1)
-    return (time.process_time() - start) / len(robots)
+    simulate = evaluator(engine)
+    return cpu_seconds(lambda: simulate(robots, physics, nthread=1)) / len(robots)
 
 
 def main() -> None:

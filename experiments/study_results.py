@@ -34,6 +34,7 @@ import numpy as np
 from mjshift.cli import main as mjshift
 from mjshift.cli.robots import CONTACT_SHEET
 from mjshift.evolve.loop import LOG_NAME
+from mjshift.records.atomic import FileRefused, atomic_write
 from mjshift.records.campaign_file import read_record
 from mjshift.records.champion import best_of_each_group, campaign_champions
 from mjshift.records.layout import CAMPAIGN_FILE, CHAMPION_FILE, CURVES_FILE, TRANSFER_FILE, Experiment, runs_on_disk
@@ -100,22 +101,27 @@ def write_gallery(pictures: Path) -> Path:
         videos = [still.with_suffix(suffix) for suffix in (".mp4", ".gif") if still.with_suffix(suffix).is_file()]
         image = f"![{still.stem}]({still.name})"
         rows.append(f"| {still.stem.replace('-', '/')} | {f'[{image}]({videos[0].name})' if videos else image} |")
-    target = pictures / "README.md"
-    if target.is_symlink():
-        sys.exit(f"study_results: {target} is a symbolic link; refusing to write through it")
-    target.write_text("\n".join(rows) + "\n")
-    return target
+    return write_page(pictures / "README.md", "\n".join(rows) + "\n")
+
+
+def write_page(target: Path, text: str) -> Path:
+    """Writes ``text`` to ``target`` atomically (atomic_write); a symbolic link or special file there stops the
+    script in one line."""
+    try:
+        return atomic_write(target, text)
+    except FileRefused as error:
+        sys.exit(f"study_results: {error}")
 
 
 def link_gallery(report: Path, gallery: Path) -> None:
     """Ends the report's page with a section that links the gallery (a relative link), once."""
-    if report.is_symlink():
-        sys.exit(f"study_results: {report} is a symbolic link; refusing to write through it")
+    if report.is_symlink():  # before reading it; write_page refuses to write through one too
+        sys.exit(f"study_results: {report} is a symbolic link; refusing to read or write through it")
     link = Path(os.path.relpath(gallery, report.parent)).as_posix()
     text = report.read_text()
     if f"]({link})" not in text:
-        report.write_text(text.rstrip("\n") + "\n\n## Pictures\n\nThe best champion of each scenario and option, "
-                          f"a still and a video each (MuJoCo): [{link}]({link}).\n")
+        write_page(report, text.rstrip("\n") + "\n\n## Pictures\n\nThe best champion of each scenario and option, "
+                   f"a still and a video each (MuJoCo): [{link}]({link}).\n")
 
 
 def best_champion(campaign: Path, scenario: str, option: str) -> Path:

@@ -75,3 +75,17 @@ def test_the_report_links_the_gallery_once(tmp_path, study_results):
     text = report.read_text()
     assert text.startswith("# Report\n\nclaims\n\n## Pictures\n")
     assert text.count("[../pictures/README.md](../pictures/README.md)") == 1
+
+
+def test_the_gallery_and_the_report_are_never_written_through_a_symbolic_link(tmp_path, study_results):
+    outside = tmp_path / "outside.md"
+    outside.write_text("not ours\n")
+    for folder in ("pictures", "report"):
+        (tmp_path / folder).mkdir()
+    (tmp_path / "pictures" / "README.md").symlink_to(outside)
+    with pytest.raises(SystemExit, match="symbolic link"):
+        study_results.write_gallery(tmp_path / "pictures")
+    (tmp_path / "report" / "report.md").symlink_to(outside)
+    with pytest.raises(SystemExit, match="symbolic link"):
+        study_results.link_gallery(tmp_path / "report" / "report.md", tmp_path / "pictures" / "README.md")
+    assert outside.read_text() == "not ours\n"

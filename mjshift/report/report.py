@@ -35,6 +35,7 @@ from mjshift.report.transfer import transfer_section
 REPORT_FILE = "report.md"
 """The report's markdown page in its --out folder."""
 
+
 @dataclass(frozen=True)
 class Report:
     """What report_main wrote.
