@@ -2,6 +2,8 @@
 
     python experiments/transfer_campaign.py runs/plain_seed2030 --seed 2030            # plain MuJoCo evolution
     python experiments/transfer_campaign.py runs/confirmed_seed2031 --seed 2031 --transfer-aware 1 --transfer-penalty 1
+    python experiments/transfer_campaign.py runs/widened_seed2034 --seed 2034 --transfer-aware 2 --transfer-penalty 1 \
+        --transfer-hold 0.5                                                                  # today's default
     python experiments/transfer_campaign.py runs/soft_floor_seed2032 --seed 2032 --lattice soft_floor   # 0.1's lattice
 
 (The studies in experiments/results/transfer/ ran lattices that were named differently then; each campaign.json
@@ -9,7 +11,8 @@ there records its exact physics, and experiments/results/README.md gives the com
 each.)
 
 The design is the quick preset's sizes (population 8, 20 predamage and 7 recovery generations) with two
-pretraining runs and one controller per scenario and option: 2 + 9 x 2 = 20 champions. Give it a seed that no
+pretraining runs and one controller per scenario and option: 2 + 9 x 2 = 20 champions (``--controllers 2``: each
+pretraining run's controller in every scenario and option, 2 + 9 x 2 x 2 = 38). Give it a seed that no
 fitting used. Both steps resume: rerun the same command after an interruption. It then prints the transfer table
 (mjshift transfer) and the targets: median transfer >= 0.8 and none below 0.5 for plain evolution, median >= 0.9
 with transfer-aware evolution.
@@ -33,14 +36,18 @@ def main() -> None:
     parser.add_argument("--transfer-aware", type=int, default=0, metavar="K")
     parser.add_argument("--transfer-penalty", type=float, default=0.0, metavar="P",
                         help="with --transfer-aware: penalty per cm MuJoCo promises beyond the beam model")
+    parser.add_argument("--transfer-hold", type=float, default=0.0, metavar="H",
+                        help="with --transfer-aware: widen a generation's confirmations while none keeps this share")
     parser.add_argument("--lattice", choices=sorted(MUJOCO_PRESETS), default="default")
     parser.add_argument("--set", action="append", default=[], metavar="[KIND:]FIELD=VALUE",
                         help="a physics change, as `mjshift campaign --set` (e.g. mujoco.floor_bounds=true)")
+    parser.add_argument("--controllers", type=int, default=1, help="controllers per scenario and option")
     parser.add_argument("--threads", type=int, default=0, help="simulation threads (0: every CPU)")
     parser.add_argument("--progress", action="store_true")
     args = parser.parse_args()
-    design = preset("quick", seed=args.seed, n_pretrain=2, n_controllers=1, size_effect_runs=0,
+    design = preset("quick", seed=args.seed, n_pretrain=2, n_controllers=args.controllers, size_effect_runs=0,
                     transfer_aware=args.transfer_aware, transfer_penalty=args.transfer_penalty,
+                    transfer_hold=args.transfer_hold,
                     lattice=MUJOCO_PRESETS[args.lattice],
                     physics_settings=tuple(tuple(text.split("=", 1)) for text in args.set))
     run_campaign(args.directory, design, nthread=args.threads, progress=args.progress)

@@ -354,12 +354,16 @@ def cost_table(preset: CampaignPreset, speed: Speed = FALLBACK_SPEED) -> str:
     total = costs[-1]
     if preset.transfer_aware:
         penalty = f", overshoot penalty {preset.transfer_penalty:g}" if preset.transfer_penalty else ""
+        widening = "" if not preset.transfer_hold else (
+            f"; a generation none of whose confirmed robots keeps {preset.transfer_hold:.0%} of its MuJoCo "
+            f"displacement there confirms its next {preset.transfer_aware} too, up to all "
+            f"{preset.population + preset.immigrants}, which the estimate does not count")
         mujoco = total.hours - total.reference_hours
         share = f", {total.reference_hours / mujoco:.0%} of MuJoCo's" if mujoco > 0 else ""
         lines.append(f"reference confirmations (top {preset.transfer_aware} new robots per generation in the beam "
                      f"model{penalty}): {total.reference_evaluations} evaluations, +{total.reference_hours:.3g} h "
                      f"(included above{share}; {speed.reference_seconds_per_voxel_step:.2g} s per voxel-step, "
-                     f"{speed.reference_source})")
+                     f"{speed.reference_source}){widening}")
     else:
         lines.append("MuJoCo alone (--transfer-aware 0): nothing is confirmed in the reference; `mjshift transfer "
                      "DIR` measures afterwards how much of it holds")

@@ -35,6 +35,7 @@ from mjshift.errors import ConfigurationError
 from mjshift.evolve import FILL_RULES
 from mjshift.physics import PRESETS as PHYSICS_PRESETS
 from mjshift.physics import PHYSICS_OF, MujocoPhysics, Physics  # PHYSICS_OF re-exported
+from mjshift.records.transfer_table import POOR_TRANSFER
 from mjshift.settings import setting_value, with_settings
 from mjshift.simulate import MUJOCO_ENGINES
 from mjshift.structure import DAMAGES, GRID_SHAPE, QUADRUPED, Structure, apply_damage
@@ -54,6 +55,10 @@ median transfer of 1.06 but 2 of 20 champions below 0.5; with two, none below 0.
 CONFIRM_PENALTY = 1.0
 """The user-facing presets' ``transfer_penalty``: a confirmed robot loses once more what MuJoCo promised beyond
 the reference (fitness 2 r - m for m > r)."""
+CONFIRM_HOLD = POOR_TRANSFER
+"""The user-facing presets' ``transfer_hold``: a generation whose confirmed robots all keep less than half their
+MuJoCo displacement in the reference confirms its next best ones too (Confirmation.hold). The study's three
+champions below 0.5 (experiments/results/study/) came from runs in which no confirmed robot ever held."""
 
 
 @dataclass(frozen=True)
@@ -85,6 +90,9 @@ class CampaignPreset:
         min(MuJoCo, beam), bounded for the others (mjshift.evolve.confirm). At most population + immigrants.
       transfer_penalty: with transfer_aware, the confirmed fitness also loses this many times what MuJoCo
         promised beyond the beam model (Confirmation.overshoot); 0 (the default) is min(MuJoCo, beam) alone.
+      transfer_hold: with transfer_aware, the share of its MuJoCo displacement a confirmed robot must keep in the
+        beam model to hold, in [0, 1]; a generation none of whose confirmed robots holds confirms its next K best
+        too, until one holds or all are confirmed (Confirmation.hold). 0 (the default) confirms K alone.
       lattice: the MuJoCo settings of every run, a MujocoPhysics (e.g. ``replace(MujocoPhysics(),
         self_collision=True)``, or one of mjshift.physics.MUJOCO_PRESETS, ``--mujoco``); None keeps the physics
         presets'. Recorded in campaign.json as preset.lattice, which is why the field keeps that older name.
@@ -122,6 +130,7 @@ class CampaignPreset:
     seed: int = 0
     transfer_aware: int = 0
     transfer_penalty: float = 0.0
+    transfer_hold: float = 0.0
     lattice: MujocoPhysics | None = None
     physics_settings: tuple[tuple[str, object], ...] = ()
     engine: str = "mujoco"
@@ -183,6 +192,13 @@ class CampaignPreset:
         if self.transfer_penalty and not self.transfer_aware:
             raise ConfigurationError("transfer_penalty needs transfer_aware > 0: only confirmed robots have a reference "
                              "fitness to be penalised against")
+        if isinstance(self.transfer_hold, bool) or not isinstance(self.transfer_hold, (int, float)) \
+                or not (math.isfinite(self.transfer_hold) and 0 <= self.transfer_hold <= 1):
+            raise ConfigurationError(f"transfer_hold must be a share in [0, 1], got {self.transfer_hold!r}")
+        object.__setattr__(self, "transfer_hold", float(self.transfer_hold))
+        if self.transfer_hold and not self.transfer_aware:
+            raise ConfigurationError("transfer_hold needs transfer_aware > 0: only confirmed robots can be found to "
+                                     "hold")
         if self.duration is not None:
             start = min(PHYSICS_PRESETS[name].actuation.start_time for name in PHYSICS_OF.values())
             if not self.duration > start:
@@ -263,13 +279,14 @@ SMOKE = CampaignPreset(
 DEMO = CampaignPreset(
     name="demo", population=8, pretrain_generations=16, recovery_generations=10, n_pretrain=1, n_controllers=1,
     size_effect_runs=0, size_effect_generations=0, scenarios=("all_legs",), transfer_aware=CONFIRM_TOP,
-    transfer_penalty=CONFIRM_PENALTY,
+    transfer_penalty=CONFIRM_PENALTY, transfer_hold=CONFIRM_HOLD,
 )
 """Train briefly, cut all four legs, recover by control and by shape, all confirmed in the reference."""
 
 QUICK = CampaignPreset(
     name="quick", population=8, pretrain_generations=20, recovery_generations=7, n_pretrain=2, n_controllers=4,
     size_effect_runs=2, size_effect_generations=20, transfer_aware=CONFIRM_TOP, transfer_penalty=CONFIRM_PENALTY,
+    transfer_hold=CONFIRM_HOLD,
 )
 """The paper's design scaled down: 2 pretraining runs x 2 quarter-turns = 4 controllers per scenario and option,
 population 8, 20 predamage and 7 postdamage generations, confirmed in the reference (``mjshift presets`` prices
@@ -278,7 +295,7 @@ it on the machine at hand)."""
 STUDY = CampaignPreset(
     name="study", population=8, pretrain_generations=60, recovery_generations=12, n_pretrain=3, n_controllers=12,
     size_effect_runs=3, size_effect_generations=60, seed=2033, transfer_aware=CONFIRM_TOP,
-    transfer_penalty=CONFIRM_PENALTY,
+    transfer_penalty=CONFIRM_PENALTY, transfer_hold=CONFIRM_HOLD,
 )
 """The reproduction study (experiments/results/study/): 3 pretraining runs x 4 quarter-turns = 12 controllers
 per scenario and option in all nine scenarios, population 8, 60 predamage and 12 postdamage generations, 3
@@ -287,7 +304,7 @@ size-effect runs, confirmed in the reference; its own seed, used by no earlier s
 PAPER = CampaignPreset(
     name="paper", population=50, pretrain_generations=1500, recovery_generations=500, n_pretrain=5,
     n_controllers=20, size_effect_runs=5, size_effect_generations=1500, transfer_aware=CONFIRM_TOP,
-    transfer_penalty=CONFIRM_PENALTY,
+    transfer_penalty=CONFIRM_PENALTY, transfer_hold=CONFIRM_HOLD,
 )
 """The paper: population 50, 1500 predamage and 500 postdamage generations, 5 runs x 4 quarter-turns = 20
 controllers; the size-effect control runs like pretraining (quadrupeds_BIG.py is quadrupeds.py at 2 cm)."""
@@ -299,8 +316,8 @@ PRESETS = MappingProxyType({p.name: p for p in (SMOKE, DEMO, QUICK, STUDY, PAPER
 def preset(name: str, **changes) -> CampaignPreset:
     """The named preset, with the given fields replaced (checked like any preset); None values are ignored.
 
-    ``transfer_aware=0`` without a ``transfer_penalty`` also sets the penalty to 0 (MuJoCo alone has nothing to
-    penalise against).
+    ``transfer_aware=0`` without a ``transfer_penalty`` or ``transfer_hold`` also sets that to 0 (MuJoCo alone
+    has nothing to penalise against, and confirms nothing).
 
     Raises:
       ConfigurationError: for an unknown name (the message lists the presets).
@@ -309,6 +326,7 @@ def preset(name: str, **changes) -> CampaignPreset:
     if name not in PRESETS:
         raise ConfigurationError(f"unknown campaign preset {name!r}; choose one of: {', '.join(PRESETS)}")
     changes = {key: value for key, value in changes.items() if value is not None}
-    if changes.get("transfer_aware") == 0 and "transfer_penalty" not in changes:
-        changes["transfer_penalty"] = 0.0
+    if changes.get("transfer_aware") == 0:
+        changes.setdefault("transfer_penalty", 0.0)
+        changes.setdefault("transfer_hold", 0.0)
     return replace(PRESETS[name], **changes)

@@ -139,6 +139,7 @@ def check_pretrained(preset: CampaignPreset, path: Path) -> Champion:
     engine = champion.metadata.get("engine", RECORDED_DEFAULT_ENGINE)
     if engine != preset.engine:
         raise PretrainedError(f"{path} evolved in the engine {engine!r}; this campaign runs {preset.engine!r}")
+    # transfer_hold is not compared: widening changes which robots are confirmed, not what a confirmed fitness means
     confirmation = (champion.metadata.get("transfer_aware", 0), champion.metadata.get("transfer_penalty", 0.0))
     if confirmation != (preset.transfer_aware, preset.transfer_penalty):
         raise PretrainedError(f"{path} evolved with --transfer-aware {confirmation[0]} --transfer-penalty "

@@ -19,7 +19,9 @@ champion's fitness is that engine's displacement).
 With ``preset.transfer_aware`` = K > 0 every run is transfer-aware: the K best new robots of each generation are
 re-simulated in the reference beam model (the same body, physics and frozen fields, whatever the engine) and
 evolution runs on min(MuJoCo, beam), less ``preset.transfer_penalty`` times MuJoCo's excess over the beam,
-bounded for the unconfirmed ones (mjshift.evolve.confirm); the champion's fitness is then its confirmed value.
+bounded for the unconfirmed ones (mjshift.evolve.confirm); with ``preset.transfer_hold``, a generation none of
+whose confirmed robots keeps that share in the beam model confirms its next K too. The champion's fitness is then
+its confirmed value.
 """
 
 from __future__ import annotations
@@ -59,7 +61,7 @@ def confirmation(preset: CampaignPreset, fitness: BodyFitness) -> Confirmation |
     if preset.transfer_aware == 0:
         return None
     return Confirmation(replace(fitness, engine="beam"), top=preset.transfer_aware,
-                        overshoot=preset.transfer_penalty)
+                        overshoot=preset.transfer_penalty, hold=preset.transfer_hold)
 
 
 def _evolve(
@@ -76,6 +78,8 @@ def _evolve(
                     "reference_evaluations": result.reference_evaluations}
         if preset.transfer_penalty:
             metadata["transfer_penalty"] = preset.transfer_penalty
+        if preset.transfer_hold:
+            metadata["transfer_hold"] = preset.transfer_hold
     best = result.champion
     if best.fitness <= WORST_FITNESS:  # every evaluation of the run failed: say so in the file
         metadata = {**metadata, "diverged": True}

@@ -145,7 +145,7 @@ DECISIVE = ("preset.name", "preset.body", "preset.scenarios", "preset.options", 
             "preset.n_pretrain", "preset.n_controllers", "preset.size_effect_runs", "preset.population",
             "preset.immigrants", "preset.pretrain_generations", "preset.recovery_generations",
             "preset.size_effect_generations", "preset.seed", "preset.control_start", "preset.transfer_aware",
-            "preset.transfer_penalty", "preset.engine", "preset.lattice", "preset.duration",
+            "preset.transfer_penalty", "preset.transfer_hold", "preset.engine", "preset.lattice", "preset.duration",
             "preset.physics_settings", "preset.fill", "preset.pretrained")
 """Configuration keys in the order a refusal names their differences: the design (preset, body, scenarios,
 options, the scenarios' damages), its counts and seed, then the other preset fields. AFPO settings and physics values,
@@ -194,11 +194,12 @@ def configuration_differences(existing: dict, wanted: dict) -> list[str]:
     return [f"{key}: {_shown(old)} there, {_shown(new)} now" for key, old, new in found]
 
 
-def resumed_confirmation(directory, transfer_aware: int | None, transfer_penalty: float | None) -> dict:
-    """transfer_aware and transfer_penalty for ``preset(...)``: as given (a command line's); when neither is given,
-    as the campaign in ``directory`` recorded them (``recorded_confirmation``: a campaign made under other defaults
-    resumes as it was made); else None each (the preset's default)."""
-    given = {"transfer_aware": transfer_aware, "transfer_penalty": transfer_penalty}
+def resumed_confirmation(directory, transfer_aware: int | None, transfer_penalty: float | None,
+                         transfer_hold: float | None = None) -> dict:
+    """transfer_aware, transfer_penalty and transfer_hold for ``preset(...)``: as given (a command line's); when none
+    is given, as the campaign in ``directory`` recorded them (``recorded_confirmation``: a campaign made under other
+    defaults resumes as it was made); else None each (the preset's default)."""
+    given = {"transfer_aware": transfer_aware, "transfer_penalty": transfer_penalty, "transfer_hold": transfer_hold}
     if all(value is None for value in given.values()) and directory:
         recorded = recorded_confirmation(directory)
         if recorded is not None:

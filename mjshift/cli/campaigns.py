@@ -18,6 +18,7 @@ from mjshift.cli.options import (
     MUJOCO_ENGINE_HELP,
     SET_HELP,
     TRANSFER_AWARE_HELP,
+    TRANSFER_HOLD_HELP,
     TRANSFER_PENALTY_HELP,
     DefaultsShown,
     UsageError,
@@ -28,6 +29,7 @@ from mjshift.cli.options import (
     nonnegative_int,
     positive_int,
     probability,
+    share,
     threads,
 )
 from mjshift.campaign.presets import PRESETS
@@ -106,11 +108,11 @@ def _settings(args) -> tuple[tuple[str, str], ...]:
 
 
 def _confirmation(directory, args) -> dict:
-    """--transfer-aware and --transfer-penalty, or what the campaign in ``directory`` recorded
+    """--transfer-aware, --transfer-penalty and --transfer-hold, or what the campaign in ``directory`` recorded
     (mjshift.campaign.runner.resumed_confirmation)."""
     from mjshift.campaign.runner import resumed_confirmation
 
-    return resumed_confirmation(directory, args.transfer_aware, args.transfer_penalty)
+    return resumed_confirmation(directory, args.transfer_aware, args.transfer_penalty, args.transfer_hold)
 
 
 DEMO_INTRO = """\
@@ -118,8 +120,8 @@ mjshift demo: the paper's experiment in miniature. A quadruped that learned to w
 trained with confirmation in the reference beam model; --train trains one here instead) loses all four legs.
 The legless body then recovers for 10 generations in two ways: by re-evolving its controller from scratch
 (control), and by keeping the old controller and evolving every voxel's resting size (shape). Every
-generation's two best new robots are re-simulated in the reference, and evolution runs on the fitness it
-confirms. "relative" is a champion's displacement divided by the intact quadruped's: below 1, damage cost
+generation's two best new robots are re-simulated in the reference (the next two too, while none keeps half its
+distance there), and evolution runs on the fitness it confirms. "relative" is a champion's displacement divided by the intact quadruped's: below 1, damage cost
 speed that recovery did not win back."""
 
 
@@ -254,6 +256,7 @@ def add_commands(sub) -> None:
                       help="train the quadruped here (16 generations) instead of recovering the released one")
     demo.add_argument("--transfer-aware", type=int, metavar="K", help=TRANSFER_AWARE_HELP)
     demo.add_argument("--transfer-penalty", type=nonnegative_float, metavar="P", help=TRANSFER_PENALTY_HELP)
+    demo.add_argument("--transfer-hold", type=share, metavar="H", help=TRANSFER_HOLD_HELP)
     add_mujoco_argument(demo)
     demo.add_argument("--set", action="append", metavar="[KIND:]FIELD=VALUE", help=SET_HELP)
     add_run_arguments(demo)
@@ -286,6 +289,7 @@ def add_commands(sub) -> None:
                                "the preset's, random)")
     campaign.add_argument("--transfer-aware", type=int, metavar="K", help=TRANSFER_AWARE_HELP)
     campaign.add_argument("--transfer-penalty", type=nonnegative_float, metavar="P", help=TRANSFER_PENALTY_HELP)
+    campaign.add_argument("--transfer-hold", type=share, metavar="H", help=TRANSFER_HOLD_HELP)
     add_mujoco_argument(campaign)
     campaign.add_argument("--set", action="append", metavar="[KIND:]FIELD=VALUE", help=SET_HELP)
     campaign.add_argument("--engine", default="mujoco", choices=MUJOCO_ENGINES, help=CAMPAIGN_ENGINE_HELP)

@@ -17,6 +17,9 @@ TRANSFER_AWARE_HELP = ("re-simulate the K best new robots of every generation in
 TRANSFER_PENALTY_HELP = ("with --transfer-aware: the confirmed fitness also loses P times what MuJoCo promised "
                          "beyond the beam model, pushing evolution towards robots that transfer (default: the "
                          "preset's, 1 where it confirms)")
+TRANSFER_HOLD_HELP = ("with --transfer-aware: a generation none of whose confirmed robots keeps this share of its "
+                      "MuJoCo displacement in the beam model confirms its next K best too, until one does; 0: "
+                      "confirm K alone (default: the preset's, 0.5 where it confirms)")
 SET_HELP = ("change one physics value of every run, or of one kind of run (pretrain, control, shape, both, big), "
             "e.g. --set mujoco.timestep=4e-4 --set shape:duration=2; repeatable; recorded in campaign.json")
 MUJOCO_HELP = ("evolve on named MuJoCo settings (mjshift.physics.MUJOCO_PRESETS): voxelyze_floor adds Voxelyze's "
@@ -111,6 +114,12 @@ def probability(text: str) -> float:
     """A number strictly between 0 and 1 (a significance level)."""
     value = number(text)
     return require(value, 0 < value < 1, "lie strictly between 0 and 1")
+
+
+def share(text: str) -> float:
+    """A number in [0, 1] (a share of a displacement)."""
+    value = number(text)
+    return require(value, 0 <= value <= 1, "lie between 0 and 1")
 
 
 def add_mujoco_argument(command) -> None:

@@ -4,7 +4,8 @@ After Koos, Mouret and Doncieux, "The transferability approach", IEEE TEVC 2013:
 the candidates, a trusted one (the beam model) confirms the best few, and evolution runs on a fitness the
 reference agrees with, so it cannot climb on the fast model's artefacts.
 
-    confirm = Confirmation(BodyFitness(body, "phase", physics, "pretrain", engine="beam"), top=2)
+    confirm = Confirmation(BodyFitness(body, "phase", physics, "pretrain", engine="beam"), top=2, overshoot=1,
+                           hold=0.5)
     result = run(afpo, BodyFitness(body, "phase", physics, "pretrain"), 100, seed=0, confirm=confirm)
 
 The rule, per generation (the random start included), over the phenotypes first evaluated in it (cache hits keep
@@ -28,12 +29,21 @@ the value they were given when first evaluated):
 Robots whose main simulation failed stay WORST_FITNESS and are never sent to the reference (it could only
 confirm the worst value). A generation therefore costs at most ``top`` reference evaluations, fewer when fewer of
 its new phenotypes are valid.
+
+Widening (``hold`` > 0): a confirmed robot *holds* when the reference gives it at least ``hold`` of its main
+fitness (r >= hold * m, a failed reference never holds). Where MuJoCo overrates a whole region of the search
+space, the ``top`` robots it likes best are the ones it overrates most, none of them holds, and rule 3 then bounds
+every other robot just below a confirmed value that no robot earned: the run ranks on ``top`` robots a generation
+and may end on a champion that keeps less than ``hold`` of its displacement. So while none of the robots
+confirmed in a generation holds, the next ``top`` by main fitness are confirmed as well, until one holds or every
+valid new phenotype has been; rules 2-4 then apply to all of them. A generation in which the first ``top`` hold
+costs what it did; one in which none does costs up to one reference evaluation per valid new phenotype.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Callable
+from typing import Callable, Sequence
 
 import numpy as np
 
@@ -50,15 +60,20 @@ class Confirmation:
         units (e.g. a BodyFitness with engine="beam"); run through the run's backend.
       top: how many new phenotypes per generation to confirm, >= 1.
       overshoot: penalty per unit of main fitness above the reference fitness, >= 0 (rule 2).
+      hold: the share of its main fitness a confirmed robot must keep in the reference to hold, in [0, 1]; while
+        none of a generation's confirmed robots holds, the next ``top`` are confirmed too (widening, in the
+        module docstring). 0: only the ``top`` are confirmed.
 
     Raises:
-      ValueError: if top is not a positive integer or overshoot is negative or not finite.
+      ValueError: if top is not a positive integer, overshoot is negative or not finite, or hold is not in
+        [0, 1].
       TypeError: if reference is not callable.
     """
 
     reference: Callable
     top: int
     overshoot: float = 0.0
+    hold: float = 0.0
 
     def __post_init__(self):
         if isinstance(self.top, bool) or not isinstance(self.top, (int, np.integer)) or self.top < 1:
@@ -66,6 +81,9 @@ class Confirmation:
         if isinstance(self.overshoot, bool) or not (np.isfinite(self.overshoot) and self.overshoot >= 0):
             raise ValueError(f"overshoot must be a finite penalty >= 0, got {self.overshoot!r}")
         object.__setattr__(self, "overshoot", float(self.overshoot))
+        if isinstance(self.hold, bool) or not (np.isfinite(self.hold) and 0 <= self.hold <= 1):
+            raise ValueError(f"hold must be a share of the main fitness in [0, 1], got {self.hold!r}")
+        object.__setattr__(self, "hold", float(self.hold))
         if not callable(self.reference):
             raise TypeError(f"reference must be callable, got {type(self.reference).__name__}")
         object.__setattr__(self, "top", int(self.top))
@@ -79,9 +97,53 @@ class Confirmation:
         Returns:
           (k,) int indices into main, k <= top, best first; ties keep evaluation order.
         """
+        return ranked(main)[: self.top]
+
+    def holds(self, main: np.ndarray, reference: np.ndarray) -> np.ndarray:
+        """Which confirmed robots hold: r >= hold * m, r finite and above WORST_FITNESS.
+
+        Args:
+          main: (k,) main fitnesses of confirmed robots; reference: (k,) their reference fitnesses.
+
+        Returns:
+          (k,) bool.
+        """
+        reference = np.array([clean_fitness(v) for v in np.asarray(reference, dtype=float).ravel()])
+        return (reference > WORST_FITNESS) & (reference >= self.hold * np.asarray(main, dtype=float))
+
+    def confirm(self, main: np.ndarray, evaluate: Callable[[np.ndarray], Sequence[float]]
+                ) -> tuple[np.ndarray, np.ndarray]:
+        """Confirms one generation: the ``top`` best, then, with ``hold``, the next ``top`` at a time while none
+        of those confirmed holds.
+
+        Args:
+          main: (n,) cleaned main fitnesses of the generation's new phenotypes, in evaluation order.
+          evaluate: ``evaluate(indices) -> reference fitnesses`` of main[indices], one call per batch.
+
+        Returns:
+          ((k,) indices confirmed, in the order they were confirmed; (k,) their reference fitnesses), as
+          ``confirmed_fitness`` takes them.
+        """
         main = np.asarray(main, dtype=float)
-        order = np.argsort(-main, kind="stable")
-        return order[main[order] > WORST_FITNESS][: self.top]
+        order = ranked(main)
+        chosen, reference = order[:0], np.zeros(0)
+        for start in range(0, order.size, self.top):
+            batch = order[start:start + self.top]
+            values = np.asarray(evaluate(batch), dtype=float).ravel()
+            if values.shape != batch.shape:
+                raise ValueError(f"the reference must give one fitness per confirmed phenotype, {batch.size}; "
+                                 f"got {values.size}")
+            chosen, reference = np.concatenate([chosen, batch]), np.concatenate([reference, values])
+            if not self.hold or self.holds(main[batch], values).any():
+                break
+        return chosen, reference
+
+
+def ranked(main: np.ndarray) -> np.ndarray:
+    """(k,) indices of the main fitnesses above WORST_FITNESS, highest first; ties keep evaluation order."""
+    main = np.asarray(main, dtype=float)
+    order = np.argsort(-main, kind="stable")
+    return order[main[order] > WORST_FITNESS]
 
 
 def confirmed_fitness(main: np.ndarray, chosen: np.ndarray, reference: np.ndarray,
@@ -90,7 +152,7 @@ def confirmed_fitness(main: np.ndarray, chosen: np.ndarray, reference: np.ndarra
 
     Args:
       main: (n,) main fitnesses, cleaned (finite; WORST_FITNESS for a failure).
-      chosen: (k,) indices of the confirmed phenotypes (Confirmation.chosen).
+      chosen: (k,) indices of the confirmed phenotypes (Confirmation.confirm).
       reference: (k,) reference fitnesses of main[chosen]; nan or infinite counts as WORST_FITNESS.
       overshoot: penalty per unit of main fitness above the reference (Confirmation.overshoot).
 

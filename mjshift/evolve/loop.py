@@ -96,7 +96,8 @@ def describe_run(afpo: Afpo, evaluate: Callable, seed: int, confirm: Confirmatio
     text = f"afpo={afpo!r}\nevaluate={describe_callable(evaluate)}\nseed={seed!r}"
     if confirm is not None:
         text += f"\nconfirm=Confirmation(reference={describe_callable(confirm.reference)}, top={confirm.top!r}"
-        text += f", overshoot={confirm.overshoot!r})" if confirm.overshoot else ")"
+        text += f", overshoot={confirm.overshoot!r}" if confirm.overshoot else ""
+        text += f", hold={confirm.hold!r})" if confirm.hold else ")"
     return text
 
 
@@ -139,7 +140,8 @@ def evaluate_confirmed(
     """Like ``evaluate_cached``, with the new phenotypes' fitness confirmed in the reference.
 
     The phenotypes not in ``cache`` (each key once, in first-appearance order) are evaluated with ``evaluate``,
-    the best ``confirm.top`` of them again with ``confirm.reference`` (both through ``backend``), and their
+    the best ``confirm.top`` of them again with ``confirm.reference`` (both through ``backend``; more, ``top``
+    per call, while none holds: ``Confirmation.confirm``), and their
     combined fitness (``confirmed_fitness``) is added to the cache. Nothing is added when an evaluation raises.
 
     Returns:
@@ -150,8 +152,8 @@ def evaluate_confirmed(
     if missing:
         new = list(missing.values())
         main = np.array([clean_fitness(v) for v in backend.evaluate(evaluate, new)])
-        chosen = confirm.chosen(main)
-        reference = backend.evaluate(confirm.reference, [new[i] for i in chosen]) if chosen.size else np.zeros(0)
+        chosen, reference = confirm.confirm(main, lambda batch: backend.evaluate(confirm.reference,
+                                                                                  [new[i] for i in batch]))
         cache.update(zip(missing, (float(v) for v in confirmed_fitness(main, chosen, reference, confirm.overshoot))))
         confirmed = int(chosen.size)
     return np.array([cache[p.key] for p in phenotypes]), len(missing), confirmed

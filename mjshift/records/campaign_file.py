@@ -114,9 +114,10 @@ def recorded_physics(record: dict, kind: str, where: Path | str = CAMPAIGN_FILE)
         raise CampaignFileError(f"{where}, physics of {kind!r} runs: {error}") from None
 
 
-def recorded_confirmation(directory: Path) -> tuple[int, float] | None:
-    """(transfer_aware, transfer_penalty) of the campaign in ``directory``, as recorded (a record older than
-    confirmation reads as (0, 0.0)); None for a directory without a readable campaign.json.
+def recorded_confirmation(directory: Path) -> tuple[int, float, float] | None:
+    """(transfer_aware, transfer_penalty, transfer_hold) of the campaign in ``directory``, as recorded (a record
+    older than confirmation reads as (0, 0.0, 0.0), one older than widening with hold 0.0); None for a directory
+    without a readable campaign.json.
 
     A command that resumes a campaign without being told how to confirm uses these, so that a campaign made
     under other defaults resumes as it was made.
@@ -129,11 +130,11 @@ def recorded_confirmation(directory: Path) -> tuple[int, float] | None:
     preset = configuration.get("preset") if isinstance(configuration, dict) else None
     if not isinstance(preset, dict):
         return None
-    top, penalty = preset.get("transfer_aware"), preset.get("transfer_penalty")
-    if isinstance(top, bool) or not isinstance(top, int) or isinstance(penalty, bool) \
-            or not isinstance(penalty, (int, float)):
+    top, penalty, hold = (preset.get(key) for key in ("transfer_aware", "transfer_penalty", "transfer_hold"))
+    if isinstance(top, bool) or not isinstance(top, int) or any(
+            isinstance(value, bool) or not isinstance(value, (int, float)) for value in (penalty, hold)):
         return None  # garbled: the configuration check that follows names it
-    return top, float(penalty)
+    return top, float(penalty), float(hold)
 
 
 def recorded_engine(record: dict, where: Path | str = CAMPAIGN_FILE) -> str:

@@ -21,8 +21,9 @@ champion.npz metadata               no physics_values (0.1.0)                   
 champion.npz metadata               no "engine"; no "transfer_aware" /          "mujoco" (RECORDED_DEFAULT_ENGINE);
 (campaign.pretrained)               "transfer_penalty"                          0 and 0.0 (not confirmed)
 campaign.json preset                lacks a field of ADDED_PRESET_FIELDS        that field's value then: not
-(``with_added_preset_fields``)      (transfer_aware, transfer_penalty,          transfer-aware, the presets'
-                                    lattice, physics_settings, engine,          lattice, no --set, MuJoCo C, no
+(``with_added_preset_fields``)      (transfer_aware, transfer_penalty,          transfer-aware, no widening, the
+                                    transfer_hold, lattice,                     presets' lattice, no --set, MuJoCo
+                                    physics_settings, engine,                   C, no
                                     pretrained, body)                           released champions, the quadruped
 campaign.json preset                "lattice": null                             SOFT_FLOOR (RECORDED_DEFAULT_LATTICE,
                                                                                 mjshift 0.1's), then ADDED_FIELDS
@@ -190,11 +191,12 @@ RECORDED_DEFAULT_ENGINE = "mujoco"
 """What a record without configuration.preset.engine ran: MuJoCo C, the only engine campaigns had then."""
 
 
-ADDED_PRESET_FIELDS = {"transfer_aware": 0, "transfer_penalty": 0.0, "lattice": None, "physics_settings": [],
-                       "engine": RECORDED_DEFAULT_ENGINE, "pretrained": [], "body": body_record(QUADRUPED)}
+ADDED_PRESET_FIELDS = {"transfer_aware": 0, "transfer_penalty": 0.0, "transfer_hold": 0.0, "lattice": None,
+                       "physics_settings": [], "engine": RECORDED_DEFAULT_ENGINE, "pretrained": [],
+                       "body": body_record(QUADRUPED)}
 """Preset fields added after campaigns were first recorded, with the value a record without them means (an old
 campaign.json without "transfer_aware" was not transfer-aware, ran the presets' lattice, and evolved in MuJoCo C;
-one without "body" ran the paper's quadruped). A record without "damages" ran the paper's cuts of the quadruped
+one without "transfer_hold" confirmed K robots a generation and no more; one without "body" ran the paper's quadruped). A record without "damages" ran the paper's cuts of the quadruped
 (``recorded_paper_damages``)."""
 
 

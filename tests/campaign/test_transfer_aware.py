@@ -14,7 +14,9 @@ from mjshift.campaign import DEMO, QUICK, SMOKE, BodyFitness, CampaignError, cos
 from mjshift.campaign.design import FALLBACK_SPEED, Speed, design, max_reference_evaluations
 from mjshift.campaign.evaluation import _digest
 from mjshift.campaign.recovery import confirmation
-from mjshift.campaign.runner import CAMPAIGN_FILE, comparison_table, configuration, open_campaign
+from mjshift.campaign.presets import PRESETS
+from mjshift.campaign.runner import CAMPAIGN_FILE, comparison_table, configuration, open_campaign, resumed_confirmation
+from mjshift.records.campaign_file import recorded_confirmation
 from mjshift.evolve import Confirmation, Phenotype, load_checkpoint
 from mjshift.evolve.loop import CHECKPOINT_NAME
 from mjshift.physics import PRETRAIN
@@ -61,6 +63,14 @@ def test_the_preset_option_is_checked_and_recorded():
             preset("quick", transfer_aware=1, transfer_penalty=bad)
     with pytest.raises(ValueError, match="transfer_penalty needs transfer_aware > 0"):
         preset("smoke", transfer_penalty=1.0)
+    assert [PRESETS[name].transfer_hold for name in PRESETS] == [0.0, 0.5, 0.5, 0.5, 0.5]  # smoke, then the users'
+    assert preset("quick", transfer_aware=0).transfer_hold == 0.0
+    assert configuration(QUICK)["preset"]["transfer_hold"] == 0.5
+    for bad in (-0.1, 1.1, float("nan"), True, "0.5"):
+        with pytest.raises(ValueError, match=r"transfer_hold must be a share in \[0, 1\], got"):
+            preset("quick", transfer_hold=bad)
+    with pytest.raises(ValueError, match="transfer_hold needs transfer_aware > 0"):
+        preset("smoke", transfer_hold=0.5)
 
 
 def test_runs_confirm_in_the_beam_model_only_when_asked():
@@ -70,6 +80,7 @@ def test_runs_confirm_in_the_beam_model_only_when_asked():
     assert check == Confirmation(check.reference, top=2)
     assert check.reference.engine == "beam" and repr(check.reference) == repr(fitness)[:-1] + ", engine='beam')"
     assert confirmation(replace(SMOKE, transfer_aware=2, transfer_penalty=1.5), fitness).overshoot == 1.5
+    assert confirmation(replace(SMOKE, transfer_aware=2, transfer_hold=0.5), fitness).hold == 0.5
 
 
 def test_a_campaign_recorded_before_the_option_existed_opens_as_not_transfer_aware(tmp_path):
@@ -83,8 +94,21 @@ def test_a_campaign_recorded_before_the_option_existed_opens_as_not_transfer_awa
     assert "transfer_aware" not in json.loads((tmp_path / CAMPAIGN_FILE).read_text())["configuration"]["preset"]
 
 
+def test_a_campaign_recorded_before_widening_resumes_without_it(tmp_path):
+    made = replace(QUICK, transfer_hold=0.0)
+    open_campaign(tmp_path, made, "old code")
+    record = json.loads((tmp_path / CAMPAIGN_FILE).read_text())
+    del record["configuration"]["preset"]["transfer_hold"]
+    (tmp_path / CAMPAIGN_FILE).write_text(json.dumps(record))
+    assert recorded_confirmation(tmp_path) == (2, 1.0, 0.0)
+    assert preset("quick", **resumed_confirmation(tmp_path, None, None)) == made
+    assert open_campaign(tmp_path, made, "new code")["code_version"] == "old code"
+    with pytest.raises(CampaignError, match="preset.transfer_hold: 0.0 there, 0.5 now"):
+        open_campaign(tmp_path, QUICK, "new code")
+
+
 def test_the_cost_grows_with_the_confirmations():
-    costs = [estimate(replace(QUICK, transfer_aware=k, transfer_penalty=0.0)) for k in range(4)]
+    costs = [estimate(replace(QUICK, transfer_aware=k, transfer_penalty=0.0, transfer_hold=0.0)) for k in range(4)]
     assert all(c.reference_evaluations == 0 == c.reference_hours for c in costs[0])
     totals = [c[-1] for c in costs]
     assert all(a.hours < b.hours for a, b in zip(totals, totals[1:]))
@@ -96,7 +120,7 @@ def test_the_cost_grows_with_the_confirmations():
     slower = Speed(FALLBACK_SPEED.seconds_per_voxel_step, "test", 3 * FALLBACK_SPEED.reference_seconds_per_voxel_step,
                    "thrice the stored reference speed (test)")
     assert estimate(QUICK, slower)[-1].reference_hours == pytest.approx(3 * estimate(QUICK)[-1].reference_hours)
-    plain, aware = cost_table(replace(QUICK, transfer_aware=0, transfer_penalty=0.0)), cost_table(QUICK)
+    plain, aware = cost_table(replace(QUICK, transfer_aware=0, transfer_penalty=0.0, transfer_hold=0.0)), cost_table(QUICK)
     assert "reference confirmations" not in plain
     assert plain.splitlines()[-1].startswith("MuJoCo alone (--transfer-aware 0): nothing is confirmed")
     total = estimate(QUICK)[-1]
@@ -113,6 +137,16 @@ def test_the_command_line_passes_transfer_aware_to_the_preset(tmp_path, capsys, 
     assert "reference confirmations (top 2" in capsys.readouterr().out
     assert main(["campaign", str(tmp_path / "p"), "--preset", "quick", "--transfer-aware", "-1", "--plan"]) == 2
     assert "transfer_aware must lie in 0..9" in capsys.readouterr().err
+    assert main(["campaign", str(tmp_path / "p"), "--preset", "quick", "--transfer-hold", "0", "--plan"]) == 0
+    assert "confirms its next" not in capsys.readouterr().out
+    assert main(["campaign", str(tmp_path / "p"), "--preset", "quick", "--plan"]) == 0
+    assert "none of whose confirmed robots keeps 50% of its MuJoCo displacement there confirms its next 2 too, up " \
+           "to all 9" in capsys.readouterr().out
+    with pytest.raises(SystemExit) as refused:
+        main(["campaign", str(tmp_path / "p"), "--preset", "quick", "--transfer-hold", "2", "--plan"])
+    assert refused.value.code == 2 and "--transfer-hold: must lie between 0 and 1, got 2" in capsys.readouterr().err
+    assert main(["campaign", str(tmp_path / "p"), "--preset", "quick", "--transfer-aware", "-1", "--plan"]) == 2
+    assert "transfer_aware must lie in 0..9" in capsys.readouterr().err
     seen = []
     monkeypatch.setattr(cli_campaigns, "_run_campaign", lambda directory, chosen, args, files=(): seen.append(chosen)
                         or 0)
@@ -122,12 +156,12 @@ def test_the_command_line_passes_transfer_aware_to_the_preset(tmp_path, capsys, 
     assert main(["campaign", str(tmp_path / "c"), "--preset", "smoke", "--transfer-aware", "1"]) == 0
     assert main(["campaign", str(tmp_path / "c"), "--preset", "smoke", "--transfer-aware", "1",
                      "--transfer-penalty", "1"]) == 0
-    assert seen == [replace(DEMO, transfer_aware=0, transfer_penalty=0.0), DEMO, replace(SMOKE, transfer_aware=1),
+    assert seen == [replace(DEMO, transfer_aware=0, transfer_penalty=0.0, transfer_hold=0.0), DEMO, replace(SMOKE, transfer_aware=1),
                     replace(SMOKE, transfer_aware=1, transfer_penalty=1.0)]
     assert main(["campaign", str(tmp_path / "c"), "--preset", "smoke", "--transfer-penalty", "1"]) == 2
     assert "transfer_penalty needs transfer_aware > 0" in capsys.readouterr().err
     # a campaign made under other defaults (MuJoCo alone) resumes as it was made when not told otherwise
-    old = replace(DEMO, transfer_aware=0, transfer_penalty=0.0)
+    old = replace(DEMO, transfer_aware=0, transfer_penalty=0.0, transfer_hold=0.0)
     open_campaign(tmp_path / "old", old, "old code")
     seen.clear()
     assert main(["demo", "--out", str(tmp_path / "old")]) == 0  # it pretrained itself: resumed so, not released

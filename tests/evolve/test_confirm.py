@@ -148,6 +148,58 @@ def test_the_overshoot_penalty_charges_what_the_main_model_promised_beyond_the_r
     assert confirmed_fitness(np.array([1e9]), np.array([0]), np.array([0.0]), overshoot=1.0).tolist() == [WORST_FITNESS]
 
 
+def test_widening_confirms_the_next_best_while_none_of_the_confirmed_holds():
+    main = np.array([10.0, 8.0, WORST_FITNESS, 6.0, 4.0, 2.0])
+    reference = {0: 4.0, 1: 3.0, 3: 3.5, 4: 1.0, 5: float("nan")}  # index 3 keeps 0.58 of its main fitness
+    calls = []
+
+    def evaluate(batch):
+        calls.append(batch.tolist())
+        return [reference[i] for i in batch]
+
+    chosen, values = Confirmation(doubtful_wave, top=2, hold=0.5).confirm(main, evaluate)
+    assert calls == [[0, 1], [3, 4]] and chosen.tolist() == [0, 1, 3, 4] and values.tolist() == [4.0, 3.0, 3.5, 1.0]
+    assert confirmed_fitness(main, chosen, values, 1.0)[3] == 1.0  # 2 x 3.5 - 6, the best: the others bound below it
+    calls.clear()
+    chosen, _ = Confirmation(doubtful_wave, top=2).confirm(main, evaluate)  # no hold: the top two alone
+    assert calls == [[0, 1]] and chosen.tolist() == [0, 1]
+    calls.clear()
+    chosen, _ = Confirmation(doubtful_wave, top=2, hold=0.6).confirm(main, evaluate)  # none holds: every valid one,
+    assert calls == [[0, 1], [3, 4], [5]] and chosen.tolist() == [0, 1, 3, 4, 5]  # a failed reference never holds
+    calls.clear()
+    assert Confirmation(doubtful_wave, top=2, hold=0.4).confirm(main, evaluate)[0].tolist() == [0, 1]  # 4 >= 0.4 x 10
+    assert Confirmation(doubtful_wave, top=2, hold=1.0).holds(np.array([2.0, 2.0]), np.array([2.0, 1.99])).tolist() \
+        == [True, False]
+    calls.clear()
+    assert Confirmation(doubtful_wave, top=2, hold=0.5).confirm(np.full(2, WORST_FITNESS), evaluate)[0].size == 0
+    assert calls == []
+    with pytest.raises(ValueError, match="one fitness per confirmed phenotype, 2; got 1"):
+        Confirmation(doubtful_wave, top=2).confirm(main, lambda batch: [1.0])
+
+
+def halved_wave(phenotypes):
+    """A reference in which every robot keeps half of its travelling_wave fitness."""
+    return [0.5 * m for m in travelling_wave(phenotypes)]
+
+
+@pytest.mark.parametrize("hold, widened", [(0.4, False), (0.6, True)])
+def test_a_widened_run_confirms_every_valid_new_robot_while_none_holds(hold, widened):
+    main, reference = Spy(travelling_wave), Spy(halved_wave)
+    statuses = []
+    result = run(AFPO, main, 2, seed=7, confirm=Confirmation(reference, top=TOP, overshoot=1.0, hold=hold),
+                 hooks=[statuses.append])
+    for batch, status in zip(main.batches, statuses):
+        valid = sum(1 for v in travelling_wave(batch) if v > WORST_FITNESS)
+        assert status.reference_evaluations == (valid if widened else TOP)
+    assert [len(b) for b in reference.batches] == [n for s in statuses
+                                                  for n in ([TOP] * (s.reference_evaluations // TOP)
+                                                            + [s.reference_evaluations % TOP] * bool(
+                                                                s.reference_evaluations % TOP))]
+    assert result.reference_evaluations == sum(s.reference_evaluations for s in statuses)
+    text = describe_run(AFPO, main, 7, Confirmation(reference, top=TOP, overshoot=1.0, hold=hold))
+    assert text.endswith(f", top=2, overshoot=1.0, hold={hold!r})")
+
+
 def test_bad_confirmations_are_refused_with_one_line():
     for top in (0, -1, 1.5, True, "2"):
         with pytest.raises(ValueError, match=r"top must be a positive number of phenotypes to confirm, got"):
@@ -157,6 +209,9 @@ def test_bad_confirmations_are_refused_with_one_line():
     for overshoot in (-0.5, float("nan"), float("inf"), True):
         with pytest.raises(ValueError, match="overshoot must be a finite penalty >= 0, got"):
             Confirmation(doubtful_wave, top=1, overshoot=overshoot)
+    for hold in (-0.1, 1.5, float("nan"), True):
+        with pytest.raises(ValueError, match=r"hold must be a share of the main fitness in \[0, 1\], got"):
+            Confirmation(doubtful_wave, top=1, hold=hold)
     with pytest.raises(ValueError, match=r"one fitness per confirmed phenotype, shape \(2,\); got \(1,\)"):
         confirmed_fitness(np.ones(3), np.array([0, 1]), np.ones(1))
     with pytest.raises(TypeError, match="confirm must be a Confirmation or None, got int"):
@@ -218,6 +273,7 @@ def test_without_confirmation_the_log_and_fingerprint_are_what_they_were(confirm
     text = describe_run(AFPO, travelling_wave, 7, confirm())
     assert text == describe_run(AFPO, travelling_wave, 7) + \
         f"\nconfirm=Confirmation(reference={doubtful_wave.__module__}.doubtful_wave, top=2)"
+    assert describe_run(AFPO, travelling_wave, 7, replace(confirm(), hold=0.0)) == text  # runs made before widening
 
 
 def test_a_checkpoint_written_before_reference_counts_existed_resumes(tmp_path):
@@ -281,7 +337,7 @@ def test_an_interrupted_confirmed_run_resumes_to_the_same_bytes(confirmed_run, t
 def test_a_run_with_another_confirmation_is_refused(tmp_path):
     run(AFPO, travelling_wave, 1, seed=7, run_dir=tmp_path, confirm=confirm())
     for other in (None, Confirmation(doubtful_wave, top=3), Confirmation(nan_reference, top=TOP),
-                  replace(confirm(), overshoot=1.0)):
+                  replace(confirm(), overshoot=1.0), replace(confirm(), hold=0.5)):
         with pytest.raises(CheckpointError, match="another configuration"):
             run(AFPO, travelling_wave, 2, seed=7, run_dir=tmp_path, confirm=other)
     run(AFPO, travelling_wave, 2, seed=7, run_dir=tmp_path, confirm=confirm())  # the same one resumes

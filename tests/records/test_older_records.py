@@ -18,7 +18,7 @@ DATA = Path(__file__).parent / "data"
 OLD_CAMPAIGN = DATA / "campaign_0.1.0_e285c9b.json"
 OLD_CHAMPION = DATA / "champion_0.1.0_e285c9b.npz"  # recovery/all_legs/shape/controller_0 of that campaign
 QUICK_2026 = preset("quick", seed=2026, n_pretrain=2, n_controllers=1, size_effect_runs=0, transfer_aware=1,
-                    transfer_penalty=0.0,
+                    transfer_penalty=0.0, transfer_hold=0.0,
                     lattice=MUJOCO_PRESETS["soft_floor"])  # mjshift 0.1's MuJoCo settings, which that campaign ran
 
 
