@@ -8,7 +8,8 @@ The ratio printed is (MuJoCo + confirmations) / MuJoCo: the same design's cost w
 evaluation made in this one run (the cost of everything else, AFPO, logs and checkpoints, is printed apart and
 is the same with or without). Shrinking the duration scales both parts alike (both are linear in the steps), so
 it leaves the ratio as it is; fewer controllers keep every kind of run in the design, in other proportions.
-The campaign runs in a temporary directory, which is removed.
+The campaign runs in a temporary directory, which is removed (``--out DIR`` keeps it in DIR, a directory that
+does not exist yet: ``mjshift demo --out DIR`` then prints its tables without running anything).
 """
 
 from __future__ import annotations
@@ -17,6 +18,7 @@ import argparse
 import tempfile
 import time
 from dataclasses import dataclass, replace
+from pathlib import Path
 
 from mjshift.campaign import preset, run_campaign
 from mjshift.campaign.design import estimate, measure_speed
@@ -54,6 +56,7 @@ def main() -> None:
     parser.add_argument("--scenarios", nargs="+", help="scenarios (default: the preset's)")
     parser.add_argument("--duration", type=float, help="simulated seconds per evaluation (default: the preset's)")
     parser.add_argument("--threads", type=int, default=0, help="MuJoCo threads (0: every CPU)")
+    parser.add_argument("--out", type=Path, help="keep the campaign in this new directory")
     parser.add_argument("--released", action="store_true",
                         help="recover from the released champions instead of pretraining (as mjshift demo does)")
     args = parser.parse_args()
@@ -71,7 +74,7 @@ def main() -> None:
     planned = estimate(chosen, speed)[-1]
     print(f"preset {chosen.name}: {len(chosen.scenarios)} scenarios, {chosen.n_controllers} controllers, "
           f"{chosen.physics('pretrain').duration:g} s simulations, top {chosen.transfer_aware} confirmed per "
-          f"generation; planned {planned.hours - planned.reference_hours:.3g} h MuJoCo + "
+          f"generation{f' (widened below {chosen.transfer_hold:g})' if chosen.transfer_hold else ''}; planned {planned.hours - planned.reference_hours:.3g} h MuJoCo + "
           f"{planned.reference_hours:.3g} h confirmations")
 
     timers = {"mujoco": Timer(), "beam": Timer()}
@@ -80,8 +83,10 @@ def main() -> None:
     beam.evaluate = timers["beam"].wrap(original["beam"])
     wall, cpu = time.perf_counter(), time.process_time()
     try:
-        with tempfile.TemporaryDirectory() as directory:
-            summary = run_campaign(directory, chosen, nthread=args.threads, report=lambda line: None,
+        with tempfile.TemporaryDirectory() as scratch:
+            if args.out is not None and args.out.exists():
+                parser.error(f"{args.out} exists; give a new directory")
+            summary = run_campaign(args.out or scratch, chosen, nthread=args.threads, report=lambda line: None,
                                    pretrained=files)
     finally:
         mujoco.evaluate, beam.evaluate = original["mujoco"], original["beam"]

@@ -11,7 +11,8 @@ run seeds are the preset's, so ``2:1`` on the study's seed repeats the study's o
 command); their directories are DIRECTORY/K_P[_H]/turns_T. For every champion it prints, and writes to
 DIRECTORY/variants.csv, its confirmed fitness, its MuJoCo and reference displacements, transfer = reference /
 MuJoCo, the reference evaluations the run made and the run's CPU seconds (this process, summed over its threads;
-only for runs made by this call).
+nan for a run an earlier call made, unless that call's row is kept). Rows of earlier calls for other variants or
+turns stay in variants.csv; a run given again replaces its row, keeping its CPU seconds when it was only loaded.
 
 A variant tuned on these controllers must be judged on others: a fresh campaign on a seed no tuning used
 (experiments/transfer_campaign.py).
@@ -52,11 +53,16 @@ def main() -> None:
     parser.add_argument("--scenario", default="all_legs")
     parser.add_argument("--option", default="shape", choices=("control", "shape", "both"))
     parser.add_argument("--turns", type=int, nargs="+", default=[0, 1, 3])
-    parser.add_argument("--variants", type=variant, nargs="+", default=[(2, 1.0)], metavar="K:P")
+    parser.add_argument("--variants", type=variant, nargs="+", default=[(2, 1.0, 0.0)], metavar="K:P[:H]")
     parser.add_argument("--threads", type=int, default=0)
     args = parser.parse_args()
 
     predamage = load_champion(args.pretrained)
+    table = args.directory / "variants.csv"
+    earlier = {}
+    if table.exists():
+        with open(table, newline="") as handle:
+            earlier = {(row["variant"], int(row["turns"])): row for row in csv.DictReader(handle)}
     rows = []
     for top, penalty, hold in args.variants:
         changes = {"transfer_aware": top, "transfer_penalty": penalty, "transfer_hold": hold}
@@ -79,17 +85,21 @@ def main() -> None:
             robot, physics = champion.robot(), champion.physics
             simulated = evaluator("mujoco")([robot], physics, nthread=args.threads)[0]
             reference = evaluator("beam")([robot], physics)[0]
-            row = {"variant": name.replace("_", ":"), "turns": turns, "confirmed_cm": champion.fitness,
+            key = (name.replace("_", ":"), turns)
+            if not made and key in earlier:
+                cpu = float(earlier[key]["cpu_s"])
+            row = {"variant": key[0], "turns": turns, "confirmed_cm": champion.fitness,
                    "mujoco_cm": simulated.displacement, "reference_cm": reference.displacement,
                    "transfer": transfer(simulated, reference),
                    "reference_evaluations": champion.metadata.get("reference_evaluations", 0), "cpu_s": cpu}
             rows.append(row)
-            print("  ".join(f"{name} {value:.4g}" if isinstance(value, float) else f"{name} {value}"
-                            for name, value in row.items()), flush=True)
-    with open(args.directory / "variants.csv", "w", newline="") as handle:
+            print("  ".join(f"{field} {value:.4g}" if isinstance(value, float) else f"{field} {value}"
+                            for field, value in row.items()), flush=True)
+    merged = {**earlier, **{(row["variant"], row["turns"]): row for row in rows}}
+    with open(table, "w", newline="") as handle:
         writer = csv.DictWriter(handle, FIELDS)
         writer.writeheader()
-        writer.writerows(rows)
+        writer.writerows(merged[key] for key in sorted(merged, key=lambda key: (key[0], int(key[1]))))
 
 
 if __name__ == "__main__":
