@@ -29,6 +29,7 @@ from pathlib import Path
 from mjshift.campaign.design import RunSpec
 from mjshift.campaign.presets import preset
 from mjshift.campaign.recovery import recover
+from mjshift.campaign.runner import code_version
 from mjshift.records.champion import CHAMPION_NAME, load_champion
 from mjshift.simulate import evaluator
 from mjshift.simulate.outcome import transfer
@@ -79,7 +80,8 @@ def main() -> None:
             run_dir.mkdir(parents=True, exist_ok=True)
             made = not (run_dir / CHAMPION_NAME).exists()
             start = time.process_time()
-            champion = recover(spec, design, run_dir, predamage, nthread=args.threads) if made else \
+            champion = recover(spec, design, run_dir, predamage, nthread=args.threads,
+                                code_version=code_version()) if made else \
                 load_champion(run_dir / CHAMPION_NAME)
             cpu = time.process_time() - start if made else float("nan")
             robot, physics = champion.robot(), champion.physics
