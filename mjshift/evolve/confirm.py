@@ -27,8 +27,8 @@ the value they were given when first evaluated):
    instead would let an unconfirmed robot become the champion.
 
 Robots whose main simulation failed stay WORST_FITNESS and are never sent to the reference (it could only
-confirm the worst value). A generation therefore costs at most ``top`` reference evaluations, fewer when fewer of
-its new phenotypes are valid.
+confirm the worst value). Without widening, a generation therefore costs at most ``top`` reference evaluations,
+fewer when fewer of its new phenotypes are valid.
 
 Widening (``hold`` > 0): a confirmed robot *holds* when the reference gives it at least ``hold`` of its main
 fitness (r >= hold * m, a failed reference never holds). Where MuJoCo overrates a whole region of the search

@@ -297,11 +297,11 @@ class DieOnReference:
     """A local backend that raises instead of running the reference's n-th batch (backends are not fingerprinted,
     so the run resumes with a plain one)."""
 
-    def __init__(self, n: int):
-        self.n, self.calls = n, 0
+    def __init__(self, n: int, reference=doubtful_wave):
+        self.n, self.calls, self.reference = n, 0, reference
 
     def evaluate(self, evaluate, phenotypes):
-        if evaluate is doubtful_wave:
+        if evaluate is self.reference:
             self.calls += 1
             if self.calls == self.n:
                 raise Interrupted
@@ -332,6 +332,17 @@ def test_an_interrupted_confirmed_run_resumes_to_the_same_bytes(confirmed_run, t
     assert result.state == uninterrupted.state and result.evaluations == uninterrupted.evaluations
     assert result.reference_evaluations == uninterrupted.reference_evaluations
     assert load_checkpoint(tmp_path / CHECKPOINT_NAME).cache == load_checkpoint(confirmed_run[0] / CHECKPOINT_NAME).cache
+
+
+def test_a_run_interrupted_while_it_widens_resumes_to_the_same_bytes(tmp_path):
+    widened = Confirmation(halved_wave, top=TOP, overshoot=1.0, hold=0.6)  # every generation widens to all
+    uninterrupted = run(AFPO, travelling_wave, 3, seed=7, run_dir=tmp_path / "whole", confirm=widened)
+    with pytest.raises(Interrupted):  # the random start's third batch of confirmations
+        run(AFPO, travelling_wave, 3, seed=7, backend=DieOnReference(3, halved_wave), run_dir=tmp_path / "cut",
+            confirm=widened)
+    resumed = run(AFPO, travelling_wave, 3, seed=7, run_dir=tmp_path / "cut", confirm=widened)
+    assert log_bytes(tmp_path / "cut") == log_bytes(tmp_path / "whole")
+    assert resumed.state == uninterrupted.state and resumed.reference_evaluations == uninterrupted.reference_evaluations
 
 
 def test_a_run_with_another_confirmation_is_refused(tmp_path):
