@@ -58,7 +58,8 @@ the reference (fitness 2 r - m for m > r)."""
 CONFIRM_HOLD = POOR_TRANSFER
 """The user-facing presets' ``transfer_hold``: a generation whose confirmed robots all keep less than half their
 MuJoCo displacement in the reference confirms its next best ones too (Confirmation.hold). The study's three
-champions below 0.5 (experiments/results/study/) came from runs in which no confirmed robot ever held."""
+champions below 0.5 (experiments/results/study/) came from runs in which no confirmed robot ever held; on a fresh
+campaign with it (seed 2034, 38 champions, experiments/results/transfer/) none fell below 0.5 (median 1.08)."""
 
 
 @dataclass(frozen=True)
