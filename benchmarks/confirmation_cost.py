@@ -60,6 +60,8 @@ def main() -> None:
     parser.add_argument("--released", action="store_true",
                         help="recover from the released champions instead of pretraining (as mjshift demo does)")
     args = parser.parse_args()
+    if args.out is not None and args.out.exists():
+        parser.error(f"{args.out} exists; give a new directory")
     chosen = preset(args.preset, n_controllers=args.controllers, duration=args.duration,
                     scenarios=None if args.scenarios is None else tuple(args.scenarios))
     if args.controllers is not None:
@@ -72,9 +74,10 @@ def main() -> None:
         parser.error(f"preset {args.preset} does not confirm; nothing to measure")
     speed = measure_speed(chosen, args.threads)
     planned = estimate(chosen, speed)[-1]
+    widened = f" (widened below {chosen.transfer_hold:g})" if chosen.transfer_hold else ""
     print(f"preset {chosen.name}: {len(chosen.scenarios)} scenarios, {chosen.n_controllers} controllers, "
           f"{chosen.physics('pretrain').duration:g} s simulations, top {chosen.transfer_aware} confirmed per "
-          f"generation{f' (widened below {chosen.transfer_hold:g})' if chosen.transfer_hold else ''}; planned {planned.hours - planned.reference_hours:.3g} h MuJoCo + "
+          f"generation{widened}; planned {planned.hours - planned.reference_hours:.3g} h MuJoCo + "
           f"{planned.reference_hours:.3g} h confirmations")
 
     timers = {"mujoco": Timer(), "beam": Timer()}
@@ -84,8 +87,6 @@ def main() -> None:
     wall, cpu = time.perf_counter(), time.process_time()
     try:
         with tempfile.TemporaryDirectory() as scratch:
-            if args.out is not None and args.out.exists():
-                parser.error(f"{args.out} exists; give a new directory")
             summary = run_campaign(args.out or scratch, chosen, nthread=args.threads, report=lambda line: None,
                                    pretrained=files)
     finally:

@@ -5,8 +5,8 @@
         --turns 0 1 3 --variants 2:1 2:2 4:1 2:1:0.5
 
 Each variant K:P[:H] is the preset's run (``--preset``, default study: its population and recovery generations,
-its seed) with ``transfer_aware=K, transfer_penalty=P, transfer_hold=H`` (H 0 unless given); each run keeps the given predamage controller turned by the
-given quarter-turns (the campaign's controllers c = 3 x turns + pretraining run, for a three-run pretraining). The
+its seed) with ``transfer_aware=K, transfer_penalty=P, transfer_hold=H`` (H 0 unless given); each run keeps the
+given predamage controller turned by the given quarter-turns (the campaign's controllers c = 3 x turns + pretraining run, for a three-run pretraining). The
 run seeds are the preset's, so ``2:1`` on the study's seed repeats the study's own runs. Runs resume (rerun the
 command); their directories are DIRECTORY/K_P[_H]/turns_T. For every champion it prints, and writes to
 DIRECTORY/variants.csv, its confirmed fitness, its MuJoCo and reference displacements, transfer = reference /

@@ -121,8 +121,8 @@ trained with confirmation in the reference beam model; --train trains one here i
 The legless body then recovers for 10 generations in two ways: by re-evolving its controller from scratch
 (control), and by keeping the old controller and evolving every voxel's resting size (shape). Every
 generation's two best new robots are re-simulated in the reference (the next two too, while none keeps half its
-distance there), and evolution runs on the fitness it confirms. "relative" is a champion's displacement divided by the intact quadruped's: below 1, damage cost
-speed that recovery did not win back."""
+distance there), and evolution runs on the fitness it confirms. "relative" is a champion's displacement
+divided by the intact quadruped's: below 1, damage cost speed that recovery did not win back."""
 
 
 def cmd_demo(args) -> int:

@@ -100,15 +100,16 @@ class Confirmation:
         return ranked(main)[: self.top]
 
     def holds(self, main: np.ndarray, reference: np.ndarray) -> np.ndarray:
-        """Which confirmed robots hold: r >= hold * m, r finite and above WORST_FITNESS.
+        """Which confirmed robots hold: r >= hold * m, r above WORST_FITNESS.
 
         Args:
-          main: (k,) main fitnesses of confirmed robots; reference: (k,) their reference fitnesses.
+          main: (k,) main fitnesses of confirmed robots; reference: (k,) their reference fitnesses, cleaned
+            (``cleaned``: nan or infinite is WORST_FITNESS).
 
         Returns:
           (k,) bool.
         """
-        reference = np.array([clean_fitness(v) for v in np.asarray(reference, dtype=float).ravel()])
+        reference = np.asarray(reference, dtype=float)
         return (reference > WORST_FITNESS) & (reference >= self.hold * np.asarray(main, dtype=float))
 
     def confirm(self, main: np.ndarray, evaluate: Callable[[np.ndarray], Sequence[float]]
@@ -121,7 +122,7 @@ class Confirmation:
           evaluate: ``evaluate(indices) -> reference fitnesses`` of main[indices], one call per batch.
 
         Returns:
-          ((k,) indices confirmed, in the order they were confirmed; (k,) their reference fitnesses), as
+          ((k,) indices confirmed, in the order they were confirmed; (k,) their reference fitnesses, cleaned), as
           ``confirmed_fitness`` takes them.
         """
         main = np.asarray(main, dtype=float)
@@ -129,7 +130,7 @@ class Confirmation:
         chosen, reference = order[:0], np.zeros(0)
         for start in range(0, order.size, self.top):
             batch = order[start:start + self.top]
-            values = np.asarray(evaluate(batch), dtype=float).ravel()
+            values = cleaned(evaluate(batch))
             if values.shape != batch.shape:
                 raise ValueError(f"the reference must give one fitness per confirmed phenotype, {batch.size}; "
                                  f"got {values.size}")
@@ -137,6 +138,11 @@ class Confirmation:
             if not self.hold or self.holds(main[batch], values).any():
                 break
         return chosen, reference
+
+
+def cleaned(values) -> np.ndarray:
+    """(k,) fitnesses as selection uses them: nan or infinite values become WORST_FITNESS (clean_fitness)."""
+    return np.array([clean_fitness(v) for v in np.asarray(values, dtype=float).ravel()])
 
 
 def ranked(main: np.ndarray) -> np.ndarray:
@@ -166,7 +172,7 @@ def confirmed_fitness(main: np.ndarray, chosen: np.ndarray, reference: np.ndarra
     """
     main = np.asarray(main, dtype=float)
     chosen = np.asarray(chosen, dtype=int)
-    reference = np.array([clean_fitness(v) for v in np.asarray(reference, dtype=float).ravel()])
+    reference = cleaned(reference)
     if reference.shape != chosen.shape:
         raise ValueError(f"reference must hold one fitness per confirmed phenotype, shape {chosen.shape}; "
                          f"got {reference.shape}")

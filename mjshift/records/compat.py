@@ -196,8 +196,8 @@ ADDED_PRESET_FIELDS = {"transfer_aware": 0, "transfer_penalty": 0.0, "transfer_h
                        "body": body_record(QUADRUPED)}
 """Preset fields added after campaigns were first recorded, with the value a record without them means (an old
 campaign.json without "transfer_aware" was not transfer-aware, ran the presets' lattice, and evolved in MuJoCo C;
-one without "transfer_hold" confirmed K robots a generation and no more; one without "body" ran the paper's quadruped). A record without "damages" ran the paper's cuts of the quadruped
-(``recorded_paper_damages``)."""
+one without "transfer_hold" confirmed K robots a generation and no more; one without "body" ran the paper's
+quadruped). A record without "damages" ran the paper's cuts of the quadruped (``recorded_paper_damages``)."""
 
 
 def recorded_paper_damages(scenarios) -> dict:

@@ -120,7 +120,8 @@ def test_the_cost_grows_with_the_confirmations():
     slower = Speed(FALLBACK_SPEED.seconds_per_voxel_step, "test", 3 * FALLBACK_SPEED.reference_seconds_per_voxel_step,
                    "thrice the stored reference speed (test)")
     assert estimate(QUICK, slower)[-1].reference_hours == pytest.approx(3 * estimate(QUICK)[-1].reference_hours)
-    plain, aware = cost_table(replace(QUICK, transfer_aware=0, transfer_penalty=0.0, transfer_hold=0.0)), cost_table(QUICK)
+    plain = cost_table(replace(QUICK, transfer_aware=0, transfer_penalty=0.0, transfer_hold=0.0))
+    aware = cost_table(QUICK)
     assert "reference confirmations" not in plain
     assert plain.splitlines()[-1].startswith("MuJoCo alone (--transfer-aware 0): nothing is confirmed")
     total = estimate(QUICK)[-1]
@@ -156,8 +157,8 @@ def test_the_command_line_passes_transfer_aware_to_the_preset(tmp_path, capsys, 
     assert main(["campaign", str(tmp_path / "c"), "--preset", "smoke", "--transfer-aware", "1"]) == 0
     assert main(["campaign", str(tmp_path / "c"), "--preset", "smoke", "--transfer-aware", "1",
                      "--transfer-penalty", "1"]) == 0
-    assert seen == [replace(DEMO, transfer_aware=0, transfer_penalty=0.0, transfer_hold=0.0), DEMO, replace(SMOKE, transfer_aware=1),
-                    replace(SMOKE, transfer_aware=1, transfer_penalty=1.0)]
+    assert seen == [replace(DEMO, transfer_aware=0, transfer_penalty=0.0, transfer_hold=0.0), DEMO,
+                    replace(SMOKE, transfer_aware=1), replace(SMOKE, transfer_aware=1, transfer_penalty=1.0)]
     assert main(["campaign", str(tmp_path / "c"), "--preset", "smoke", "--transfer-penalty", "1"]) == 2
     assert "transfer_penalty needs transfer_aware > 0" in capsys.readouterr().err
     # a campaign made under other defaults (MuJoCo alone) resumes as it was made when not told otherwise
