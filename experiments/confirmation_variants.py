@@ -22,14 +22,15 @@ from __future__ import annotations
 
 import argparse
 import csv
+import io
 import time
-from dataclasses import replace
 from pathlib import Path
 
 from mjshift.campaign.design import RunSpec
 from mjshift.campaign.presets import preset
 from mjshift.campaign.recovery import recover
 from mjshift.campaign.runner import code_version
+from mjshift.records.atomic import FileRefused, atomic_write
 from mjshift.records.champion import CHAMPION_NAME, load_champion
 from mjshift.simulate import evaluator
 from mjshift.simulate.outcome import transfer
@@ -61,7 +62,7 @@ def main() -> None:
     predamage = load_champion(args.pretrained)
     table = args.directory / "variants.csv"
     earlier = {}
-    if table.exists():
+    if table.is_file() and not table.is_symlink():
         with open(table, newline="") as handle:
             earlier = {(row["variant"], int(row["turns"])): row for row in csv.DictReader(handle)}
     rows = []
@@ -98,10 +99,14 @@ def main() -> None:
             print("  ".join(f"{field} {value:.4g}" if isinstance(value, float) else f"{field} {value}"
                             for field, value in row.items()), flush=True)
     merged = {**earlier, **{(row["variant"], row["turns"]): row for row in rows}}
-    with open(table, "w", newline="") as handle:
-        writer = csv.DictWriter(handle, FIELDS)
-        writer.writeheader()
-        writer.writerows(merged[key] for key in sorted(merged, key=lambda key: (key[0], int(key[1]))))
+    text = io.StringIO(newline="")
+    writer = csv.DictWriter(text, FIELDS)
+    writer.writeheader()
+    writer.writerows(merged[key] for key in sorted(merged, key=lambda key: (key[0], int(key[1]))))
+    try:
+        atomic_write(table, text.getvalue())
+    except FileRefused as error:
+        raise SystemExit(f"confirmation_variants: {error}") from None
 
 
 if __name__ == "__main__":
